@@ -1,0 +1,42 @@
+"""The command line: ``python -m game [COMMAND] ...``; no command means ``play``."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# The explicit list of subcommand modules under game.commands, in help order.
+COMMANDS = ["simulate"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="python -m game",
+        description="retro3d: a retro 3D game framework and its two games.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMANDS:
+        importlib.import_module(f"game.commands.{name}").add_parser(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Parse, dispatch, and turn a UserError into one line on stderr and exit 2."""
+    from game.core.errors import UserError
+
+    argv = sys.argv[1:] if argv is None else list(argv)
+    parser = build_parser()
+    if not argv and "play" in COMMANDS:
+        argv = ["play"]
+    args = parser.parse_args(argv)
+    if not getattr(args, "run", None):
+        parser.print_help()
+        return 2
+    try:
+        return int(args.run(args) or 0)
+    except UserError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        return 130

@@ -1,0 +1,141 @@
+"""The drawing interface between simulation objects and the renderer.
+
+Objects describe how they look by calling these methods in ``draw(renderer)``; the
+OpenGL renderer (``game.render``) implements them with fixed-function GL, and
+:class:`RecordingRenderer` records them for tests without a GL context. The
+recording renderer is the reference list of methods: the GL renderer has each one,
+with the same signature (a test checks this).
+
+Transforms compose like OpenGL's model-view stack: ``push``/``pop`` bracket changes;
+``translate``/``rotate``/``scale`` multiply onto the current matrix, and primitives
+are drawn in the current model space. Angles are radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from pyglm import glm
+
+
+@dataclass
+class Camera:
+    """Where the eye is and where it looks; the renderer makes the matrices."""
+
+    eye: glm.vec3
+    target: glm.vec3
+    up: glm.vec3 = field(default_factory=lambda: glm.vec3(0, 0, 1))
+    fov_deg: float = 60.0  # degrees, vertical field of view
+    near: float = 0.1  # units
+    far: float = 2000.0  # units; far/near of 2e4 keeps a 24-bit depth buffer clean
+
+
+@dataclass
+class Light:
+    """A fixed-function light: directional when ``directional`` (position is a direction)."""
+
+    position: glm.vec3
+    color: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    ambient: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    directional: bool = False
+
+
+class RecordingRenderer:
+    """A renderer that records calls as ``(name, args)`` tuples; no GL needed."""
+
+    def __init__(self, alpha: float = 1.0, eye=(0.0, 0.0, 0.0)):
+        self.alpha = alpha  # interpolation alpha of this frame, in [0, 1)
+        self.eye = glm.vec3(eye)  # the camera position this frame
+        self.calls: list[tuple] = []
+
+    def _rec(self, name, *args):
+        self.calls.append((name, args))
+
+    # -- the matrix stack ----------------------------------------------------------
+    def push(self) -> None:
+        """glPushMatrix."""
+        self._rec("push")
+
+    def pop(self) -> None:
+        """glPopMatrix."""
+        self._rec("pop")
+
+    def translate(self, v) -> None:
+        """Move the model space by vector ``v``."""
+        self._rec("translate", glm.vec3(v))
+
+    def rotate(self, angle: float, axis) -> None:
+        """Rotate the model space by ``angle`` radians about ``axis``."""
+        self._rec("rotate", angle, glm.vec3(axis))
+
+    def rotate_quat(self, q) -> None:
+        """Rotate the model space by quaternion ``q`` (model -> world)."""
+        self._rec("rotate_quat", glm.quat(q))
+
+    def scale(self, s) -> None:
+        """Scale the model space by a number or a vector."""
+        self._rec("scale", s)
+
+    # -- primitives ----------------------------------------------------------------
+    def mesh(self, name: str, color=(1.0, 1.0, 1.0, 1.0)) -> None:
+        """A static mesh from ``assets/meshes/<name>.obj`` (a display list, made once)."""
+        self._rec("mesh", name, tuple(color))
+
+    def sphere(
+        self,
+        radius: float,
+        texture: str | None = None,
+        color=(1.0, 1.0, 1.0, 1.0),
+        emission=(0.0, 0.0, 0.0),
+        inside: bool = False,
+        slices: int = 32,
+        stacks: int = 20,
+    ) -> None:
+        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
+        self._rec("sphere", radius, texture, tuple(color), tuple(emission), inside)
+
+    def skybox(self, texture: str, size: float) -> None:
+        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+        self._rec("skybox", texture, size)
+
+    def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
+        """A camera-facing quad, additively blended; batched into one draw per frame."""
+        self._rec("billboard", glm.vec3(position), size, texture, tuple(color))
+
+    def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
+        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
+        self._rec("particles", len(positions), texture)
+
+    def terrain(self, field) -> None:
+        """A height field (``game.troll.terrain.HeightField``), a display list made once."""
+        self._rec("terrain", id(field))
+
+    def md2(self, model: str, frame_a: int, frame_b: int, t: float, skin: str | None = None):
+        """An MD2 model from assets, morphed between two frames by t in [0, 1]."""
+        self._rec("md2", model, frame_a, frame_b, t, skin)
+
+    def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
+        """A polyline (paths, debug), unlit."""
+        self._rec("lines", len(points), tuple(color), loop)
+
+    # -- passes --------------------------------------------------------------------
+    def begin_transparent(self) -> None:
+        """Start the blended pass: depth writes off, additive blending."""
+        self._rec("begin_transparent")
+
+    def end_transparent(self) -> None:
+        """End the blended pass."""
+        self._rec("end_transparent")
+
+    # -- the HUD (screen space: pixels from the top-left corner) -------------------
+    def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
+        """Text in the 2D overlay."""
+        self._rec("hud_text", x, y, text, tuple(color), size)
+
+    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
+        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
+        self._rec("hud_marker", glm.vec3(world_position), tuple(color))
+
+    def names(self) -> list[str]:
+        """The recorded call names, in order."""
+        return [c[0] for c in self.calls]

@@ -1,0 +1,132 @@
+"""GameObject: the base of every kind of thing in a world.
+
+An object holds state only (position, velocity, orientation, ...). Each simulation
+step the world calls, in this fixed order over all objects:
+
+1. ``control(dt)`` on every object, each followed by ``interact(other)`` for the
+   objects whose kinds it lists in ``interacts_with``;
+2. ``animate(dt)`` on every object.
+
+Then each drawn frame calls ``draw(renderer)``. Every phase is a no-op by default.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, ClassVar
+
+from pyglm import glm
+
+from game.core.physics import ray_sphere
+
+if TYPE_CHECKING:
+    from game.core.world import World
+
+
+class GameObject:
+    """A thing in the world with position, velocity, acceleration and orientation.
+
+    Class attributes a kind sets:
+
+    * ``kind``: the key this class has in level files and in the registry.
+    * ``interacts_with``: kinds whose objects this one's ``interact`` is called with.
+    * ``transparent``: drawn in the blended pass, after all opaque objects.
+    * ``Params``: a pydantic model of the level-file keys (see ``game.core.level``).
+    """
+
+    kind: ClassVar[str] = "object"
+    interacts_with: ClassVar[tuple[str, ...]] = ()
+    transparent: ClassVar[bool] = False
+    Params: ClassVar[Any] = None
+
+    def __init__(
+        self,
+        position=(0.0, 0.0, 0.0),
+        velocity=(0.0, 0.0, 0.0),
+        radius: float = 1.0,
+        name: str | None = None,
+    ):
+        self.position = glm.vec3(position)
+        self.velocity = glm.vec3(velocity)
+        self.acceleration = glm.vec3(0.0)
+        self.orientation = glm.quat()  # model -> world rotation; identity faces +X
+        self.radius = float(radius)  # bounding sphere, units
+        self.name = name
+        self.alive = True
+        self.world: World | None = None
+        self.id = 0  # assigned by World.join; also the stable iteration order
+        self.parent: GameObject | None = None  # killed with its parent
+        self.prev_position = glm.vec3(self.position)
+        self.prev_orientation = glm.quat(self.orientation)
+
+    # -- construction from a level -------------------------------------------------
+    @classmethod
+    def from_params(cls, params, world: World) -> GameObject:
+        """Build an object from its validated ``Params`` (a level-file entry)."""
+        raise NotImplementedError(f"{cls.__name__} cannot be placed in a level")
+
+    # -- the phases ----------------------------------------------------------------
+    def control(self, dt: float) -> None:
+        """Think and obey the world's laws: AI decisions, forces, input, firing.
+
+        Reset per-step accumulators (force) here; ``interact`` calls follow.
+        Do not move the object here: that is ``animate``'s job.
+        """
+
+    def interact(self, other: GameObject) -> None:
+        """React to one other object of a kind listed in ``interacts_with``.
+
+        Called right after this object's ``control`` in the same step: add forces
+        (gravity, avoidance), test collisions, aim at targets.
+        """
+
+    def animate(self, dt: float) -> None:
+        """Move: integrate acceleration and velocity, advance angles and keyframes."""
+
+    def draw(self, renderer) -> None:
+        """Describe how the object looks through ``renderer`` (game.core.draw).
+
+        Use ``self.lerp_position(renderer.alpha)`` for smooth motion. Never call
+        OpenGL from here: the renderer owns all GL state.
+        """
+
+    def intersect(self, origin: glm.vec3, direction: glm.vec3) -> float | None:
+        """Ray query: the t at which origin + t*direction first meets the object.
+
+        The default tests the bounding sphere.
+        """
+        return ray_sphere(origin, direction, self.position, self.radius)
+
+    def light(self):
+        """A ``game.core.draw.Light`` this object casts (a sun), or None."""
+        return None
+
+    # -- helpers -------------------------------------------------------------------
+    def kill(self) -> None:
+        """Mark the object dead; the world removes it between phases (deferred)."""
+        self.alive = False
+
+    def save_previous(self) -> None:
+        """Remember this step's start pose, for interpolated drawing."""
+        self.prev_position = glm.vec3(self.position)
+        self.prev_orientation = glm.quat(self.orientation)
+
+    def lerp_position(self, alpha: float) -> glm.vec3:
+        """Position between the previous and the current step, alpha in [0, 1]."""
+        return glm.mix(self.prev_position, self.position, alpha)
+
+    def lerp_orientation(self, alpha: float) -> glm.quat:
+        """Orientation between the previous and the current step (slerp)."""
+        return glm.slerp(self.prev_orientation, self.orientation, alpha)
+
+    def state(self) -> dict:
+        """The simulation state that the state hash covers; kinds extend it."""
+        return {
+            "position": self.position,
+            "velocity": self.velocity,
+            "orientation": self.orientation,
+            "alive": self.alive,
+        }
+
+    def __repr__(self) -> str:
+        label = f" {self.name!r}" if self.name else ""
+        return f"<{type(self).__name__}#{self.id}{label} at {tuple(self.position)}>"

@@ -1,0 +1,72 @@
+"""A canonical SHA-256 over the world state, for determinism checks.
+
+Canonical form: objects in world order, each as ``[id, kind, state]`` where state is
+the object's ``state()`` dict with keys sorted. Floats (Python, numpy, PyGLM
+components) are rounded to ``DECIMALS`` decimal places with Python's ``round``
+(half to even), and -0.0 becomes 0.0, so that a last-bit difference in a maths
+library cannot change the hash while any real difference (1e-6 units or more) does.
+The world's tick, outcome, event counts and random generator states are hashed
+too. The whole is serialised
+as compact JSON and hashed as UTF-8.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+
+import numpy as np
+from pyglm import glm
+
+DECIMALS = 6  # decimal places kept of every float
+
+
+def _round(x: float):
+    if not math.isfinite(x):
+        return repr(x)
+    r = round(x, DECIMALS)
+    return 0.0 if r == 0 else r
+
+
+def canonical(value):
+    """Turn a state value into JSON-ready data with rounded floats."""
+    if isinstance(value, bool) or value is None or isinstance(value, str | int):
+        return value
+    if isinstance(value, float):
+        return _round(value)
+    if isinstance(value, glm.vec2 | glm.vec3 | glm.vec4 | glm.quat):
+        return [_round(float(c)) for c in value]
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "fc":
+            arr = np.round(value.astype(np.float64), DECIMALS) + 0.0
+            return [repr(arr.shape), arr.ravel().tolist()]
+        return [repr(value.shape), value.ravel().tolist()]
+    if isinstance(value, np.generic):
+        return canonical(value.item())
+    if isinstance(value, dict):
+        return {str(k): canonical(v) for k, v in sorted(value.items())}
+    if isinstance(value, list | tuple):
+        return [canonical(v) for v in value]
+    if hasattr(value, "id") and hasattr(value, "kind"):  # a reference to another object
+        return ["ref", value.id]
+    raise TypeError(f"state value of type {type(value).__name__} cannot be hashed")
+
+
+def world_state(world) -> dict:
+    """The canonical data the hash covers."""
+    return {
+        "tick": world.tick,
+        "outcome": world.outcome,
+        "events": dict(sorted(world.event_counts.items())),
+        "objects": [[o.id, o.kind, canonical(o.state())] for o in world.objects],
+        # The generators are state too: the same seed and draws give the same streams.
+        "rng": canonical(list(world.rng.getstate()[1])),
+        "np_rng": canonical(world.np_rng.bit_generator.state["state"]),
+    }
+
+
+def state_hash(world) -> str:
+    """SHA-256 hex digest of :func:`world_state`."""
+    data = json.dumps(world_state(world), sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(data.encode("utf-8")).hexdigest()

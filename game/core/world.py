@@ -1,0 +1,203 @@
+"""The world: the objects, the step, deferred kills and joins, rays, events, RNG."""
+
+from __future__ import annotations
+
+import math
+import random
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+from pyglm import glm
+
+from game.core.clock import DT
+from game.core.gameobject import GameObject
+from game.core.inputs import InputState
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something that happened: ``kind`` is spawned, hit, killed, scored, fired, ..."""
+
+    tick: int
+    kind: str
+    data: dict = field(default_factory=dict)
+
+
+class World:
+    """All game objects and the rules that step them.
+
+    Iteration order is the join order (object ids increase), so every run visits
+    objects identically. ``join`` takes effect after the current step; ``kill`` is
+    deferred: dead objects leave between phases, never mid-iteration.
+
+    The world owns the only random generators the simulation may use: ``rng``
+    (``random.Random``) for single draws and ``np_rng`` (numpy PCG64) for arrays,
+    both seeded from ``seed``.
+    """
+
+    def __init__(self, seed: int = 0, dt: float = DT, game: str = ""):
+        self.seed = int(seed)
+        self.dt = dt
+        self.game = game
+        self.tick = 0
+        self.objects: list[GameObject] = []
+        self._by_kind: dict[str, list[GameObject]] = {}
+        self._pending: list[GameObject] = []
+        self._next_id = 1
+        self._stepping = False
+        self.rng = random.Random(self.seed)
+        self.np_rng = np.random.default_rng(self.seed)
+        self.events: list[Event] = []
+        self.event_counts: Counter[str] = Counter()
+        self.input = InputState()
+        self.outcome = "running"  # "running", "won" or "lost"
+        self.rules = None  # callable(world) -> outcome, run after every step
+        self.camera = None  # the object whose camera(alpha) the renderer uses
+        self.settings: dict = {}  # level-wide settings: lights, fog, sky colour, ...
+        self.assets_dir = None  # where the level's textures, meshes and models live
+
+    @property
+    def time(self) -> float:
+        """Simulation time in seconds: ticks times DT."""
+        return self.tick * self.dt
+
+    # -- membership ----------------------------------------------------------------
+    def join(self, obj: GameObject) -> GameObject:
+        """Add an object; during a step it joins after the step, else at once."""
+        obj.world = self
+        obj.id = self._next_id
+        self._next_id += 1
+        if self._stepping:
+            self._pending.append(obj)
+        else:
+            self._add(obj)
+        return obj
+
+    def _add(self, obj: GameObject) -> None:
+        self.objects.append(obj)
+        self._by_kind.setdefault(obj.kind, []).append(obj)
+
+    def objects_of(self, kind: str) -> list[GameObject]:
+        """The live objects of one kind, in iteration order (a shared list: don't edit)."""
+        return self._by_kind.get(kind, [])
+
+    def find(self, name: str) -> GameObject | None:
+        """The first object with this name, or None."""
+        for obj in self.objects:
+            if obj.name == name:
+                return obj
+        return None
+
+    def _reap(self) -> None:
+        """Remove dead objects (and the children of dead parents)."""
+        changed = True
+        while changed:  # a dead parent kills its children, transitively
+            changed = False
+            for obj in self.objects:
+                if obj.alive and obj.parent is not None and not obj.parent.alive:
+                    obj.alive = False
+                    changed = True
+        if all(obj.alive for obj in self.objects):
+            return
+        self.objects = [o for o in self.objects if o.alive]
+        self._by_kind = {}
+        for obj in self.objects:
+            self._by_kind.setdefault(obj.kind, []).append(obj)
+
+    # -- the step ------------------------------------------------------------------
+    def step(self, input_state: InputState | None = None) -> None:
+        """Run one fixed step: control (+interact), reap, animate, reap, join, rules."""
+        self.input = input_state if input_state is not None else InputState()
+        dt = self.dt
+        self._stepping = True
+        try:
+            for obj in self.objects:
+                obj.save_previous()
+            for obj in self.objects:
+                if not obj.alive:
+                    continue
+                obj.control(dt)
+                for kind in obj.interacts_with:
+                    for other in self._by_kind.get(kind, ()):
+                        if other is not obj and other.alive and obj.alive:
+                            obj.interact(other)
+            self._reap()
+            for obj in self.objects:
+                obj.animate(dt)
+            self._reap()
+        finally:
+            self._stepping = False
+        self.tick += 1
+        pending, self._pending = self._pending, []
+        for obj in pending:
+            if obj.alive:
+                self._add(obj)
+        if self.rules is not None and self.outcome == "running":
+            self.outcome = self.rules(self)
+
+    # -- queries -------------------------------------------------------------------
+    def intersect(self, origin, direction, max_t: float = math.inf, ignore=()):
+        """Nearest object hit by the ray origin + t*direction, t in [0, max_t].
+
+        Returns ``(object, t)`` or ``(None, None)``. ``ignore`` holds objects to skip
+        (the shooter, say).
+        """
+        origin = glm.vec3(origin)
+        direction = glm.vec3(direction)
+        best, best_t = None, max_t
+        for obj in self.objects:
+            if not obj.alive or obj in ignore:
+                continue
+            t = obj.intersect(origin, direction)
+            if t is not None and t <= best_t:
+                best, best_t = obj, t
+        return (best, best_t) if best is not None else (None, None)
+
+    # -- events --------------------------------------------------------------------
+    def emit(self, kind: str, **data) -> Event:
+        """Log an event for games, the HUD and tests."""
+        event = Event(self.tick, kind, data)
+        self.events.append(event)
+        self.event_counts[kind] += 1
+        return event
+
+    def events_since(self, tick: int) -> list[Event]:
+        """The events logged at or after ``tick`` (the HUD reads one frame's worth)."""
+        out = []
+        for event in reversed(self.events):
+            if event.tick < tick:
+                break
+            out.append(event)
+        out.reverse()
+        return out
+
+    # -- drawing -------------------------------------------------------------------
+    def draw(self, renderer) -> None:
+        """Draw opaque objects in order, then transparent ones back to front."""
+        eye = glm.vec3(getattr(renderer, "eye", (0.0, 0.0, 0.0)))
+        transparent = []
+        for obj in self.objects:
+            if obj.transparent:
+                transparent.append(obj)
+            else:
+                obj.draw(renderer)
+        transparent.sort(key=lambda o: -glm.distance2(o.position, eye))
+        renderer.begin_transparent()
+        for obj in transparent:
+            obj.draw(renderer)
+        renderer.end_transparent()
+
+    def lights(self) -> list:
+        """The lights of this frame: level lights, then those objects cast."""
+        out = list(self.settings.get("lights", []))
+        for obj in self.objects:
+            light = obj.light()
+            if light is not None:
+                out.append(light)
+        return out
+
+    def counts(self) -> dict[str, int]:
+        """Live objects per kind, sorted by kind."""
+        c = Counter(obj.kind for obj in self.objects)
+        return dict(sorted(c.items()))

@@ -1,0 +1,164 @@
+"""``planet``: a textured, lit sphere that spins and orbits its parent.
+
+Orbits are hierarchical (sun -> planet -> moon) and lie in the XY plane. The angles
+come from the tick count (angle = phase + 2*pi*t/period), not from summing
+``speed*dt``, so a planet is exactly back at its start after one period and never
+drifts. Drawing walks the same hierarchy on the matrix stack, as the seed does:
+rotate(rev_angle), translate(distance), rotate(rot_angle), sphere.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import Field
+from pyglm import glm
+
+from game.core.draw import Light
+from game.core.gameobject import GameObject
+from game.core.schema import AssetRef, Color, Name, NonNegative, ObjectParams, Positive, Vec3
+
+Z = glm.vec3(0.0, 0.0, 1.0)
+
+
+class PlanetParams(ObjectParams):
+    """Level keys of a planet."""
+
+    kind: str = "planet"
+    position: Vec3 = Field((0.0, 0.0, 0.0), description="Centre (units) when it has no parent.")
+    parent: Name | None = Field(None, description="Name of the planet it orbits.")
+    radius: Positive = Field(5.0, description="Sphere radius, units.")
+    distance: NonNegative = Field(0.0, description="Orbit radius around the parent, units.")
+    orbit_period: float = Field(
+        0.0, ge=-1e5, le=1e5, description="Seconds per orbit; 0 = fixed; negative = clockwise."
+    )
+    spin_period: float = Field(
+        0.0, ge=-1e5, le=1e5, description="Seconds per turn about its own axis; 0 = no spin."
+    )
+    phase_deg: float = Field(0.0, ge=-360, le=360, description="Orbit angle at t = 0, degrees.")
+    texture: AssetRef | None = Field(None, description="Surface texture name or PNG path.")
+    color: Color = Field((1.0, 1.0, 1.0), description="Tint multiplied with the texture.")
+    emissive: bool = Field(False, description="A sun: glows and lights the scene.")
+
+    def references(self):
+        """Keys that name other objects."""
+        return ("parent",)
+
+
+class Planet(GameObject):
+    """A sphere on a (possibly nested) circular orbit."""
+
+    kind = "planet"
+    Params = PlanetParams
+
+    def __init__(
+        self,
+        radius=5.0,
+        position=(0, 0, 0),
+        distance=0.0,
+        orbit_period=0.0,
+        spin_period=0.0,
+        phase_deg=0.0,
+        texture=None,
+        color=(1, 1, 1),
+        emissive=False,
+        name=None,
+    ):
+        super().__init__(position=position, radius=radius, name=name)
+        self.base_position = glm.vec3(position)
+        self.distance = float(distance)
+        self.orbit_period = float(orbit_period)
+        self.spin_period = float(spin_period)
+        self.phase = math.radians(phase_deg)
+        self.texture = texture
+        self.color = tuple(color)
+        self.emissive = bool(emissive)
+        self.parent_name = None
+        self.rev_angle = self.phase  # radians, orbit angle about the parent
+        self.rot_angle = 0.0  # radians, spin angle
+        self.update_pose(0.0)
+
+    @classmethod
+    def from_params(cls, p: PlanetParams, world):
+        planet = cls(
+            radius=p.radius,
+            position=p.position,
+            distance=p.distance,
+            orbit_period=p.orbit_period,
+            spin_period=p.spin_period,
+            phase_deg=p.phase_deg,
+            texture=p.texture,
+            color=p.color,
+            emissive=p.emissive,
+            name=p.name,
+        )
+        planet.parent_name = p.parent
+        return planet
+
+    def link(self, by_name: dict) -> None:
+        """Resolve the parent by name (called by the game's setup)."""
+        if self.parent_name:
+            self.parent = by_name[self.parent_name]
+            self.update_pose(self.world.time if self.world else 0.0)
+
+    # -- angles and positions, all functions of time ------------------------------
+    def angles_at(self, t: float) -> tuple[float, float]:
+        """(orbit angle, spin angle) in radians at time t seconds."""
+        rev = self.phase
+        if self.orbit_period:
+            rev += 2.0 * math.pi * math.fmod(t / self.orbit_period, 1.0)
+        rot = 0.0
+        if self.spin_period:
+            rot = 2.0 * math.pi * math.fmod(t / self.spin_period, 1.0)
+        return rev, rot
+
+    def position_at(self, t: float) -> glm.vec3:
+        """World-space centre at time t, through the whole parent chain."""
+        rev, _ = self.angles_at(t)
+        centre = (
+            self.parent.position_at(t) if isinstance(self.parent, Planet) else self.base_position
+        )
+        return centre + glm.vec3(math.cos(rev), math.sin(rev), 0.0) * self.distance
+
+    def update_pose(self, t: float) -> None:
+        """Set angles, position and velocity for time t."""
+        self.rev_angle, self.rot_angle = self.angles_at(t)
+        self.position = self.position_at(t)
+        self.velocity = (self.position_at(t + 1e-3) - self.position) * 1e3  # units/s, numeric
+
+    def animate(self, dt):
+        """Advance to the time of the next tick."""
+        self.update_pose((self.world.tick + 1) * dt)
+
+    # -- drawing -------------------------------------------------------------------
+    def _apply_orbit(self, renderer, t: float) -> None:
+        rev, _ = self.angles_at(t)
+        if isinstance(self.parent, Planet):
+            self.parent._apply_orbit(renderer, t)
+        else:
+            renderer.translate(self.base_position)
+        renderer.rotate(rev, Z)
+        renderer.translate((self.distance, 0.0, 0.0))
+        renderer.rotate(-rev, Z)  # keep the spin axis and texture seam fixed in space
+
+    def draw(self, renderer):
+        """Matrix-stack hierarchy, then the spinning textured sphere."""
+        t = (self.world.tick - 1 + renderer.alpha) * self.world.dt if self.world else 0.0
+        _, rot = self.angles_at(t)
+        renderer.push()
+        self._apply_orbit(renderer, t)
+        renderer.rotate(rot, Z)
+        emission = self.color if self.emissive else (0.0, 0.0, 0.0)
+        renderer.sphere(self.radius, self.texture, (*self.color, 1.0), emission)
+        renderer.pop()
+
+    def light(self):
+        """A sun lights the scene from its centre."""
+        if not self.emissive:
+            return None
+        return Light(glm.vec3(self.position), color=(1.0, 0.95, 0.85))
+
+    def state(self):
+        s = super().state()
+        s.update(rev_angle=self.rev_angle, rot_angle=self.rot_angle)
+        return s

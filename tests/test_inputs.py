@@ -1,0 +1,70 @@
+"""Input snapshots, the input file format, and record -> replay equality."""
+
+import pytest
+
+from game.core.errors import UserError
+from game.core.inputs import InputRecorder, InputScript, LiveInput
+
+HEADER = '{"format": "retro3d-inputs", "version": 1, "tick_rate": 60}\n'
+
+
+def test_script_holds_presses_and_releases_at_their_ticks():
+    s = InputScript.parse(HEADER + '{"tick": 1, "down": ["up"]}\n{"tick": 3, "up": ["up"]}\n')
+    states = [s.snapshot(t) for t in range(5)]
+    assert [st.down("up") for st in states] == [False, True, True, False, False]
+    assert [st.hit("up") for st in states] == [False, True, False, False, False]
+    assert "up" in states[3].released
+
+
+@pytest.mark.parametrize(
+    "text, fragment",
+    [
+        ("", "empty input file"),
+        ('{"format": "x", "version": 1}\n', "format"),
+        ('{"format": "retro3d-inputs", "version": 2}\n', "version"),
+        (HEADER + "not json\n", ":2: not JSON"),
+        (HEADER + '{"tick": -1}\n', "tick"),
+        (HEADER + '{"tick": 5}\n{"tick": 2}\n', ":3: tick"),
+        (HEADER + '{"tick": 1, "down": "up"}\n', "down"),
+        (HEADER + '{"tick": 1, "axes": {"x": 3}}\n', "axes"),
+        (HEADER + '{"tick": 1, "keys": []}\n', "keys: unknown key"),
+    ],
+)
+def test_bad_input_files_name_file_and_field(text, fragment):
+    with pytest.raises(UserError) as err:
+        InputScript.parse(text, "rec.jsonl")
+    assert str(err.value).startswith("rec.jsonl")
+    assert fragment in str(err.value)
+
+
+def test_live_input_recorded_then_replayed_gives_identical_snapshots(tmp_path):
+    rec = InputRecorder(60)
+    live = LiveInput(rec)
+    script_of_events = {
+        0: [("down", "up")],
+        4: [("down", "space"), ("up", "space")],  # a tap within one tick
+        7: [("up", "up"), ("down", "left")],
+        9: [("axes", {"move_x": 0.5})],
+        12: [("up", "left")],
+    }
+    live_states = []
+    for tick in range(15):
+        for action, arg in script_of_events.get(tick, []):
+            if action == "down":
+                live.key_down(arg)
+            elif action == "up":
+                live.key_up(arg)
+            else:
+                live.set_axes(arg)
+        live_states.append(live.snapshot(tick))
+    assert live_states[4].hit("space") and live_states[4].down("space")
+    assert not live_states[5].down("space")
+    path = tmp_path / "rec.jsonl"
+    rec.save(path)
+    replay = InputScript.load(path)
+    assert [replay.snapshot(t) for t in range(15)] == live_states
+
+
+def test_missing_input_file_is_a_user_error(tmp_path):
+    with pytest.raises(UserError, match="not found"):
+        InputScript.load(tmp_path / "none.jsonl")

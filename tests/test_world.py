@@ -1,0 +1,152 @@
+"""The world: deferred joins and kills, dispatch, ray queries, events, order."""
+
+from pyglm import glm
+
+from game.core.gameobject import GameObject
+from game.core.world import World
+
+
+class Logger(GameObject):
+    kind = "logger"
+
+    def __init__(self, log, label, **kw):
+        super().__init__(**kw)
+        self.log, self.label = log, label
+
+    def control(self, dt):
+        self.log.append(("control", self.label))
+
+    def animate(self, dt):
+        self.log.append(("animate", self.label))
+
+
+def test_phases_run_control_for_all_then_animate_for_all_in_join_order():
+    log = []
+    w = World()
+    for label in "abc":
+        w.join(Logger(log, label))
+    w.step()
+    assert log == [
+        ("control", "a"),
+        ("control", "b"),
+        ("control", "c"),
+        ("animate", "a"),
+        ("animate", "b"),
+        ("animate", "c"),
+    ]
+
+
+class Spawner(GameObject):
+    kind = "spawner"
+
+    def control(self, dt):
+        self.child = self.world.join(GameObject(position=(1, 2, 3)))
+        self.seen_during_step = len(self.world.objects)
+
+
+def test_join_during_step_takes_effect_after_the_step():
+    w = World()
+    s = w.join(Spawner())
+    w.step()
+    assert s.seen_during_step == 1
+    assert s.child in w.objects
+    assert s.child.id > s.id
+
+
+class Suicide(GameObject):
+    kind = "suicide"
+
+    def control(self, dt):
+        self.kill()
+
+
+def test_kill_is_deferred_and_dead_objects_are_not_animated():
+    log = []
+    w = World()
+    a = w.join(Suicide())
+    b = w.join(Logger(log, "b"))
+    w.step()
+    assert a not in w.objects and b in w.objects
+    assert w.objects_of("suicide") == []
+
+
+def test_children_die_with_their_parent():
+    w = World()
+    parent = w.join(GameObject())
+    child = w.join(GameObject())
+    child.parent = parent
+    parent.kill()
+    w.step()
+    assert child not in w.objects and not child.alive
+
+
+class Hunter(GameObject):
+    kind = "hunter"
+    interacts_with = ("prey",)
+
+    def __init__(self):
+        super().__init__()
+        self.met = []
+
+    def interact(self, other):
+        self.met.append(other.kind)
+
+
+class Prey(GameObject):
+    kind = "prey"
+
+
+class Rock(GameObject):
+    kind = "rock"
+
+
+def test_interaction_dispatch_only_reaches_declared_kinds():
+    w = World()
+    h = w.join(Hunter())
+    w.join(Prey())
+    w.join(Rock())
+    w.join(Prey())
+    w.step()
+    assert h.met == ["prey", "prey"]
+
+
+def test_intersect_returns_nearest_and_respects_ignore_and_max_t():
+    w = World()
+    near = w.join(GameObject(position=(10, 0, 0), radius=1))
+    far = w.join(GameObject(position=(20, 0, 0), radius=1))
+    obj, t = w.intersect((0, 0, 0), (1, 0, 0))
+    assert obj is near and abs(t - 9) < 1e-6
+    obj, t = w.intersect((0, 0, 0), (1, 0, 0), ignore=(near,))
+    assert obj is far and abs(t - 19) < 1e-6
+    assert w.intersect((0, 0, 0), (1, 0, 0), max_t=5) == (None, None)
+
+
+def test_events_are_logged_with_tick_and_counted():
+    w = World()
+    w.step()
+    w.emit("hit", damage=3)
+    w.emit("hit", damage=1)
+    w.emit("scored", points=100)
+    assert w.event_counts["hit"] == 2
+    assert [e.kind for e in w.events_since(1)] == ["hit", "hit", "scored"]
+    assert w.events[0].tick == 1 and w.events[0].data == {"damage": 3}
+
+
+def test_world_rng_is_seeded_and_private():
+    import random
+
+    random.seed(0)
+    a = [World(seed=9).rng.random() for _ in range(2)]
+    random.seed(1)
+    b = [World(seed=9).rng.random() for _ in range(2)]
+    assert a == b
+    assert World(seed=9).np_rng.random() == World(seed=9).np_rng.random()
+    assert World(seed=9).rng.random() != World(seed=10).rng.random()
+
+
+def test_interpolated_position_between_steps():
+    w = World()
+    o = w.join(GameObject(velocity=(60, 0, 0)))
+    o.animate = lambda dt: setattr(o, "position", o.position + o.velocity * dt)
+    w.step()
+    assert o.lerp_position(0.5) == glm.vec3(0.5, 0, 0)
