@@ -11,5 +11,6 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_ruff_check_passes():
     ruff = shutil.which("ruff")
     cmd = [ruff] if ruff else [sys.executable, "-m", "ruff"]
-    proc = subprocess.run([*cmd, "check", "game", "tests"], capture_output=True, text=True, cwd=ROOT)
+    args = [*cmd, "check", "game", "tests"]
+    proc = subprocess.run(args, capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 0, proc.stdout + proc.stderr
