@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 
 @dataclass(frozen=True)
@@ -13,6 +13,8 @@ class GameSpec:
     ``setup(world, settings, by_name)`` runs after all objects joined: it installs
     ``world.rules`` and ``world.camera`` and copies settings into the world.
     ``hud(world, renderer)`` draws the game's overlay (optional).
+    ``sounds`` maps event kinds to sound names (``assets/sounds/<name>.wav``) that
+    the play loop plays when such an event is emitted.
     """
 
     name: str
@@ -20,6 +22,7 @@ class GameSpec:
     settings: type
     setup: Callable
     hud: Callable | None = None
+    sounds: dict[str, str] = field(default_factory=dict)
 
 
 def games() -> dict[str, GameSpec]:

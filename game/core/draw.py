@@ -107,12 +107,26 @@ class RecordingRenderer:
         self._rec("particles", len(positions), texture)
 
     def terrain(self, field) -> None:
-        """A height field (``game.troll.terrain.HeightField``), a display list made once."""
+        """A height field, compiled once into a display list (keyed by the object).
+
+        ``field`` has: ``heights`` (ny, nx) float32 array of z values, units;
+        ``origin`` (x0, y0) of sample [0, 0]; ``cell`` the sample spacing, units
+        (sample [j, i] lies at x0 + i*cell, y0 + j*cell); ``normals()`` -> (ny, nx, 3)
+        float32 unit normals; ``texture`` a texture name; ``texture_repeat`` how many
+        cells one texture tile spans.
+        """
         self._rec("terrain", id(field))
 
-    def md2(self, model: str, frame_a: int, frame_b: int, t: float, skin: str | None = None):
-        """An MD2 model from assets, morphed between two frames by t in [0, 1]."""
-        self._rec("md2", model, frame_a, frame_b, t, skin)
+    def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
+        """An MD2 keyframe model morphed between two frames by t in [0, 1].
+
+        ``model`` is the loaded model the object already holds (``game.md2``); the
+        renderer uses ``model.texcoords`` (K, 2) float32, ``model.morph(a, b, t)`` ->
+        (vertices (K, 3), normals (K, 3)) float32 triangle corners in engine space
+        (Z up, counter-clockwise), and ``model.skin`` (a texture name) unless ``skin``
+        is given. Drawn through client arrays, never glBegin per vertex.
+        """
+        self._rec("md2", id(model), frame_a, frame_b, t, skin)
 
     def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
         """A polyline (paths, debug), unlit."""
