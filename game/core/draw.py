@@ -9,6 +9,25 @@ with the same signature (a test checks this).
 Transforms compose like OpenGL's model-view stack: ``push``/``pop`` bracket changes;
 ``translate``/``rotate``/``scale`` multiply onto the current matrix, and primitives
 are drawn in the current model space. Angles are radians.
+
+What the renderer reads from the world each frame (games set these in their setup):
+
+* ``world.camera``: an object with ``camera(alpha) -> Camera``; when None the
+  renderer uses ``world.settings["camera"]`` (a Camera) or a default view.
+* ``world.lights()``: level lights plus objects' ``light()`` (suns).
+* ``world.settings`` keys, all optional:
+  ``clear_color`` (r, g, b); ``ambient`` (r, g, b);
+  ``skybox`` texture base name and ``skybox_size`` half-size (a cube around the eye,
+  faces ``<name>_px``, ``_nx``, ``_py``, ``_ny``, ``_pz``, ``_nz`` or one texture ``<name>``);
+  ``sky_sphere`` {"texture": name, "radius": units} (seen from inside, around the eye);
+  ``fog`` {"color": (r, g, b), "start": units, "end": units}.
+* ``GameSpec.hud(world, renderer)`` draws the game's overlay with ``hud_text`` and
+  ``hud_marker``; ``GameSpec.sounds`` maps event kinds to sounds.
+
+Texture names resolve to ``assets/textures/<name>.png``, meshes to
+``assets/meshes/<name>.obj``, sounds to ``assets/sounds/<name>.wav``.
+Gamepad input reaches objects as axes ``move_x``, ``move_y``, ``look_x``, ``look_y``
+in [-1, 1] (y up positive) and buttons as keys ``pad 0``, ``pad 1``, ...
 """
 
 from __future__ import annotations
