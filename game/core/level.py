@@ -59,7 +59,7 @@ TOP_LEVEL = ("level", "settings", "objects")
 class LevelHeader(Model):
     """The ``[level]`` table."""
 
-    game: str = Field(description="The game: space or troll.", examples=["space"])
+    game: str = Field(description="The game: space or troll.", max_length=32, examples=["space"])
     name: str = Field("", max_length=100, description="Title shown to the player.")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Default random seed.")
     next: Name | None = Field(None, description="File stem of the level that follows.")
@@ -277,7 +277,7 @@ def explain(err: dict, model: type) -> str:
         if loc and isinstance(loc[-1], int):
             found = schema.annotation_at(model, loc[:-1])
             n = len(found[0].__args__) if found and hasattr(found[0], "__args__") else "more"
-            return f"too few values: expected an array of {n}"
+            return f"too few values: expected {n}"
         return "required key is missing"
     if kind in _EXPECTED:
         return f"expected {_EXPECTED[kind]}, got {show(value)}"
@@ -291,7 +291,7 @@ def explain(err: dict, model: type) -> str:
     if kind == "finite_number":
         return f"expected a finite number, got {show(value)}"
     if kind in ("too_long", "too_short"):
-        what = "characters" if "string" in err["msg"].lower() else "values"
+        what = "entries" if err["msg"].startswith("List") else "values"
         limit = ctx.get("max_length") if kind == "too_long" else ctx.get("min_length")
         word = "at most" if kind == "too_long" else "at least"
         got = ctx.get("actual_length", "")
@@ -299,7 +299,8 @@ def explain(err: dict, model: type) -> str:
     if kind == "string_too_long":
         return f"expected at most {ctx.get('max_length')} characters"
     if kind == "string_too_short":
-        return f"expected at least {ctx.get('min_length')} characters"
+        n = ctx.get("min_length")
+        return "must not be empty" if n == 1 else f"expected at least {n} characters"
     if kind == "string_pattern_mismatch":
         return f"expected letters, digits, _ or - only, got {show(value)}"
     if kind == "literal_error":

@@ -1,0 +1,61 @@
+"""A small test-only game whose kind uses every schema type (counts, grids, paths)."""
+
+from __future__ import annotations
+
+import pytest
+from pydantic import Field
+
+from game.core.gameobject import GameObject
+from game.core.schema import AssetRef, Count, GridSize, Model, ObjectParams, Positive, Vec3
+from game.core.spline import PathFollower, PathParams
+from game.registry import GameSpec
+
+
+class FakeSettings(Model):
+    """Settings of the fake game."""
+
+    gravity: Positive = Field(9.81, description="Downward acceleration, m/s^2.")
+
+
+class MarkerParams(ObjectParams):
+    """Keys of a marker."""
+
+    kind: str = "marker"
+    position: Vec3 = Field((0.0, 0.0, 0.0), description="Where it is, units.")
+    radius: Positive = Field(1.0, description="Size, units.")
+    particles: Count = Field(0, description="Particles it makes.")
+    grid: tuple[GridSize, GridSize] = Field((2, 2), description="Height-field cells.")
+    texture: AssetRef | None = Field(None, description="Texture.")
+    path: PathParams | None = Field(None, description="A path it follows.")
+
+
+class Marker(GameObject):
+    """A marker that may follow a path."""
+
+    kind = "marker"
+    Params = MarkerParams
+
+    @classmethod
+    def from_params(cls, p, world):
+        obj = cls(position=p.position, radius=p.radius, name=p.name)
+        obj.follower = PathFollower(p.path) if p.path else None
+        return obj
+
+
+SPEC = GameSpec(
+    name="fake", kinds={"marker": Marker}, settings=FakeSettings, setup=lambda w, s, b: None
+)
+
+
+@pytest.fixture
+def fake_game(monkeypatch):
+    """Register the fake game next to the real ones."""
+    import game.registry
+
+    real = game.registry.games
+
+    def games():
+        return {**real(), "fake": SPEC}
+
+    monkeypatch.setattr(game.registry, "games", games)
+    return SPEC

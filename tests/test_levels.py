@@ -1,0 +1,306 @@
+"""Level validation: the broken-file corpus, limits, safety, validate/new-level/docs CLIs."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from game.core.errors import UserError
+from game.core.level import check_file, check_text, load_level, parse_level
+from tests.fakegame import fake_game  # noqa: F401  (a fixture)
+
+ROOT = Path(__file__).resolve().parents[1]
+CORPUS = ROOT / "tests" / "levels_corpus"
+LEVEL1 = ROOT / "levels" / "space" / "level1.toml"
+
+# file -> the exact first message (with the corpus folder left out of the path)
+EXPECTED = {
+    "asset_absolute.toml": "asset_absolute.toml:8: objects[0].texture: an absolute path is not "
+    "allowed; use a path relative to assets/",
+    "asset_backslash.toml": "asset_backslash.toml:8: objects[0].texture: use / between folders, "
+    "not \\",
+    "asset_dotdot.toml": "asset_dotdot.toml:8: objects[0].texture: '..' is not allowed; assets "
+    "must be inside assets/ or the level folder",
+    "asset_fake_png.toml": "asset_fake_png.toml:8: objects[0].texture: asset 'fake.png': not a "
+    "PNG file",
+    "asset_hidden.toml": "asset_hidden.toml:8: objects[0].texture: '.secret' is not a plain file "
+    "name (letters, digits, _ . - only, no leading .)",
+    "asset_huge_png.toml": "asset_huge_png.toml:8: objects[0].texture: asset 'huge.png': "
+    "100000x100000 pixels, at most 8192 a side and 16777216 in all",
+    "asset_missing.toml": "asset_missing.toml:8: objects[0].texture: asset 'nowhere.png' not "
+    "found in the level folder or assets/",
+    "asset_odd_chars.toml": "asset_odd_chars.toml:8: objects[0].texture: 'sun;rm -rf' is not a "
+    "plain file name (letters, digits, _ . - only, no leading .)",
+    "asset_symlink.toml": "asset_symlink.toml:8: objects[0].texture: 'escape.png' is a link that "
+    "leads outside assets/ and the level folder",
+    "binary.toml": "binary.toml: not a text file (contains NUL bytes)",
+    "blank.toml": "blank.toml: empty file (expected a [level] table)",
+    "bool_as_text.toml": "bool_as_text.toml:8: objects[0].emissive: expected true or false, "
+    "got 'yes'",
+    "color_out_of_range.toml": "color_out_of_range.toml:8: objects[0].color[0]: expected a "
+    "number >= 0 and <= 1, got 2.0",
+    "date_value.toml": "date_value.toml:3: level.name: expected text in quotes, got the date "
+    "2026-12-14",
+    "distance_huge.toml": "distance_huge.toml:8: objects[0].distance: expected a number >= 0 and "
+    "<= 1000000, got 1000000000000.0",
+    "duplicate_name.toml": "duplicate_name.toml:11: objects[1].name: 'sun' is already the name "
+    "of objects[0]",
+    "empty.toml": "empty.toml: empty file (expected a [level] table)",
+    "game_missing.toml": "game_missing.toml:1: level.game: required key is missing",
+    "game_unknown.toml": "game_unknown.toml:2: level.game: unknown game 'spcae' (did you mean "
+    "'space'?)",
+    "header_unknown_key.toml": "header_unknown_key.toml:3: level.sed: unknown key 'sed' (did you "
+    "mean 'seed'?)",
+    "inf.toml": "inf.toml:8: objects[0].spin_period: expected a number >= -100000 and <= 100000, "
+    "got inf",
+    "kind_missing.toml": "kind_missing.toml:5: objects[0].kind: required key is missing "
+    "(expected one of: planet)",
+    "kind_unknown.toml": "kind_unknown.toml:6: objects[0].kind: unknown kind 'plant' (did you "
+    "mean 'planet'?)",
+    "latin1.toml": "latin1.toml:3: not a text file (invalid UTF-8)",
+    "name_with_space.toml": "name_with_space.toml:7: objects[0].name: expected letters, digits, "
+    "_ or - only, got 'my sun'",
+    "nan.toml": "nan.toml:8: objects[0].radius: expected a finite number, got nan",
+    "no_level.toml": "no_level.toml:1: required table [level] is missing (it names the game)",
+    "number_as_text.toml": "number_as_text.toml:8: objects[0].radius: expected a number, got '5'",
+    "object_not_table.toml": "object_not_table.toml:1: objects[0]: expected a table, got 1",
+    "objects_not_tables.toml": "objects_not_tables.toml:1: objects: expected [[objects]] tables",
+    "parent_loop.toml": "parent_loop.toml: planet 'a': parent chain loops (a -> b -> a)",
+    "radius_negative.toml": "radius_negative.toml:8: objects[0].radius: expected a number > 0 "
+    "and <= 1000000, got -1.0",
+    "seed_float.toml": "seed_float.toml:3: level.seed: expected an integer, got 1.5",
+    "seed_negative.toml": "seed_negative.toml:3: level.seed: expected a number >= 0 and <= "
+    "9223372036854775807, got -1",
+    "skybox_empty.toml": "skybox_empty.toml:6: settings.skybox: must not be empty",
+    "syntax_bare_value.toml": "syntax_bare_value.toml:8: invalid TOML: Invalid value (at line 8, "
+    "column 10)",
+    "syntax_duplicate_key.toml": "syntax_duplicate_key.toml:9: invalid TOML: Cannot overwrite a "
+    "value (at line 9, column 13)",
+    "syntax_header.toml": "syntax_header.toml:5: invalid TOML: Expected ']]' at the end of an "
+    "array declaration (at line 5, column 10)",
+    "title_too_long.toml": "title_too_long.toml:3: level.name: expected at most 100 characters",
+    "too_many_lights.toml": "too_many_lights.toml:6: settings.lights: expected at most 7 "
+    "entries, got 8",
+    "truncated.toml": "truncated.toml:8: invalid TOML: Unterminated string (at end of document) "
+    "(the file may be truncated)",
+    "unknown_key.toml": "unknown_key.toml:8: objects[0].radus: unknown key 'radus' (did you mean "
+    "'radius'?)",
+    "unknown_nested_key.toml": "unknown_nested_key.toml:8: settings.lights[0].colour: unknown "
+    "key 'colour' (did you mean 'color'?)",
+    "unknown_parent.toml": "unknown_parent.toml:11: objects[1].parent: no object is named 'snu' "
+    "(did you mean 'sun'?)",
+    "unknown_setting.toml": "unknown_setting.toml:6: settings.skybx: unknown key 'skybx' (did "
+    "you mean 'skybox'?)",
+    "unknown_table.toml": "unknown_table.toml:5: setings: unknown top-level table (did you mean "
+    "'settings'?)",
+    "vector_as_number.toml": "vector_as_number.toml:8: objects[0].position: expected an array "
+    "[...], got 5",
+    "vector_too_long.toml": "vector_too_long.toml:8: objects[0].position: expected at most 3 "
+    "values, got 4",
+    "vector_too_short.toml": "vector_too_short.toml:8: objects[0].position[2]: too few values: "
+    "expected 3",
+}
+
+
+def first_message(path: Path) -> str:
+    """The message load_level would raise (checks, then a trial build)."""
+    with pytest.raises(UserError) as info:
+        load_level(path).build()
+    return str(info.value).replace(f"{CORPUS}/", "")
+
+
+def test_the_corpus_is_large_and_every_file_has_its_message():
+    files = sorted(p.name for p in CORPUS.glob("*.toml"))
+    assert len(files) >= 30
+    assert files == sorted(EXPECTED)
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_each_broken_file_gives_its_one_line_message(name):
+    message = first_message(CORPUS / name)
+    assert message.split(" (and ")[0] == EXPECTED[name]
+    assert "\n" not in message and "Traceback" not in message
+
+
+def test_validate_reports_every_problem_not_just_the_first():
+    text = (
+        '[level]\ngame = "space"\n\n[[objects]]\nkind = "planet"\nradus = 1.0\n'
+        '\n[[objects]]\nkind = "planet"\nradius = -2.0\ncolor = [1, 1, "red"]\n'
+    )
+    level, issues = check_text(text, "x.toml")
+    assert level is None
+    assert [str(i) for i in issues] == [
+        "x.toml:6: objects[0].radus: unknown key 'radus' (did you mean 'radius'?)",
+        "x.toml:10: objects[1].radius: expected a number > 0 and <= 1000000, got -2.0",
+        "x.toml:11: objects[1].color[2]: expected a number, got 'red'",
+    ]
+    with pytest.raises(UserError, match=r"^x.toml:6: .*\(and 2 more; run: python -m game"):
+        parse_level(text, "x.toml")
+
+
+def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
+    many = tmp_path / "many.toml"
+    many.write_text("objects = [" + '{kind="planet"},' * 10_001 + ']\n[level]\ngame = "space"\n')
+    _, issues = check_file(many)
+    assert str(issues[0]) == f"{many}:1: objects: 10001 objects, a level may have at most 10000"
+    huge = tmp_path / "huge.toml"
+    huge.write_text('[level]\ngame = "space"\n' + "objects = [" + '{kind="planet"},' * 1_000_000)
+    _, issues = check_file(huge)
+    assert str(issues[0]) == f"{huge}: {huge.stat().st_size} bytes, a level file may have 4194304"
+
+
+@pytest.mark.usefixtures("fake_game")
+def test_counts_grids_and_paths_are_bounded_for_any_kind():
+    head = '[level]\ngame = "fake"\n\n[[objects]]\nkind = "marker"\n'
+
+    def first(extra):
+        _, issues = check_text(head + extra, "f.toml")
+        return str(issues[0]) if issues else None
+
+    assert first("particles = 1000000000\n") == (
+        "f.toml:6: objects[0].particles: expected a number >= 0 and <= 100000, got 1000000000"
+    )
+    assert first("grid = [100000, 100000]\n") == (
+        "f.toml:6: objects[0].grid[0]: expected a number >= 2 and <= 4097, got 100000"
+    )
+    budget = head + "particles = 100000\n" + ('\n[[objects]]\nkind = "marker"\nparticles = 100000\n'
+                                                * 10)
+    _, issues = check_text(budget, "f.toml")
+    assert str(issues[0]) == (
+        "f.toml:6: objects[0].particles: the level asks for 1100000 things in all its counts; "
+        "at most 1000000 together"
+    )
+    path = "[objects.path]\nkeys = [{position = [0, 0, 0], time = 2}, {position = [1, 0, 0], "
+    path += "time = 1}]\n"
+    assert first(path) == "f.toml:6: objects[0].path: key times must increase: 1 follows 2"
+    assert first("[objects.path]\nkeys = [{position = [0, 0, 0], time = 0}]\n").startswith(
+        "f.toml:7: objects[0].path.keys: expected at least 2 entries"
+    )
+    keys = "[[objects.path.keys]]\nposition = [0, 0, 0]\ntime = 0\n[[objects.path.keys]]\n"
+    assert first(keys + "position = [1, 0, 0]\ntime = 1\ntensoin = 0.5\n") == (
+        "f.toml:12: objects[0].path.keys[1].tensoin: unknown key 'tensoin' "
+        "(did you mean 'tension'?)"
+    )
+    assert first(keys + "position = [1, 0, 0]\ntime = 1\n") is None
+
+
+def test_asset_links_inside_the_level_folder_are_fine_and_outside_are_not(tmp_path):
+    (tmp_path / "skin.png").write_bytes((CORPUS / "huge.png").read_bytes()[:16] + bytes(8))
+    os.symlink(tmp_path / "skin.png", tmp_path / "alias.png")
+    outside = tmp_path.parent / f"{tmp_path.name}-outside"
+    outside.mkdir()
+    (outside / "x.png").write_bytes(b"")
+    os.symlink(outside, tmp_path / "linked_dir")
+    level = tmp_path / "l.toml"
+    for texture, ok in (("alias.png", True), ("skin", True), ("linked_dir/x.png", False)):
+        level.write_text(f'[level]\ngame = "space"\n[[objects]]\nkind = "planet"\n'
+                         f'texture = "{texture}"\n')
+        _, issues = check_file(level)
+        assert (not issues) == ok, (texture, issues)
+
+
+def test_every_number_in_every_schema_has_a_range():
+    from game.core import schema
+    from game.core.level import LevelHeader
+    from game.leveldoc import _nested_models
+    from game.registry import games
+
+    models = {"LevelHeader": LevelHeader}
+    for spec in games().values():
+        models[spec.settings.__name__] = spec.settings
+        _nested_models(spec.settings, models)
+        for cls in spec.kinds.values():
+            models[cls.Params.__name__] = cls.Params
+            _nested_models(cls.Params, models)
+    from game.core.spline import PathParams
+
+    models["PathParams"] = PathParams
+    _nested_models(PathParams, models)
+    unbounded = []
+    for name, model in models.items():
+        for key, info in model.model_fields.items():
+            stack = [(info.annotation, info.metadata)]
+            while stack:
+                tp, meta, _ = schema.unwrap(*stack.pop())
+                if tp in (int, float):
+                    b = schema.bounds(meta)
+                    if not ({"ge", "gt"} & set(b) and {"le", "lt"} & set(b)):
+                        unbounded.append(f"{name}.{key}")
+                elif tp is str or getattr(tp, "__origin__", None) is list:
+                    if "max_length" not in schema.bounds(meta) and not schema.bounds(meta).get(
+                        "pattern"
+                    ):
+                        if tp is not str or key != "kind":
+                            unbounded.append(f"{name}.{key} (length)")
+                for arg in getattr(tp, "__args__", ()):
+                    stack.append((arg, ()))
+    assert unbounded == []
+
+
+def cli(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "game", *map(str, args)],
+        capture_output=True, text=True, cwd=ROOT, timeout=120,
+    )
+
+
+def test_validate_exit_codes_and_messages():
+    ok = cli("validate", LEVEL1)
+    assert ok.returncode == 0 and ok.stdout.strip() == f"{LEVEL1}: ok" and ok.stderr == ""
+    bad = cli("validate", LEVEL1, CORPUS / "unknown_key.toml", CORPUS / "parent_loop.toml")
+    assert bad.returncode == 2
+    assert bad.stderr.splitlines() == [
+        f"error: {CORPUS}/{EXPECTED['unknown_key.toml']}",
+        f"error: {CORPUS}/{EXPECTED['parent_loop.toml']}",
+    ]
+    assert "Traceback" not in bad.stderr
+
+
+def test_simulate_refuses_an_invalid_level_with_the_same_message():
+    proc = cli("simulate", CORPUS / "radius_negative.toml", "--ticks", 1)
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == f"error: {CORPUS}/{EXPECTED['radius_negative.toml']}"
+
+
+def test_new_level_writes_a_template_that_validates_and_never_overwrites(tmp_path):
+    path = tmp_path / "new.toml"
+    proc = cli("new-level", "--game", "space", path)
+    assert proc.returncode == 0, proc.stderr
+    text = path.read_text()
+    assert "# " in text and "[[objects]]" in text
+    level = load_level(path)
+    assert level.header.game == "space" and level.objects
+    assert level.build().objects
+    path.write_text("mine")
+    again = cli("new-level", "--game", "space", path)
+    assert again.returncode == 2 and "already exists (use --force" in again.stderr
+    assert path.read_text() == "mine"
+    assert cli("new-level", "--game", "space", "--force", path).returncode == 0
+    assert path.read_text() == text
+    wrong = cli("new-level", "--game", "spaec", tmp_path / "w.toml")
+    assert wrong.returncode == 2 and "did you mean 'space'?" in wrong.stderr
+
+
+def test_every_template_and_docs_example_validates():
+    import tomllib
+
+    from game.core.spline import PathParams
+    from game.leveldoc import PATH_EXAMPLE, example_entry, template
+    from game.registry import games
+
+    for name, spec in games().items():
+        parse_level(template(name), f"{name}.toml")
+        for kind, cls in spec.kinds.items():
+            cls.Params.model_validate({"kind": kind, **example_entry(cls.Params)})
+    PathParams.model_validate(tomllib.loads(PATH_EXAMPLE)["objects"]["path"])
+
+
+def test_committed_docs_are_the_generated_ones():
+    from game.leveldoc import generate_docs
+
+    committed = (ROOT / "docs" / "levels.md").read_text(encoding="utf-8")
+    assert committed == generate_docs(), "docs/levels.md is stale: run python -m game docs"
+    for name in ("planet", "skybox", "radius", "PathKey", "tension"):
+        assert name in committed
