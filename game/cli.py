@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # The explicit list of subcommand modules under game.commands, in help order.
-COMMANDS = ["simulate", "validate", "new_level", "docs"]
+COMMANDS = ["simulate", "validate", "new_level", "docs", "edit"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -435,6 +435,7 @@ def _cap(issues: list[Issue]) -> list[Issue]:
 def _check_values(c: _Checker, level_dir: Path, settings, objects) -> None:
     """Generic checks over every validated value: assets, counts, finite numbers."""
     total, first_count = 0, None
+    seen: dict[str, str | None] = {}  # ref -> problem; many objects share a texture
     tables = [(("settings",), settings)] + [(("objects", i), p) for i, p in enumerate(objects)]
     for prefix, model in tables:
         for loc, value, meta in schema.walk(model):
@@ -442,7 +443,9 @@ def _check_values(c: _Checker, level_dir: Path, settings, objects) -> None:
             if isinstance(value, float) and not math.isfinite(value):
                 c.add(loc, f"expected a finite number, got {value}")
             elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
-                problem = check_asset(value, level_dir)
+                if value not in seen:
+                    seen[value] = check_asset(value, level_dir)
+                problem = seen[value]
                 if problem:
                     c.add(loc, problem)
             elif isinstance(value, int) and schema.has_marker(meta, schema.COUNT):

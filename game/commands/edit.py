@@ -1,0 +1,28 @@
+"""``edit``: the top-down level editor (pygame 2D, no OpenGL)."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "edit",
+        help="edit a level in a top-down 2D editor",
+        description="Open LEVEL in the level editor: pan and zoom, pick, drag, add and delete "
+        "objects, edit numbers and spline paths, undo and redo, save (atomic, comments kept). "
+        "An invalid level is refused with the same message as validate.",
+    )
+    p.add_argument("level", help="level file (TOML); make one with new-level")
+    p.add_argument("--screenshot", metavar="PNG", default=None,
+                   help="draw one frame into PNG and exit (no window)")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from game.editor.model import EditorModel
+
+    model = EditorModel(args.level)  # UserError (exit 2) before any window opens
+    from game.editor.app import main
+
+    return main(model, args.screenshot)

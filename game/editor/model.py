@@ -1,0 +1,388 @@
+"""The editor's logic, without a window: the level document, edits, undo, redo, save.
+
+The document is the level's TOML text parsed with tomlkit, so comments and layout
+survive editing and saving. Every edit is made on a copy of the document, and the
+copy's text must validate as a level (``parse_level``) before it replaces the
+current one: the editor never holds, shows or saves an invalid level, and a
+rejected edit raises the same one-line UserError the loader gives.
+
+Undo and redo keep the whole text before each edit (levels are small), so undoing
+restores the file exactly, byte for byte. A drag is one gesture: many live moves,
+one undo step.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+
+import tomlkit
+
+from game.core import schema
+from game.core.errors import UserError
+from game.core.files import atomic_write_text
+from game.core.level import Level, parse_level, read_level_text
+from game.core.spline import PathParams, Spline
+
+MAX_UNDO = 500  # edits kept for undo
+DIGITS = 3  # decimals kept for coordinates the editor writes (mm in metres)
+PATH_SAMPLES = 96  # points drawn per path
+PICK_MIN_RADIUS = 0.5  # units; tiny objects can still be picked
+
+
+def _round(x: float) -> float:
+    return float(round(float(x), DIGITS))
+
+
+def value_from_text(text: str):
+    """A TOML value typed by the user (``3.5``, ``[1, 2, 3]``, ``"sun"``); never eval."""
+    try:
+        return tomllib.loads(f"v = {text.strip()}")["v"]
+    except tomllib.TOMLDecodeError:
+        raise UserError(f"{text!r}: not a TOML value (numbers 3.5, text \"in quotes\")") from None
+
+
+class EditorModel:
+    """One level being edited: its document, validated level, selection and history."""
+
+    def __init__(self, path, text: str | None = None):
+        self.path = Path(path)
+        if text is None:
+            text, issue = read_level_text(self.path)
+            if issue:
+                raise UserError(str(issue))
+        self.level: Level = parse_level(text, self.path)  # refuse an invalid level at once
+        self.doc = tomlkit.parse(text)
+        self.saved_text = text
+        self.undo_stack: list[tuple[str, int | None]] = []
+        self.redo_stack: list[tuple[str, int | None]] = []
+        self.selection: int | None = None
+        self._gesture: tuple[str, int | None] | None = None
+        self._world_cache: tuple[str, list] | None = None
+
+    # -- text, history -----------------------------------------------------------
+    def text(self) -> str:
+        return tomlkit.dumps(self.doc)
+
+    @property
+    def dirty(self) -> bool:
+        return self.text() != self.saved_text
+
+    def _apply(self, change, check=None) -> None:
+        """Run ``change(doc)`` on a copy; keep it only if the result validates.
+
+        ``check(world_objects)`` may raise UserError to refuse a valid but useless edit.
+        """
+        before = self.text()
+        doc = tomlkit.parse(before)
+        change(doc)
+        after = tomlkit.dumps(doc)
+        if after == before:
+            return
+        level = parse_level(after, self.path)
+        built = level.build().level_objects  # problems between objects count too
+        if check is not None:
+            check(built)
+        if self._gesture is None:
+            self.undo_stack.append((before, self.selection))
+            del self.undo_stack[:-MAX_UNDO]
+        self.redo_stack.clear()
+        self.doc, self.level = doc, level
+
+    def begin_gesture(self) -> None:
+        """Start a drag: the moves until :meth:`end_gesture` are one undo step."""
+        self._gesture = (self.text(), self.selection)
+
+    def end_gesture(self) -> None:
+        start, self._gesture = self._gesture, None
+        if start is not None and start[0] != self.text():
+            self.undo_stack.append(start)
+            del self.undo_stack[:-MAX_UNDO]
+
+    def _restore(self, text: str, selection) -> None:
+        self.doc = tomlkit.parse(text)
+        self.level = parse_level(text, self.path)
+        count = len(self.level.objects)
+        self.selection = selection if selection is not None and selection < count else None
+
+    def undo(self) -> bool:
+        if not self.undo_stack:
+            return False
+        self.redo_stack.append((self.text(), self.selection))
+        self._restore(*self.undo_stack.pop())
+        return True
+
+    def redo(self) -> bool:
+        if not self.redo_stack:
+            return False
+        self.undo_stack.append((self.text(), self.selection))
+        self._restore(*self.redo_stack.pop())
+        return True
+
+    def save(self, path=None) -> Path:
+        """Write the level atomically (temp file, fsync, rename); comments kept."""
+        path = Path(path) if path is not None else self.path
+        text = self.text()
+        parse_level(text, path)  # never write a level that would not load
+        atomic_write_text(path, text)
+        if path == self.path:
+            self.saved_text = text
+        return path
+
+    # -- queries -----------------------------------------------------------------
+    @property
+    def spec(self):
+        return self.level.spec
+
+    def kinds(self) -> list[str]:
+        """The palette: every kind of the level's game."""
+        return sorted(self.spec.kinds)
+
+    def entries(self):
+        """The ``[[objects]]`` tables of the document (empty if there are none)."""
+        return self.doc.get("objects", [])
+
+    def params(self, index: int):
+        return self.level.objects[index]
+
+    def world_objects(self) -> list:
+        """The objects as built at time 0, in file order (for positions and radii)."""
+        text = self.text()
+        if self._world_cache is None or self._world_cache[0] != text:
+            self._world_cache = (text, self.level.build().level_objects)
+        return self._world_cache[1]
+
+    def footprint(self, index: int) -> tuple[float, float, float]:
+        """(x, y, radius) of an object seen from above, world units."""
+        obj = self.world_objects()[index]
+        return float(obj.position.x), float(obj.position.y), max(obj.radius, PICK_MIN_RADIUS)
+
+    def pick(self, x: float, y: float) -> int | None:
+        """The object under the world point: smallest footprint containing it (a ray from
+        above meeting the bounding circles)."""
+        best, best_r = None, math.inf
+        for i in range(len(self.level.objects)):
+            ox, oy, r = self.footprint(i)
+            if (x - ox) ** 2 + (y - oy) ** 2 <= r * r and r < best_r:
+                best, best_r = i, r
+        return best
+
+    def fields_of_type(self, index: int, wanted) -> list[str]:
+        """Keys of the object's Params whose type is ``wanted`` (optional or not)."""
+        model = type(self.params(index))
+        out = []
+        for name, info in model.model_fields.items():
+            tp = schema.unwrap(info.annotation, info.metadata)[0]
+            if tp is wanted:
+                out.append(name)
+        return out
+
+    def movable(self, index: int) -> bool:
+        return "position" in type(self.params(index)).model_fields
+
+    def number_params(self, index: int) -> list[tuple[str, float | int]]:
+        """(key, value) of the object's numeric keys, for the inspector."""
+        p = self.params(index)
+        out = []
+        for name, info in type(p).model_fields.items():
+            tp = schema.unwrap(info.annotation, info.metadata)[0]
+            if tp in (int, float) and not isinstance(getattr(p, name), bool):
+                out.append((name, getattr(p, name)))
+        return out
+
+    def path_fields(self, index: int) -> list[str]:
+        return self.fields_of_type(index, PathParams)
+
+    def path_of(self, index: int, field: str) -> PathParams | None:
+        return getattr(self.params(index), field)
+
+    def path_points(self, index: int, field: str, samples: int = PATH_SAMPLES):
+        """The curve as (x, y) points, for drawing it live."""
+        path = self.path_of(index, field)
+        if path is None:
+            return []
+        return [(p.x, p.y) for p in Spline.from_params(path).sample(samples)]
+
+    def pick_key(self, x: float, y: float, tolerance: float) -> tuple[int, str, int] | None:
+        """(object, path key, key index) of the path key nearest the point, if close."""
+        best, best_d = None, tolerance
+        for i in range(len(self.level.objects)):
+            for field in self.path_fields(i):
+                path = self.path_of(i, field)
+                for k, key in enumerate(path.keys if path else ()):
+                    d = math.hypot(key.position[0] - x, key.position[1] - y)
+                    if d <= best_d:
+                        best, best_d = (i, field, k), d
+        return best
+
+    # -- edits -------------------------------------------------------------------
+    def select(self, index: int | None) -> None:
+        if index is not None and not 0 <= index < len(self.level.objects):
+            raise IndexError(index)
+        self.selection = index
+
+    def add(self, kind: str, x: float, y: float) -> int:
+        """Place a new object of ``kind`` at (x, y); select and return its index."""
+        if kind not in self.spec.kinds:
+            raise UserError(f"{self.path}: unknown kind {kind!r}")
+        model = self.spec.kinds[kind].Params
+        names = {p.name for p in self.level.objects if p.name}
+        n = 1
+        while f"{kind}{n}" in names:
+            n += 1
+
+        def change(doc):
+            table = tomlkit.table()
+            table["kind"] = kind
+            if "name" in model.model_fields:
+                table["name"] = f"{kind}{n}"
+            if "position" in model.model_fields:
+                table["position"] = [_round(x), _round(y), 0.0]
+            if "objects" not in doc:
+                doc["objects"] = tomlkit.aot()
+            elif len(doc["objects"]):
+                doc["objects"][-1].add(tomlkit.nl())  # a blank line between tables
+            doc["objects"].append(table)
+
+        self._apply(change)
+        self.selection = len(self.level.objects) - 1
+        return self.selection
+
+    def delete(self, index: int) -> None:
+        def change(doc):
+            del doc["objects"][index]
+            if not doc["objects"]:
+                del doc["objects"]
+
+        self._apply(change)
+        self.selection = None
+
+    def move_to(self, index: int, x: float, y: float) -> None:
+        """Put an object's centre at (x, y), keeping its height."""
+        if not self.movable(index):
+            raise UserError(f"objects[{index}]: a {self.params(index).kind} has no position")
+        before = self.footprint(index)[:2]
+        z = float(self.params(index).position[2])
+
+        def change(doc):
+            table = doc["objects"][index]
+            if "position" in table:
+                pos = table["position"]
+                pos[0], pos[1] = _round(x), _round(y)
+            else:
+                table["position"] = [_round(x), _round(y), z]
+
+        def check(built):
+            pos = built[index].position
+            if (float(pos.x), float(pos.y)) == before and (x, y) != before:
+                raise UserError(
+                    f"objects[{index}]: its place is set by other keys (a parent), not position"
+                )
+
+        self._apply(change, check)
+
+    def move_by(self, index: int, dx: float, dy: float) -> None:
+        p = self.params(index).position
+        self.move_to(index, p[0] + dx, p[1] + dy)
+
+    def set_param(self, index: int, key: str, value) -> None:
+        """Set one key of an object (validated like the file)."""
+
+        def change(doc):
+            table = doc["objects"][index]
+            if key in table and isinstance(table[key], tomlkit.items.Array) and isinstance(
+                value, list
+            ) and len(value) == len(table[key]):
+                for i, v in enumerate(value):
+                    table[key][i] = v
+            else:
+                table[key] = value
+
+        self._apply(change)
+
+    def set_param_text(self, index: int, key: str, text: str) -> None:
+        self.set_param(index, key, value_from_text(text))
+
+    def remove_param(self, index: int, key: str) -> None:
+        """Remove a key: it goes back to its default."""
+
+        def change(doc):
+            table = doc["objects"][index]
+            if key in table:
+                del table[key]
+
+        self._apply(change)
+
+    # -- paths -------------------------------------------------------------------
+    def add_path_key(self, index: int, field: str, x: float, y: float) -> int:
+        """Append a key at (x, y) one second after the last; start a path if none."""
+        p = self.params(index)
+        path = getattr(p, field)
+        if path is None:
+            start = p.position if "position" in type(p).model_fields else (0.0, 0.0, 0.0)
+            keys = [(tuple(start), 0.0), ((x, y, start[2]), 1.0)]
+        else:
+            last = path.keys[-1]
+            keys = [((x, y, last.position[2]), last.time + 1.0)]
+
+        def inline(pos, t):
+            key = tomlkit.inline_table()
+            key["position"] = [_round(c) for c in pos]
+            key["time"] = _round(t)
+            return key
+
+        def change(doc):
+            table = doc["objects"][index]
+            if field not in table:
+                array = tomlkit.array()
+                array.multiline(True)
+                path_table = tomlkit.table()
+                path_table["keys"] = array
+                table[field] = path_table
+            for pos, t in keys:
+                table[field]["keys"].append(inline(pos, t))
+
+        self._apply(change)
+        return len(self.path_of(index, field).keys) - 1
+
+    def move_path_key(self, index: int, field: str, k: int, x: float, y: float) -> None:
+        def change(doc):
+            pos = doc["objects"][index][field]["keys"][k]["position"]
+            pos[0], pos[1] = _round(x), _round(y)
+
+        self._apply(change)
+
+    def set_key_param(self, index: int, field: str, k: int, key: str, value) -> None:
+        """Set a key's time, tension, bias or continuity."""
+
+        def change(doc):
+            doc["objects"][index][field]["keys"][k][key] = value
+
+        self._apply(change)
+
+    def delete_path_key(self, index: int, field: str, k: int) -> None:
+        """Remove a key; a path with fewer than two keys is removed altogether."""
+
+        def change(doc):
+            keys = doc["objects"][index][field]["keys"]
+            if len(keys) <= 2:
+                del doc["objects"][index][field]
+            else:
+                del keys[k]
+
+        self._apply(change)
+
+    # -- view --------------------------------------------------------------------
+    def bounds(self) -> tuple[float, float, float, float]:
+        """World rectangle holding every object and path key."""
+        xs, ys = [0.0], [0.0]
+        for i in range(len(self.level.objects)):
+            x, y, r = self.footprint(i)
+            xs += [x - r, x + r]
+            ys += [y - r, y + r]
+            for field in self.path_fields(i):
+                for px, py in self.path_points(i, field, 16):
+                    xs.append(px)
+                    ys.append(py)
+        return min(xs), min(ys), max(xs), max(ys)
