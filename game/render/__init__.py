@@ -1,0 +1,50 @@
+"""The OpenGL renderer: the only package that imports OpenGL (and, with play, pygame).
+
+Importing this package imports neither: call :func:`use_offscreen` first when there
+is no display (tests, ``render``, ``bench``), because PyOpenGL picks its platform at
+its first import and SDL picks its video driver when the display starts.
+
+* ``game.render.context``: the window or offscreen GL context.
+* ``game.render.renderer``: :class:`GLRenderer` (the drawing interface of
+  ``game.core.draw`` on fixed-function GL) and :func:`draw_frame`.
+* ``game.render.textures``, ``game.render.meshes``: the GL name caches.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
+
+ASSETS = Path(__file__).resolve().parents[2] / "assets"  # the repository's assets folder
+
+OFFSCREEN_ENV = {
+    "SDL_VIDEODRIVER": "offscreen",
+    "PYOPENGL_PLATFORM": "egl",
+    "SDL_AUDIODRIVER": "dummy",
+}
+
+
+def use_offscreen() -> None:
+    """Select SDL's offscreen driver and PyOpenGL's EGL platform (no display needed).
+
+    Must run before the first ``import OpenGL`` in the process; raises RuntimeError
+    when OpenGL was already imported on another platform, because drawing with
+    client arrays would then fail far from the cause.
+    """
+    os.environ.update(OFFSCREEN_ENV)
+    if "OpenGL" in sys.modules:
+        import OpenGL.platform
+
+        name = type(OpenGL.platform.PLATFORM).__name__
+        if name != "EGLPlatform":
+            raise RuntimeError(f"OpenGL was imported before use_offscreen() (platform {name})")
+
+
+def platform_name() -> str:
+    """The class name of the PyOpenGL platform in use (``EGLPlatform`` offscreen)."""
+    import OpenGL.platform
+
+    return type(OpenGL.platform.PLATFORM).__name__

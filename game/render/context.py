@@ -1,0 +1,64 @@
+"""The GL context: a resizable pygame window or an offscreen SDL + EGL surface.
+
+Both are made by ``pygame.display.set_mode`` with OPENGL | DOUBLEBUF; offscreen only
+differs in the environment chosen by :func:`game.render.use_offscreen` beforehand,
+so the same drawing code runs in both.
+"""
+
+from __future__ import annotations
+
+import os
+
+import pygame
+
+from game.core.errors import UserError
+
+DEFAULT_SIZE = (960, 540)  # pixels
+MAX_SIZE = 8192  # pixels per side
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``"WxH"`` -> (w, h); a bad one raises UserError naming --size."""
+    try:
+        w, h = (int(p) for p in text.lower().split("x"))
+    except ValueError:
+        raise UserError(f"--size: expected WIDTHxHEIGHT such as 960x540, got {text!r}") from None
+    if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
+        raise UserError(f"--size: each side must be 1 to {MAX_SIZE} pixels, got {text!r}")
+    return w, h
+
+
+class Context:
+    """Owns the pygame display surface that carries the GL context."""
+
+    def __init__(self, size=DEFAULT_SIZE, title="retro3d", fullscreen=False, resizable=True):
+        self.offscreen = os.environ.get("SDL_VIDEODRIVER") == "offscreen"
+        try:
+            pygame.display.init()
+        except pygame.error as exc:
+            raise UserError(f"cannot open a display ({exc}); `render` works headless") from None
+        pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
+        pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
+        self.flags = pygame.OPENGL | pygame.DOUBLEBUF
+        if resizable and not self.offscreen:
+            self.flags |= pygame.RESIZABLE
+        if fullscreen and not self.offscreen:
+            self.flags |= pygame.FULLSCREEN
+            size = (0, 0)  # the desktop resolution
+        try:
+            self.surface = pygame.display.set_mode(tuple(size), self.flags)
+        except pygame.error as exc:
+            raise UserError(f"cannot create an OpenGL context ({exc})") from None
+        pygame.display.set_caption(title)
+        self.size = self.surface.get_size()
+
+    def resize(self, size) -> tuple[int, int]:
+        """Follow a window resize (a VIDEORESIZE event); returns the new size."""
+        self.size = (max(1, int(size[0])), max(1, int(size[1])))
+        return self.size
+
+    def swap(self) -> None:
+        pygame.display.flip()
+
+    def close(self) -> None:
+        pygame.display.quit()

@@ -1,0 +1,546 @@
+"""GLRenderer: the drawing interface of ``game.core.draw`` on fixed-function OpenGL.
+
+One frame (:meth:`GLRenderer.draw_frame`): clear; projection (gluPerspective-like,
+from the world's camera at this frame's alpha) and look-at view; the sky (skybox or
+sky sphere, unlit, centred on the eye, no depth writes); lights placed in view
+space; fog; ``world.draw(self)`` (opaque objects, then the transparent pass); the
+batched billboards and particles (one client-array draw per texture, additive
+blending, depth writes off); then the HUD in pixel coordinates.
+
+The renderer mirrors the model-view stack in PyGLM (``push``/``translate``/...), so
+billboards given in model space land at the right world position although they
+are drawn later in one batch.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import deque
+from pathlib import Path
+
+import numpy as np
+from OpenGL import GL, GLU
+from pyglm import glm
+
+from game.core.draw import Camera
+from game.core.errors import UserError
+from game.render import ASSETS
+from game.render.hud import Hud
+from game.render.meshes import (
+    ListCache,
+    draw_arrays_indexed,
+    load_obj,
+    terrain_arrays,
+    unit_sphere,
+)
+from game.render.textures import TextureCache
+
+UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
+ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down
+SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
+MAX_LIGHTS = 8  # fixed-function GL guarantees eight
+SPECULAR = (0.25, 0.25, 0.25, 1.0)  # material specular of lit surfaces
+SHININESS = 24.0  # Phong exponent
+
+
+def as4(c, a=1.0) -> tuple[float, float, float, float]:
+    c = tuple(float(x) for x in c)
+    return c if len(c) == 4 else (*c[:3], a)
+
+
+def default_camera(world) -> Camera:
+    """A view that frames every object, from the -Y side and above."""
+    objs = [o for o in world.objects if o.alive]
+    if not objs:
+        return Camera(glm.vec3(0, -20, 10), glm.vec3(0))
+    centre = sum((o.position for o in objs), glm.vec3(0)) / len(objs)
+    extent = max(glm.distance(o.position, centre) + o.radius for o in objs)
+    eye = centre + glm.normalize(glm.vec3(0.0, -1.0, 0.55)) * extent * 2.0
+    return Camera(eye, centre, far=max(2000.0, extent * 10))
+
+
+class GLRenderer:
+    """Draws a world with legacy OpenGL into the current context (window or offscreen)."""
+
+    def __init__(self, size=(960, 540), assets: Path = ASSETS):
+        self.alpha = 1.0  # interpolation alpha of this frame, in [0, 1)
+        self.eye = glm.vec3(0.0)  # the camera position this frame
+        self.size = (int(size[0]), int(size[1]))
+        self.assets = Path(assets)
+        self.textures = TextureCache(self.assets)
+        self.lists = ListCache()
+        self.hud = Hud(self)
+        self.quadric = GLU.gluNewQuadric()
+        GLU.gluQuadricTexture(self.quadric, GL.GL_TRUE)
+        GLU.gluQuadricNormals(self.quadric, GLU.GLU_SMOOTH)
+        self.view = glm.mat4(1.0)
+        self.proj = glm.mat4(1.0)
+        self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
+        self._stack: list[glm.mat4] = []
+        self._calls: list[str] = []
+        self._billboards: dict[str, list] = {}
+        self._particles: dict[str, list] = {}
+        self.show_fps = False
+        self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
+        self.draw_ms = 0.0  # time spent in the last draw_frame, ms
+        self._last_frame = None
+        self.init_gl()
+
+    # -- set-up --------------------------------------------------------------------
+    def init_gl(self) -> None:
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_LEQUAL)
+        GL.glEnable(GL.GL_CULL_FACE)
+        GL.glCullFace(GL.GL_BACK)
+        GL.glEnable(GL.GL_NORMALIZE)  # objects scale meshes; normals must stay unit
+        GL.glShadeModel(GL.GL_SMOOTH)
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+        GL.glHint(GL.GL_PERSPECTIVE_CORRECTION_HINT, GL.GL_NICEST)
+
+    def resize(self, size) -> None:
+        """A new viewport size; the projection follows its aspect next frame."""
+        self.size = (max(1, int(size[0])), max(1, int(size[1])))
+        GL.glViewport(0, 0, *self.size)
+
+    def set_level_folder(self, folder) -> None:
+        """Where texture paths in the level's files are relative to."""
+        self.textures.base = Path(folder) if folder is not None else None
+
+    def release_level(self) -> None:
+        """Free every texture and display list (the level is being unloaded)."""
+        self.textures.release()
+        self.lists.release()
+        self.hud.release()
+
+    def close(self) -> None:
+        self.release_level()
+        if self.quadric is not None:
+            GLU.gluDeleteQuadric(self.quadric)
+            self.quadric = None
+
+    # -- camera --------------------------------------------------------------------
+    def set_camera(self, cam: Camera) -> None:
+        w, h = self.size
+        self.proj = glm.perspective(math.radians(cam.fov_deg), w / h, cam.near, cam.far)
+        self.view = glm.lookAt(glm.vec3(cam.eye), glm.vec3(cam.target), glm.vec3(cam.up))
+        self.eye = glm.vec3(cam.eye)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadMatrixf(np.asarray(self.proj, np.float32).T)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        self._load_view()
+
+    def _load_view(self) -> None:
+        GL.glLoadMatrixf(np.asarray(self.view, np.float32).T)
+        self.model = glm.mat4(1.0)
+        self._stack.clear()
+
+    def camera_of(self, world, alpha: float) -> Camera:
+        if world.camera is not None:
+            return world.camera.camera(alpha)
+        cam = world.settings.get("camera")
+        return cam if isinstance(cam, Camera) else default_camera(world)
+
+    # -- lights and materials ------------------------------------------------------
+    def set_lights(self, lights, ambient=(0.2, 0.2, 0.2)) -> None:
+        """Place up to eight lights; call with the view matrix loaded."""
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, as4(ambient))
+        for i in range(MAX_LIGHTS):
+            GL.glDisable(GL.GL_LIGHT0 + i)
+        for i, light in enumerate(lights[:MAX_LIGHTS]):
+            n = GL.GL_LIGHT0 + i
+            p = glm.vec3(light.position)
+            w = 0.0 if light.directional else 1.0
+            GL.glLightfv(n, GL.GL_POSITION, (p.x, p.y, p.z, w))
+            GL.glLightfv(n, GL.GL_DIFFUSE, as4(light.color))
+            GL.glLightfv(n, GL.GL_SPECULAR, as4(light.color))
+            GL.glLightfv(n, GL.GL_AMBIENT, as4(light.ambient))
+            GL.glEnable(n)
+
+    def material(self, color=(1, 1, 1, 1), emission=(0, 0, 0), specular=SPECULAR,
+                 shininess=SHININESS) -> None:
+        """glMaterial for front faces: ambient and diffuse from ``color``."""
+        c = as4(color)
+        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT_AND_DIFFUSE, c)
+        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, as4(specular))
+        GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, float(shininess))
+        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_EMISSION, as4(emission))
+        GL.glColor4f(*c)
+
+    def bind(self, texture: str | None, wrap="repeat") -> None:
+        if texture:
+            GL.glEnable(GL.GL_TEXTURE_2D)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, self.textures.get(texture, wrap))
+        else:
+            GL.glDisable(GL.GL_TEXTURE_2D)
+
+    # -- the matrix stack ----------------------------------------------------------
+    def push(self) -> None:
+        """glPushMatrix."""
+        self._calls.append("push")
+        self._stack.append(glm.mat4(self.model))
+        GL.glPushMatrix()
+
+    def pop(self) -> None:
+        """glPopMatrix."""
+        self._calls.append("pop")
+        self.model = self._stack.pop() if self._stack else glm.mat4(1.0)
+        GL.glPopMatrix()
+
+    def translate(self, v) -> None:
+        """Move the model space by vector ``v``."""
+        self._calls.append("translate")
+        v = glm.vec3(v)
+        self.model = glm.translate(self.model, v)
+        GL.glTranslatef(v.x, v.y, v.z)
+
+    def rotate(self, angle: float, axis) -> None:
+        """Rotate the model space by ``angle`` radians about ``axis``."""
+        self._calls.append("rotate")
+        axis = glm.vec3(axis)
+        self.model = glm.rotate(self.model, float(angle), axis)
+        GL.glRotatef(math.degrees(angle), axis.x, axis.y, axis.z)
+
+    def rotate_quat(self, q) -> None:
+        """Rotate the model space by quaternion ``q`` (model -> world)."""
+        self._calls.append("rotate_quat")
+        m = glm.mat4_cast(glm.quat(q))
+        self.model = self.model * m
+        GL.glMultMatrixf(np.asarray(m, np.float32).T)
+
+    def scale(self, s) -> None:
+        """Scale the model space by a number or a vector."""
+        self._calls.append("scale")
+        v = glm.vec3(s) if not isinstance(s, int | float) else glm.vec3(float(s))
+        self.model = glm.scale(self.model, v)
+        GL.glScalef(v.x, v.y, v.z)
+
+    # -- primitives ----------------------------------------------------------------
+    def mesh(self, name: str, color=(1.0, 1.0, 1.0, 1.0)) -> None:
+        """A static mesh from ``assets/meshes/<name>.obj`` (a display list, made once)."""
+        self._calls.append("mesh")
+        key = ("mesh", name)
+        if key not in self.lists.names:
+            path = self.assets / "meshes" / f"{name}.obj"
+            data = load_obj(path)
+            self.lists.get(key, lambda: draw_arrays_indexed(*data))
+        self.bind(name if self.textures.exists(name) else None)
+        self.material(color)
+        GL.glCallList(self.lists.names[key])
+
+    def sphere(
+        self,
+        radius: float,
+        texture: str | None = None,
+        color=(1.0, 1.0, 1.0, 1.0),
+        emission=(0.0, 0.0, 0.0),
+        inside: bool = False,
+        slices: int = 32,
+        stacks: int = 20,
+    ) -> None:
+        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
+        self._calls.append("sphere")
+        key = ("sphere", int(slices), int(stacks), bool(inside))
+        lst = self.lists.get(key, lambda: unit_sphere(self.quadric, slices, stacks, inside))
+        self.bind(texture)
+        self.material(color, emission)
+        GL.glPushMatrix()
+        GL.glScalef(radius, radius, radius)
+        GL.glCallList(lst)
+        GL.glPopMatrix()
+
+    def skybox(self, texture: str, size: float) -> None:
+        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+        self._calls.append("skybox")
+        faces = [f"{texture}_{f}" for f in SKY_FACES]
+        if not all(self.textures.exists(f) for f in faces):
+            faces = [texture] * 6
+        GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glDisable(GL.GL_LIGHTING)
+        GL.glDisable(GL.GL_FOG)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glEnable(GL.GL_TEXTURE_2D)
+        GL.glColor4f(1, 1, 1, 1)
+        GL.glPushMatrix()
+        GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
+        s = float(size)
+        # each face: outward axis, then its right and up directions seen from inside
+        specs = [((1, 0, 0), (0, -1, 0), (0, 0, 1)), ((-1, 0, 0), (0, 1, 0), (0, 0, 1)),
+                 ((0, 1, 0), (1, 0, 0), (0, 0, 1)), ((0, -1, 0), (-1, 0, 0), (0, 0, 1)),
+                 ((0, 0, 1), (0, -1, 0), (-1, 0, 0)), ((0, 0, -1), (0, -1, 0), (1, 0, 0))]
+        for (n, right, up), tex in zip(specs, faces, strict=True):
+            n, right, up = glm.vec3(n), glm.vec3(right), glm.vec3(up)
+            GL.glBindTexture(GL.GL_TEXTURE_2D, self.textures.get(tex, "clamp"))
+            GL.glBegin(GL.GL_QUADS)
+            for tu, tv in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                p = (n + right * (2 * tu - 1) + up * (2 * tv - 1)) * s
+                GL.glTexCoord2f(tu, tv)
+                GL.glVertex3f(p.x, p.y, p.z)
+            GL.glEnd()
+        GL.glPopMatrix()
+        GL.glPopAttrib()
+
+    def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
+        """A camera-facing quad, additively blended; batched into one draw per frame."""
+        self._calls.append("billboard")
+        p = self.model * glm.vec4(glm.vec3(position), 1.0)
+        self._billboards.setdefault(texture, []).append((p.x, p.y, p.z, float(size), *as4(color)))
+
+    def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
+        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
+        self._calls.append("particles")
+        pos = np.asarray(positions, np.float32).reshape(-1, 3)
+        if len(pos) == 0:
+            return
+        if self.model != glm.mat4(1.0):
+            m = np.asarray(self.model, np.float32)  # column-major rows: m[col][row]
+            pos = pos @ m[:3, :3] + m[3, :3]
+        sizes = np.broadcast_to(np.asarray(sizes, np.float32), (len(pos),))
+        colors = np.broadcast_to(np.asarray(colors, np.float32), (len(pos), 4))
+        self._particles.setdefault(texture, []).append((pos, sizes, colors))
+
+    def terrain(self, field) -> None:
+        """A height field, compiled once into a display list (keyed by the object)."""
+        self._calls.append("terrain")
+        key = ("terrain", id(field))
+        lst = self.lists.get(key, lambda: draw_arrays_indexed(*terrain_arrays(field)), keep=field)
+        self.bind(getattr(field, "texture", None))
+        self.material((1, 1, 1, 1), specular=(0, 0, 0, 1))
+        GL.glCallList(lst)
+
+    def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
+        """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
+        self._calls.append("md2")
+        verts, normals = model.morph(frame_a, frame_b, t)
+        verts = np.ascontiguousarray(verts, np.float32)
+        normals = np.ascontiguousarray(normals, np.float32)
+        tex = np.ascontiguousarray(model.texcoords, np.float32)
+        self.bind(skin or getattr(model, "skin", None))
+        self.material((1, 1, 1, 1))
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+        GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tex)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, len(verts))
+        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+
+    def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
+        """A polyline (paths, debug), unlit."""
+        self._calls.append("lines")
+        GL.glPushAttrib(GL.GL_ENABLE_BIT)
+        GL.glDisable(GL.GL_LIGHTING)
+        GL.glDisable(GL.GL_TEXTURE_2D)
+        GL.glColor4f(*as4(color))
+        GL.glBegin(GL.GL_LINE_LOOP if loop else GL.GL_LINE_STRIP)
+        for p in points:
+            GL.glVertex3f(float(p[0]), float(p[1]), float(p[2]))
+        GL.glEnd()
+        GL.glPopAttrib()
+
+    # -- passes --------------------------------------------------------------------
+    def begin_transparent(self) -> None:
+        """Start the blended pass: depth writes off, additive blending."""
+        self._calls.append("begin_transparent")
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
+
+    def end_transparent(self) -> None:
+        """End the blended pass."""
+        self._calls.append("end_transparent")
+        self.flush_billboards()
+        GL.glDisable(GL.GL_BLEND)
+        GL.glDepthMask(GL.GL_TRUE)
+
+    def billboard_quads(self, pos, sizes, colors):
+        """Vertices, texcoords and colours (4 per billboard) of camera-facing quads.
+
+        As the seed: w = eye - p, r = w x up, u = r x w, both scaled to ``size``
+        (the half-width), corners p -r -u, p +r -u, p +r +u, p -r +u.
+        """
+        eye = np.array(self.eye, np.float32)
+        w = eye - pos
+        r = np.cross(w, UP)
+        rl = np.linalg.norm(r, axis=1, keepdims=True)
+        bad = rl[:, 0] < 1e-6 * (np.linalg.norm(w, axis=1) + 1e-12)
+        if bad.any():  # looking along the up axis: any perpendicular will do
+            r[bad] = np.cross(w[bad], ALT_UP)
+            rl[bad] = np.linalg.norm(r[bad], axis=1, keepdims=True)
+        r = r / np.maximum(rl, 1e-12) * sizes[:, None]
+        u = np.cross(r, w)
+        u = u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12) * sizes[:, None]
+        verts = np.stack([pos - r - u, pos + r - u, pos + r + u, pos - r + u], axis=1)
+        n = len(pos)
+        tex = np.tile(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], np.float32), (n, 1))
+        cols = np.repeat(colors, 4, axis=0)
+        return verts.reshape(-1, 3).astype(np.float32), tex, cols.astype(np.float32)
+
+    def flush_billboards(self) -> None:
+        """Draw the queued billboards and particles: one array draw per texture."""
+        groups: dict[str, list] = {}
+        for tex, items in self._billboards.items():
+            a = np.array(items, np.float32)
+            groups.setdefault(tex, []).append((a[:, :3], a[:, 3], a[:, 4:8]))
+        for tex, items in self._particles.items():
+            groups.setdefault(tex, []).extend(items)
+        self._billboards, self._particles = {}, {}
+        if not groups:
+            return
+        GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
+        GL.glDisable(GL.GL_LIGHTING)
+        GL.glDisable(GL.GL_CULL_FACE)
+        GL.glDepthMask(GL.GL_FALSE)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glPushMatrix()
+        GL.glLoadMatrixf(np.asarray(self.view, np.float32).T)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        for tex, parts in groups.items():
+            pos = np.concatenate([p[0] for p in parts])
+            sizes = np.concatenate([p[1] for p in parts]).astype(np.float32)
+            colors = np.concatenate([p[2] for p in parts]).astype(np.float32)
+            verts, tc, cols = self.billboard_quads(pos, sizes, colors)
+            self.bind(tex, "clamp")
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+            GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tc)
+            GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
+            GL.glDrawArrays(GL.GL_QUADS, 0, len(verts))
+        GL.glDisableClientState(GL.GL_COLOR_ARRAY)
+        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glPopMatrix()
+        GL.glPopAttrib()
+
+    # -- the HUD (screen space: pixels from the top-left corner) -------------------
+    def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
+        """Text in the 2D overlay."""
+        self._calls.append("hud_text")
+        self.hud.queue(("text", int(x), int(y), str(text), as4(color), int(size)))
+
+    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
+        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
+        self._calls.append("hud_marker")
+        self.hud.queue(("marker", self.project(world_position), as4(color)))
+
+    def project(self, world_position):
+        """(x, y, on_screen): pixel position from the top-left, or the edge direction.
+
+        Off screen or behind the eye, (x, y) is a unit direction in screen space (y
+        down) toward the point, for an edge arrow.
+        """
+        clip = self.proj * self.view * glm.vec4(glm.vec3(world_position), 1.0)
+        w, h = self.size
+        if clip.w > 1e-6:
+            nx, ny = clip.x / clip.w, clip.y / clip.w
+            if -1 <= nx <= 1 and -1 <= ny <= 1:
+                return ((nx + 1) / 2 * w, (1 - ny) / 2 * h, True)
+        else:  # behind the eye: the projection mirrors the point
+            nx, ny = -clip.x, -clip.y
+            if abs(nx) + abs(ny) < 1e-9:
+                nx, ny = 0.0, -1.0
+        d = glm.vec2(nx * w, -ny * h)
+        d = glm.normalize(d) if glm.length(d) > 0 else glm.vec2(0, 1)
+        return (d.x, d.y, False)
+
+    def names(self) -> list[str]:
+        """The names of the drawing calls made so far this frame, in order."""
+        return list(self._calls)
+
+    # -- the frame -----------------------------------------------------------------
+    def draw_frame(self, world, alpha: float, hud: bool = True, overlay=None) -> None:
+        """Clear, camera, sky, lights, fog, the world, billboards, then the HUD.
+
+        ``overlay(renderer)`` may add HUD items (messages of the play loop).
+        """
+        start = time.perf_counter()
+        if self._last_frame is not None:
+            self.frame_times.append(start - self._last_frame)
+        self._last_frame = start
+        self._calls = []
+        self.alpha = float(alpha)
+        settings = world.settings
+        GL.glViewport(0, 0, *self.size)
+        GL.glClearColor(*as4(settings.get("clear_color", (0.0, 0.0, 0.0))))
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glDisable(GL.GL_BLEND)
+        self.set_camera(self.camera_of(world, self.alpha))
+        self.draw_sky(settings)
+        GL.glEnable(GL.GL_LIGHTING)
+        self.set_lights(world.lights(), settings.get("ambient", (0.2, 0.2, 0.2)))
+        self.set_fog(settings.get("fog"))
+        world.draw(self)
+        self.flush_billboards()
+        GL.glDisable(GL.GL_FOG)
+        if hud:
+            from game.registry import games
+
+            spec = games().get(world.game)
+            if spec is not None and spec.hud is not None:
+                spec.hud(world, self)
+            if overlay is not None:
+                overlay(self)
+            if self.show_fps:
+                self.hud_text(8, self.size[1] - 24, self.fps_text(), (1, 1, 0.4, 1), 16)
+        self.hud.draw()
+        self.draw_ms = (time.perf_counter() - start) * 1000.0
+
+    def fps_text(self) -> str:
+        if not self.frame_times:
+            return f"FPS --  draw {self.draw_ms:.1f} ms"
+        avg = sum(self.frame_times) / len(self.frame_times)
+        fps = 1.0 / max(avg, 1e-9)
+        return f"FPS {fps:.0f}  frame {avg * 1000:.1f} ms  draw {self.draw_ms:.1f} ms"
+
+    def draw_sky(self, settings) -> None:
+        GL.glDisable(GL.GL_LIGHTING)
+        if settings.get("skybox"):
+            self.skybox(settings["skybox"], float(settings.get("skybox_size", 500.0)))
+        sky = settings.get("sky_sphere")
+        if sky:
+            GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            GL.glDisable(GL.GL_FOG)
+            GL.glDepthMask(GL.GL_FALSE)
+            GL.glPushMatrix()
+            GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
+            self.sphere(float(sky.get("radius", 500.0)), sky.get("texture"), inside=True)
+            GL.glPopMatrix()
+            GL.glPopAttrib()
+
+    def set_fog(self, fog) -> None:
+        if not fog:
+            GL.glDisable(GL.GL_FOG)
+            return
+        GL.glEnable(GL.GL_FOG)
+        GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
+        GL.glFogfv(GL.GL_FOG_COLOR, as4(fog.get("color", (0.5, 0.5, 0.5))))
+        GL.glFogf(GL.GL_FOG_START, float(fog.get("start", 10.0)))
+        GL.glFogf(GL.GL_FOG_END, float(fog.get("end", 100.0)))
+
+    # -- pixels --------------------------------------------------------------------
+    def read_pixels(self) -> np.ndarray:
+        """The frame as an (h, w, 3) uint8 array, row 0 at the TOP (as images are)."""
+        w, h = self.size
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        data = GL.glReadPixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
+        img = np.frombuffer(data, np.uint8).reshape(h, w, 3)
+        return np.ascontiguousarray(img[::-1])  # GL's row 0 is the bottom
+
+    def screenshot(self, path) -> Path:
+        """Save the current frame as a PNG, atomically."""
+        from game.assetgen.textures import write_png
+
+        path = Path(path)
+        try:
+            return write_png(path, self.read_pixels())
+        except OSError as exc:
+            raise UserError(f"{path}: cannot write the image ({exc.strerror})") from None

@@ -1,0 +1,109 @@
+"""Textures: loaded once from PNG files or numpy arrays, mip-mapped, cached by name.
+
+A texture name resolves to ``assets/textures/<name>.png``; a name that ends in
+``.png`` or holds a ``/`` is a path (relative to the level's folder when given one).
+Images are uploaded bottom row first (``tobytes(img, "RGBA", True)``), so texture
+coordinate t = 0 is the image's bottom and t = 1 its top, as GL expects.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pygame
+from OpenGL import GL
+
+from game.core.errors import UserError
+from game.render import ASSETS
+
+MAX_TEXTURE_SIDE = 8192  # texels
+
+
+def resolve(name: str, base: Path | None = None, assets: Path = ASSETS) -> Path:
+    """The file a texture name means."""
+    if name.endswith(".png") or "/" in name:
+        path = Path(name)
+        if not path.is_absolute() and base is not None:
+            path = Path(base) / path
+        return path
+    return Path(assets) / "textures" / f"{name}.png"
+
+
+def upload(pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
+    """Upload an (h, w, 3|4) uint8 array, row 0 at the BOTTOM; returns the GL name.
+
+    ``wrap`` is "repeat" or "clamp"; ``filter`` is "mipmap" (trilinear), "linear" or
+    "nearest" (the blocky retro look).
+    """
+    pixels = np.ascontiguousarray(pixels, dtype=np.uint8)
+    if pixels.ndim != 3 or pixels.shape[2] not in (3, 4):
+        raise ValueError(f"texture array must be (h, w, 3|4) uint8, got {pixels.shape}")
+    h, w, c = pixels.shape
+    fmt = GL.GL_RGBA if c == 4 else GL.GL_RGB
+    tex = int(GL.glGenTextures(1))
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)  # RGB rows of odd width are not 4-aligned
+    mode = GL.GL_REPEAT if wrap == "repeat" else GL.GL_CLAMP_TO_EDGE
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, mode)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, mode)
+    mag = GL.GL_NEAREST if filter == "nearest" else GL.GL_LINEAR
+    minf = {"mipmap": GL.GL_LINEAR_MIPMAP_LINEAR, "linear": GL.GL_LINEAR}.get(filter, GL.GL_NEAREST)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, mag)
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, minf)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, w, h, 0, fmt, GL.GL_UNSIGNED_BYTE, pixels)
+    if filter == "mipmap":
+        GL.glGenerateMipmap(GL.GL_TEXTURE_2D)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
+    return tex
+
+
+def load_pixels(path: Path) -> np.ndarray:
+    """Read a PNG into an (h, w, 4) uint8 array, bottom row first; UserError if bad."""
+    try:
+        img = pygame.image.load(str(path))
+    except FileNotFoundError:
+        raise UserError(f"{path}: texture file not found") from None
+    except (pygame.error, OSError, ValueError) as exc:
+        raise UserError(f"{path}: not a readable image ({exc})") from None
+    w, h = img.get_size()
+    if not (1 <= w <= MAX_TEXTURE_SIDE and 1 <= h <= MAX_TEXTURE_SIDE):
+        raise UserError(f"{path}: image is {w}x{h}, a texture side may be 1 to {MAX_TEXTURE_SIDE}")
+    data = pygame.image.tobytes(img, "RGBA", True)
+    return np.frombuffer(data, dtype=np.uint8).reshape(h, w, 4)
+
+
+class TextureCache:
+    """GL texture names by key; ``release()`` frees every one (a level unload)."""
+
+    def __init__(self, assets: Path = ASSETS):
+        self.assets = Path(assets)
+        self.base: Path | None = None  # the level's folder, for texture paths
+        self.names: dict = {}
+
+    def get(self, name: str, wrap="repeat", filter="mipmap") -> int:
+        """The GL name of a texture file, loading it on first use."""
+        key = (name, wrap, filter)
+        tex = self.names.get(key)
+        if tex is None:
+            path = resolve(name, self.base, self.assets)
+            tex = self.names[key] = upload(load_pixels(path), wrap, filter)
+        return tex
+
+    def exists(self, name: str) -> bool:
+        """True when the texture is loaded or its file is there."""
+        return any(k[0] == name for k in self.names) or resolve(
+            name, self.base, self.assets
+        ).is_file()
+
+    def from_array(self, key, pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
+        """Cache a procedural texture (row 0 at the bottom) under ``key``."""
+        if key in self.names:
+            GL.glDeleteTextures([self.names.pop(key)])
+        tex = self.names[key] = upload(pixels, wrap, filter)
+        return tex
+
+    def release(self) -> None:
+        if self.names:
+            GL.glDeleteTextures(list(self.names.values()))
+        self.names = {}
