@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # The explicit list of subcommand modules under game.commands, in help order.
-COMMANDS = ["simulate", "render"]
+COMMANDS = ["simulate", "play", "render", "bench", "assets"]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -81,6 +81,7 @@ class GLRenderer:
         self._calls: list[str] = []
         self._billboards: dict[str, list] = {}
         self._particles: dict[str, list] = {}
+        self._mesh_tex: dict[str, str | None] = {}
         self.show_fps = False
         self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
         self.draw_ms = 0.0  # time spent in the last draw_frame, ms
@@ -113,6 +114,7 @@ class GLRenderer:
         self.textures.release()
         self.lists.release()
         self.hud.release()
+        self._mesh_tex = {}
 
     def close(self) -> None:
         self.release_level()
@@ -225,7 +227,9 @@ class GLRenderer:
             path = self.assets / "meshes" / f"{name}.obj"
             data = load_obj(path)
             self.lists.get(key, lambda: draw_arrays_indexed(*data))
-        self.bind(name if self.textures.exists(name) else None)
+        if name not in self._mesh_tex:  # a texture named like the mesh skins it
+            self._mesh_tex[name] = name if self.textures.exists(name) else None
+        self.bind(self._mesh_tex[name])
         self.material(color)
         GL.glCallList(self.lists.names[key])
 
@@ -443,8 +447,8 @@ class GLRenderer:
             nx, ny = clip.x / clip.w, clip.y / clip.w
             if -1 <= nx <= 1 and -1 <= ny <= 1:
                 return ((nx + 1) / 2 * w, (1 - ny) / 2 * h, True)
-        else:  # behind the eye: the projection mirrors the point
-            nx, ny = -clip.x, -clip.y
+        else:  # behind the eye: dividing by w < 0 would mirror it; the raw x, y keep the side
+            nx, ny = clip.x, clip.y
             if abs(nx) + abs(ny) < 1e-9:
                 nx, ny = 0.0, -1.0
         d = glm.vec2(nx * w, -ny * h)
@@ -525,6 +529,10 @@ class GLRenderer:
         GL.glFogfv(GL.GL_FOG_COLOR, as4(fog.get("color", (0.5, 0.5, 0.5))))
         GL.glFogf(GL.GL_FOG_START, float(fog.get("start", 10.0)))
         GL.glFogf(GL.GL_FOG_END, float(fog.get("end", 100.0)))
+
+    def finish(self) -> None:
+        """Wait until GL has drawn everything (glFinish), for timing."""
+        GL.glFinish()
 
     # -- pixels --------------------------------------------------------------------
     def read_pixels(self) -> np.ndarray:

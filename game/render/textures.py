@@ -80,30 +80,36 @@ class TextureCache:
         self.assets = Path(assets)
         self.base: Path | None = None  # the level's folder, for texture paths
         self.names: dict = {}
+        self.arrays: dict[str, np.ndarray] = {}  # procedural textures by name
 
     def get(self, name: str, wrap="repeat", filter="mipmap") -> int:
         """The GL name of a texture file, loading it on first use."""
         key = (name, wrap, filter)
         tex = self.names.get(key)
         if tex is None:
-            path = resolve(name, self.base, self.assets)
-            tex = self.names[key] = upload(load_pixels(path), wrap, filter)
+            pixels = self.arrays.get(name)
+            if pixels is None:
+                pixels = load_pixels(resolve(name, self.base, self.assets))
+            tex = self.names[key] = upload(pixels, wrap, filter)
         return tex
 
     def exists(self, name: str) -> bool:
-        """True when the texture is loaded or its file is there."""
-        return any(k[0] == name for k in self.names) or resolve(
-            name, self.base, self.assets
-        ).is_file()
+        """True when the texture is loaded, procedural, or its file is there."""
+        if name in self.arrays or any(k[0] == name for k in self.names):
+            return True
+        return resolve(name, self.base, self.assets).is_file()
 
-    def from_array(self, key, pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
-        """Cache a procedural texture (row 0 at the bottom) under ``key``."""
-        if key in self.names:
+    def add_array(self, name: str, pixels: np.ndarray) -> None:
+        """Name a procedural texture: an (h, w, 3|4) uint8 array, row 0 at the BOTTOM."""
+        self.forget(name)
+        self.arrays[name] = np.ascontiguousarray(pixels, dtype=np.uint8)
+
+    def forget(self, name: str) -> None:
+        """Free the GL copies of one texture (it reloads on next use)."""
+        for key in [k for k in self.names if k[0] == name]:
             GL.glDeleteTextures([self.names.pop(key)])
-        tex = self.names[key] = upload(pixels, wrap, filter)
-        return tex
 
     def release(self) -> None:
         if self.names:
             GL.glDeleteTextures(list(self.names.values()))
-        self.names = {}
+        self.names, self.arrays = {}, {}

@@ -1,0 +1,47 @@
+"""``assets``: regenerate every generated asset (textures, meshes, models, sounds)."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+from pathlib import Path
+
+ASSETS = Path(__file__).resolve().parents[2] / "assets"
+
+# The explicit list of generator modules under game.assetgen, run in this order.
+GENERATORS = ["textures", "meshes"]
+
+
+def generate_all(assets_dir: Path, only: list[str] | None = None) -> list[Path]:
+    """Run the generators (all, or those named in ``only``); return the files written."""
+    out: list[Path] = []
+    for name in GENERATORS:
+        if only and name not in only:
+            continue
+        out += importlib.import_module(f"game.assetgen.{name}").generate(Path(assets_dir))
+    return out
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "assets",
+        help="regenerate the generated assets under assets/",
+        description="Run every generator in game/assetgen (deterministic: the same bytes "
+        "every time) and write its files under assets/ (or --out).",
+    )
+    p.add_argument("--out", default=str(ASSETS), help="assets folder (default: the repo's)")
+    p.add_argument("--only", action="append", choices=GENERATORS, help="run only this one")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from game.core.errors import UserError
+
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise UserError(f"--out: cannot create {out} ({exc.strerror})") from None
+    files = generate_all(out, args.only)
+    print(f"wrote {len(files)} files under {out}")
+    return 0

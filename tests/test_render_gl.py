@@ -1,0 +1,276 @@
+"""Render tests on the offscreen EGL context: draw, read the pixels back, check facts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pygame
+import pytest
+from pyglm import glm
+
+from game.core.errors import UserError
+from tests.render_util import SIZE, lum, scene, sun_from
+
+W, H = SIZE
+ALPHA = 1.0 - 1e-9
+
+
+@pytest.fixture(scope="module")
+def r():
+    from game.render.context import Context
+    from game.render.renderer import GLRenderer
+
+    ctx = Context(SIZE, resizable=False)
+    renderer = GLRenderer(ctx.size)
+    yield renderer
+    renderer.close()
+    ctx.close()
+
+
+def frame(r, world):
+    r.draw_frame(world, ALPHA, hud=True)
+    return r.read_pixels()
+
+
+def test_the_offscreen_context_uses_pyopengl_egl(r):
+    from OpenGL import GL
+
+    from game.render import platform_name
+
+    assert platform_name() == "EGLPlatform"
+    assert b"Compatibility" in GL.glGetString(GL.GL_VERSION)
+
+
+def test_the_frame_sets_alpha_and_the_eye_the_objects_read(r):
+    seen = []
+    world = scene(lambda g: seen.append((g.alpha, glm.vec3(g.eye))), eye=(1, -7, 2))
+    r.draw_frame(world, 0.25)
+    assert seen == [(0.25, glm.vec3(1, -7, 2))]
+
+
+def test_a_lit_sphere_is_brighter_on_its_lit_side(r):
+    # eye on -Y looking at +Y with Z up: +X is screen right
+    world = scene(lambda g: g.sphere(1.5), lights=[sun_from((1, 0, 0))], ambient=(0.05,) * 3)
+    img = lum(frame(r, world))
+    row = img[H // 2]
+    left, right = row[W // 2 - 25: W // 2 - 5].mean(), row[W // 2 + 5: W // 2 + 25].mean()
+    assert right > 100 and right > 3 * left
+    # the same sphere lit from the other side flips the result
+    world.settings["lights"] = [sun_from((-1, 0, 0))]
+    row = lum(frame(r, world))[H // 2]
+    assert row[W // 2 - 25: W // 2 - 5].mean() > 3 * row[W // 2 + 5: W // 2 + 25].mean()
+
+
+def test_a_textured_quad_shows_the_right_texel_at_its_centre_and_stays_upright(r, tmp_path):
+    from game.assetgen.textures import write_png
+
+    # a 3x3 image, row 0 at the top as image files are: top row red, centre magenta-ish
+    img = np.zeros((3, 3, 3), np.uint8)
+    img[0] = (250, 0, 0)
+    img[1] = (0, 0, 250)
+    img[1, 1] = (200, 40, 90)
+    img[2] = (0, 250, 0)
+    write_png(tmp_path / "tile.png", img)
+    name = str(tmp_path / "tile.png")
+    # looking along +X at the skybox's +X face (a textured quad) with Z up
+    world = scene(eye=(0, 0, 0), target=(1, 0, 0), skybox=name, skybox_size=10.0)
+    px = frame(r, world).astype(int)
+    assert np.abs(px[H // 2, W // 2] - (200, 40, 90)).max() <= 8
+    assert px[2, W // 2].argmax() == 0  # top of the screen: the image's top row (red)
+    assert px[H - 3, W // 2].argmax() == 1  # bottom: green
+
+
+def test_the_depth_test_hides_the_far_object(r):
+    def near(g):
+        g.sphere(0.8, color=(0, 0, 0, 1), emission=(1, 0, 0))
+
+    def far(g):  # drawn after the near one: only the depth test can hide it
+        g.push()
+        g.translate((0, 10, 0))
+        g.sphere(4.0, color=(0, 0, 0, 1), emission=(0, 1, 0))
+        g.pop()
+
+    px = frame(r, scene(near, far)).astype(int)
+    assert tuple(px[H // 2, W // 2]) == (255, 0, 0)
+    assert px[H // 2, W // 2 + 20][1] > 200  # the far sphere shows beside the near one
+
+
+def register_white(r):
+    r.textures.add_array("white", np.full((4, 4, 4), 255, np.uint8))
+
+
+@pytest.mark.parametrize(
+    "eye", [(0, -6, 0), (6, 0, 0), (3, 3, 3), (0, 0.001, 6), (-4, -2, -3)]
+)
+def test_a_billboard_faces_the_camera_from_any_viewpoint(r, eye):
+    register_white(r)
+    world = scene(lambda g: g.billboard((0, 0, 0), 0.5, "white"), eye=eye, transparent=True)
+    img = lum(frame(r, world))
+    lit = img > 128
+    d = glm.length(glm.vec3(eye))
+    px_per_unit = H / (2 * d * np.tan(np.radians(30)))
+    expected = (2 * 0.5 * px_per_unit) ** 2  # a square of side 2*size, seen face on
+    assert lit.sum() == pytest.approx(expected, rel=0.15)
+    ys, xs = np.nonzero(lit)
+    assert abs(xs.mean() - W / 2) < 2 and abs(ys.mean() - H / 2) < 2
+
+
+def test_additive_blending_adds(r):
+    register_white(r)
+    grey = (0.3, 0.3, 0.3, 1.0)
+    one = frame(r, scene(lambda g: g.billboard((0, 0, 0), 1, "white", grey), transparent=True))
+    two = frame(r, scene(lambda g: [g.billboard((0, 0, 0), 1, "white", grey),
+                                    g.billboard((0, -0.5, 0), 1, "white", grey)],
+                         transparent=True))
+    a, b = int(one[H // 2, W // 2, 0]), int(two[H // 2, W // 2, 0])
+    assert a == pytest.approx(0.3 * 255, abs=3)
+    assert b == pytest.approx(2 * a, abs=3)
+
+
+def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
+    from OpenGL import GL
+
+    register_white(r)
+    calls = []
+    real = GL.glDrawArrays
+    monkeypatch.setattr(GL, "glDrawArrays", lambda *a: (calls.append(a), real(*a)))
+    monkeypatch.setattr(GL, "glBegin", lambda *a: calls.append(("glBegin",)))
+    n = 300
+    pos = np.random.default_rng(1).uniform(-1, 1, (n, 3)).astype(np.float32)
+
+    def draw(g):
+        g.particles(pos, np.full(n, 0.05, np.float32), np.ones((n, 4), np.float32), "white")
+        for p in pos[:40]:
+            g.billboard(p, 0.05, "white")
+
+    img = frame(r, scene(draw, transparent=True))
+    assert calls == [(GL.GL_QUADS, 0, 4 * (n + 40))]
+    assert (lum(img) > 50).sum() > 100
+
+
+def test_the_saved_png_is_not_upside_down(r, tmp_path):
+    # a bright sphere above the view axis only: the top half of the picture
+    world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])
+    r.draw_frame(world, ALPHA)
+    path = r.screenshot(tmp_path / "shot.png")
+    surf = pygame.image.load(str(path))
+    assert surf.get_size() == SIZE
+    img = np.frombuffer(pygame.image.tobytes(surf, "RGB"), np.uint8).reshape(H, W, 3)
+    top, bottom = lum(img[: H // 2]).mean(), lum(img[H // 2:]).mean()
+    assert top > 5 and bottom < 1
+
+
+def test_hud_text_lands_at_its_pixel_position_from_the_top_left(r):
+    world = scene(lambda g: g.hud_text(10, 8, "HUD", size=24))
+    world.settings["camera"].eye = glm.vec3(0, -6, 0)
+    img = lum(frame(r, world))
+    ys, xs = np.nonzero(img > 100)
+    assert len(xs) > 20
+    assert xs.min() >= 10 and ys.min() >= 8 and ys.max() < 8 + 24 and xs.max() < 10 + 60
+
+
+def test_hud_marker_brackets_a_visible_point_and_points_at_a_hidden_one(r):
+    world = scene(lambda g: None)
+    frame(r, world)
+    x, y, on = r.project((0, 0, 0))
+    assert on and x == pytest.approx(W / 2) and y == pytest.approx(H / 2)
+    x, y, on = r.project((100, 0, 0))  # far right of the view
+    assert not on and x > 0.99
+    x, y, on = r.project((2, -20, 0))  # behind the eye, to the right
+    assert not on and x > 0.9
+    x, y, on = r.project((0, 0, 50))  # far above: the arrow points up (y down is +)
+    assert not on and y < -0.99
+    img = lum(frame(r, scene(lambda g: g.hud_marker((0, 0, 0), (1, 1, 1, 1)))))
+    ys, xs = np.nonzero(img > 100)
+    assert abs(xs.mean() - W / 2) < 2 and abs(ys.mean() - H / 2) < 2
+    img = lum(frame(r, scene(lambda g: g.hud_marker((100, 0, 0), (1, 1, 1, 1)))))
+    ys, xs = np.nonzero(img > 100)
+    assert xs.min() > W * 0.7  # an arrow at the right edge
+
+
+def test_model_space_billboards_follow_the_matrix_stack(r):
+    register_white(r)
+
+    def draw(g):
+        g.push()
+        g.translate((1.5, 0, 0))
+        g.billboard((0, 0, 0), 0.3, "white")
+        g.pop()
+
+    ys, xs = np.nonzero(lum(frame(r, scene(draw, transparent=True))) > 128)
+    assert xs.mean() > W / 2 + 20  # to the right of centre, where +X lies
+
+
+class Field:
+    """A stand-in height field following game.core.draw's terrain protocol."""
+
+    def __init__(self, texture):
+        n = 9
+        self.heights = np.zeros((n, n), np.float32)
+        self.origin = (-4.0, -4.0)
+        self.cell = 1.0
+        self.texture = texture
+        self.texture_repeat = 4.0
+
+    def normals(self):
+        out = np.zeros(self.heights.shape + (3,), np.float32)
+        out[..., 2] = 1.0
+        return out
+
+
+def test_terrain_is_drawn_textured_and_lit_from_above(r):
+    r.textures.add_array("rgb", np.tile(np.array([40, 200, 60], np.uint8), (4, 4, 1)))
+    field = Field("rgb")
+    world = scene(lambda g: g.terrain(field), eye=(0, -0.01, 8), lights=[sun_from((0, 0, 1))])
+    px = frame(r, world).astype(int)
+    centre = px[H // 2, W // 2]
+    assert np.abs(centre - (40, 200, 60)).max() <= 8  # white light straight down
+    world.settings["lights"] = [sun_from((0, 0, -1))]  # light from below: the top is dark
+    assert frame(r, world)[H // 2, W // 2].max() < 10
+
+
+class Model:
+    """A stand-in MD2 model following game.core.draw's md2 protocol: one triangle."""
+
+    skin = "white"
+    texcoords = np.array([[0, 0], [1, 0], [0.5, 1]], np.float32)
+
+    def morph(self, a, b, t):
+        tri = np.array([[-0.5, 0, -0.5], [0.5, 0, -0.5], [0, 0, 0.5]], np.float32)
+        shift = np.array([[-1.5, 0, 0], [1.5, 0, 0]], np.float32)  # frame 0 left, 1 right
+        v = tri + shift[a] * (1 - t) + shift[b] * t
+        n = np.tile(np.array([0, -1, 0], np.float32), (3, 1))
+        return v, n
+
+
+def test_md2_models_are_morphed_between_frames(r):
+    register_white(r)
+    model = Model()
+    for t, side in ((0.0, -1), (1.0, 1), (0.5, 0)):
+        world = scene(lambda g, t=t: g.md2(model, 0, 1, t), lights=[sun_from((0, -1, 0))])
+        ys, xs = np.nonzero(lum(frame(r, world)) > 100)
+        assert len(xs) > 50
+        expected = W / 2 + side * 1.5 * H / (2 * 6 * np.tan(np.radians(30)))
+        assert xs.mean() == pytest.approx(expected, abs=3)
+
+
+def test_the_ship_mesh_draws_nose_along_plus_x(r):
+    # seen from above (+Z) with +Y up on screen: +X is to the right
+    world = scene(lambda g: g.mesh("ship", (1, 1, 1, 1)), eye=(0, 0, 5), up=(0, 1, 0),
+                  lights=[sun_from((0.2, 0.1, 1))], ambient=(0.3,) * 3)
+    lit = lum(frame(r, world)) > 20
+    ys, xs = np.nonzero(lit)
+    assert len(xs) > 500
+    # the wings sit behind the middle: more pixels left of the centre than right
+    assert (xs < W / 2).sum() > 1.5 * (xs > W / 2).sum()
+
+
+def test_a_missing_or_broken_texture_names_the_file(r, tmp_path):
+    world = scene(lambda g: g.sphere(1, texture="no_such_texture"))
+    with pytest.raises(UserError, match="no_such_texture.png: texture file not found"):
+        frame(r, world)
+    bad = tmp_path / "broken.png"
+    bad.write_bytes(b"\x89PNG not really")
+    world = scene(lambda g: g.sphere(1, texture=str(bad)))
+    with pytest.raises(UserError, match="broken.png: not a readable image"):
+        frame(r, world)
+    r.release_level()
