@@ -41,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"--{name}: expected 1 to 10000000, got {getattr(args, name)}")
     use_offscreen()
     import numpy as np
+
     from game.core.gameobject import GameObject
     from game.core.level import load_level
     from game.core.world import World
