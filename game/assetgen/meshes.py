@@ -153,7 +153,7 @@ def enemy_parts():
     blade = extrude_profile([(-0.3, -0.04), (0.4, -0.02), (0.4, 0.02), (-0.3, 0.04)],
                             0.3, 1.0, 0.0)
     bv = blade[0].copy()
-    bv[:, 0] += np.clip(bv[:, 1] - 0.3, 0, None) * 0.6  # forward sweep
+    bv[:, 0] += np.clip(bv[:, 1] - 0.3, 0, None) * 0.3  # forward sweep
     blade = orient_outward((bv, blade[1], blade[2]))
     return [orient_outward(hull), blade, mirror_y(blade)]
 

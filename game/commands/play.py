@@ -194,7 +194,7 @@ class Player:
 
     def overlay(self, renderer) -> None:
         """The play loop's own HUD lines: messages and the result screen."""
-        w, h = renderer.size
+        w, h = self.renderer.size
         if self.message and time.monotonic() < self.message_until:
             renderer.hud_text(10, h - 50, self.message, (1.0, 0.85, 0.4, 1.0), 20)
         outcome = self.world.outcome

@@ -1,0 +1,174 @@
+"""The play loop on the offscreen context, driven by posted events and a fake clock."""
+
+from __future__ import annotations
+
+import shutil
+import wave
+from pathlib import Path
+from types import SimpleNamespace
+
+import pygame
+import pytest
+
+from game.core.draw import RecordingRenderer
+from game.core.gameobject import GameObject
+
+ROOT = Path(__file__).resolve().parents[1]
+LEVEL = ROOT / "levels" / "space" / "level1.toml"
+TICK = 1 / 60  # s
+
+
+class FakeTime:
+    def __init__(self):
+        self.now = 100.0
+
+    def __call__(self):
+        return self.now
+
+
+@pytest.fixture
+def player(tmp_path):
+    from game.commands.play import Player
+
+    level = tmp_path / "level.toml"
+    shutil.copy(LEVEL, level)
+    clock = FakeTime()
+    p = Player(level, record=tmp_path / "rec.jsonl", size=(96, 64), time_source=clock,
+               screenshots=tmp_path / "shots", max_fps=0)
+    p.fake_time = clock
+    yield p
+    if p.ctx.surface is not None and pygame.display.get_init():
+        p.close()
+
+
+def key(kind, name):
+    return pygame.event.Event(kind, key=pygame.key.key_code(name), mod=0)
+
+
+def frames(p, n, events=()):
+    for e in events:
+        pygame.event.post(e)
+    for _ in range(n):
+        p.fake_time.now += TICK
+        p.frame()
+
+
+def test_play_steps_by_the_clock_records_inputs_that_replay_identically(player, tmp_path):
+    from game.core.inputs import InputScript
+    from game.core.statehash import state_hash
+    from game.sim import run
+
+    frames(player, 3)
+    assert player.world.tick == 3
+    frames(player, 4, [key(pygame.KEYDOWN, "up")])
+    assert player.world.input.down("up")
+    frames(player, 2, [key(pygame.KEYUP, "up")])
+    player.fake_time.now += 5 * TICK  # a slow frame runs five steps
+    player.frame()
+    assert player.world.tick == 14
+    live_hash = state_hash(player.world)
+    frames(player, 1, [key(pygame.KEYDOWN, "escape")])
+    assert not player.running
+    player.close()
+    script = InputScript.load(tmp_path / "rec.jsonl")
+    assert script.changes[3][0] == ["up"] and script.changes[7][1] == ["up"]
+    replay = run(player.level.build(), 14, script)
+    assert state_hash(replay) == live_hash
+
+
+def test_f3_toggles_fps_and_f12_saves_an_upright_screenshot(player, tmp_path):
+    frames(player, 1, [key(pygame.KEYDOWN, "f3")])
+    assert player.renderer.show_fps
+    assert "hud_text" in player.renderer.names()
+    frames(player, 1, [key(pygame.KEYDOWN, "f3"), key(pygame.KEYDOWN, "f12")])
+    assert not player.renderer.show_fps
+    shots = list((tmp_path / "shots").glob("*.png"))
+    assert len(shots) == 1 and shots[0].name.startswith("level-")
+    assert pygame.image.load(str(shots[0])).get_size() == (96, 64)
+    assert not player.world.input.down("f12")  # engine keys do not reach the game
+
+
+def test_f5_reload_keeps_the_level_on_error_and_takes_the_fixed_file(player, tmp_path):
+    frames(player, 2)
+    old = player.world
+    level = tmp_path / "level.toml"
+    text = level.read_text()
+    level.write_text(text.replace('kind = "planet"', 'kind = "plnet"', 1))
+    frames(player, 1, [key(pygame.KEYDOWN, "f5")])
+    assert player.world is old and player.world.tick == 3
+    assert "level.toml: objects[0].kind" in player.message
+    rec = RecordingRenderer()
+    player.overlay(rec)
+    assert any(c[0] == "hud_text" and "objects[0].kind" in c[1][2] for c in rec.calls)
+    level.write_text(text.replace("radius = 12.0", "radius = 9.0"))
+    frames(player, 1, [key(pygame.KEYDOWN, "f5")])
+    assert player.world is not old and player.world.find("sun").radius == 9.0
+
+
+def test_r_restarts_only_after_the_end_and_the_result_screen_says_so(player):
+    frames(player, 2, [key(pygame.KEYDOWN, "r")])
+    assert player.world.tick == 2  # running: R is just a key for the game
+    player.world.outcome = "lost"
+    rec = RecordingRenderer()
+    player.overlay(rec)
+    texts = [c[1][2] for c in rec.calls if c[0] == "hud_text"]
+    assert "Game over" in texts and "R to restart, Esc to quit" in texts
+    player.world.outcome = "won"
+    rec = RecordingRenderer()
+    player.overlay(rec)
+    assert "You won" in [c[1][2] for c in rec.calls]
+    frames(player, 1, [key(pygame.KEYDOWN, "r")])
+    assert player.world.outcome == "running" and player.world.tick == 0  # a fresh world
+
+
+def test_gamepad_axes_and_buttons_become_named_inputs(player):
+    pg = pygame
+    player.handle(SimpleNamespace(type=pg.JOYAXISMOTION, instance_id=99, axis=1, value=-0.8))
+    player.handle(SimpleNamespace(type=pg.JOYAXISMOTION, instance_id=99, axis=0, value=0.05))
+    player.handle(SimpleNamespace(type=pg.JOYBUTTONDOWN, instance_id=99, button=2))
+    frames(player, 1)
+    state = player.world.input
+    assert state.axis("move_y") == pytest.approx(0.8)  # stick up is positive
+    assert state.axis("move_x") == 0.0  # inside the dead zone
+    assert state.down("pad 2")
+
+
+class Boom(GameObject):
+    kind = "boom"
+
+    def control(self, dt):
+        self.world.emit("boom")
+
+
+def test_events_named_in_the_game_sounds_play_and_missing_files_are_silent(
+    player, tmp_path, monkeypatch
+):
+    import game.commands.play as play
+
+    monkeypatch.setattr(play, "world_sounds", lambda world: {"boom": "bang"})
+    played = []
+    monkeypatch.setattr(player.sounds, "play", played.append)
+    player.world.join(Boom())
+    frames(player, 2)
+    assert played == ["bang", "bang"]
+
+    folder = tmp_path / "sounds"
+    folder.mkdir()
+    with wave.open(str(folder / "bang.wav"), "wb") as w:
+        w.setnchannels(1)
+        w.setsampwidth(2)
+        w.setframerate(22050)
+        w.writeframes(b"\x00\x10" * 2205)
+    sounds = play.Sounds(folder)
+    assert sounds.play("bang") is sounds.ok
+    assert sounds.play("nothing") is False
+
+
+def test_no_arguments_runs_play_on_the_first_space_level(monkeypatch):
+    import game.commands.play as play
+    from game.cli import main
+
+    seen = []
+    monkeypatch.setattr(play, "run", lambda args: seen.append(args) or 0)
+    assert main([]) == 0
+    assert Path(seen[0].level) == LEVEL and seen[0].record is None
