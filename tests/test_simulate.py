@@ -1,6 +1,7 @@
 """``python -m game simulate``: output, determinism across processes, no GL loaded."""
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -12,17 +13,19 @@ LEVEL = ROOT / "levels" / "space" / "level1.toml"
 KEYS = ["level", "seed", "ticks", "sim_time", "objects", "events", "outcome", "state_hash"]
 
 
-def simulate_cli(*args):
+def simulate_cli(*args, hash_seed="0"):
+    env = dict(os.environ, PYTHONHASHSEED=hash_seed)
     proc = subprocess.run(
         [sys.executable, "-m", "game", "simulate", *map(str, args)],
-        capture_output=True, text=True, cwd=ROOT, timeout=120,
+        capture_output=True, text=True, cwd=ROOT, timeout=120, env=env,
     )
     return proc
 
 
 def test_simulate_prints_the_summary_and_is_deterministic_across_processes():
-    a = simulate_cli(LEVEL, "--ticks", 300, "--seed", 7)
-    b = simulate_cli(LEVEL, "--ticks", 300, "--seed", 7)
+    # Different string-hash seeds: set and dict orders of str keys must not leak in.
+    a = simulate_cli(LEVEL, "--ticks", 300, "--seed", 7, hash_seed="1")
+    b = simulate_cli(LEVEL, "--ticks", 300, "--seed", 7, hash_seed="2")
     assert a.returncode == 0, a.stderr
     out_a, out_b = json.loads(a.stdout), json.loads(b.stdout)
     assert list(out_a) == KEYS
