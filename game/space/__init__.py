@@ -1,4 +1,9 @@
-"""The space shooter: its object kinds, settings, rules and setup."""
+"""The space shooter: its object kinds, settings, rules, HUD and setup.
+
+Rules: the level is won when every enemy ship is destroyed (shot, crashed into a
+planet or rammed into the avatar) and lost when the avatar's health reaches 0; the
+outcome is ``world.outcome``. There is no respawn. The score lives on the avatar.
+"""
 
 from __future__ import annotations
 
@@ -9,7 +14,11 @@ from game.core.draw import Light
 from game.core.errors import UserError
 from game.core.schema import AssetRef, Color, Model, Vec3
 from game.registry import GameSpec
+from game.space.avatar import Avatar
+from game.space.bullet import Bullet
+from game.space.explosion import Explosion
 from game.space.planet import Planet
+from game.space.ship import Ship
 
 
 class LightParams(Model):
@@ -30,7 +39,23 @@ class SpaceSettings(Model):
     )
 
 
-KINDS = {cls.kind: cls for cls in (Planet,)}
+KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion)}
+SOUNDS = {"fired": "shot", "hit": "hit", "killed": "explosion"}  # event kind -> sound
+
+
+class SpaceRules:
+    """``world.rules``: won when no enemy ship is left, lost when the avatar dies."""
+
+    def __init__(self, avatar, enemies: int):
+        self.avatar = avatar
+        self.enemies = enemies  # ships at the start
+
+    def __call__(self, world) -> str:
+        if self.avatar is not None and self.avatar.health <= 0.0:
+            return "lost"
+        if self.enemies and not world.objects_of("ship"):
+            return "won"
+        return "running"
 
 
 def setup(world, settings: SpaceSettings, by_name: dict) -> None:
@@ -56,6 +81,10 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
     for obj in world.objects:
         if isinstance(obj, Planet):
             obj.link(by_name)
+    avatars = world.objects_of("avatar")
+    avatar = avatars[0] if avatars else None
+    world.camera = avatar
+    world.rules = SpaceRules(avatar, len(world.objects_of("ship")))
     world.settings.update(
         skybox=settings.skybox,
         skybox_size=settings.skybox_size,
@@ -66,4 +95,30 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
     )
 
 
-SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup)
+HUD_COLOR = (0.7, 1.0, 0.8, 1.0)
+LOW_HEALTH_COLOR = (1.0, 0.35, 0.25, 1.0)
+MARKER_COLOR = (1.0, 0.3, 0.2, 1.0)
+
+
+def hud(world, renderer) -> None:
+    """Score, health, enemies left, a marker per enemy, and the result when it ends."""
+    rules = world.rules if isinstance(world.rules, SpaceRules) else None
+    avatar = rules.avatar if rules else None
+    ships = world.objects_of("ship")
+    if avatar is not None:
+        low = avatar.health < 0.3 * avatar.max_health
+        renderer.hud_text(16, 12, f"SCORE {avatar.score}", HUD_COLOR, 22)
+        renderer.hud_text(16, 40, f"HEALTH {avatar.health:.0f}",
+                          LOW_HEALTH_COLOR if low else HUD_COLOR, 22)
+    renderer.hud_text(16, 68, f"ENEMIES {len(ships)}", HUD_COLOR, 22)
+    for ship in ships:
+        renderer.hud_marker(ship.lerp_position(renderer.alpha), MARKER_COLOR)
+    if world.outcome != "running":
+        width = int(getattr(renderer, "width", 800))
+        height = int(getattr(renderer, "height", 600))
+        text = "YOU WIN" if world.outcome == "won" else "GAME OVER"
+        renderer.hud_text(width // 2 - 70, height // 2 - 30, text, HUD_COLOR, 40)
+
+
+SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,
+                sounds=SOUNDS)

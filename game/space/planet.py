@@ -5,6 +5,15 @@ come from the tick count (angle = phase + 2*pi*t/period), not from summing
 ``speed*dt``, so a planet is exactly back at its start after one period and never
 drifts. Drawing walks the same hierarchy on the matrix stack, as the seed does:
 rotate(rev_angle), translate(distance), rotate(rot_angle), sphere.
+
+Planets push ships away instead of pulling them (the choice the slides suggest):
+around every planet lies a repulsion zone, ``ZONE_FACTOR`` radii plus ``ZONE_PAD``
+units from its centre, inside which a ship feels an outward acceleration that grows
+linearly from 0 at the zone's edge to ``REPULSION_ACCEL`` at the surface (and keeps
+growing inside). Gravity would make every orbit a trap for the AI and for a new
+player; a repulsion zone is the AI's first line of avoidance and keeps the game
+readable. A ship that still touches the surface is destroyed (the avatar takes
+damage and bounces off).
 """
 
 from __future__ import annotations
@@ -19,6 +28,9 @@ from game.core.gameobject import GameObject
 from game.core.schema import AssetRef, Color, Name, NonNegative, ObjectParams, Positive, Vec3
 
 Z = glm.vec3(0.0, 0.0, 1.0)
+ZONE_FACTOR = 1.6  # planet radii; the repulsion zone's radius, besides ZONE_PAD
+ZONE_PAD = 6.0  # units added to the zone radius, so small moons still push
+REPULSION_ACCEL = 40.0  # units/s^2, outward, felt at the surface
 
 
 class PlanetParams(ObjectParams):
@@ -129,6 +141,21 @@ class Planet(GameObject):
     def animate(self, dt):
         """Advance to the time of the next tick."""
         self.update_pose((self.world.tick + 1) * dt)
+
+    # -- the repulsion zone ---------------------------------------------------------
+    def zone_radius(self) -> float:
+        """Radius of the repulsion zone around the centre, units."""
+        return self.radius * ZONE_FACTOR + ZONE_PAD
+
+    def repulsion(self, position: glm.vec3) -> glm.vec3:
+        """Outward acceleration (units/s^2) a ship at ``position`` feels from this planet."""
+        offset = position - self.position
+        dist = glm.length(offset)
+        zone = self.zone_radius()
+        if dist >= zone or dist < 1e-6:
+            return glm.vec3(0.0)
+        depth = (zone - dist) / (zone - self.radius)  # 0 at the edge, 1 at the surface
+        return offset * (REPULSION_ACCEL * depth / dist)
 
     # -- drawing -------------------------------------------------------------------
     def _apply_orbit(self, renderer, t: float) -> None:

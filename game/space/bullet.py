@@ -1,0 +1,130 @@
+"""``bullet``: a glowing billboard shot with a lifetime and swept collision.
+
+A bullet moves in a straight line (no forces). Each step it sweeps its bounding
+sphere against every possible target along the relative velocity (the seed's ray
+method through :func:`game.core.physics.swept_sphere`): a hit is a ray parameter t
+below dt, so no speed tunnels through a ship. The nearest hit of the step wins.
+
+Teams: a bullet fired by the avatar hits ships and planets; one fired by a ship
+hits the avatar and planets (no friendly fire among enemies). A bullet with no
+owner hits all three. It never hits its owner.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import Field
+from pyglm import glm
+
+from game.core.gameobject import GameObject
+from game.core.physics import euler_step, swept_sphere
+from game.core.schema import Color, NonNegative, ObjectParams, Positive, Vec3
+
+LIFETIME = 2.0  # s, before a bullet fades out
+RADIUS = 0.25  # units, the collision sphere
+SIZE = 1.6  # units, the drawn billboard's width
+HITTABLE = ("ship", "avatar", "planet")
+TEAM_TARGETS = {
+    "avatar": ("ship", "planet"),
+    "ship": ("avatar", "planet"),
+}
+
+
+class BulletParams(ObjectParams):
+    """Level keys of a bullet (rarely placed by hand; ships fire them)."""
+
+    kind: str = "bullet"
+    position: Vec3 = Field((0.0, 0.0, 0.0), description="Start, units.")
+    velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Velocity, units/s.")
+    lifetime: Positive = Field(LIFETIME, description="Seconds before it vanishes.")
+    damage: NonNegative = Field(1.0, description="Hull or health points a hit takes.")
+    radius: Positive = Field(RADIUS, description="Collision radius, units.")
+    color: Color = Field((1.0, 0.9, 0.5), description="Glow colour.")
+
+
+class Bullet(GameObject):
+    """A straight-flying shot; dies on its first hit or at the end of its lifetime."""
+
+    kind = "bullet"
+    interacts_with = HITTABLE
+    transparent = True
+    Params = BulletParams
+
+    def __init__(
+        self,
+        position=(0, 0, 0),
+        velocity=(0, 0, 0),
+        owner=None,
+        lifetime=LIFETIME,
+        damage=1.0,
+        radius=RADIUS,
+        color=(1.0, 0.9, 0.5),
+        name=None,
+    ):
+        super().__init__(position=position, velocity=velocity, radius=radius, name=name)
+        self.owner = owner
+        self.targets = TEAM_TARGETS.get(getattr(owner, "kind", None), HITTABLE)
+        self.lifetime = float(lifetime)
+        self.damage = float(damage)
+        self.color = tuple(color)
+        self.age = 0.0  # s
+        self._hit = None  # the nearest target hit this step
+        self._hit_t = math.inf  # s into the step
+
+    @classmethod
+    def from_params(cls, p: BulletParams, world):
+        return cls(p.position, p.velocity, None, p.lifetime, p.damage, p.radius, p.color, p.name)
+
+    @classmethod
+    def fire(cls, shooter, speed: float, damage: float, color, lifetime=LIFETIME) -> Bullet:
+        """Join a bullet leaving ``shooter``'s nose at ``speed`` relative to it."""
+        nose = shooter.orientation * glm.vec3(1.0, 0.0, 0.0)
+        muzzle = shooter.position + nose * (shooter.radius + RADIUS + 0.1)
+        bullet = cls(muzzle, shooter.velocity + nose * speed, shooter, lifetime, damage,
+                     color=color)
+        shooter.world.join(bullet)
+        shooter.world.emit("fired", by=shooter.kind, id=shooter.id)
+        return bullet
+
+    def control(self, dt):
+        """Age; reset this step's nearest hit."""
+        self.age += dt
+        self._hit, self._hit_t = None, math.inf
+        if self.age >= self.lifetime:
+            self.kill()
+
+    def interact(self, other):
+        """Sweep against one target; remember it if it is the nearest hit so far."""
+        if other is self.owner or other.kind not in self.targets:
+            return
+        t = swept_sphere(self.position, self.velocity, self.radius,
+                         other.position, other.velocity, other.radius, self.world.dt)
+        if t is not None and t < self._hit_t:
+            self._hit, self._hit_t = other, t
+
+    def animate(self, dt):
+        """Deliver the hit of this step, or fly on."""
+        target = self._hit
+        if target is not None and target.alive:
+            where = self.position + self.velocity * self._hit_t
+            self.position = glm.vec3(where)
+            self.world.emit("hit", target=target.kind, id=target.id,
+                            by=getattr(self.owner, "kind", None))
+            take_damage = getattr(target, "take_damage", None)
+            if take_damage is not None:
+                take_damage(self.damage, self.owner)
+            self.kill()
+            return
+        self.position, self.velocity = euler_step(self.position, self.velocity, glm.vec3(0.0), dt)
+
+    def draw(self, renderer):
+        """One additive glow billboard, fading over the last quarter of its life."""
+        fade = min(1.0, 4.0 * (self.lifetime - self.age) / self.lifetime)
+        renderer.billboard(self.lerp_position(renderer.alpha), SIZE, "glow",
+                           (*self.color, max(fade, 0.0)))
+
+    def state(self):
+        s = super().state()
+        s.update(age=self.age, damage=self.damage, owner=self.owner)
+        return s

@@ -1,0 +1,234 @@
+"""``ship``: an enemy fighter with mass, thrust, a turning nose and an AI pilot.
+
+Motion is the seed's Euler step: acceleration = force / mass, velocity +=
+acceleration dt, position += velocity dt (:func:`game.core.physics.euler_step`).
+The force is the AI's steering (a "seek" toward a desired velocity, capped at
+``force``) plus the planets' repulsion.
+
+The model's nose (+X) follows the velocity: each step the orientation slerps
+toward the rotation that carries the nose onto the velocity along the shortest arc,
+limited to ``turn_rate`` per second, so the model never snaps. When the velocity
+points straight behind the nose (the antiparallel case, where the shortest arc is
+undefined) it turns about the ship's own up axis.
+
+AI, in ``control``: fly toward the avatar; break off and fly past when closer than
+``breakoff`` units, for ``BREAK_TIME`` seconds; steer away from planets whose
+repulsion zone lies ahead; rather than braking to reverse, turn in an arc when the
+target is behind; fire when the nose is within ``fire_angle`` of the avatar and the
+avatar is within ``fire_range``, at most once per ``fire_cooldown``. A ship that
+loses its hull points, touches a planet or rams the avatar explodes; the avatar
+scores the ship's ``score`` when its bullets did it.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import Field
+from pyglm import glm
+
+from game.core.gameobject import GameObject
+from game.core.physics import euler_step
+from game.core.schema import AssetRef, Degrees, NonNegative, ObjectParams, Positive, Vec3
+from game.space.bullet import Bullet
+from game.space.explosion import Explosion
+
+X = glm.vec3(1.0, 0.0, 0.0)
+Z = glm.vec3(0.0, 0.0, 1.0)
+MIN_SPEED = 0.05  # units/s; below this the nose keeps its direction
+RESPONSE = 0.5  # s; the seek steering closes a velocity error over about this long
+BREAK_TIME = 2.5  # s of flying past after coming too close
+LOOKAHEAD = 2.0  # s; planets whose zone the ship would reach this soon are avoided
+RAM_DAMAGE = 25.0  # avatar health points lost when a ship rams it
+ENEMY_BULLET_COLOR = (1.0, 0.35, 0.2)
+
+
+def turn_toward(q: glm.quat, direction: glm.vec3, max_angle: float) -> glm.quat:
+    """``q`` turned so its nose (+X) moves toward unit ``direction`` by <= max_angle.
+
+    A slerp toward the shortest-arc target; in the antiparallel case the arc is taken
+    about the model's own up axis, so a 180-degree reversal is a smooth yaw.
+    """
+    nose = q * X
+    cos_a = max(-1.0, min(1.0, glm.dot(nose, direction)))
+    angle = math.acos(cos_a)
+    if angle < 1e-5:
+        return q
+    axis = glm.cross(nose, direction)
+    if glm.length(axis) < 1e-4:  # antiparallel: no unique shortest arc
+        axis = q * Z
+    target = glm.angleAxis(angle, glm.normalize(axis)) * q
+    return glm.normalize(glm.slerp(q, target, min(1.0, max_angle / angle)))
+
+
+class ShipParams(ObjectParams):
+    """Level keys of an enemy ship."""
+
+    kind: str = "ship"
+    position: Vec3 = Field((0.0, 0.0, 0.0), description="Start, units.")
+    heading_deg: Degrees = Field(0.0, description="Initial yaw of the nose, degrees.")
+    speed: NonNegative = Field(0.0, description="Initial speed along the nose, units/s.")
+    mass: Positive = Field(1.0, description="Mass, tonnes.")
+    force: NonNegative = Field(18.0, description="Largest steering force, tonne*units/s^2.")
+    max_speed: Positive = Field(16.0, description="Cruise speed, units/s.")
+    turn_rate_deg: Positive = Field(120.0, le=3600, description="Nose turn rate, degrees/s.")
+    hull: Positive = Field(3.0, description="Hit points.")
+    radius: Positive = Field(1.5, description="Bounding sphere, units.")
+    fire_range: NonNegative = Field(70.0, description="Fires when the avatar is this close.")
+    fire_angle_deg: Degrees = Field(8.0, description="Fires when aimed this well, degrees.")
+    fire_cooldown: Positive = Field(1.5, description="Seconds between shots.")
+    bullet_speed: Positive = Field(70.0, description="Bullet speed relative to the ship.")
+    bullet_damage: NonNegative = Field(6.0, description="Avatar health a hit takes.")
+    breakoff: NonNegative = Field(25.0, description="Flies past when closer, units.")
+    score: int = Field(100, ge=0, le=1_000_000, description="Points for destroying it.")
+    mesh: AssetRef = Field("enemy", description="Mesh name (assets/meshes/<name>.obj).")
+
+
+class Ship(GameObject):
+    """An AI-flown enemy ship."""
+
+    kind = "ship"
+    interacts_with = ("planet", "avatar")
+    Params = ShipParams
+
+    def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, force=18.0,
+                 max_speed=16.0, turn_rate_deg=120.0, hull=3.0, radius=1.5, fire_range=70.0,
+                 fire_angle_deg=8.0, fire_cooldown=1.5, bullet_speed=70.0, bullet_damage=6.0,
+                 breakoff=25.0, score=100, mesh="enemy", name=None):
+        super().__init__(position=position, radius=radius, name=name)
+        self.orientation = glm.angleAxis(math.radians(heading_deg), Z)
+        self.velocity = self.orientation * X * float(speed)
+        self.mass, self.max_force, self.max_speed = float(mass), float(force), float(max_speed)
+        self.turn_rate = math.radians(turn_rate_deg)  # rad/s
+        self.hull = float(hull)
+        self.fire_range, self.fire_angle = float(fire_range), math.radians(fire_angle_deg)
+        self.fire_cooldown, self.cooldown = float(fire_cooldown), 0.0  # s
+        self.bullet_speed, self.bullet_damage = float(bullet_speed), float(bullet_damage)
+        self.breakoff, self.score, self.mesh = float(breakoff), int(score), mesh
+        self.force = glm.vec3(0.0)
+        self.mode = "attack"  # or "break"
+        self.mode_timer = 0.0  # s left in "break"
+        self.desired = self.orientation * X  # unit direction the AI wants to fly
+
+    @classmethod
+    def from_params(cls, p: ShipParams, world):
+        return cls(**p.model_dump(exclude={"kind"}))
+
+    def nose(self) -> glm.vec3:
+        """Unit vector along the model's +X in world space."""
+        return self.orientation * X
+
+    # -- AI ----------------------------------------------------------------------------
+    def control(self, dt):
+        """Choose a direction, steer toward it, fire when aimed."""
+        self.force = glm.vec3(0.0)
+        self.cooldown = max(0.0, self.cooldown - dt)
+        avatars = [a for a in self.world.objects_of("avatar") if a.alive]
+        fwd = self.nose()
+        if not avatars:
+            self.desired = glm.normalize(self.velocity) if glm.length(self.velocity) > 1 else fwd
+        else:
+            target = avatars[0]
+            to = target.position - self.position
+            dist = glm.length(to)
+            self.think(dt, to, dist, fwd)
+            if (self.cooldown <= 0.0 and dist < self.fire_range and dist > 1e-6
+                    and glm.dot(fwd, to / dist) > math.cos(self.fire_angle)):
+                Bullet.fire(self, self.bullet_speed, self.bullet_damage, ENEMY_BULLET_COLOR)
+                self.cooldown = self.fire_cooldown
+        self.avoid_planets()
+        desired = self.desired
+        if glm.dot(desired, fwd) < -0.3:  # behind: arc round instead of braking through 0
+            side = desired - fwd * glm.dot(desired, fwd)
+            side = glm.normalize(side) if glm.length(side) > 0.05 else self.orientation * Z
+            desired = glm.normalize(side + fwd * 0.3)
+        steer = (desired * self.max_speed - self.velocity) * (self.mass / RESPONSE)
+        if glm.length(steer) > self.max_force:
+            steer = glm.normalize(steer) * self.max_force
+        self.force += steer
+
+    def think(self, dt, to: glm.vec3, dist: float, fwd: glm.vec3) -> None:
+        """Attack, or break off and fly past after coming too close."""
+        if self.mode == "attack" and dist < self.breakoff:
+            self.mode, self.mode_timer = "break", BREAK_TIME
+        elif self.mode == "break":
+            self.mode_timer -= dt
+            if self.mode_timer <= 0.0:
+                self.mode = "attack"
+        if self.mode == "attack" or dist < 1e-6:
+            self.desired = to / dist if dist > 1e-6 else fwd
+        else:  # fly past: across the line to the avatar, a little away from it
+            away = -to / dist
+            side = fwd - away * glm.dot(fwd, away)
+            side = glm.normalize(side) if glm.length(side) > 0.05 else self.orientation * Z
+            self.desired = glm.normalize(side + away * 0.5)
+
+    def avoid_planets(self) -> None:
+        """Bend the desired direction away from planets the ship is heading into."""
+        desired = self.desired
+        for planet in self.world.objects_of("planet"):
+            off = self.position - planet.position
+            dist = glm.length(off)
+            reach = planet.zone_radius() + glm.length(self.velocity) * LOOKAHEAD
+            if dist < reach and dist > 1e-6 and glm.dot(self.velocity, off) < 0.0:
+                desired = desired + off / dist * (2.0 * (reach - dist) / reach)
+        if glm.length(desired) > 1e-6:
+            self.desired = glm.normalize(desired)
+
+    def interact(self, other):
+        """Planets push and destroy; ramming the avatar destroys the ship and hurts it."""
+        dist = glm.distance(self.position, other.position)
+        if other.kind == "planet":
+            self.force += other.repulsion(self.position) * self.mass
+            if dist < self.radius + other.radius:
+                self.destroy(cause="planet")
+        elif dist < self.radius + other.radius:
+            other.take_damage(RAM_DAMAGE, self)
+            self.destroy(cause="ram")
+
+    # -- motion ------------------------------------------------------------------------
+    def animate(self, dt):
+        """Euler step, then the nose follows the velocity at the turn rate."""
+        acceleration = self.force / self.mass
+        self.acceleration = acceleration
+        self.position, self.velocity = euler_step(self.position, self.velocity, acceleration, dt)
+        speed = glm.length(self.velocity)
+        if speed > MIN_SPEED:
+            self.orientation = turn_toward(self.orientation, self.velocity / speed,
+                                           self.turn_rate * dt)
+
+    # -- damage ------------------------------------------------------------------------
+    def take_damage(self, amount: float, source=None) -> None:
+        """Lose hull points; explode at 0."""
+        if not self.alive:
+            return
+        self.hull -= amount
+        if self.hull <= 0.0:
+            self.destroy(source, cause="shot")
+
+    def destroy(self, source=None, cause="shot") -> None:
+        """Explode, tell the world, and credit the avatar that shot it."""
+        if not self.alive:
+            return
+        self.kill()
+        world = self.world
+        world.join(Explosion(self.position, world.np_rng, self.velocity * 0.3))
+        world.emit("killed", what=self.kind, id=self.id, name=self.name, cause=cause)
+        if getattr(source, "kind", None) == "avatar":
+            source.score += self.score
+            world.emit("scored", points=self.score, total=source.score)
+
+    def draw(self, renderer):
+        """The mesh at the interpolated pose, scaled to the bounding radius."""
+        renderer.push()
+        renderer.translate(self.lerp_position(renderer.alpha))
+        renderer.rotate_quat(self.lerp_orientation(renderer.alpha))
+        renderer.scale(self.radius)
+        renderer.mesh(self.mesh)
+        renderer.pop()
+
+    def state(self):
+        s = super().state()
+        s.update(hull=self.hull, cooldown=self.cooldown, mode=self.mode,
+                 mode_timer=self.mode_timer, force=self.force)
+        return s
