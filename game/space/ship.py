@@ -14,7 +14,8 @@ undefined) it turns about the ship's own up axis.
 AI, in ``control``: fly toward the avatar; break off and fly past when closer than
 ``breakoff`` units, for ``BREAK_TIME`` seconds; steer away from planets whose
 repulsion zone lies ahead; rather than braking to reverse, turn in an arc when the
-target is behind; fire when the nose is within ``fire_angle`` of the avatar and the
+target is behind; fire when the shot (the ship's velocity plus the bullet's along the
+nose) points within ``fire_angle`` of the avatar and the
 avatar is within ``fire_range``, at most once per ``fire_cooldown``. A ship that
 loses its hull points, touches a planet or rams the avatar explodes; the avatar
 scores the ship's ``score`` when its bullets did it.
@@ -132,8 +133,9 @@ class Ship(GameObject):
             to = target.position - self.position
             dist = glm.length(to)
             self.think(dt, to, dist, fwd)
+            shot = glm.normalize(self.velocity + fwd * self.bullet_speed)  # where bullets go
             if (self.cooldown <= 0.0 and dist < self.fire_range and dist > 1e-6
-                    and glm.dot(fwd, to / dist) > math.cos(self.fire_angle)):
+                    and glm.dot(shot, to / dist) > math.cos(self.fire_angle)):
                 Bullet.fire(self, self.bullet_speed, self.bullet_damage, ENEMY_BULLET_COLOR)
                 self.cooldown = self.fire_cooldown
         self.avoid_planets()

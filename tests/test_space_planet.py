@@ -1,0 +1,50 @@
+"""Planets: periodic hierarchical orbits and the repulsion zone."""
+
+import pytest
+from pyglm import glm
+
+from game.core.level import load_level
+from game.core.world import World
+from game.space.planet import REPULSION_ACCEL, Planet
+
+LEVEL = "levels/space/level1.toml"
+
+
+def test_every_planet_is_back_at_its_start_after_one_orbital_period():
+    world = load_level(LEVEL).build()
+    luna = world.find("luna")
+    terra = world.find("terra")
+    start = {p.name: glm.vec3(p.position) for p in (terra, luna)}
+    half = round(terra.orbit_period / world.dt / 2)
+    for _ in range(half):
+        world.step()
+    assert glm.distance(terra.position, start["terra"]) > 100.0  # half an orbit away
+    for _ in range(round(terra.orbit_period / world.dt) - half):
+        world.step()
+    assert glm.distance(terra.position, start["terra"]) < 1e-3
+    # 90 s is six of luna's 15 s periods: luna is back too, terra's motion included
+    assert glm.distance(luna.position, start["luna"]) < 1e-3
+
+
+def test_the_repulsion_zone_pushes_outward_and_fades_at_its_edge():
+    planet = Planet(radius=4.0, position=(0, 0, 0))
+    zone = planet.zone_radius()
+    assert zone > planet.radius
+    near = planet.repulsion(glm.vec3(0, planet.radius, 0))
+    assert near.y == pytest.approx(REPULSION_ACCEL)
+    mid = planet.repulsion(glm.vec3((planet.radius + zone) / 2, 0, 0))
+    assert 0 < mid.x < REPULSION_ACCEL and mid.y == 0
+    assert glm.length(planet.repulsion(glm.vec3(zone + 0.1, 0, 0))) == 0.0
+
+
+def test_an_avatar_flying_into_a_planet_bounces_off_and_loses_health():
+    from game.space.avatar import PLANET_DAMAGE, Avatar
+
+    world = World()
+    world.join(Planet(radius=5.0, position=(20, 0, 0)))
+    avatar = world.join(Avatar(position=(0, 0, 0), speed=60.0))
+    for _ in range(60):
+        world.step()
+    assert avatar.health == pytest.approx(100.0 - PLANET_DAMAGE)
+    assert avatar.velocity.x < 0  # bounced back
+    assert glm.distance(avatar.position, glm.vec3(20, 0, 0)) > 5.0 + avatar.radius
