@@ -103,7 +103,7 @@ def test_hud_shows_score_health_enemies_and_the_result():
     r = RecordingRenderer()
     level.spec.hud(world, r)
     texts = [c[1][2] for c in r.calls if c[0] == "hud_text"]
-    assert "SCORE 300" in texts and "ENEMIES 0" in texts and "YOU WIN" in texts
+    assert "SCORE 300" in texts and "ENEMIES 0" in texts and "ALL ENEMIES DESTROYED" in texts
     assert any(t.startswith("HEALTH ") for t in texts)
 
 

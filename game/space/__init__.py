@@ -113,11 +113,10 @@ def hud(world, renderer) -> None:
     renderer.hud_text(16, 68, f"ENEMIES {len(ships)}", HUD_COLOR, 22)
     for ship in ships:
         renderer.hud_marker(ship.lerp_position(renderer.alpha), MARKER_COLOR)
-    if world.outcome != "running":
-        width = int(getattr(renderer, "width", 800))
-        height = int(getattr(renderer, "height", 600))
-        text = "YOU WIN" if world.outcome == "won" else "GAME OVER"
-        renderer.hud_text(width // 2 - 70, height // 2 - 30, text, HUD_COLOR, 40)
+    if world.outcome != "running":  # the play loop draws the big result screen
+        text = "ALL ENEMIES DESTROYED" if world.outcome == "won" else "SHIP LOST"
+        renderer.hud_text(16, 96, text, HUD_COLOR if world.outcome == "won" else
+                          LOW_HEALTH_COLOR, 22)
 
 
 SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,

@@ -51,9 +51,9 @@ GRIP = 2.5  # 1/s; how fast sideways velocity decays
 RIGHTING = 1.5  # 1/s; rate of the self-righting roll
 PLANET_DAMAGE = 30.0  # health points lost touching a planet
 BOUNCE = 0.5  # fraction of the inward speed kept, reversed, after touching a planet
-CAM_BACK = 9.0  # units behind the ship
-CAM_UP = 3.0  # units above it, along the ship's own up
-CAM_AHEAD = 12.0  # units ahead: the point the camera looks at
+CAM_BACK = 11.0  # units behind the ship
+CAM_UP = 3.5  # units above it, along the ship's own up
+CAM_AHEAD = 20.0  # units ahead: the point the camera looks at
 PLAYER_BULLET_COLOR = (0.5, 0.9, 1.0)
 
 
@@ -195,7 +195,7 @@ class Avatar(GameObject):
         q = self.lerp_orientation(alpha)
         nose, up = q * X, q * Z
         eye = p - nose * CAM_BACK + up * CAM_UP
-        return Camera(eye, p + nose * CAM_AHEAD, up, fov_deg=70.0, near=0.5, far=3000.0)
+        return Camera(eye, p + nose * CAM_AHEAD, up, fov_deg=60.0, near=0.5, far=3000.0)
 
     def draw(self, renderer):
         """The player's mesh at the interpolated pose (once dead, nothing)."""

@@ -74,7 +74,7 @@ class ShipParams(ObjectParams):
     max_speed: Positive = Field(16.0, description="Cruise speed, units/s.")
     turn_rate_deg: Positive = Field(120.0, le=3600, description="Nose turn rate, degrees/s.")
     hull: Positive = Field(3.0, description="Hit points.")
-    radius: Positive = Field(1.5, description="Bounding sphere, units.")
+    radius: Positive = Field(2.0, description="Bounding sphere, units.")
     fire_range: NonNegative = Field(70.0, description="Fires when the avatar is this close.")
     fire_angle_deg: Degrees = Field(8.0, description="Fires when aimed this well, degrees.")
     fire_cooldown: Positive = Field(1.5, description="Seconds between shots.")
@@ -93,7 +93,7 @@ class Ship(GameObject):
     Params = ShipParams
 
     def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, force=18.0,
-                 max_speed=16.0, turn_rate_deg=120.0, hull=3.0, radius=1.5, fire_range=70.0,
+                 max_speed=16.0, turn_rate_deg=120.0, hull=3.0, radius=2.0, fire_range=70.0,
                  fire_angle_deg=8.0, fire_cooldown=1.5, bullet_speed=70.0, bullet_damage=6.0,
                  breakoff=25.0, score=100, mesh="enemy", name=None):
         super().__init__(position=position, radius=radius, name=name)
