@@ -76,7 +76,8 @@ class ShipParams(ObjectParams):
     hull: Positive = Field(3.0, description="Hit points.")
     radius: Positive = Field(2.0, description="Bounding sphere, units.")
     fire_range: NonNegative = Field(70.0, description="Fires when the avatar is this close.")
-    fire_angle_deg: Degrees = Field(8.0, description="Fires when aimed this well, degrees.")
+    fire_angle_deg: float = Field(8.0, ge=0, le=180,
+                                  description="Fires when aimed this well, degrees.")
     fire_cooldown: Positive = Field(1.5, description="Seconds between shots.")
     bullet_speed: Positive = Field(70.0, description="Bullet speed relative to the ship.")
     bullet_damage: NonNegative = Field(6.0, description="Avatar health a hit takes.")
