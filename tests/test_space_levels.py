@@ -1,6 +1,7 @@
 """Space levels: chained, winnable by the recorded input, replayable, drawable."""
 
 import json
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -35,9 +36,10 @@ def test_levels_chain_from_level1_and_rise_in_difficulty():
     assert counts == sorted(counts) and hull == sorted(hull) and hull[0] < hull[-1]
 
 
-def simulate_cli(*args):
+def simulate_cli(*args, hash_seed="0"):
+    env = {**os.environ, "PYTHONHASHSEED": hash_seed}  # set order must not matter
     proc = subprocess.run([sys.executable, "-m", "game", "simulate", *map(str, args)],
-                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+                          capture_output=True, text=True, cwd=ROOT, timeout=120, env=env)
     assert proc.returncode == 0, proc.stderr
     return json.loads(proc.stdout)
 
@@ -45,7 +47,7 @@ def simulate_cli(*args):
 def test_the_recorded_input_wins_level1_and_replays_to_the_same_hash():
     ticks = InputScript.load(WIN).last_tick + 120
     a = simulate_cli(LEVELS / "level1.toml", "--ticks", ticks, "--inputs", WIN)
-    b = simulate_cli(LEVELS / "level1.toml", "--ticks", ticks, "--inputs", WIN)
+    b = simulate_cli(LEVELS / "level1.toml", "--ticks", ticks, "--inputs", WIN, hash_seed="7")
     assert a["outcome"] == "won"
     assert a["events"]["killed"] == 3 and a["events"]["scored"] == 3
     assert a["state_hash"] == b["state_hash"]

@@ -11,14 +11,14 @@ limited to ``turn_rate`` per second, so the model never snaps. When the velocity
 points straight behind the nose (the antiparallel case, where the shortest arc is
 undefined) it turns about the ship's own up axis.
 
-AI, in ``control``: fly toward the avatar; break off and fly past when closer than
-``breakoff`` units, for ``BREAK_TIME`` seconds; steer away from planets whose
-repulsion zone lies ahead; rather than braking to reverse, turn in an arc when the
-target is behind; fire when the shot (the ship's velocity plus the bullet's along the
-nose) points within ``fire_angle`` of the avatar and the
-avatar is within ``fire_range``, at most once per ``fire_cooldown``. A ship that
-loses its hull points, touches a planet or rams the avatar explodes; the avatar
-scores the ship's ``score`` when its bullets did it.
+AI, in ``control``: fly toward the avatar, keeping ``SEPARATION`` from other
+ships; break off and fly past when closer than ``breakoff`` units, for
+``BREAK_TIME`` seconds; steer away from planets whose repulsion zone lies ahead;
+rather than braking to reverse, turn in an arc when the target is behind; fire when
+the shot (the ship's velocity plus the bullet's along the nose) points within
+``fire_angle`` of the avatar and the avatar is within ``fire_range``, at most once
+per ``fire_cooldown``. A ship that loses its hull points, touches a planet or rams
+the avatar explodes; the avatar scores the ship's ``score`` when its bullets did it.
 """
 
 from __future__ import annotations
@@ -41,6 +41,7 @@ RESPONSE = 0.5  # s; the seek steering closes a velocity error over about this l
 BREAK_TIME = 2.5  # s of flying past after coming too close
 LOOKAHEAD = 2.0  # s; planets whose zone the ship would reach this soon are avoided
 RAM_DAMAGE = 25.0  # avatar health points lost when a ship rams it
+SEPARATION = 10.0  # units; wingmen closer than this steer apart
 ENEMY_BULLET_COLOR = (1.0, 0.35, 0.2)
 
 
@@ -90,7 +91,7 @@ class Ship(GameObject):
     """An AI-flown enemy ship."""
 
     kind = "ship"
-    interacts_with = ("planet", "avatar")
+    interacts_with = ("planet", "avatar", "ship")
     Params = ShipParams
 
     def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, force=18.0,
@@ -185,6 +186,10 @@ class Ship(GameObject):
             self.force += other.repulsion(self.position) * self.mass
             if dist < self.radius + other.radius:
                 self.destroy(cause="planet")
+        elif other.kind == "ship":  # wingmen keep apart rather than fly through each other
+            if 1e-6 < dist < SEPARATION:
+                away = (self.position - other.position) / dist
+                self.force += away * (self.max_force * (1.0 - dist / SEPARATION))
         elif dist < self.radius + other.radius:
             other.take_damage(RAM_DAMAGE, self)
             self.destroy(cause="ram")
