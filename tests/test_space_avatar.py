@@ -81,3 +81,15 @@ def test_health_reaching_zero_kills_the_avatar_and_loses_the_level():
     world.step()
     assert world.outcome == "lost"
     assert avatar not in world.objects and world.objects_of("explosion")
+
+
+def test_the_camera_holds_still_once_the_avatar_is_dead():
+    from game.space.bullet import Bullet
+
+    world = World()
+    avatar = world.join(Avatar(speed=20.0, health=1.0))
+    world.join(Bullet(position=(10, 0, 0), velocity=(-100, 0, 0)))
+    for _ in range(10):
+        world.step()
+    assert not avatar.alive and avatar.prev_position != avatar.position  # died mid-flight
+    assert avatar.camera(0.0).eye == avatar.camera(0.9).eye

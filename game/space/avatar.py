@@ -191,6 +191,8 @@ class Avatar(GameObject):
     # -- view ----------------------------------------------------------------------------
     def camera(self, alpha: float) -> Camera:
         """Chase camera: behind and above, looking along the heading, ship's own up."""
+        if not self.alive:  # no more steps: hold still over the wreck instead of jittering
+            alpha = 1.0
         p = self.lerp_position(alpha)
         q = self.lerp_orientation(alpha)
         nose, up = q * X, q * Z
