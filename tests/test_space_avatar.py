@@ -93,3 +93,18 @@ def test_the_camera_holds_still_once_the_avatar_is_dead():
         world.step()
     assert not avatar.alive and avatar.prev_position != avatar.position  # died mid-flight
     assert avatar.camera(0.0).eye == avatar.camera(0.9).eye
+
+
+def test_the_gamepad_thrusts_and_fires():
+    world, avatar = fly({}, ["pad 0"], axes={"move_y": 1.0}, steps=30)
+    assert avatar.velocity.x > 5.0 and world.event_counts["fired"] >= 2
+
+
+@pytest.mark.parametrize("entry, where", [
+    ('kind = "ship"\nhull = -1', r"objects\[0\]\.hull"),
+    ('kind = "ship"\nfire_angle_deg = 270', r"objects\[0\]\.fire_angle_deg"),
+    ('kind = "avatar"\nshield = 5', r"objects\[0\]\.shield: unknown key"),
+])
+def test_bad_space_object_keys_name_the_field(entry, where):
+    with pytest.raises(UserError, match=where):
+        parse_level(f'[level]\ngame = "space"\n[[objects]]\n{entry}\n', "bad.toml")
