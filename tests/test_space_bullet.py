@@ -24,7 +24,8 @@ def test_fast_bullet_hits_a_small_ship_at_every_step_size(dt):
     world, ship, bullet = shoot_at_ship(dt)
     assert not ship.alive and not bullet.alive
     assert world.event_counts["hit"] == 1 and world.event_counts["killed"] == 1
-    assert world.objects_of("explosion"), "a destroyed ship leaves an explosion"
+    sizes = sorted(e.count for e in world.objects_of("explosion"))
+    assert len(sizes) == 2 and sizes[0] < sizes[1], "a spark, and the ship's explosion"
 
 
 @pytest.mark.parametrize("dt", [1 / 30, 1 / 120])

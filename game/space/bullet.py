@@ -7,7 +7,7 @@ below dt, so no speed tunnels through a ship. The nearest hit of the step wins.
 
 Teams: a bullet fired by the avatar hits ships and planets; one fired by a ship
 hits the avatar and planets (no friendly fire among enemies). A bullet with no
-owner hits all three. It never hits its owner.
+owner hits all three. It never hits its owner. A hit leaves a small spark burst.
 """
 
 from __future__ import annotations
@@ -20,10 +20,14 @@ from pyglm import glm
 from game.core.gameobject import GameObject
 from game.core.physics import euler_step, swept_sphere
 from game.core.schema import Color, NonNegative, ObjectParams, Positive, Vec3
+from game.space.explosion import Explosion
 
 LIFETIME = 2.0  # s, before a bullet fades out
 RADIUS = 0.25  # units, the collision sphere
 SIZE = 1.6  # units, the drawn billboard's width
+SPARK_COUNT = 24  # particles of the small burst a hit leaves, so a player sees it land
+SPARK_SPEED = 5.0  # speed scale of that burst (see explosion.py)
+SPARK_SIZE = 2.5  # size scale of that burst
 HITTABLE = ("ship", "avatar", "planet")
 TEAM_TARGETS = {
     "avatar": ("ship", "planet"),
@@ -109,6 +113,8 @@ class Bullet(GameObject):
         if target is not None and target.alive:
             where = self.position + self.velocity * self._hit_t
             self.position = glm.vec3(where)
+            self.world.join(Explosion(where, self.world.np_rng, target.velocity, SPARK_COUNT,
+                                      SPARK_SPEED, SPARK_SIZE))
             self.world.emit("hit", target=target.kind, id=target.id,
                             by=getattr(self.owner, "kind", None))
             take_damage = getattr(target, "take_damage", None)
