@@ -7,7 +7,8 @@ import importlib
 import sys
 
 # The explicit list of subcommand modules under game.commands, in help order.
-COMMANDS = ["simulate", "validate", "new_level", "docs", "edit"]
+COMMANDS = ["simulate", "play", "render", "bench", "assets"]
+COMMANDS += ["validate", "new_level", "docs", "edit"]  # level files and the editor
 
 
 def build_parser() -> argparse.ArgumentParser:

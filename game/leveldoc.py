@@ -124,13 +124,27 @@ def default_of(info):
     return info.default
 
 
+_BARE_KEY = re.compile(r"^[A-Za-z0-9_\-]+$")
+
+
 def toml_value(value) -> str:
-    """A Python value written as TOML."""
-    if isinstance(value, tuple):
-        value = list(value)
-    if hasattr(value, "model_dump"):
-        value = value.model_dump(exclude_none=True)
-    return tomlkit.item(_plain(value)).as_string()
+    """A Python value written as one line of TOML (tables inline)."""
+    value = _plain(value)
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int | float):
+        return repr(value)
+    if isinstance(value, str):
+        return tomlkit.item(value).as_string()
+    if isinstance(value, list):
+        return "[" + ", ".join(toml_value(v) for v in value) + "]"
+    if isinstance(value, dict):
+        items = [
+            f"{k if _BARE_KEY.match(k) else tomlkit.item(k).as_string()} = {toml_value(v)}"
+            for k, v in value.items()
+        ]
+        return "{" + ", ".join(items) + "}" if items else "{}"
+    raise TypeError(f"no TOML form for {value!r}")
 
 
 def _plain(value):
@@ -264,8 +278,9 @@ def generate_docs() -> str:
         "* Every key is checked: a misspelt key is an error (with a *did you mean*), values "
         'must have the right type (`"5"` is text, not a number; `5.5` is not an integer) '
         "and every number has a range, shown below.",
-        "* Errors read `FILE:LINE: FIELD: what was expected`, e.g. "
-        "`level.toml:12: objects[1].radius: expected a number > 0 and <= 1000000, got -3`.",
+        "* Errors read `FILE: FIELD: what was expected (line N)`, e.g. "
+        "`level.toml: objects[1].radius: expected a number > 0 and <= 1000000, got -3 "
+        "(line 12)`.",
         "* Asset references (textures, meshes, models, heightmaps, sounds) are a name "
         "(`sun` means `assets/textures/sun.png` for a texture) or a relative path of plain "
         "parts (`textures/sun.png`, `my_sky.png`), looked up in the level's own folder, "

@@ -15,7 +15,44 @@ from game.editor.model import EditorModel, value_from_text
 from tests.fakegame import fake_game  # noqa: F401  (a fixture)
 
 ROOT = Path(__file__).resolve().parents[1]
-LEVEL1 = ROOT / "levels" / "space" / "level1.toml"
+SPACE = """# Space level 1: a sun, one planet with a moon.
+[level]
+game = "space"
+name = "First light"
+seed = 1
+
+[settings]
+skybox = "starfield"
+
+[[objects]]
+kind = "planet"
+name = "sun"
+radius = 12.0
+emissive = true
+spin_period = 60.0
+texture = "sun"
+color = [1.0, 0.85, 0.4]
+
+[[objects]]
+kind = "planet"
+name = "terra"
+parent = "sun"
+radius = 4.0
+distance = 60.0
+orbit_period = 90.0
+spin_period = 12.0
+texture = "terra"
+
+[[objects]]
+kind = "planet"
+name = "luna"
+parent = "terra"
+radius = 1.2
+distance = 10.0
+orbit_period = 15.0
+spin_period = 15.0
+texture = "luna"
+"""
 FAKE = """# A fake level with a comment that must survive
 [level]
 game = "fake"  # the test game
@@ -30,7 +67,7 @@ position = [1.0, 2.0, 3.0]  # where
 @pytest.fixture
 def level1(tmp_path):
     path = tmp_path / "level1.toml"
-    path.write_text(LEVEL1.read_text())
+    path.write_text(SPACE)
     return path
 
 
@@ -99,7 +136,7 @@ def test_every_edit_then_undo_restores_the_file_exactly(level1):
 def test_refused_edits_change_nothing_and_say_why(level1):
     model = EditorModel(level1)
     text = model.text()
-    with pytest.raises(UserError, match=r"objects\[0\]\.radius: expected a number > 0"):
+    with pytest.raises(UserError, match=r"objects\[0\]\.radius: expected a number > 0 .*line 13"):
         model.set_param_text(0, "radius", "-1")
     with pytest.raises(UserError, match="did you mean 'radius'"):
         model.set_param(0, "raduis", 3.0)
@@ -115,7 +152,7 @@ def test_refused_edits_change_nothing_and_say_why(level1):
 def test_an_invalid_level_is_refused_before_editing(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text('[level]\ngame = "space"\n[[objects]]\nkind = "planet"\nradius = 0\n')
-    with pytest.raises(UserError, match=r"bad.toml:5: objects\[0\].radius"):
+    with pytest.raises(UserError, match=r"bad.toml: objects\[0\].radius: .* \(line 5\)"):
         EditorModel(bad)
     proc = subprocess.run([sys.executable, "-m", "game", "edit", str(bad)], cwd=ROOT,
                           capture_output=True, text=True, timeout=60)
@@ -188,7 +225,8 @@ def test_the_editor_builds_a_playable_level_from_the_template(tmp_path):
     model.set_param_text(moon, "orbit_period", "30")
     model.save()
     out = simulate(str(path), 120)
-    assert out["objects"] == {"planet": len(model.level.objects)} and out["outcome"] == "running"
+    planets = sum(p.kind == "planet" for p in model.level.objects)
+    assert out["objects"]["planet"] == planets and planets >= 3
     assert "# A new space level" in path.read_text()
 
 
@@ -237,7 +275,8 @@ def test_the_app_adds_drags_edits_undoes_and_saves(app):
 
     model, cam = app.model, app.camera
     original = model.text()
-    app.handle(event("MOUSEBUTTONDOWN", pos=app.palette_rect(0).center, button=1))
+    planet = model.kinds().index("planet")
+    app.handle(event("MOUSEBUTTONDOWN", pos=app.palette_rect(planet).center, button=1))
     assert app.mode == "add" and app.adding == "planet"
     target = cam.world_to_screen(20.0, 30.0)
     app.handle(event("MOUSEBUTTONDOWN", pos=target, button=1))

@@ -11,7 +11,7 @@ def add_parser(sub) -> None:
         "validate",
         help="check level files; print each problem with file, line and field",
         description="Check each level file against the schema (docs/levels.md) and print "
-        "every problem as FILE:LINE: FIELD: what was expected. Also builds each valid level "
+        "every problem as FILE: FIELD: what was expected (line N). Also builds each valid level "
         "once, to catch problems between objects. Exit 2 if any file is invalid, else 0.",
     )
     p.add_argument("paths", nargs="+", metavar="PATH", help="level files (TOML)")

@@ -18,7 +18,10 @@ every key)::
 
 Loading validates everything before building anything, so a bad file never gives a
 half-loaded level: it raises :class:`~game.core.errors.UserError` with one line
-naming the file, the line, the field and what was expected. :func:`check_file`
+naming the file, the field, its line and what was expected::
+
+    level.toml: objects[1].radius: expected a number > 0 and <= 1000000, got -3 (line 12)
+ :func:`check_file`
 returns every problem instead (``python -m game validate``).
 
 The checks are generic over the schema (``game.core.schema``): pydantic validates
@@ -75,8 +78,9 @@ class Issue:
     message: str
 
     def __str__(self) -> str:
-        where = f"{self.path}:{self.line}" if self.line else str(self.path)
-        return f"{where}: {self.loc}: {self.message}" if self.loc else f"{where}: {self.message}"
+        line = f" (line {self.line})" if self.line and "line" not in self.message else ""
+        where = f"{self.path}: {self.loc}" if self.loc else str(self.path)
+        return f"{where}: {self.message}{line}"
 
 
 class Level:
@@ -366,7 +370,7 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
         if key not in TOP_LEVEL:
             c.add((key,), f"unknown top-level table{suggest(key, TOP_LEVEL)}")
     if "level" not in data:
-        c.add((), "required table [level] is missing (it names the game)", 1)
+        c.add((), "required table [level] is missing (it names the game)")
         return None, c.issues
     header = c.validate(LevelHeader, data["level"], ("level",))
     if header is None:
@@ -386,6 +390,9 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
         c.add(("objects",), f"{len(entries)} objects, a level may have at most {MAX_OBJECTS}")
         return None, c.issues
     names: dict[str, int] = {}
+    for i, entry in enumerate(entries):  # names first: one bad object hides no other's
+        if isinstance(entry, dict) and isinstance(entry.get("name"), str):
+            names.setdefault(entry["name"], i)
     for i, entry in enumerate(entries):
         where = ("objects", i)
         if len(c.issues) >= MAX_ISSUES:
@@ -404,11 +411,9 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
         objects.append(params)
         if params is None:
             continue
-        if params.name:
-            if params.name in names:
-                first = f"objects[{names[params.name]}]"
-                c.add(where + ("name",), f"{params.name!r} is already the name of {first}")
-            names.setdefault(params.name, i)
+        if params.name and names[params.name] != i:
+            first = f"objects[{names[params.name]}]"
+            c.add(where + ("name",), f"{params.name!r} is already the name of {first}")
     for i, params in enumerate(objects):  # references to other objects by name
         if params is None:
             continue
