@@ -348,9 +348,37 @@ def generate_docs() -> str:
     return "\n".join(out)
 
 
+TEMPLATE_SPACING = 40.0  # units between the template's objects along +X
+
+
+def shipped_kinds(game: str) -> set[str]:
+    """Kinds placed by the game's own levels (levels/<game>/*.toml).
+
+    The template places these and leaves the others (bullets, explosions: things
+    made during play) commented out.
+    """
+    import tomllib
+    from pathlib import Path
+
+    kinds = set()
+    folder = Path(__file__).resolve().parents[1] / "levels" / game
+    for path in sorted(folder.glob("*.toml")):
+        try:
+            data = tomllib.loads(path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
+            continue
+        for entry in data.get("objects", []) if isinstance(data.get("objects"), list) else []:
+            if isinstance(entry, dict) and isinstance(entry.get("kind"), str):
+                kinds.add(entry["kind"])
+    return kinds
+
+
 def template(game: str) -> str:
-    """A commented level for ``game`` that validates: every settings key commented out
-    with its default, and one example object of each kind."""
+    """A commented level for ``game`` that validates.
+
+    Every settings key is commented out with its default; one example object of each
+    kind follows, spread along +X (kinds no shipped level places are commented out).
+    """
     from game.core.errors import UserError
     from game.core.level import suggest
     from game.registry import games
@@ -385,10 +413,17 @@ def template(game: str) -> str:
         lines.append(f"# [[settings.{name}]]  # {info.description or ''}".rstrip(" #"))
         for key, value in example_entry(model).items():
             lines.append(f"# {key} = {toml_value(value)}")
+    shipped = shipped_kinds(game)
+    spot = 0
     for kind, cls in sorted(spec.kinds.items()):
         entry = {"kind": kind, **example_entry(cls.Params)}
-        placed = getattr(cls, "in_template", True)
+        placed = getattr(cls, "in_template", True) and (not shipped or kind in shipped)
+        if placed and isinstance(entry.get("position"), list | tuple):
+            entry["position"] = [TEMPLATE_SPACING * spot, 0.0, entry["position"][2]]
+            spot += 1
         lines += ["", f"# {first_line(cls.__doc__)}"]
+        if not placed:
+            lines.append("# (made during play; no shipped level places one)")
         block = ["[[objects]]"]
         for key, value in entry.items():
             info = cls.Params.model_fields[key]
