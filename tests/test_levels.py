@@ -43,6 +43,9 @@ EXPECTED = {
     'number >= 0 and <= 1, got 2.0 (line 8)',
     "date_value.toml": 'date_value.toml: level.name: expected text in quotes, got the date '
     '2026-12-14 (line 3)',
+    "dates_in_vector.toml": 'dates_in_vector.toml: objects[0].position[0]: expected a number, '
+    'got the date 1979-05-27 (line 6)',
+    "deep_nesting.toml": 'deep_nesting.toml: arrays or tables nested deeper than 16 levels',
     "distance_huge.toml": 'distance_huge.toml: objects[0].distance: expected a number >= 0 and '
     '<= 1000000, got 1000000000000.0 (line 8)',
     "duplicate_name.toml": "duplicate_name.toml: objects[1].name: 'sun' is already the name of "

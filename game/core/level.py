@@ -52,6 +52,7 @@ from game.core.world import World
 MAX_FILE_BYTES = 4 * 1024 * 1024  # bytes; a level is text written by a person
 MAX_OBJECTS = 10_000  # objects a level may place
 MAX_ISSUES = 50  # problems reported per file; more are summarised
+MAX_DEPTH = 16  # arrays and tables inside each other; a level needs about 5
 MAX_ASSET_BYTES = 64 * 1024 * 1024  # bytes; one referenced asset file
 MAX_IMAGE_SIDE = 8192  # pixels; a referenced PNG's width or height
 MAX_IMAGE_PIXELS = 4096 * 4096  # pixels; a referenced PNG's width * height
@@ -345,6 +346,21 @@ class _Checker:
             return None
 
 
+def _depth(value, limit: int = 64) -> int:
+    """How deeply arrays and tables nest (counting stops past ``limit``)."""
+    stack, deepest = [(value, 0)], 0
+    while stack:
+        item, d = stack.pop()
+        deepest = max(deepest, d)
+        if d > limit:
+            break
+        if isinstance(item, dict):
+            stack.extend((v, d + 1) for v in item.values())
+        elif isinstance(item, list):
+            stack.extend((v, d + 1) for v in item)
+    return deepest
+
+
 def _syntax_line(exc: tomllib.TOMLDecodeError, text: str) -> tuple[int | None, str]:
     msg = str(exc)
     m = re.search(r"\(at line (\d+), column \d+\)", msg)
@@ -365,6 +381,12 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     except tomllib.TOMLDecodeError as exc:
         line, msg = _syntax_line(exc, text)
         c.add((), f"invalid TOML: {msg}", line)
+        return None, c.issues
+    except RecursionError:
+        c.add((), f"arrays or tables nested deeper than {MAX_DEPTH} levels")
+        return None, c.issues
+    if _depth(data) > MAX_DEPTH:
+        c.add((), f"arrays or tables nested deeper than {MAX_DEPTH} levels")
         return None, c.issues
     for key in data:
         if key not in TOP_LEVEL:
@@ -396,6 +418,7 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     for i, entry in enumerate(entries):
         where = ("objects", i)
         if len(c.issues) >= MAX_ISSUES:
+            c.add((), f"stopped after {MAX_ISSUES} problems; fix these first")
             break
         if not isinstance(entry, dict):
             c.add(where, f"expected a table, got {show(entry)}")
@@ -430,7 +453,7 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
 
 
 def _cap(issues: list[Issue]) -> list[Issue]:
-    issues = sorted(issues, key=lambda i: i.line or 0)
+    issues = sorted(issues, key=lambda i: (i.message.startswith("stopped after"), i.line or 0))
     if len(issues) > MAX_ISSUES:
         rest = len(issues) - MAX_ISSUES
         issues = issues[:MAX_ISSUES] + [Issue(issues[0].path, None, "", f"... {rest} more")]
