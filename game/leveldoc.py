@@ -419,7 +419,7 @@ def template(game: str) -> str:
         entry = {"kind": kind, **example_entry(cls.Params)}
         placed = getattr(cls, "in_template", True) and (not shipped or kind in shipped)
         if placed and isinstance(entry.get("position"), list | tuple):
-            entry["position"] = [TEMPLATE_SPACING * spot, 0.0, entry["position"][2]]
+            entry["position"] = [TEMPLATE_SPACING * spot, 0.0, *entry["position"][2:]]
             spot += 1
         lines += ["", f"# {first_line(cls.__doc__)}"]
         if not placed:

@@ -6,7 +6,16 @@ import pytest
 from pydantic import Field
 
 from game.core.gameobject import GameObject
-from game.core.schema import AssetRef, Count, GridSize, Model, ObjectParams, Positive, Vec3
+from game.core.schema import (
+    AssetRef,
+    Count,
+    Finite,
+    GridSize,
+    Model,
+    ObjectParams,
+    Positive,
+    Vec3,
+)
 from game.core.spline import PathFollower, PathParams
 from game.registry import GameSpec
 
@@ -42,8 +51,30 @@ class Marker(GameObject):
         return obj
 
 
+class PostParams(ObjectParams):
+    """Keys of a post: placed on the ground by (x, y) only, as the troll game's kinds are."""
+
+    kind: str = "post"
+    position: tuple[Finite, Finite] = Field((0.0, 0.0), description="(x, y), units.")
+    path: PathParams | None = Field(None, description="A path it follows.")
+
+
+class Post(GameObject):
+    """A post on the ground."""
+
+    kind = "post"
+    Params = PostParams
+
+    @classmethod
+    def from_params(cls, p, world):
+        return cls(position=(*p.position, 0.0), name=p.name)
+
+
 SPEC = GameSpec(
-    name="fake", kinds={"marker": Marker}, settings=FakeSettings, setup=lambda w, s, b: None
+    name="fake",
+    kinds={"marker": Marker, "post": Post},
+    settings=FakeSettings,
+    setup=lambda w, s, b: None,
 )
 
 

@@ -211,6 +211,21 @@ def test_paths_are_drawn_and_edited_live_and_undo_cleanly(tmp_path):
     assert model.text() == FAKE
 
 
+@pytest.mark.usefixtures("fake_game")
+def test_objects_placed_by_x_y_only_are_added_moved_and_given_3d_paths(tmp_path):
+    path = tmp_path / "fake.toml"
+    path.write_text(FAKE)
+    model = EditorModel(path)
+    i = model.add("post", 5.0, 6.0)
+    assert model.params(i).position == (5.0, 6.0)
+    model.move_to(i, -1.5, 2.25)
+    assert model.params(i).position == (-1.5, 2.25) and model.footprint(i)[:2] == (-1.5, 2.25)
+    model.add_path_key(i, "path", 10.0, 0.0)
+    assert [k.position for k in model.path_of(i, "path").keys] == [
+        (-1.5, 2.25, 0.0), (10.0, 0.0, 0.0)]
+    assert load_level(model.save()) == model.level
+
+
 def test_the_editor_builds_a_playable_level_from_the_template(tmp_path):
     from game.leveldoc import template
     from game.sim import simulate

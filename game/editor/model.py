@@ -238,7 +238,9 @@ class EditorModel:
             if "name" in model.model_fields:
                 table["name"] = f"{kind}{n}"
             if "position" in model.model_fields:
-                table["position"] = [_round(x), _round(y), 0.0]
+                default = model.model_fields["position"].default
+                extra = list(default[2:]) if isinstance(default, tuple) else [0.0]
+                table["position"] = [_round(x), _round(y), *extra]
             if "objects" not in doc:
                 doc["objects"] = tomlkit.aot()
             elif len(doc["objects"]):
@@ -263,7 +265,7 @@ class EditorModel:
         if not self.movable(index):
             raise UserError(f"objects[{index}]: a {self.params(index).kind} has no position")
         before = self.footprint(index)[:2]
-        z = float(self.params(index).position[2])
+        rest = [float(c) for c in self.params(index).position[2:]]  # height, if it has one
 
         def change(doc):
             table = doc["objects"][index]
@@ -271,7 +273,7 @@ class EditorModel:
                 pos = table["position"]
                 pos[0], pos[1] = _round(x), _round(y)
             else:
-                table["position"] = [_round(x), _round(y), z]
+                table["position"] = [_round(x), _round(y), *rest]
 
         def check(built):
             pos = built[index].position
@@ -320,8 +322,9 @@ class EditorModel:
         p = self.params(index)
         path = getattr(p, field)
         if path is None:
-            start = p.position if "position" in type(p).model_fields else (0.0, 0.0, 0.0)
-            keys = [(tuple(start), 0.0), ((x, y, start[2]), 1.0)]
+            start = tuple(p.position) if "position" in type(p).model_fields else (0.0, 0.0)
+            start = (*start[:3], *(0.0,) * (3 - len(start[:3])))  # keys are 3D
+            keys = [(start, 0.0), ((x, y, start[2]), 1.0)]
         else:
             last = path.keys[-1]
             keys = [((x, y, last.position[2]), last.time + 1.0)]
