@@ -133,6 +133,18 @@ def test_every_edit_then_undo_restores_the_file_exactly(level1):
     assert model.text() == states[-1]
 
 
+def test_the_inspector_rows_show_every_plain_key_as_toml(level1):
+    model = EditorModel(level1)
+    rows = dict(model.param_rows(0))
+    assert rows["radius"] == "12.0" and rows["emissive"] == "true"
+    assert rows["texture"] == '"sun"' and rows["color"] == "[1.0, 0.85, 0.4]"
+    assert rows["parent"] == "none" and "kind" not in rows
+    model.set_param_text(0, "color", "[0.5, 0.5, 0.5]")
+    assert model.params(0).color == (0.5, 0.5, 0.5)
+    model.set_param_text(0, "spin_period", "")  # empty: back to the default
+    assert "spin_period" not in model.entries()[0] and model.params(0).spin_period == 0.0
+
+
 def test_refused_edits_change_nothing_and_say_why(level1):
     model = EditorModel(level1)
     text = model.text()
@@ -312,6 +324,11 @@ def test_the_app_adds_drags_edits_undoes_and_saves(app):
     app.handle(event("TEXTINPUT", text="3.5"))
     app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
     assert model.params(3).radius == 3.5
+    app.draw()
+    flag = dict((key, r) for r, key in app._param_rows)["emissive"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=flag.center, button=1))  # one click toggles
+    assert model.params(3).emissive is True
+    app.handle(event("KEYDOWN", key=pygame.K_z, mod=pygame.KMOD_CTRL))
     app.handle(event("MOUSEWHEEL", x=0, y=2))
     app.draw()
     for _ in range(3):

@@ -145,6 +145,15 @@ class EditorApp:
             self.editing = (self.editing[0], self.editing[1] + event.text)
         elif event.type == pygame.KEYDOWN:
             self.key_down(event.key, event.mod)
+        elif event.type == pygame.VIDEORESIZE:
+            self.resize(pygame.display.get_surface())
+
+    def resize(self, surface: pygame.Surface) -> None:
+        """Follow a new window size: the view takes what the two columns leave."""
+        self.surface = surface
+        w, h = surface.get_size()
+        self.camera.viewport = (PALETTE_W, 0, max(w - PALETTE_W - INSPECTOR_W, 50),
+                                max(h - STATUS_H, 50))
 
     def request_quit(self) -> None:
         if self.model.dirty and not self.quit_requested:
@@ -219,8 +228,12 @@ class EditorApp:
     def click_inspector(self, pos) -> None:
         for rect, key in self._param_rows:
             if rect.collidepoint(pos) and self.model.selection is not None:
-                value = dict(self.model.number_params(self.model.selection))[key]
-                self.editing = (key, str(value))
+                value = dict(self.model.param_rows(self.model.selection))[key]
+                if value in ("true", "false"):  # a flag toggles with one click
+                    toggled = "false" if value == "true" else "true"
+                    self.attempt(self.model.set_param_text, self.model.selection, key, toggled)
+                    return
+                self.editing = (key, "" if value == "none" else value)
                 try:
                     pygame.key.start_text_input()
                 except pygame.error:  # no video system (tests draw offscreen)
@@ -361,18 +374,15 @@ class EditorApp:
             p = self.model.params(i)
             self.text(f"objects[{i}]  {p.kind}  {p.name or ''}", (x0 + 10, y), SELECT)
             y += ROW_H + 6
-            if "position" in type(p).model_fields:
-                pos = ", ".join(f"{c:g}" for c in p.position)
-                self.text(f"position  [{pos}]", (x0 + 10, y))
-                y += ROW_H
-            for key, value in self.model.number_params(i):
+            for key, value in self.model.param_rows(i):
                 rect = pygame.Rect(x0 + 6, y - 2, INSPECTOR_W - 12, ROW_H)
                 self._param_rows.append((rect, key))
                 if self.editing and self.editing[0] == key:
                     pygame.draw.rect(self.surface, SELECT, rect, 1)
                     self.text(f"{key}  {self.editing[1]}_", (x0 + 10, y), SELECT)
                 else:
-                    self.text(f"{key}  {value:g}", (x0 + 10, y))
+                    shown = value if len(value) < 28 else value[:25] + "..."
+                    self.text(f"{key}  {shown}", (x0 + 10, y), DIM if value == "none" else TEXT)
                 y += ROW_H
             for field in self.model.path_fields(i):
                 path = self.model.path_of(i, field)
@@ -381,6 +391,7 @@ class EditorApp:
                 y += ROW_H
         help_lines = [
             "click: select / drag: move",
+            "click a key above to edit it",
             "palette, then click: add",
             "P: path mode, right-click key: delete",
             "wheel: zoom  right-drag: pan  F: fit",

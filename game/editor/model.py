@@ -181,15 +181,37 @@ class EditorModel:
     def movable(self, index: int) -> bool:
         return "position" in type(self.params(index)).model_fields
 
-    def number_params(self, index: int) -> list[tuple[str, float | int]]:
-        """(key, value) of the object's numeric keys, for the inspector."""
+    def param_rows(self, index: int) -> list[tuple[str, str]]:
+        """(key, value as TOML) of every key the inspector edits as one line of text.
+
+        Numbers, flags, names, asset references, vectors and colours; paths are edited
+        on the map and tables inside tables in the file.
+        """
+        from game.leveldoc import toml_value
+
         p = self.params(index)
         out = []
         for name, info in type(p).model_fields.items():
+            if name == "kind":
+                continue
             tp = schema.unwrap(info.annotation, info.metadata)[0]
-            if tp in (int, float) and not isinstance(getattr(p, name), bool):
-                out.append((name, getattr(p, name)))
+            args = [schema.unwrap(a)[0] for a in getattr(tp, "__args__", ())]
+            plain = tp in (int, float, bool, str) or (
+                getattr(tp, "__origin__", None) is tuple and args
+                and all(a in (int, float) for a in args)
+            )
+            if plain:
+                value = getattr(p, name)
+                out.append((name, "none" if value is None else toml_value(value)))
         return out
+
+    def set_param_text(self, index: int, key: str, text: str) -> None:
+        """Set a key from typed TOML (``3.5``, ``[1, 0, 0]``, ``"sun"``); empty or
+        ``none`` removes it, so it takes its default."""
+        if text.strip() in ("", "none"):
+            self.remove_param(index, key)
+        else:
+            self.set_param(index, key, value_from_text(text))
 
     def path_fields(self, index: int) -> list[str]:
         return self.fields_of_type(index, PathParams)
@@ -302,9 +324,6 @@ class EditorModel:
                 table[key] = value
 
         self._apply(change)
-
-    def set_param_text(self, index: int, key: str, text: str) -> None:
-        self.set_param(index, key, value_from_text(text))
 
     def remove_param(self, index: int, key: str) -> None:
         """Remove a key: it goes back to its default."""
