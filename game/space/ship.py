@@ -12,9 +12,10 @@ points straight behind the nose (the antiparallel case, where the shortest arc i
 undefined) it turns about the ship's own up axis.
 
 AI, in ``control``: fly toward the avatar, keeping ``SEPARATION`` from other
-ships; break off and fly past when closer than ``breakoff`` units, for
-``BREAK_TIME`` seconds; steer away from planets whose repulsion zone lies ahead;
-rather than braking to reverse, turn in an arc when the target is behind; fire when
+ships; break off and fly past when closer than ``breakoff`` units, until
+``BREAK_OUT`` times that far out (``BREAK_TIME`` seconds at most); steer away from
+planets whose repulsion zone lies ahead; rather than braking to reverse, turn in an
+arc when the target is behind; fire when
 the shot (the ship's velocity plus the bullet's along the nose) points within
 ``fire_angle`` of the avatar and the avatar is within ``fire_range``, at most once
 per ``fire_cooldown``. A ship that loses its hull points, touches a planet or rams
@@ -38,7 +39,8 @@ X = glm.vec3(1.0, 0.0, 0.0)
 Z = glm.vec3(0.0, 0.0, 1.0)
 MIN_SPEED = 0.05  # units/s; below this the nose keeps its direction
 RESPONSE = 0.5  # s; the seek steering closes a velocity error over about this long
-BREAK_TIME = 2.5  # s of flying past after coming too close
+BREAK_TIME = 6.0  # s at most of flying past after coming too close
+BREAK_OUT = 2.5  # breakoff distances; a pass ends this far out, to line up a new run
 LOOKAHEAD = 2.0  # s; planets whose zone the ship would reach this soon are avoided
 RAM_DAMAGE = 25.0  # avatar health points lost when a ship rams it
 SEPARATION = 10.0  # units; wingmen closer than this steer apart
@@ -157,7 +159,7 @@ class Ship(GameObject):
             self.mode, self.mode_timer = "break", BREAK_TIME
         elif self.mode == "break":
             self.mode_timer -= dt
-            if self.mode_timer <= 0.0:
+            if self.mode_timer <= 0.0 or dist > self.breakoff * BREAK_OUT:
                 self.mode = "attack"
         if self.mode == "attack" or dist < 1e-6:
             self.desired = to / dist if dist > 1e-6 else fwd
