@@ -41,3 +41,20 @@ def test_only_game_render_imports_opengl():
         if pattern.search(p.read_text()) and p.relative_to(root).parts[0] != "render"
     ]
     assert offenders == []
+
+
+def test_use_offscreen_refuses_when_opengl_was_imported_on_another_platform():
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import os; os.environ['PYOPENGL_PLATFORM'] = 'osmesa'\n"
+        "import OpenGL.platform\n"
+        "from game.render import use_offscreen\n"
+        "try:\n    use_offscreen()\nexcept RuntimeError as e:\n    print('refused', e)\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "PYOPENGL_PLATFORM"}
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env=env, timeout=60)
+    assert "refused" in proc.stdout and "EGLPlatform" not in proc.stdout, proc.stderr

@@ -172,3 +172,11 @@ def test_no_arguments_runs_play_on_the_first_space_level(monkeypatch):
     monkeypatch.setattr(play, "run", lambda args: seen.append(args) or 0)
     assert main([]) == 0
     assert Path(seen[0].level) == LEVEL and seen[0].record is None
+
+
+def test_a_window_resize_resets_the_viewport_and_keeps_the_picture_aspect(player):
+    player.handle(SimpleNamespace(type=pygame.VIDEORESIZE, size=(80, 40), w=80, h=40))
+    frames(player, 1)
+    proj = player.renderer.proj
+    assert player.renderer.size == (80, 40)
+    assert proj[1][1] / proj[0][0] == pytest.approx(80 / 40)

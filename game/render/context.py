@@ -37,6 +37,10 @@ class Context:
             pygame.display.init()
         except pygame.error as exc:
             raise UserError(f"cannot open a display ({exc}); `render` works headless") from None
+        if not self.offscreen and pygame.display.get_driver() in ("offscreen", "dummy"):
+            pygame.display.quit()  # SDL fell back to no screen: a window nobody sees
+            raise UserError("no display to open a window on (DISPLAY is not set); "
+                            "`render` works headless")
         pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
         pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
         self.flags = pygame.OPENGL | pygame.DOUBLEBUF
