@@ -274,3 +274,48 @@ def test_a_missing_or_broken_texture_names_the_file(r, tmp_path):
     with pytest.raises(UserError, match="broken.png: not a readable image"):
         frame(r, world)
     r.release_level()
+
+
+def test_a_huge_sky_is_still_drawn_inside_the_far_plane(r):
+    r.textures.add_array("blue", np.tile(np.array([0, 0, 200], np.uint8), (4, 4, 1)))
+    for sky in ({"skybox": "blue", "skybox_size": 5000.0},
+                {"sky_sphere": {"texture": "blue", "radius": 5000.0}}):
+        px = frame(r, scene(**sky)).astype(int)  # the camera's far plane is 100
+        assert np.abs(px[H // 2, W // 2] - (0, 0, 200)).max() <= 4
+        assert np.abs(px[5, 5] - (0, 0, 200)).max() <= 4
+
+
+def test_linear_fog_fades_far_things_to_the_fog_colour(r):
+    def spheres(g):
+        g.sphere(0.5, color=(0, 0, 0, 1), emission=(1, 1, 1))  # 6 units away
+        g.translate((8, 33, 0))
+        g.sphere(3.0, color=(0, 0, 0, 1), emission=(1, 1, 1))  # about 40 units away
+
+    world = scene(spheres, clear_color=(0.2, 0.4, 0.2),
+                  fog={"color": (0.2, 0.4, 0.2), "start": 10.0, "end": 40.0})
+    px = frame(r, world).astype(int)
+    assert px[H // 2, W // 2].min() > 240  # near: untouched
+    far_x = W // 2 + int(8 / 39 * H / (2 * np.tan(np.radians(30))))
+    # far (its front at about 36 units): mostly the fog colour (51, 102, 51), not white
+    assert np.abs(px[H // 2, far_x] - (51, 102, 51)).max() <= 40
+
+
+def test_a_point_light_lights_the_side_that_faces_it(r):
+    from game.core.draw import Light
+
+    lamp = Light(glm.vec3(0, 0, 0), (1, 1, 1))  # between the two spheres
+
+    def two(g):
+        for x in (-2.5, 2.5):
+            g.push()
+            g.translate((x, 0, 0))
+            g.sphere(1.0)
+            g.pop()
+
+    row = lum(frame(r, scene(two, eye=(0, -9, 0), lights=[lamp])))[H // 2]
+    scale = H / (2 * 9 * np.tan(np.radians(30)))  # pixels per unit at the spheres
+    left_inner = row[int(W / 2 - 1.9 * scale)]  # left sphere, the side facing the lamp
+    left_outer = row[int(W / 2 - 3.1 * scale)]
+    right_inner = row[int(W / 2 + 1.9 * scale)]
+    right_outer = row[int(W / 2 + 3.1 * scale)]
+    assert left_inner > 2 * left_outer + 20 and right_inner > 2 * right_outer + 20

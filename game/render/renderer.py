@@ -76,6 +76,7 @@ class GLRenderer:
         GLU.gluQuadricNormals(self.quadric, GLU.GLU_SMOOTH)
         self.view = glm.mat4(1.0)
         self.proj = glm.mat4(1.0)
+        self.far = 2000.0  # units, the far plane of this frame's camera
         self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
         self._stack: list[glm.mat4] = []
         self._calls: list[str] = []
@@ -128,6 +129,7 @@ class GLRenderer:
         self.proj = glm.perspective(math.radians(cam.fov_deg), w / h, cam.near, cam.far)
         self.view = glm.lookAt(glm.vec3(cam.eye), glm.vec3(cam.target), glm.vec3(cam.up))
         self.eye = glm.vec3(cam.eye)
+        self.far = float(cam.far)
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glLoadMatrixf(np.asarray(self.proj, np.float32).T)
         GL.glMatrixMode(GL.GL_MODELVIEW)
@@ -269,7 +271,8 @@ class GLRenderer:
         GL.glColor4f(1, 1, 1, 1)
         GL.glPushMatrix()
         GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
-        s = float(size)
+        # centred on the eye with depth writes off, its size only has to beat the far plane
+        s = min(float(size), self.far / 1.8)
         # each face: outward axis, then its right and up directions seen from inside
         specs = [((1, 0, 0), (0, -1, 0), (0, 0, 1)), ((-1, 0, 0), (0, 1, 0), (0, 0, 1)),
                  ((0, 1, 0), (1, 0, 0), (0, 0, 1)), ((0, -1, 0), (-1, 0, 0), (0, 0, 1)),
@@ -516,7 +519,8 @@ class GLRenderer:
             GL.glDepthMask(GL.GL_FALSE)
             GL.glPushMatrix()
             GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
-            self.sphere(float(sky.get("radius", 500.0)), sky.get("texture"), inside=True)
+            radius = min(float(sky.get("radius", 500.0)), self.far * 0.9)  # inside the far plane
+            self.sphere(radius, sky.get("texture"), inside=True)
             GL.glPopMatrix()
             GL.glPopAttrib()
 
