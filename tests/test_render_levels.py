@@ -84,3 +84,16 @@ def test_render_bad_arguments_exit_2_with_one_line(args, fragment, tmp_path):
     assert proc.returncode == 2
     assert fragment in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_bench_prints_its_figures(capsys):
+    import argparse
+
+    from game.commands.bench import run
+
+    args = argparse.Namespace(level=str(LEVEL), steps=5, frames=2, particles=50, size="64x48")
+    assert run(args) == 0
+    out = capsys.readouterr().out
+    for label in ("simulation step", "drawn frame", "particle frame", "billboard frame"):
+        line = next(ln for ln in out.splitlines() if ln.startswith(label))
+        assert float(line.split()[2]) > 0 and line.split()[3] == "ms"
