@@ -204,7 +204,7 @@ def rock() -> np.ndarray:
 
 
 def sky() -> np.ndarray:
-    """A sky-sphere map: blue, paler toward the horizon, soft clouds; the bottom is haze."""
+    """A sky-sphere map: blue, paler toward the horizon, soft clouds; below it haze."""
     w, h = SKY_SIZE
     pts, lat = sphere_points(w, h)
     clouds = value_noise3(pts * 1.5, 41)
@@ -212,7 +212,7 @@ def sky() -> np.ndarray:
     base = np.stack([120 - 70 * up, 170 - 60 * up, 230 - 20 * up], axis=-1)
     cover = np.clip((clouds - 0.5) * 4, 0, 1) * (lat > 0.05)
     img = base * (1 - cover[..., None]) + 245 * cover[..., None]
-    img[lat < 0] = (150, 160, 170)
+    img[lat < 0] = (125, 168, 220)  # below the horizon: the horizon haze, no seam
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
