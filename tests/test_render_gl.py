@@ -319,3 +319,9 @@ def test_a_point_light_lights_the_side_that_faces_it(r):
     right_inner = row[int(W / 2 + 1.9 * scale)]
     right_outer = row[int(W / 2 + 3.1 * scale)]
     assert left_inner > 2 * left_outer + 20 and right_inner > 2 * right_outer + 20
+
+
+def test_a_missing_or_broken_mesh_names_the_file(r, tmp_path):
+    with pytest.raises(UserError, match="no_such_mesh.obj: mesh file not found"):
+        frame(r, scene(lambda g: g.mesh("no_such_mesh")))
+    r.release_level()
