@@ -118,7 +118,11 @@ class RecordingRenderer:
         self._rec("skybox", texture, size)
 
     def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
-        """A camera-facing quad, additively blended; batched into one draw per frame."""
+        """A camera-facing quad, additively blended; batched into one draw per frame.
+
+        ``size`` is the half-width, units: the seed scales r and u to it and draws the
+        quad at position +- r +- u. ``particles`` sizes mean the same.
+        """
         self._rec("billboard", glm.vec3(position), size, texture, tuple(color))
 
     def particles(self, positions, sizes, colors, texture: str = "glow") -> None:

@@ -24,7 +24,7 @@ from game.space.explosion import Explosion
 
 LIFETIME = 2.0  # s, before a bullet fades out
 RADIUS = 0.25  # units, the collision sphere
-SIZE = 1.6  # units, the drawn billboard's width
+SIZE = 1.6  # units, half the drawn billboard's width (the seed scales r and u to it)
 SPARK_COUNT = 24  # particles of the small burst a hit leaves, so a player sees it land
 SPARK_SPEED = 5.0  # speed scale of that burst (see explosion.py)
 SPARK_SIZE = 2.5  # size scale of that burst
