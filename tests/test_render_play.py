@@ -180,3 +180,20 @@ def test_a_window_resize_resets_the_viewport_and_keeps_the_picture_aspect(player
     proj = player.renderer.proj
     assert player.renderer.size == (80, 40)
     assert proj[1][1] / proj[0][0] == pytest.approx(80 / 40)
+
+
+def test_n_after_a_win_opens_the_next_level_and_a_missing_one_is_only_a_message(player):
+    frames(player, 1, [key(pygame.KEYDOWN, "n")])
+    assert player.level.path.name == "level.toml"  # running: N is just a key
+    player.world.outcome = "won"
+    frames(player, 1, [key(pygame.KEYDOWN, "n")])
+    assert player.level.path.name == "level.toml"  # level2.toml is not in tmp_path
+    assert "level2.toml" in player.message
+    shutil.copy(LEVEL.parent / "level2.toml", player.level.path.parent / "level2.toml")
+    player.world.outcome = "won"
+    rec = RecordingRenderer()
+    player.overlay(rec)
+    assert any("N for the next level" in c[1][2] for c in rec.calls if c[0] == "hud_text")
+    frames(player, 1, [key(pygame.KEYDOWN, "n")])
+    assert player.level.path.name == "level2.toml"
+    assert player.world.outcome == "running" and player.world.tick == 0

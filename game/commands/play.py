@@ -7,8 +7,9 @@ for this frame's events; one draw at the interpolation alpha; swap.
 Keys besides the game's: Esc quits, F3 toggles the FPS counter, F12 saves a
 screenshot into ``screenshots/``, F5 reloads the level from disk (a bad file shows
 its one-line error in the HUD and the running level stays), R restarts once the
-level is won or lost. A restart or reload starts a new recording: the file that
-``--record`` saves on exit holds the inputs of the last run, replayable from tick 0.
+level is won or lost, N after a win opens the level named by ``next``. A restart
+or reload starts a new recording: the file that ``--record`` saves on exit holds the
+inputs of the last run, replayable from tick 0.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ def add_parser(sub) -> None:
         help="play a level in a window (the default command)",
         description="Open a window and play LEVEL (default: levels/space/level1.toml). "
         "Esc quits, F3 shows FPS, F5 reloads the level, F12 saves a screenshot, "
-        "R restarts after the end.",
+        "R restarts after the end, N after a win opens the next level.",
     )
     p.add_argument("level", nargs="?", default=str(DEFAULT_LEVEL), help="level file (TOML)")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
@@ -131,6 +132,17 @@ class Player:
         except UserError as exc:
             self.say(str(exc))
 
+    def next_level(self) -> None:
+        """N after a win: the level named by ``next`` in [level], from the same folder."""
+        from game.core.errors import UserError
+        from game.core.level import load_level
+
+        try:
+            self.start(load_level(self.level.path.parent / f"{self.level.header.next}.toml"))
+            self.say(self.level.header.name or self.level.path.stem)
+        except UserError as exc:
+            self.say(str(exc))
+
     def say(self, text: str) -> None:
         self.message, self.message_until = text, time.monotonic() + MESSAGE_SECONDS
 
@@ -172,6 +184,8 @@ class Player:
                 self.reload()
             elif key == "r" and self.world.outcome != "running":
                 self.start(self.level)
+            elif key == "n" and self.world.outcome == "won" and self.level.header.next:
+                self.next_level()
             else:
                 self.live.key_down(key)
         elif event.type == pg.KEYUP:
@@ -201,8 +215,10 @@ class Player:
         if outcome in ("won", "lost"):
             title = "You won" if outcome == "won" else "Game over"
             renderer.hud_text(w // 2 - 80, h // 2 - 40, title, (1, 1, 1, 1), 56)
-            renderer.hud_text(w // 2 - 110, h // 2 + 20, "R to restart, Esc to quit",
-                              (0.9, 0.9, 0.9, 1), 24)
+            hint = "R to restart, Esc to quit"
+            if outcome == "won" and self.level.header.next:
+                hint = "N for the next level, " + hint
+            renderer.hud_text(w // 2 - 6 * len(hint), h // 2 + 20, hint, (0.9, 0.9, 0.9, 1), 24)
 
     # -- the loop ------------------------------------------------------------------
     def frame(self) -> None:
