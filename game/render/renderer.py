@@ -26,6 +26,7 @@ from pyglm import glm
 from game.core.draw import Camera
 from game.core.errors import UserError
 from game.render import ASSETS
+from game.render.billboards import BillboardBatch
 from game.render.hud import Hud
 from game.render.meshes import (
     ListCache,
@@ -36,8 +37,6 @@ from game.render.meshes import (
 )
 from game.render.textures import TextureCache
 
-UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
-ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down
 SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
 MAX_LIGHTS = 8  # fixed-function GL guarantees eight
 SPECULAR = (0.25, 0.25, 0.25, 1.0)  # material specular of lit surfaces
@@ -80,8 +79,7 @@ class GLRenderer:
         self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
         self._stack: list[glm.mat4] = []
         self._calls: list[str] = []
-        self._billboards: dict[str, list] = {}
-        self._particles: dict[str, list] = {}
+        self.batch = BillboardBatch()
         self._mesh_tex: dict[str, str | None] = {}
         self.show_fps = False
         self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
@@ -293,7 +291,7 @@ class GLRenderer:
         """A camera-facing quad, additively blended; batched into one draw per frame."""
         self._calls.append("billboard")
         p = self.model * glm.vec4(glm.vec3(position), 1.0)
-        self._billboards.setdefault(texture, []).append((p.x, p.y, p.z, float(size), *as4(color)))
+        self.batch.add(texture, (p.x, p.y, p.z), size, as4(color))
 
     def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
         """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
@@ -304,9 +302,7 @@ class GLRenderer:
         if self.model != glm.mat4(1.0):
             m = np.asarray(self.model, np.float32)  # column-major rows: m[col][row]
             pos = pos @ m[:3, :3] + m[3, :3]
-        sizes = np.broadcast_to(np.asarray(sizes, np.float32), (len(pos),))
-        colors = np.broadcast_to(np.asarray(colors, np.float32), (len(pos), 4))
-        self._particles.setdefault(texture, []).append((pos, sizes, colors))
+        self.batch.add_many(texture, pos, sizes, colors)
 
     def terrain(self, field) -> None:
         """A height field, compiled once into a display list (keyed by the object)."""
@@ -361,71 +357,9 @@ class GLRenderer:
     def end_transparent(self) -> None:
         """End the blended pass."""
         self._calls.append("end_transparent")
-        self.flush_billboards()
+        self.batch.flush(self)
         GL.glDisable(GL.GL_BLEND)
         GL.glDepthMask(GL.GL_TRUE)
-
-    def billboard_quads(self, pos, sizes, colors):
-        """Vertices, texcoords and colours (4 per billboard) of camera-facing quads.
-
-        As the seed: w = eye - p, r = w x up, u = r x w, both scaled to ``size``
-        (the half-width), corners p -r -u, p +r -u, p +r +u, p -r +u.
-        """
-        eye = np.array(self.eye, np.float32)
-        w = eye - pos
-        r = np.cross(w, UP)
-        rl = np.linalg.norm(r, axis=1, keepdims=True)
-        bad = rl[:, 0] < 1e-6 * (np.linalg.norm(w, axis=1) + 1e-12)
-        if bad.any():  # looking along the up axis: any perpendicular will do
-            r[bad] = np.cross(w[bad], ALT_UP)
-            rl[bad] = np.linalg.norm(r[bad], axis=1, keepdims=True)
-        r = r / np.maximum(rl, 1e-12) * sizes[:, None]
-        u = np.cross(r, w)
-        u = u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12) * sizes[:, None]
-        verts = np.stack([pos - r - u, pos + r - u, pos + r + u, pos - r + u], axis=1)
-        n = len(pos)
-        tex = np.tile(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], np.float32), (n, 1))
-        cols = np.repeat(colors, 4, axis=0)
-        return verts.reshape(-1, 3).astype(np.float32), tex, cols.astype(np.float32)
-
-    def flush_billboards(self) -> None:
-        """Draw the queued billboards and particles: one array draw per texture."""
-        groups: dict[str, list] = {}
-        for tex, items in self._billboards.items():
-            a = np.array(items, np.float32)
-            groups.setdefault(tex, []).append((a[:, :3], a[:, 3], a[:, 4:8]))
-        for tex, items in self._particles.items():
-            groups.setdefault(tex, []).extend(items)
-        self._billboards, self._particles = {}, {}
-        if not groups:
-            return
-        GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
-        GL.glDisable(GL.GL_LIGHTING)
-        GL.glDisable(GL.GL_CULL_FACE)
-        GL.glDepthMask(GL.GL_FALSE)
-        GL.glEnable(GL.GL_BLEND)
-        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
-        GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glPushMatrix()
-        GL.glLoadMatrixf(np.asarray(self.view, np.float32).T)
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
-        for tex, parts in groups.items():
-            pos = np.concatenate([p[0] for p in parts])
-            sizes = np.concatenate([p[1] for p in parts]).astype(np.float32)
-            colors = np.concatenate([p[2] for p in parts]).astype(np.float32)
-            verts, tc, cols = self.billboard_quads(pos, sizes, colors)
-            self.bind(tex, "clamp")
-            GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
-            GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tc)
-            GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
-            GL.glDrawArrays(GL.GL_QUADS, 0, len(verts))
-        GL.glDisableClientState(GL.GL_COLOR_ARRAY)
-        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glPopMatrix()
-        GL.glPopAttrib()
 
     # -- the HUD (screen space: pixels from the top-left corner) -------------------
     def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
@@ -486,7 +420,7 @@ class GLRenderer:
         self.set_lights(world.lights(), settings.get("ambient", (0.2, 0.2, 0.2)))
         self.set_fog(settings.get("fog"))
         world.draw(self)
-        self.flush_billboards()
+        self.batch.flush(self)
         GL.glDisable(GL.GL_FOG)
         if hud:
             from game.registry import games
