@@ -294,6 +294,16 @@ def generate_docs() -> str:
         "* A level is data only: nothing in it is ever executed.",
         "* Object names (`name`) are unique; keys such as `parent` refer to them.",
         "",
+        "## Editing",
+        "",
+        "`python -m game edit LEVEL` opens a top-down editor: drag objects, add them from "
+        "the palette, click a key in the inspector to type a new value (TOML, as in the "
+        "file), draw spline paths for kinds that have one (P), undo and redo, and save "
+        "(Ctrl+S; comments are kept, the file is replaced atomically). Every edit is "
+        "validated as the file is, so the editor never saves a level that would not load. "
+        "While playing, F5 reloads the level from disk; a file with a mistake shows its "
+        "message and the running level goes on.",
+        "",
         "## `[level]`",
         "",
         *key_table(LevelHeader),
