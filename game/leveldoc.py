@@ -75,6 +75,9 @@ def _type_text(tp, meta) -> str:
         if schema.is_model(inner_tp):
             return f"array of `{inner_tp.__name__}` tables"
         return f"array of {_type_text(inner_tp, inner_meta)}s"
+    if origin is dict and len(args) == 2:
+        key = _type_text(*schema.unwrap(args[0])[:2])
+        return f"table of {key} = {_type_text(*schema.unwrap(args[1])[:2])}"
     if schema.is_model(tp):
         return f"`{tp.__name__}` table"
     return getattr(tp, "__name__", str(tp))
@@ -228,15 +231,10 @@ def key_table(model: type, skip=()) -> list[str]:
     return rows
 
 
-def toml_block(table: str, entry: dict, array: bool = True) -> list[str]:
-    doc = tomlkit.document()
-    aot = tomlkit.aot()
-    aot.append(tomlkit.item(entry))
-    if array:
-        doc[table] = aot
-    else:
-        doc[table] = tomlkit.item(entry)
-    return ["```toml", tomlkit.dumps(doc).strip(), "```"]
+def toml_block(table: str, entry: dict) -> list[str]:
+    """An ``[[table]]`` entry as a fenced TOML block, nested tables written inline."""
+    body = [f"{key} = {toml_value(value)}" for key, value in entry.items()]
+    return ["```toml", f"[[{table}]]", *body, "```"]
 
 
 def generate_docs() -> str:
