@@ -159,6 +159,17 @@ def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
     assert str(issues[0]) == f"{huge}: {huge.stat().st_size} bytes, a level file may have 4194304"
 
 
+def test_devices_folders_and_missing_files_are_one_line_errors(tmp_path):
+    for path, message in (
+        ("/dev/zero", "/dev/zero: not a regular file (a device or a pipe?)"),
+        (str(tmp_path), f"{tmp_path}: is a folder, not a level file"),
+        (str(tmp_path / "nope.toml"), f"{tmp_path}/nope.toml: level file not found"),
+    ):
+        with pytest.raises(UserError) as info:
+            load_level(path)
+        assert str(info.value) == message
+
+
 @pytest.mark.usefixtures("fake_game")
 def test_counts_grids_and_paths_are_bounded_for_any_kind():
     head = '[level]\ngame = "fake"\n\n[[objects]]\nkind = "marker"\n'
@@ -305,5 +316,7 @@ def test_committed_docs_are_the_generated_ones():
 
     committed = (ROOT / "docs" / "levels.md").read_text(encoding="utf-8")
     assert committed == generate_docs(), "docs/levels.md is stale: run python -m game docs"
+    check = cli("docs", "--check")
+    assert check.returncode == 0 and check.stdout.strip().endswith("levels.md: current")
     for name in ("planet", "skybox", "radius", "PathKey", "tension"):
         assert name in committed

@@ -557,10 +557,15 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
     try:
         if path.is_dir():
             return None, Issue(p, None, "", "is a folder, not a level file")
+        if path.exists() and not path.is_file():
+            return None, Issue(p, None, "", "not a regular file (a device or a pipe?)")
         size = path.stat().st_size
         if size > MAX_FILE_BYTES:
             return None, Issue(p, None, "", f"{size} bytes, a level file may have {MAX_FILE_BYTES}")
-        raw = path.read_bytes()
+        with open(path, "rb") as f:
+            raw = f.read(MAX_FILE_BYTES + 1)  # the file may grow while we read it
+        if len(raw) > MAX_FILE_BYTES:
+            return None, Issue(p, None, "", f"over {MAX_FILE_BYTES} bytes, too large for a level")
     except FileNotFoundError:
         return None, Issue(p, None, "", "level file not found")
     except OSError as exc:
