@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # The explicit list of subcommand modules under game.commands, in help order.
-COMMANDS = ["simulate"]
+COMMANDS = ["simulate", "inspect"]
 
 
 def build_parser() -> argparse.ArgumentParser:
