@@ -27,6 +27,6 @@ class GameSpec:
 
 def games() -> dict[str, GameSpec]:
     """All games, by the name level files use in ``level.game``."""
-    from game import space
+    from game import space, troll
 
-    return {"space": space.SPEC}
+    return {"space": space.SPEC, "troll": troll.SPEC}

@@ -1,0 +1,111 @@
+"""The troll hunt: a terrain under a sky sphere, trolls with an AI, an avatar on foot.
+
+Rules: the level is won when every troll has died and left the world, lost when the
+avatar's health reaches zero. A level needs exactly one avatar and at least one
+troll; a terrain is optional (without one the ground is the plane z = 0).
+"""
+
+from __future__ import annotations
+
+from pydantic import Field
+from pyglm import glm
+
+from game.core.draw import Light
+from game.core.errors import UserError
+from game.core.schema import AssetRef, Color, Model, Vec3
+from game.registry import GameSpec
+from game.troll.avatar import Avatar
+from game.troll.bullet import Bullet
+from game.troll.terrain import Terrain, ground_height
+from game.troll.troll import Troll
+
+
+class FogParams(Model):
+    """Linear fog from ``start`` to ``end`` metres from the eye."""
+
+    color: Color = (0.62, 0.7, 0.78)
+    start: float = Field(30.0, ge=0, le=1e5)
+    end: float = Field(160.0, gt=0, le=1e5)
+
+
+class SunParams(Model):
+    """A directional light: ``direction`` points from the scene toward the light."""
+
+    direction: Vec3 = (0.4, 0.3, 0.85)
+    color: Color = (1.0, 0.95, 0.85)
+
+
+class TrollSettings(Model):
+    """The ``[settings]`` table of a troll level."""
+
+    sky: AssetRef = Field("sky", description="Sky sphere texture name.")
+    sky_radius: float = Field(600.0, gt=1, le=1e5, description="Sky sphere radius, m.")
+    clear_color: Color = Field((0.62, 0.7, 0.78), description="Background colour.")
+    ambient: Color = Field((0.35, 0.35, 0.4), description="Ambient light colour.")
+    fog: FogParams | None = Field(default_factory=FogParams, description="None: no fog.")
+    sun: SunParams = Field(default_factory=SunParams)
+
+
+KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet)}
+
+
+def rules(world) -> str:
+    """Lost when the avatar is dead; won when no troll is left."""
+    avatars = world.objects_of("avatar")
+    if not avatars or avatars[0].dead:
+        return "lost"
+    if not world.objects_of("troll"):
+        return "won"
+    return "running"
+
+
+def setup(world, settings: TrollSettings, by_name: dict) -> None:
+    """Check the cast, aim every troll at the avatar, copy the settings into the world."""
+    where = getattr(world, "level_path", "<level>")
+    avatars = world.objects_of("avatar")
+    if len(avatars) != 1:
+        raise UserError(f"{where}: objects: a troll level needs one avatar, has {len(avatars)}")
+    if not world.objects_of("troll"):
+        raise UserError(f"{where}: objects: a troll level needs at least one troll")
+    if len(world.objects_of("terrain")) > 1:
+        raise UserError(f"{where}: objects: at most one terrain")
+    avatar = avatars[0]
+    for obj in world.objects:  # terrain may come after the walkers in the file
+        if isinstance(obj, Troll):
+            obj.target = avatar
+            obj.settle(world)
+        elif isinstance(obj, Avatar):
+            obj.position.z = ground_height(world, obj.position.x, obj.position.y) + obj.p.leg_length
+    world.camera = avatar
+    world.rules = rules
+    world.settings.update(
+        clear_color=settings.clear_color,
+        ambient=settings.ambient,
+        sky_sphere={"texture": settings.sky, "radius": settings.sky_radius},
+        lights=[Light(glm.vec3(settings.sun.direction), settings.sun.color, directional=True)],
+    )
+    if settings.fog is not None:
+        world.settings["fog"] = {"color": settings.fog.color, "start": settings.fog.start,
+                                 "end": settings.fog.end}
+
+
+def hud(world, renderer) -> None:
+    """Health, stones and trolls left; the outcome in large letters."""
+    avatars = world.objects_of("avatar")
+    trolls = [t for t in world.objects_of("troll") if t.state_name != "dying"]
+    if avatars:
+        a = avatars[0]
+        colour = (1.0, 0.3, 0.25, 1.0) if a.health < 30 else (1.0, 1.0, 1.0, 1.0)
+        renderer.hud_text(16, 14, f"Health {a.health:.0f}", colour)
+        renderer.hud_text(16, 38, f"Stones {a.ammo}" + ("" if a.reload <= 0 else " ..."))
+    renderer.hud_text(16, 62, f"Trolls {len(trolls)}")
+    for t in trolls:
+        if t.state_name in ("chase", "attack"):
+            renderer.hud_marker(t.hit_center(), (1.0, 0.3, 0.2, 1.0))
+    if world.outcome == "won":
+        renderer.hud_text(16, 100, "All trolls are dead: you win!", (0.4, 1.0, 0.4, 1.0), 36)
+    elif world.outcome == "lost":
+        renderer.hud_text(16, 100, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0), 36)
+
+
+SPEC = GameSpec(name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud)

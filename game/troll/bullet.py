@@ -1,0 +1,97 @@
+"""``bullet``: a stone thrown under gravity; it hits trolls or the ground.
+
+Motion is the seed's: acceleration = (0, 0, -g); velocity += acceleration*dt;
+position += velocity*dt (``game.core.physics.euler_step``). Against trolls it uses
+the swept-sphere test with the velocity it is about to move with, so a fast throw
+never passes through a troll between two steps. Below the terrain it has hit the
+ground.
+"""
+
+from __future__ import annotations
+
+from pydantic import Field
+from pyglm import glm
+
+from game.core.gameobject import GameObject
+from game.core.physics import euler_step, swept_sphere
+from game.core.schema import Finite, NonNegative, ObjectParams, Positive, Vec3
+from game.troll.terrain import ground_height, ground_of
+
+GRAVITY = 9.81  # m/s^2
+RADIUS = 0.12  # m, the stone's bounding sphere
+LIFETIME = 12.0  # s; a stone thrown off the map is removed after this
+
+
+class BulletParams(ObjectParams):
+    """Level keys of a bullet (mostly for tests: the avatar throws them in play)."""
+
+    kind: str = "bullet"
+    position: Vec3 = (0.0, 0.0, 2.0)
+    velocity: Vec3 = (10.0, 0.0, 5.0)
+    gravity: NonNegative = Field(GRAVITY, le=1000, description="Downward acceleration, m/s^2.")
+    radius: Positive = Field(RADIUS, le=10, description="Bounding sphere, m.")
+    damage: Finite = Field(1.0, ge=0, le=1000, description="Health a hit removes.")
+
+
+class Bullet(GameObject):
+    """A ballistic projectile."""
+
+    kind = "bullet"
+    Params = BulletParams
+    interacts_with = ("troll",)
+
+    def __init__(self, position, velocity, gravity=GRAVITY, radius=RADIUS, damage=1.0,
+                 owner=None, name=None):
+        super().__init__(position=position, velocity=velocity, radius=radius, name=name)
+        self.acceleration = glm.vec3(0.0, 0.0, -float(gravity))
+        self.damage = float(damage)
+        self.owner = owner
+        self.age = 0.0  # s
+        self.landed: glm.vec3 | None = None  # where it hit the ground, for tests
+
+    @classmethod
+    def from_params(cls, p: BulletParams, world):
+        return cls(p.position, p.velocity, p.gravity, p.radius, p.damage, name=p.name)
+
+    def interact(self, other):
+        """Swept sphere against a troll over this step."""
+        if not getattr(other, "hittable", True):
+            return
+        step_velocity = self.velocity + self.acceleration * self.world.dt
+        t = swept_sphere(self.position, step_velocity, self.radius, other.hit_center(),
+                         other.velocity, other.radius, self.world.dt)
+        if t is not None:
+            self.world.emit("hit", target="troll", id=other.id, by=self.id)
+            other.on_bullet(self)
+            self.kill()
+
+    def animate(self, dt):
+        if not self.alive:
+            return
+        self.position, self.velocity = euler_step(
+            self.position, self.velocity, self.acceleration, dt)
+        self.age += dt
+        ground = ground_height(self.world, self.position.x, self.position.y)
+        if self.position.z < ground:
+            self.landed = glm.vec3(self.position)
+            self.world.emit("hit", target="ground", by=self.id)
+            self.kill()
+            return
+        terrain = ground_of(self.world)
+        if self.age > LIFETIME:
+            self.kill()
+        elif terrain is not None:
+            x0, y0, x1, y1 = terrain.bounds
+            if not (x0 <= self.position.x <= x1 and y0 <= self.position.y <= y1):
+                self.kill()  # off the map: it will never come down on anything
+
+    def draw(self, renderer):
+        renderer.push()
+        renderer.translate(self.lerp_position(renderer.alpha))
+        renderer.sphere(self.radius, "rock", (0.8, 0.8, 0.75, 1.0), slices=8, stacks=6)
+        renderer.pop()
+
+    def state(self):
+        s = super().state()
+        s.update(age=self.age, damage=self.damage)
+        return s

@@ -1,0 +1,285 @@
+"""``troll``: an MD2 keyframe monster driven by the seed's AI state machine.
+
+States (data in ``STATES``): dont_care (stands), escape (runs away), chase (runs at the
+avatar), attack (swings; the avatar is damaged on the attack clip's hit frame) and
+dying (plays death, lies for ``corpse_time``, then leaves the world). Transitions
+(data in ``TRANSITIONS``) compare three measures with the thresholds of ``AIParams``,
+which a level overrides per troll (``ai = {notice_dist = 12}``):
+
+* ``dist``: horizontal distance avatar - troll, m;
+* ``avatar_angle``: angle between the avatar's heading and the direction from the
+  avatar to the troll, degrees (small: the troll is being looked at);
+* ``facing_angle``: angle between the troll's heading and the direction to the avatar.
+
+The slide's "Chase -> Attack: avatar_angle < 20" is read as the troll facing its
+target (``facing_angle``): a troll swings at what is in front of it. A bullet hit that
+leaves health plays the pain clip (no steering meanwhile); the last hit starts dying.
+A dead avatar counts as infinitely far away.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from pydantic import Field
+from pyglm import glm
+
+from game.core.errors import UserError
+from game.core.gameobject import GameObject
+from game.core.schema import AssetRef, Degrees, Finite, Model, ObjectParams, Positive
+from game.md2 import Animator, Md2Model, Move
+from game.troll.terrain import ground_height, ground_of
+
+ASSETS = Path(__file__).resolve().parents[2] / "assets"
+MODEL_SCALE = 1.0 / 32.0  # m per MD2 unit: the troll model is made at 32 units per metre
+Z = glm.vec3(0.0, 0.0, 1.0)
+
+
+class AIParams(Model):
+    """Thresholds of the state machine (defaults are the seed's)."""
+
+    notice_dist: float = Field(4.0, gt=0, le=1e4, description="Closer than this it reacts, m.")
+    forget_dist: float = Field(6.0, gt=0, le=1e4, description="Farther than this it calms, m.")
+    escape_angle: float = Field(40.0, ge=0, le=180, description="Looked at below this: flee.")
+    chase_angle: float = Field(60.0, ge=0, le=180, description="Unseen above this: chase.")
+    attack_dist: float = Field(1.0, gt=0, le=1e4, description="Closer than this: attack, m.")
+    attack_angle: float = Field(20.0, ge=0, le=180, description="Facing within this: attack.")
+    hit_dist: float = Field(1.8, gt=0, le=1e4, description="The swing reaches this far, m.")
+
+
+# state -> (move it plays, steering)
+STATES = {
+    "dont_care": ("stand", "idle"),
+    "escape": ("run", "flee"),
+    "chase": ("run", "seek"),
+    "attack": ("attack", "face"),
+    "dying": ("death", "none"),
+}
+# (from, to, conditions): every condition (measure, op, threshold name or number) holds.
+TRANSITIONS = (
+    ("dont_care", "escape", (("dist", "<", "notice_dist"), ("avatar_angle", "<", "escape_angle"))),
+    ("dont_care", "chase", (("dist", "<", "notice_dist"), ("avatar_angle", ">", "chase_angle"))),
+    ("escape", "dont_care", (("dist", ">", "forget_dist"),)),
+    ("chase", "dont_care", (("dist", ">", "forget_dist"),)),
+    ("chase", "attack", (("dist", "<", "attack_dist"), ("facing_angle", "<", "attack_angle"))),
+    ("attack", "chase", (("swing_done", ">", 0.5), ("dist", ">=", "attack_dist"))),
+)
+OPS = {"<": lambda a, b: a < b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+# move name -> how it is made from the model's clips (the hit frame comes from Params)
+MOVES = {
+    "stand": {"clip": "stand"},
+    "run": {"clip": "run"},
+    "attack": {"clip": "attack", "on_end": "swing_done"},
+    "pain": {"clip": "pain", "loop": False, "on_end": "pain_done"},
+    "death": {"clip": "death", "loop": False, "on_end": "death_done"},
+}
+_MODELS: dict[Path, Md2Model] = {}  # loaded once per file, shared by every troll
+
+
+def next_state(state: str, measures: dict, ai: AIParams) -> str:
+    """The state after one decision: the first transition out of ``state`` that holds."""
+    for src, dst, conditions in TRANSITIONS:
+        if src != state:
+            continue
+        if all(OPS[op](measures[m], getattr(ai, t) if isinstance(t, str) else t)
+               for m, op, t in conditions):
+            return dst
+    return state
+
+
+def load_model(name: str, where: str) -> Md2Model:
+    """``assets/models/<name>.md2``, loaded once."""
+    path = ASSETS / "models" / f"{name}.md2"
+    if path not in _MODELS:
+        if not path.is_file():
+            raise UserError(f"{where}: model: no file {path}")
+        _MODELS[path] = Md2Model.load(path, scale=MODEL_SCALE)
+    return _MODELS[path]
+
+
+def angle_between(yaw: float, dx: float, dy: float) -> float:
+    """Degrees between heading ``yaw`` and the direction (dx, dy); 0 for a zero vector."""
+    if dx == 0.0 and dy == 0.0:
+        return 0.0
+    d = math.atan2(dy, dx) - yaw
+    return abs(math.degrees(math.atan2(math.sin(d), math.cos(d))))
+
+
+class TrollParams(ObjectParams):
+    """Level keys of a troll."""
+
+    kind: str = "troll"
+    position: tuple[Finite, Finite] = Field((10.0, 0.0), description="(x, y) on the ground, m.")
+    yaw_deg: Degrees = 180.0
+    model: AssetRef = Field("troll", description="MD2 model name under assets/models.")
+    skin: AssetRef | None = Field(None, description="Skin texture; default: the model's.")
+    size: float = Field(1.0, gt=0.1, le=10, description="Scale of model, legs and radius.")
+    leg_length: Positive = Field(0.9, le=100, description="Hip above the ground, m (size 1).")
+    radius: Positive = Field(0.75, le=100, description="Bounding sphere, m (size 1).")
+    health: float = Field(3.0, gt=0, le=1e4, description="Hits (bullet damage) it takes.")
+    damage: float = Field(20.0, ge=0, le=1e4, description="Health one swing takes.")
+    run_speed: float = Field(3.0, ge=0, le=100, description="Chase speed, m/s.")
+    escape_speed: float = Field(3.5, ge=0, le=100, description="Flee speed, m/s.")
+    turn_rate_deg: float = Field(180.0, gt=0, le=3600, description="Turn speed, deg/s.")
+    hit_frame: int = Field(5, ge=0, le=511, description="Frame of the attack clip that hits.")
+    corpse_time: float = Field(1.5, ge=0, le=60, description="Lies dead this long, s.")
+    ai: AIParams = Field(default_factory=AIParams)
+
+
+class Troll(GameObject):
+    """A walking MD2 monster with a state machine."""
+
+    kind = "troll"
+    Params = TrollParams
+
+    def __init__(self, p: TrollParams, model: Md2Model, where: str = "troll"):
+        super().__init__(position=(*p.position, 0.0), radius=p.radius * p.size, name=p.name)
+        self.p, self.ai, self.model = p, p.ai, model
+        self.yaw = self.prev_yaw = math.radians(p.yaw_deg)
+        self.health = p.health
+        self.leg = p.leg_length * p.size
+        self.state_name = "dont_care"
+        self.target = None  # the avatar, linked by the game's setup
+        self.in_pain = False
+        self.swing = 0  # 1 when an attack swing has just ended
+        self.corpse_timer = -1.0  # s left lying dead; -1 while the death still plays
+        self.moves = {}
+        for key, spec in MOVES.items():
+            spec = dict(spec)
+            clip = spec.pop("clip")
+            if clip not in model.clips:
+                raise UserError(f"{where}: model {p.model!r} has no clip {clip!r}")
+            if key == "attack":
+                if p.hit_frame >= model.clips[clip][1] - model.clips[clip][0] + 1:
+                    raise UserError(f"{where}: hit_frame: beyond the attack clip")
+                spec["events"] = {p.hit_frame: "hit_frame"}
+            self.moves[key] = Move.from_clip(model.clips, clip, name=key, **spec)
+        self.anim = Animator(self, self.moves["stand"])
+
+    @classmethod
+    def from_params(cls, p: TrollParams, world):
+        where = f"{getattr(world, 'level_path', '<level>')}: troll {p.name or ''}".rstrip()
+        troll = cls(p, load_model(p.model, where), where)
+        troll.settle(world)
+        return troll
+
+    def settle(self, world) -> None:
+        """Stand on the ground: hips at terrain height + leg length."""
+        self.world = self.world or world
+        self.position.z = ground_height(world, self.position.x, self.position.y) + self.leg
+
+    # -- animation callbacks (named in MOVES) ------------------------------------------
+    def hit_frame(self):
+        m = self.measures()
+        if m["dist"] < self.ai.hit_dist and m["facing_angle"] < 90.0:
+            self.world.emit("hit", target="avatar", by=self.id, damage=self.p.damage)
+            self.target.damage(self.p.damage)
+
+    def swing_done(self):
+        self.swing = 1
+
+    def pain_done(self):
+        self.in_pain = False
+        self.anim.move = self.moves[STATES[self.state_name][0]]
+
+    def death_done(self):
+        self.corpse_timer = self.p.corpse_time
+
+    # -- the state machine ---------------------------------------------------------------
+    @property
+    def hittable(self) -> bool:
+        return self.state_name != "dying"
+
+    def hit_center(self) -> glm.vec3:
+        return self.position + glm.vec3(0.0, 0.0, 0.3 * self.p.size)
+
+    def measures(self) -> dict:
+        t = self.target
+        if t is None or not t.alive or getattr(t, "health", 1.0) <= 0.0:
+            return {"dist": math.inf, "avatar_angle": 180.0, "facing_angle": 180.0,
+                    "swing_done": self.swing}
+        dx, dy = self.position.x - t.position.x, self.position.y - t.position.y
+        return {"dist": math.hypot(dx, dy), "avatar_angle": angle_between(t.yaw, dx, dy),
+                "facing_angle": angle_between(self.yaw, -dx, -dy), "swing_done": self.swing}
+
+    def set_state(self, state: str) -> None:
+        if state == self.state_name:
+            return
+        self.world.emit("ai", id=self.id, old=self.state_name, new=state)
+        self.state_name = state
+        if state == "dying":
+            self.in_pain = False
+        if not self.in_pain:
+            self.anim.move = self.moves[STATES[state][0]]
+
+    def on_bullet(self, bullet) -> None:
+        """A bullet hit: pain, or the start of dying."""
+        if not self.hittable:
+            return
+        self.health -= bullet.damage
+        if self.health <= 0.0:
+            self.world.emit("killed", what="troll", id=self.id)
+            self.set_state("dying")
+        else:
+            self.in_pain = True
+            self.anim.move = self.moves["pain"]
+
+    def control(self, dt):
+        if self.state_name == "dying":
+            self.velocity = glm.vec3(0.0)
+            if self.corpse_timer >= 0.0:
+                self.corpse_timer -= dt
+                if self.corpse_timer < 0.0:
+                    self.world.emit("removed", what="troll", id=self.id)
+                    self.kill()
+            return
+        m = self.measures()
+        self.set_state(next_state(self.state_name, m, self.ai))
+        self.swing = 0
+        steer = "none" if self.in_pain else STATES[self.state_name][1]
+        speed, desired = 0.0, self.yaw
+        if steer in ("seek", "face", "flee") and math.isfinite(m["dist"]):
+            dx = self.target.position.x - self.position.x
+            dy = self.target.position.y - self.position.y
+            desired = math.atan2(dy, dx) + (math.pi if steer == "flee" else 0.0)
+            speed = {"seek": self.p.run_speed, "flee": self.p.escape_speed}.get(steer, 0.0)
+            if steer == "seek":  # don't run through the avatar: stop at the reach
+                speed = min(speed, max(0.0, m["dist"] - 0.5 * self.ai.attack_dist) / dt)
+        err = math.atan2(math.sin(desired - self.yaw), math.cos(desired - self.yaw))
+        step = math.radians(self.p.turn_rate_deg) * dt
+        self.yaw = math.fmod(self.yaw + max(-step, min(step, err)), 2.0 * math.pi)
+        self.velocity = glm.vec3(math.cos(self.yaw), math.sin(self.yaw), 0.0) * speed
+        self.orientation = glm.angleAxis(self.yaw, Z)
+
+    def animate(self, dt):
+        self.anim.advance(dt)
+        x = self.position.x + self.velocity.x * dt
+        y = self.position.y + self.velocity.y * dt
+        terrain = ground_of(self.world)
+        if terrain is not None:
+            x, y = terrain.clamp(x, y, margin=self.radius)
+        self.position = glm.vec3(x, y, ground_height(self.world, x, y) + self.leg)
+
+    # -- drawing -------------------------------------------------------------------------
+    def save_previous(self):
+        super().save_previous()
+        self.prev_yaw = self.yaw
+
+    def draw(self, renderer):
+        a = renderer.alpha
+        d = math.atan2(math.sin(self.yaw - self.prev_yaw), math.cos(self.yaw - self.prev_yaw))
+        frame_a, frame_b, t = self.anim.blend()
+        renderer.push()
+        renderer.translate(self.lerp_position(a))
+        renderer.rotate(self.prev_yaw + d * a, Z)
+        if self.p.size != 1.0:
+            renderer.scale(self.p.size)
+        renderer.md2(self.model, frame_a, frame_b, t, self.p.skin)
+        renderer.pop()
+
+    def state(self):
+        s = super().state()
+        s.update(ai=self.state_name, health=self.health, yaw=self.yaw, pain=self.in_pain,
+                 corpse=self.corpse_timer, anim=self.anim.state())
+        return s
