@@ -1,0 +1,178 @@
+"""The troll's state machine: every transition at and around its thresholds, then in a world."""
+
+import math
+
+import pytest
+
+from game.core.inputs import InputState
+from game.core.level import parse_level
+from game.troll.troll import STATES, TRANSITIONS, AIParams, angle_between, next_state
+
+AI = AIParams()  # the seed's thresholds: 4, 6, 40, 60, 1, 20
+EPS = 1e-6
+
+
+def measures(dist=100.0, avatar_angle=90.0, facing_angle=0.0, swing_done=0):
+    return {"dist": dist, "avatar_angle": avatar_angle, "facing_angle": facing_angle,
+            "swing_done": swing_done}
+
+
+# (state, measures, expected next state): below, at and above each threshold
+TABLE = [
+    # Don't care -> Escape: dist < 4 and avatar_angle < 40
+    ("dont_care", measures(4 - EPS, 40 - EPS), "escape"),
+    ("dont_care", measures(4.0, 40 - EPS), "dont_care"),
+    ("dont_care", measures(4 + EPS, 10), "dont_care"),
+    ("dont_care", measures(2, 40.0), "dont_care"),
+    ("dont_care", measures(2, 40 + EPS), "dont_care"),
+    ("dont_care", measures(2, 0.0), "escape"),
+    # Don't care -> Chase: dist < 4 and avatar_angle > 60
+    ("dont_care", measures(4 - EPS, 60 + EPS), "chase"),
+    ("dont_care", measures(4.0, 60 + EPS), "dont_care"),
+    ("dont_care", measures(3, 60.0), "dont_care"),
+    ("dont_care", measures(3, 60 - EPS), "dont_care"),
+    ("dont_care", measures(3, 180.0), "chase"),
+    ("dont_care", measures(4 + EPS, 180.0), "dont_care"),
+    # Escape -> Don't care: dist > 6
+    ("escape", measures(6 + EPS, 0), "dont_care"),
+    ("escape", measures(6.0, 0), "escape"),
+    ("escape", measures(6 - EPS, 180), "escape"),
+    ("escape", measures(1, 180), "escape"),  # escape never turns straight into chase
+    # Chase -> Don't care: dist > 6
+    ("chase", measures(6 + EPS, 180), "dont_care"),
+    ("chase", measures(6.0, 180), "chase"),
+    ("chase", measures(5, 0), "chase"),
+    # Chase -> Attack: dist < 1 and facing_angle < 20
+    ("chase", measures(1 - EPS, 90, 20 - EPS), "attack"),
+    ("chase", measures(1.0, 90, 0), "chase"),
+    ("chase", measures(1 + EPS, 90, 0), "chase"),
+    ("chase", measures(0.5, 90, 20.0), "chase"),
+    ("chase", measures(0.5, 90, 20 + EPS), "chase"),
+    # Attack -> Chase: only when a swing has ended, and the avatar is out of reach
+    ("attack", measures(1.0, 90, 0, swing_done=1), "chase"),
+    ("attack", measures(1 + EPS, 90, 0, swing_done=1), "chase"),
+    ("attack", measures(1 - EPS, 90, 0, swing_done=1), "attack"),
+    ("attack", measures(50, 90, 0, swing_done=0), "attack"),
+    # Dying is entered by a bullet only and never left
+    ("dying", measures(0.1, 0, 0, 1), "dying"),
+    ("dying", measures(100, 180, 180, 1), "dying"),
+]
+
+
+@pytest.mark.parametrize("state, m, expected", TABLE)
+def test_every_transition_at_and_around_its_threshold(state, m, expected):
+    assert next_state(state, m, AI) == expected
+
+
+def test_the_table_covers_every_transition_and_state():
+    covered = {(s, e) for s, _, e in TABLE if s != e}
+    assert covered == {(src, dst) for src, dst, _ in TRANSITIONS}
+    assert {s for s, _, _ in TABLE} == set(STATES)
+
+
+def test_a_level_overrides_the_thresholds():
+    ai = AIParams(notice_dist=12, chase_angle=30)
+    assert next_state("dont_care", measures(11, 50), ai) == "chase"
+    assert next_state("dont_care", measures(11, 50), AI) == "dont_care"
+
+
+def test_angle_between():
+    assert angle_between(0.0, 1.0, 0.0) == 0.0
+    assert angle_between(0.0, -1.0, 0.0) == pytest.approx(180.0)
+    assert angle_between(math.pi / 2, 1.0, 1.0) == pytest.approx(45.0)
+    assert angle_between(-math.pi, 1.0, -1.0) == pytest.approx(135.0)
+
+
+FLAT = """
+[level]
+game = "troll"
+[[objects]]
+kind = "terrain"
+size = 100.0
+cells = 10
+amplitude = 0.0
+[[objects]]
+kind = "avatar"
+position = [0.0, 0.0]
+yaw_deg = {yaw}
+health = {health}
+[[objects]]
+kind = "troll"
+position = [{tx}, 0.0]
+yaw_deg = {tyaw}
+health = {thealth}
+ai = {{ notice_dist = {notice}, forget_dist = 20.0, attack_dist = 1.8, hit_dist = 2.4 }}
+"""
+
+
+def world_for(yaw=0.0, health=100.0, tx=-8.0, tyaw=0.0, thealth=3.0, notice=12.0):
+    text = FLAT.format(yaw=yaw, health=health, tx=tx, tyaw=tyaw, thealth=thealth,
+                       notice=notice)
+    return parse_level(text, "flat.toml").build()
+
+
+def run(world, ticks, held=()):
+    for _ in range(ticks):
+        world.step(InputState(frozenset(held)))
+
+
+def test_unseen_troll_chases_attacks_on_the_hit_frame_and_wins():
+    world = world_for(yaw=0.0, tx=-8.0)  # the troll is behind the avatar
+    troll, avatar = world.objects_of("troll")[0], world.objects_of("avatar")[0]
+    run(world, 1)
+    assert troll.state_name == "chase"
+    x0 = troll.position.x
+    run(world, 30)
+    assert troll.position.x > x0 + 1.0  # runs toward the avatar at +x
+    assert troll.anim.move.name == "run"
+    for _ in range(600):
+        run(world, 1)
+        if troll.state_name == "attack":
+            break
+    assert troll.state_name == "attack" and troll.anim.move.name == "attack"
+    hits = []
+    for _ in range(200):
+        before = avatar.health
+        run(world, 1)
+        if avatar.health < before:
+            hits.append((troll.anim.frame - troll.anim.move.first, before - avatar.health))
+            break
+    assert hits == [(troll.p.hit_frame, troll.p.damage)]  # damage lands on the hit frame only
+    run(world, 60 * 30)
+    assert avatar.dead and world.outcome == "lost"
+
+
+def test_looked_at_troll_escapes_away_from_the_avatar():
+    world = world_for(yaw=180.0, tx=-8.0)  # the avatar looks at the troll
+    troll = world.objects_of("troll")[0]
+    run(world, 1)
+    assert troll.state_name == "escape"
+    run(world, 180)
+    assert troll.position.x < -13.0  # turned round and ran away along -x
+    run(world, 240)
+    assert troll.state_name == "dont_care"  # farther than forget_dist: it calms down
+    assert troll.anim.move.name == "stand"
+
+
+def test_bullets_cause_pain_then_dying_then_the_troll_leaves_and_the_level_is_won():
+    # a troll that notices nothing closer than 1 m stands still to be hit
+    world = world_for(yaw=0.0, tx=9.0, tyaw=180.0, thealth=2.0, notice=1.0)
+    troll, avatar = world.objects_of("troll")[0], world.objects_of("avatar")[0]
+    avatar.pitch = math.radians(-6.0)  # the avatar's eye is above the troll's middle
+    world.step(InputState(frozenset({"space"})))
+    for _ in range(120):
+        world.step(InputState())
+        if troll.in_pain:
+            break
+    assert troll.in_pain and troll.anim.move.name == "pain" and troll.health == 1.0
+    assert troll.state_name == "dont_care"  # pain is an animation, not a state
+    run(world, 30)
+    assert not troll.in_pain and troll.anim.move.name == "stand"
+    for _ in range(200):  # throw again until the second stone lands
+        world.step(InputState(frozenset({"space"})))
+        if troll.state_name == "dying":
+            break
+    assert troll.state_name == "dying" and troll.anim.move.name == "death"
+    assert world.event_counts["killed"] == 1
+    run(world, 60 * 3)
+    assert not troll.alive and world.outcome == "won"
