@@ -115,7 +115,7 @@ def pose(clip: str, k: int, n: int) -> dict[str, float]:
         p["sh_r"] = keys[k]
         p["el_r"] = -0.2
         p["torso"] = 0.2 + (0.5 if k in (4, 5, 6) else 0.0)
-        p["club"] = 0.3 if k < 4 else 0.6
+        p["club"] = 0.3 if k < 4 else (1.4 if k < 6 else 0.9)  # level with the ground at the hit
         p["sh_l"] = 0.3
         p["knee_l"] = p["knee_r"] = 0.2 if k < 4 else 0.45
         p["lift"] = -0.06 if k >= 4 else 0.0
