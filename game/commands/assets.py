@@ -9,7 +9,7 @@ from pathlib import Path
 ASSETS = Path(__file__).resolve().parents[2] / "assets"
 
 # The explicit list of generator modules under game.assetgen, run in this order.
-GENERATORS = ["textures", "meshes", "sounds"]
+GENERATORS = ["textures", "meshes", "sounds", "troll"]
 
 
 def generate_all(assets_dir: Path, only: list[str] | None = None) -> list[Path]:
