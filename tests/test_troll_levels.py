@@ -179,3 +179,26 @@ def test_bad_troll_levels_are_one_line_errors(extra, fragment):
 def test_a_level_without_trolls_is_refused():
     with pytest.raises(UserError, match="at least one troll"):
         parse_level('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n', "x.toml").build()
+
+
+def test_the_avatar_cannot_walk_through_a_troll_and_the_hud_marks_the_aim():
+    text = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n'
+            '[[objects]]\nkind = "troll"\nposition = [3.0, 0.0]\nai = { notice_dist = 0.1 }\n')
+    world = parse_level(text, "x.toml").build()
+    avatar, troll = world.objects_of("avatar")[0], world.objects_of("troll")[0]
+    for _ in range(120):
+        world.step(InputState(frozenset({"w"})))
+        assert avatar.position.x < troll.position.x - 0.9 * (avatar.radius + troll.radius)
+    avatar.yaw = avatar.prev_yaw = math.pi  # turn round, away from the troll
+    landing = avatar.predict_landing()
+    stone = avatar.throw()
+    while stone.alive:
+        world.step(InputState())
+    assert stone.landed is not None
+    assert math.dist(stone.landed.xy, landing.xy) < 1e-3
+    r = StrictRenderer()
+    from game.troll import hud as draw_hud
+
+    draw_hud(world, r)
+    marks = [c[1][0] for c in r.calls if c[0] == "hud_marker"]
+    assert any(abs(m.z) < 0.5 for m in marks)  # the predicted landing, on the ground

@@ -98,6 +98,9 @@ def hud(world, renderer) -> None:
         colour = (1.0, 0.3, 0.25, 1.0) if a.health < 30 else (1.0, 1.0, 1.0, 1.0)
         renderer.hud_text(16, 14, f"Health {a.health:.0f}", colour)
         renderer.hud_text(16, 38, f"Stones {a.ammo}" + ("" if a.reload <= 0 else " ..."))
+        landing = a.predict_landing() if not a.dead and a.ammo > 0 else None
+        if landing is not None:  # where a stone thrown now comes down: the aim
+            renderer.hud_marker(landing, (1.0, 1.0, 0.4, 1.0))
     renderer.hud_text(16, 62, f"Trolls {len(trolls)}")
     for t in trolls:
         if t.state_name in ("chase", "attack"):
@@ -108,4 +111,7 @@ def hud(world, renderer) -> None:
         renderer.hud_text(16, 100, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0), 36)
 
 
-SPEC = GameSpec(name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud)
+SPEC = GameSpec(
+    name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud,
+    sounds={"fired": "shot", "hit": "hit", "killed": "explosion"},
+)

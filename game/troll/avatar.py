@@ -56,6 +56,7 @@ class Avatar(GameObject):
 
     kind = "avatar"
     Params = AvatarParams
+    interacts_with = ("troll",)
 
     def __init__(self, p: AvatarParams):
         super().__init__(position=(*p.position, 0.0), radius=p.radius, name=p.name)
@@ -113,13 +114,39 @@ class Avatar(GameObject):
         if inp.down("space", "pad 0") and self.reload <= 0.0 and self.ammo > 0:
             self.throw()
 
-    def throw(self) -> Bullet:
-        """Join a stone leaving the eye along the heading, pitched up."""
+    def interact(self, other):
+        """Trolls are solid: this step's motion also backs out of one that overlaps."""
+        if not other.hittable:
+            return
+        dx, dy = self.position.x - other.position.x, self.position.y - other.position.y
+        dist, least = math.hypot(dx, dy), self.radius + other.radius
+        if 1e-9 < dist < least:
+            push = (least - dist) / (dist * self.world.dt)  # 1/s: out within one step
+            self.velocity += glm.vec3(dx * push, dy * push, 0.0)
+
+    def launch(self) -> tuple[glm.vec3, glm.vec3]:
+        """(start, velocity) of a stone thrown now: from the eye along the view, pitched up."""
         pitch = self.pitch + math.radians(self.p.throw_pitch_deg)
         direction = self.heading * math.cos(pitch) + Z * math.sin(pitch)
         start = self.eye() + self.heading * (self.p.radius + 0.2)
-        stone = Bullet(start, direction * self.p.throw_speed + self.velocity,
-                       gravity=self.p.gravity, damage=self.p.damage, owner=self)
+        return start, direction * self.p.throw_speed + self.velocity
+
+    def predict_landing(self, max_time: float = 4.0) -> glm.vec3 | None:
+        """Where a stone thrown now meets the ground, stepped as the stone will be (HUD aim)."""
+        position, velocity = self.launch()
+        accel = glm.vec3(0.0, 0.0, -self.p.gravity)
+        dt = self.world.dt
+        for _ in range(int(max_time / dt)):
+            velocity = velocity + accel * dt
+            position = position + velocity * dt
+            if position.z < ground_height(self.world, position.x, position.y):
+                return position
+        return None
+
+    def throw(self) -> Bullet:
+        """Join a stone leaving the eye along the view, pitched up."""
+        start, velocity = self.launch()
+        stone = Bullet(start, velocity, gravity=self.p.gravity, damage=self.p.damage, owner=self)
         self.world.join(stone)
         self.ammo -= 1
         self.reload = self.p.cooldown

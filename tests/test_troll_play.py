@@ -1,0 +1,61 @@
+"""A troll level in the real play loop (offscreen window, posted key events, a fake clock)."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pygame
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+LEVEL = ROOT / "levels" / "troll" / "level1.toml"
+TICK = 1 / 60  # s
+
+
+class FakeTime:
+    def __init__(self):
+        self.now = 50.0
+
+    def __call__(self):
+        return self.now
+
+
+@pytest.fixture
+def player(tmp_path):
+    from game.commands.play import Player
+
+    level = tmp_path / "level1.toml"
+    shutil.copy(LEVEL, level)
+    clock = FakeTime()
+    p = Player(level, record=tmp_path / "rec.jsonl", size=(96, 64), time_source=clock,
+               screenshots=tmp_path / "shots", max_fps=0)
+    p.fake_time = clock
+    yield p
+    if p.ctx.surface is not None and pygame.display.get_init():
+        p.close()
+
+
+def frames(p, n, events=()):
+    for e in events:
+        pygame.event.post(e)
+    for _ in range(n):
+        p.fake_time.now += TICK
+        p.frame()
+
+
+def key(kind, name):
+    return pygame.event.Event(kind, key=pygame.key.key_code(name), mod=0)
+
+
+def test_keys_walk_turn_and_throw_in_the_play_loop(player):
+    avatar = player.world.objects_of("avatar")[0]
+    x0, yaw0 = avatar.position.x, avatar.yaw
+    frames(player, 30, [key(pygame.KEYDOWN, "w")])
+    assert avatar.position.x > x0 + 1.5  # 5 m/s for half a second, along +x
+    frames(player, 20, [key(pygame.KEYUP, "w"), key(pygame.KEYDOWN, "left")])
+    assert avatar.yaw > yaw0 + 0.5
+    frames(player, 30, [key(pygame.KEYUP, "left"), key(pygame.KEYDOWN, "space")])
+    assert player.world.event_counts["fired"] >= 2  # the cooldown allows one per 0.4 s
+    assert avatar.ammo == avatar.p.ammo - player.world.event_counts["fired"]
+    assert player.world.outcome == "running"
