@@ -82,6 +82,7 @@ def test_shipped_troll_has_the_clips_and_inspect_lists_them():
     for clip in ("stand", "run", "attack", "pain", "death"):
         assert clip in info["clips"]
     assert len(info["frames"]) == info["num_frames"]
+    assert info["num_glcmds"] == Md2Model.load(TROLL).md2.num_glcmds()  # header = stream
     assert info["clips"]["stand"][0] == 0
     assert info["clips"]["death"][1] == info["num_frames"] - 1
     (lo, hi) = info["bbox"]

@@ -31,7 +31,7 @@ def describe(md2) -> dict:
         "num_vertices": md2.num_xyz,
         "num_st": len(md2.st),
         "num_tris": len(md2.tri_xyz),
-        "num_glcmds": md2.num_glcmds(),
+        "num_glcmds": md2.header["num_glcmds"] if md2.header else md2.num_glcmds(),
         "num_frames": len(md2.frames),
         "frames": names,
         "clips": {k: [a, b] for k, (a, b) in clips_from_names(names).items()},

@@ -85,6 +85,7 @@ class Md2:
     tri_st: np.ndarray  # (num_tris, 3) int16 st indices
     frames: list[Frame]
     glcmds: list[GlCmd] = field(default_factory=list)
+    header: dict | None = None  # the header fields as read (None for a model made in code)
 
     @property
     def num_xyz(self) -> int:
@@ -185,7 +186,7 @@ def parse_md2(data: bytes, name: str = "<md2>") -> Md2:
             packed[:, :3].copy(), packed[:, 3].copy(),
         ))
     glcmds = _parse_glcmds(data, h["ofs_glcmds"], h["num_glcmds"], nxyz, fail)
-    return Md2(h["skinwidth"], h["skinheight"], skins, st, tri_xyz, tri_st, frames, glcmds)
+    return Md2(h["skinwidth"], h["skinheight"], skins, st, tri_xyz, tri_st, frames, glcmds, h)
 
 
 def _parse_glcmds(data: bytes, ofs: int, count: int, nxyz: int, fail) -> list[GlCmd]:
