@@ -176,3 +176,15 @@ def test_bullets_cause_pain_then_dying_then_the_troll_leaves_and_the_level_is_wo
     assert world.event_counts["killed"] == 1
     run(world, 60 * 3)
     assert not troll.alive and world.outcome == "won"
+
+
+def test_chasing_trolls_do_not_merge_into_one():
+    text = FLAT.format(yaw=0.0, health=1000.0, tx=-8.0, tyaw=0.0, thealth=3.0, notice=12.0)
+    text += ('[[objects]]\nkind = "troll"\nposition = [-8.0, 0.3]\n'
+             'ai = { notice_dist = 12.0, forget_dist = 20.0, attack_dist = 1.8 }\n')
+    world = parse_level(text, "two.toml").build()
+    a, b = world.objects_of("troll")
+    for _ in range(300):
+        world.step(InputState())
+        assert math.dist(a.position.xy, b.position.xy) > 0.8 * (a.radius + b.radius)
+    assert {a.state_name, b.state_name} <= {"chase", "attack"}

@@ -132,6 +132,7 @@ class Troll(GameObject):
 
     kind = "troll"
     Params = TrollParams
+    interacts_with = ("troll",)
 
     def __init__(self, p: TrollParams, model: Md2Model, where: str = "troll"):
         super().__init__(position=(*p.position, 0.0), radius=p.radius * p.size, name=p.name)
@@ -251,6 +252,16 @@ class Troll(GameObject):
         self.yaw = math.fmod(self.yaw + max(-step, min(step, err)), 2.0 * math.pi)
         self.velocity = glm.vec3(math.cos(self.yaw), math.sin(self.yaw), 0.0) * speed
         self.orientation = glm.angleAxis(self.yaw, Z)
+
+    def interact(self, other):
+        """Trolls don't walk into each other: an overlap is pushed apart within one step."""
+        if not (self.hittable and other.hittable):
+            return
+        dx, dy = self.position.x - other.position.x, self.position.y - other.position.y
+        dist, least = math.hypot(dx, dy), self.radius + other.radius
+        if 1e-9 < dist < least:
+            push = 0.5 * (least - dist) / (dist * self.world.dt)  # 1/s; the other does half
+            self.velocity += glm.vec3(dx * push, dy * push, 0.0)
 
     def animate(self, dt):
         self.anim.advance(dt)
