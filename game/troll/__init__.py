@@ -46,6 +46,8 @@ class TrollSettings(Model):
     sun: SunParams = Field(default_factory=SunParams)
 
 
+HELP = "W/S walk  A/D strafe  arrows turn  R/F look up/down  Space throw"
+HELP_SECONDS = 8.0  # s the key help stays on screen at the start
 KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet)}
 
 
@@ -105,10 +107,12 @@ def hud(world, renderer) -> None:
     for t in trolls:
         if t.state_name in ("chase", "attack"):
             renderer.hud_marker(t.hit_center(), (1.0, 0.3, 0.2, 1.0))
+    if world.time < HELP_SECONDS:
+        renderer.hud_text(16, 86, HELP, (1.0, 1.0, 0.8, 1.0), 16)
     if world.outcome == "won":
-        renderer.hud_text(16, 100, "All trolls are dead: you win!", (0.4, 1.0, 0.4, 1.0), 36)
+        renderer.hud_text(16, 120, "All trolls are dead: you win!", (0.4, 1.0, 0.4, 1.0), 36)
     elif world.outcome == "lost":
-        renderer.hud_text(16, 100, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0), 36)
+        renderer.hud_text(16, 120, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0), 36)
 
 
 SPEC = GameSpec(
