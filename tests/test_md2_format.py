@@ -160,6 +160,12 @@ def with_tri(value):
     return bytes(data)
 
 
+def with_float(offset, value):
+    data = bytearray(GOOD)
+    struct.pack_into("<f", data, offset, value)
+    return bytes(data)
+
+
 def with_glcmd(offset_words, value):
     data = bytearray(GOOD)
     struct.pack_into("<i", data, H["ofs_glcmds"] + 4 * offset_words, value)
@@ -188,6 +194,8 @@ CORRUPT = [
     ("negative st count", patched("num_st", -1), "num_st: expected 1 to"),
     ("zero skin width", patched("skinwidth", 0), "skinwidth: expected 1 to"),
     ("wrong framesize", patched("framesize", 57), "framesize: expected 56"),
+    ("NaN frame scale", with_float(H["ofs_frames"], float("nan")), "frames[0]: scale"),
+    ("huge translate", with_float(H["ofs_frames"] + 56 + 12, 1e30), "frames[1]: scale"),
     ("st index out of range", with_tri(99), "tris[2]: st index 99 out of range 0 to 3"),
     ("glcmd count too long", with_glcmd(0, 50), "glcmds[0]: a command of 50 vertices"),
     ("glcmd index out of range", with_glcmd(3, 9), "glcmds[0]: vertex index 9 out of range"),
@@ -225,3 +233,21 @@ def test_every_truncation_point_raises_user_error_only():
     for cut in range(0, len(GOOD), 7):
         with pytest.raises(UserError):
             parse_md2(GOOD[:cut], "cut.md2")
+
+
+def test_random_corruption_gives_user_errors_or_valid_models():
+    rng = np.random.default_rng(12)
+    good = md2_bytes(build_md2(
+        [("a1", TETRA), ("a2", TETRA * 2)], TETRA_CW, np.zeros((4, 2)), TETRA_CW, (8, 8)))
+    outcomes = {"ok": 0, "error": 0}
+    for _ in range(400):
+        data = bytearray(good)
+        for i in rng.integers(0, len(data), rng.integers(1, 4)):
+            data[i] = rng.integers(0, 256)
+        try:
+            Md2Model(parse_md2(bytes(data), "fuzz.md2"))
+            outcomes["ok"] += 1
+        except UserError as exc:
+            assert str(exc).startswith("fuzz.md2: ")
+            outcomes["error"] += 1
+    assert outcomes["ok"] > 0 and outcomes["error"] > 0

@@ -40,6 +40,7 @@ SKIN_NAME = 64  # bytes per skin name
 FRAME_NAME = 16  # bytes per frame name
 FRAME_HEADER = 40  # bytes: scale[3], translate[3], name[16]
 MAX_FILE_BYTES = 64 * 1024 * 1024  # bytes; far above the largest legal MD2
+MAX_COORD = 1e6  # file units; a frame's scale and translate beyond this are corrupt
 
 HEADER_FIELDS = (
     "ident", "version", "skinwidth", "skinheight", "framesize", "num_skins", "num_xyz",
@@ -177,8 +178,8 @@ def parse_md2(data: bytes, name: str = "<md2>") -> Md2:
     for i in range(h["num_frames"]):
         ofs = h["ofs_frames"] + i * h["framesize"]
         vals = struct.unpack_from("<6f", data, ofs)
-        if not all(np.isfinite(vals)):
-            fail(f"frames[{i}]", "scale or translate is not a finite number")
+        if not all(abs(v) <= MAX_COORD for v in vals):  # also false for NaN
+            fail(f"frames[{i}]", f"scale or translate is not a number within +-{MAX_COORD:g}")
         fname = data[ofs + 24: ofs + 40].split(b"\0", 1)[0].decode("latin-1")
         packed = np.frombuffer(data, np.uint8, 4 * nxyz, ofs + FRAME_HEADER).reshape(-1, 4)
         frames.append(Frame(
@@ -203,7 +204,9 @@ def _parse_glcmds(data: bytes, ofs: int, count: int, nxyz: int, fail) -> list[Gl
         if n == 0:
             break
         fan, n = n < 0, abs(n)
-        if n < 3 or pos + 1 + 3 * n > count:
+        if n < 3:
+            fail(f"glcmds[{pos}]", f"a strip or fan needs 3 or more vertices, got {n}")
+        if pos + 1 + 3 * n > count:
             fail(f"glcmds[{pos}]", f"a command of {n} vertices does not fit in {count} words")
         body = slice(pos + 1, pos + 1 + 3 * n)
         index = words[body][2::3].astype(np.int32)
