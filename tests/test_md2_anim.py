@@ -5,6 +5,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from game.md2 import Animator, Md2Model, Move, clips_from_names, frame_stem
@@ -89,6 +90,10 @@ def test_shipped_troll_has_the_clips_and_inspect_lists_them():
     assert all(a < b for a, b in zip(lo, hi, strict=True))
     model = Md2Model.load(TROLL)
     assert model.skin == "troll_skin"
+    # closed boxes wound counter-clockwise from outside enclose a positive signed volume
+    v = model.vertices.reshape(model.num_frames, -1, 3, 3).astype(np.float64)
+    volume = np.einsum("fij,fij->fi", v[:, :, 0], np.cross(v[:, :, 1], v[:, :, 2])).sum(1) / 6
+    assert (volume > 0).all()
     assert (ROOT / "assets" / "textures" / "troll_skin.png").is_file()
 
 
