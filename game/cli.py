@@ -7,7 +7,7 @@ import importlib
 import sys
 
 # The explicit list of subcommand modules under game.commands, in help order.
-COMMANDS = ["simulate", "play", "render", "bench", "assets"]
+COMMANDS = ["simulate", "play", "render", "bench", "assets", "inspect"]
 COMMANDS += ["validate", "new_level", "docs", "edit"]  # level files and the editor
 
 
