@@ -74,6 +74,8 @@ EXPECTED = {
     "objects_not_tables.toml": 'objects_not_tables.toml: objects: expected [[objects]] tables '
     '(line 1)',
     "parent_loop.toml": "parent_loop.toml: planet 'a': parent chain loops (a -> b -> a)",
+    "particles_huge.toml": 'particles_huge.toml: objects[0].count: expected a number >= 1 and '
+    '<= 5000, got 1000000000 (line 6)',
     "radius_negative.toml": 'radius_negative.toml: objects[0].radius: expected a number > 0 '
     'and <= 1000000, got -1.0 (line 8)',
     "seed_float.toml": 'seed_float.toml: level.seed: expected an integer, got 1.5 (line 3)',
@@ -90,6 +92,14 @@ EXPECTED = {
     '(line 3)',
     "too_many_lights.toml": 'too_many_lights.toml: settings.lights: expected at most 7 '
     'entries, got 8 (line 6)',
+    "troll_cells_huge.toml": 'troll_cells_huge.toml: objects[0].cells: expected a number >= 2 '
+    'and <= 512, got 100000 (line 7)',
+    "troll_heightmap_escape.toml": "troll_heightmap_escape.toml: objects[0].heightmap: '..' is "
+    "not allowed; assets must be inside assets/ or the level folder (line 6)",
+    "troll_heightmap_huge.toml": "troll_heightmap_huge.toml: objects[0].heightmap: asset "
+    "'huge.png': 100000x100000 pixels, at most 8192 a side and 16777216 in all (line 6)",
+    "troll_position_3d.toml": 'troll_position_3d.toml: objects[0].position: expected at most 2 '
+    'values, got 3 (line 6)',
     "truncated.toml": 'truncated.toml: invalid TOML: Unterminated string (at end of document) '
     '(the file may be truncated) (line 8)',
     "unknown_key.toml": "unknown_key.toml: objects[0].radus: unknown key 'radus' (did you mean "
