@@ -339,3 +339,21 @@ def test_the_app_adds_drags_edits_undoes_and_saves(app):
     assert load_level(model.path) == model.level and len(model.level.objects) == 4
     app.handle(event("QUIT"))
     assert not app.running
+
+
+@pytest.mark.parametrize("text", [
+    '[level]\ngame = "space"\n',
+    'objects = [{kind = "planet", name = "a"}]\n[level]\ngame = "space"\n',
+])
+def test_objects_are_added_to_empty_levels_and_inline_arrays(tmp_path, text):
+    path = tmp_path / "l.toml"
+    path.write_text(text)
+    model = EditorModel(path)
+    before = len(model.level.objects)
+    i = model.add("planet", 1.0, 2.0)
+    model.move_to(i, 3.0, 4.0)
+    assert len(model.level.objects) == before + 1
+    assert load_level(model.save()).objects[i].position == (3.0, 4.0, 0.0)
+    while model.undo():
+        pass
+    assert model.text() == text

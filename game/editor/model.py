@@ -255,7 +255,8 @@ class EditorModel:
             n += 1
 
         def change(doc):
-            table = tomlkit.table()
+            inline = isinstance(doc.get("objects"), tomlkit.items.Array)  # objects = [{...}]
+            table = tomlkit.inline_table() if inline else tomlkit.table()
             table["kind"] = kind
             if "name" in model.model_fields:
                 table["name"] = f"{kind}{n}"
@@ -264,8 +265,9 @@ class EditorModel:
                 extra = list(default[2:]) if isinstance(default, tuple) else [0.0]
                 table["position"] = [_round(x), _round(y), *extra]
             if "objects" not in doc:
+                doc.add(tomlkit.nl())
                 doc["objects"] = tomlkit.aot()
-            elif len(doc["objects"]):
+            elif len(doc["objects"]) and not inline:
                 doc["objects"][-1].add(tomlkit.nl())  # a blank line between tables
             doc["objects"].append(table)
 
