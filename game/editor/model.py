@@ -89,6 +89,7 @@ class EditorModel:
             del self.undo_stack[:-MAX_UNDO]
         self.redo_stack.clear()
         self.doc, self.level = doc, level
+        self._world_cache = (after, built)  # the drawing needs this very build
 
     def begin_gesture(self) -> None:
         """Start a drag: the moves until :meth:`end_gesture` are one undo step."""
