@@ -50,6 +50,14 @@ class Marker(GameObject):
         obj.follower = PathFollower(p.path) if p.path else None
         return obj
 
+    def animate(self, dt):
+        """On a path: pose from the path at the next tick's time (no drift)."""
+        if self.follower:
+            t = (self.world.tick + 1) * dt
+            self.position = self.follower.position_at(t)
+            self.velocity = self.follower.velocity_at(t)
+            self.orientation = self.follower.orientation_at(t)
+
 
 class PostParams(ObjectParams):
     """Keys of a post: placed on the ground by (x, y) only, as the troll game's kinds are."""

@@ -6,6 +6,7 @@ import pytest
 from pyglm import glm
 
 from game.core.spline import PathFollower, PathParams, Spline
+from tests.fakegame import fake_game  # noqa: F401  (a fixture)
 
 
 def catmull_rom(p0, p1, p2, p3, u):
@@ -115,3 +116,20 @@ def test_bad_paths_are_refused():
             {"keys": [{"position": [0, 0, 0], "time": 0}, {"position": [1, 0, 0], "time": 3}],
              "loop": True, "period": 2}
         )
+
+
+@pytest.mark.usefixtures("fake_game")
+def test_a_kind_with_a_path_key_follows_it_through_the_simulation():
+    from game.core.level import parse_level
+    from game.sim import run
+
+    text = (
+        '[level]\ngame = "fake"\n\n[[objects]]\nkind = "marker"\n\n[objects.path]\n'
+        "keys = [{position = [0, 0, 0], time = 0}, {position = [10, 0, 0], time = 1},\n"
+        "        {position = [10, 10, 0], time = 2}]\n"
+    )
+    world = parse_level(text, "p.toml").build()
+    run(world, 60)  # one second at 60 ticks per second
+    marker = world.level_objects[0]
+    assert glm.distance(marker.position, glm.vec3(10, 0, 0)) < 1e-4
+    assert (marker.orientation * glm.vec3(1, 0, 0)).y > 0.5  # turning toward the third key

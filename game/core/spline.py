@@ -24,6 +24,13 @@ Orientation along the path (model +X forward, +Z up, as in ``game``): with an
 explicit up vector, forward is the tangent and up is the given vector made
 perpendicular; without one, the Frenet frame (tangent, normal, binormal), falling
 back to world +Z up where the path is straight.
+
+A kind adopts a path with a key ``path: PathParams | None = Field(None, ...)`` in
+its Params, a ``PathFollower(params.path)`` made in ``from_params``, and in
+``animate(dt)``, with ``t = (world.tick + 1) * dt``: ``position = follower.position_at(t)``,
+``velocity = follower.velocity_at(t)``, ``orientation = follower.orientation_at(t)``.
+The pose is a function of time, so it never drifts. The editor draws and edits any
+key of type PathParams.
 """
 
 from __future__ import annotations
