@@ -157,6 +157,18 @@ def test_validate_reports_every_problem_not_just_the_first():
         parse_level(text, "x.toml")
 
 
+def test_a_bad_object_does_not_shift_the_others_messages():
+    text = (
+        '[level]\ngame = "space"\n\n[[objects]]\nkind = "plnet"\n\n'
+        '[[objects]]\nkind = "planet"\nparent = "nobody"\n'
+    )
+    _, issues = check_text(text, "x.toml")
+    assert [str(i) for i in issues] == [
+        "x.toml: objects[0].kind: unknown kind 'plnet' (did you mean 'planet'?) (line 5)",
+        "x.toml: objects[1].parent: no object is named 'nobody' (line 9)",
+    ]
+
+
 def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
     many = tmp_path / "many.toml"
     many.write_text("objects = [" + '{kind="planet"},' * 10_001 + ']\n[level]\ngame = "space"\n')

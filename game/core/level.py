@@ -262,6 +262,8 @@ def _bound(ctx: dict) -> str:
 def suggest(word: str, choices) -> str:
     """' (did you mean 'x'?)' for the closest choice, or a list of them if none is close."""
     choices = sorted(str(c) for c in choices)
+    if not choices:
+        return ""
     close = difflib.get_close_matches(str(word), choices, n=1, cutoff=0.6)
     if close:
         return f" (did you mean {close[0]!r}?)"
@@ -404,10 +406,10 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     spec = registry[header.game]
     settings = c.validate(spec.settings, data.get("settings", {}), ("settings",))
     entries = data.get("objects", [])
-    objects: list = []
     if not isinstance(entries, list):
         c.add(("objects",), "expected [[objects]] tables")
         entries = []
+    objects: list = [None] * len(entries)  # validated params by entry index
     if len(entries) > MAX_OBJECTS:
         c.add(("objects",), f"{len(entries)} objects, a level may have at most {MAX_OBJECTS}")
         return None, c.issues
@@ -430,8 +432,7 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
         if kind not in spec.kinds:
             c.add(where + ("kind",), f"unknown kind {show(kind)}{suggest(kind, spec.kinds)}")
             continue
-        params = c.validate(spec.kinds[kind].Params, entry, where)
-        objects.append(params)
+        params = objects[i] = c.validate(spec.kinds[kind].Params, entry, where)
         if params is None:
             continue
         if params.name and names[params.name] != i:
