@@ -342,3 +342,31 @@ def test_committed_docs_are_the_generated_ones():
     assert check.returncode == 0 and check.stdout.strip().endswith("levels.md: current")
     for name in ("planet", "skybox", "radius", "PathKey", "tension"):
         assert name in committed
+
+
+def test_mangled_levels_give_messages_never_exceptions():
+    import random
+
+    rng = random.Random(7)
+    sources = sorted((ROOT / "levels").glob("*/*.toml"))
+    texts = [p.read_text() for p in sources]
+    assert texts
+    outcomes = {"valid": 0, "invalid": 0}
+    for _ in range(300):
+        chars = list(rng.choice(texts))
+        for _ in range(rng.randint(1, 4)):
+            i = rng.randrange(len(chars))
+            if rng.random() < 0.5:
+                chars[i] = rng.choice('[]{}="\n.,-0123456789aez#\\ ')
+            else:
+                del chars[i]
+        level, issues = check_text("".join(chars), "m.toml")
+        if level is not None:
+            try:
+                level.build()
+            except UserError as exc:
+                issues = [exc]
+        outcomes["invalid" if issues else "valid"] += 1
+        for issue in issues:
+            assert str(issue).startswith("m.toml") and "\n" not in str(issue)
+    assert outcomes["invalid"] > 100  # the mutations do break files
