@@ -8,6 +8,7 @@ import sys
 
 # The explicit list of subcommand modules under game.commands, in help order.
 COMMANDS = ["simulate", "play", "render", "bench", "assets", "inspect"]
+COMMANDS += ["validate", "new_level", "docs", "edit"]  # level files and the editor
 
 
 def build_parser() -> argparse.ArgumentParser:
