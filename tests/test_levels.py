@@ -192,6 +192,15 @@ def test_devices_folders_and_missing_files_are_one_line_errors(tmp_path):
         assert str(info.value) == message
 
 
+def test_a_field_bound_narrower_than_its_type_is_enforced():
+    # cooldown: NonNegative = Field(0.4, le=60): pydantic keeps the alias's le=1e6
+    text = '[level]\ngame = "troll"\n\n[[objects]]\nkind = "avatar"\ncooldown = 100.0\n'
+    _, issues = check_text(text, "t.toml")
+    assert [str(i) for i in issues] == [
+        "t.toml: objects[0].cooldown: expected a number >= 0 and <= 60, got 100.0 (line 6)"
+    ]
+
+
 @pytest.mark.usefixtures("fake_game")
 def test_counts_grids_and_paths_are_bounded_for_any_kind():
     head = '[level]\ngame = "fake"\n\n[[objects]]\nkind = "marker"\n'

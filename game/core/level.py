@@ -252,6 +252,13 @@ def num(x) -> str:
     return str(x)
 
 
+def range_words(b: dict) -> str:
+    """">= 0 and <= 60" for the bounds of a number."""
+    lo = f">= {num(b['ge'])}" if "ge" in b else (f"> {num(b['gt'])}" if "gt" in b else "")
+    hi = f"<= {num(b['le'])}" if "le" in b else (f"< {num(b['lt'])}" if "lt" in b else "")
+    return " and ".join(x for x in (lo, hi) if x)
+
+
 def _bound(ctx: dict) -> str:
     for key, op in (("ge", ">="), ("gt", ">"), ("le", "<="), ("lt", "<")):
         if key in ctx:
@@ -290,10 +297,7 @@ def explain(err: dict, model: type) -> str:
         return f"expected {_EXPECTED[kind]}, got {show(value)}"
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
         found = schema.annotation_at(model, loc)
-        b = schema.bounds(found[1]) if found else {}
-        lo = f">= {num(b['ge'])}" if "ge" in b else (f"> {num(b['gt'])}" if "gt" in b else "")
-        hi = f"<= {num(b['le'])}" if "le" in b else (f"< {num(b['lt'])}" if "lt" in b else "")
-        rng = " and ".join(x for x in (lo, hi) if x) or _bound(ctx)
+        rng = range_words(schema.bounds(found[1]) if found else {}) or _bound(ctx)
         return f"expected a number {rng}, got {show(value)}"
     if kind == "finite_number":
         return f"expected a finite number, got {show(value)}"
@@ -471,15 +475,19 @@ def _check_values(c: _Checker, level_dir: Path, settings, objects) -> None:
             loc = prefix + loc
             if isinstance(value, float) and not math.isfinite(value):
                 c.add(loc, f"expected a finite number, got {value}")
+            elif isinstance(value, int | float) and not isinstance(value, bool):
+                b = schema.bounds(meta)
+                if not schema.within(value, b):  # a narrower Field() bound pydantic let pass
+                    c.add(loc, f"expected a number {range_words(b)}, got {show(value)}")
+                if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
+                    total += value
+                    first_count = first_count or (loc if value else None)
             elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
                 if value not in seen:
                     seen[value] = check_asset(value, level_dir)
                 problem = seen[value]
                 if problem:
                     c.add(loc, problem)
-            elif isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
-                total += value
-                first_count = first_count or (loc if value else None)
     if total > schema.MAX_TOTAL_COUNT:
         c.add(
             first_count,

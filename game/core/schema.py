@@ -142,15 +142,31 @@ def is_model(tp) -> bool:
     return isinstance(tp, type) and issubclass(tp, BaseModel)
 
 
+_TIGHTER = {"ge": max, "gt": max, "min_length": max, "le": min, "lt": min, "max_length": min}
+
+
 def bounds(meta) -> dict:
-    """The numeric and length bounds found in ``meta``: ge, gt, le, lt, min/max_length."""
+    """The tightest numeric and length bounds in ``meta``: ge, gt, le, lt, min/max_length.
+
+    ``x: Positive = Field(1.0, le=60)`` carries both the alias's ``le=1e6`` and the
+    field's ``le=60``, and pydantic lets the alias's win; the level checker enforces
+    the tightest of them (what the kind's author meant) and the docs show it.
+    """
     out = {}
     for m in meta:
-        for key in ("ge", "gt", "le", "lt", "min_length", "max_length"):
+        for key, tighter in _TIGHTER.items():
             value = getattr(m, key, None)
             if value is not None:
-                out[key] = value
+                out[key] = tighter(out[key], value) if key in out else value
     return out
+
+
+def within(value, b: dict) -> bool:
+    """True if the number satisfies every bound in ``b`` (from :func:`bounds`)."""
+    return not (
+        ("ge" in b and value < b["ge"]) or ("gt" in b and value <= b["gt"])
+        or ("le" in b and value > b["le"]) or ("lt" in b and value >= b["lt"])
+    )
 
 
 def has_marker(meta, marker: Marker) -> bool:
