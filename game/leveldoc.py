@@ -394,7 +394,7 @@ def template(game: str) -> str:
     kind follows, spread along +X (kinds no shipped level places are commented out).
     """
     from game.core.errors import UserError
-    from game.core.level import suggest
+    from game.core.levelmsg import suggest
     from game.registry import games
 
     registry = games()

@@ -25,7 +25,7 @@ from pydantic import Field
 from pyglm import glm
 
 from game.core.gameobject import GameObject
-from game.core.schema import ObjectParams, Vec3
+from game.core.schema import Count, ObjectParams, Vec3
 
 COUNT = 160  # particles in a default explosion
 SPEED_SCALE = 12.0  # the seed's velocities and accelerations are multiplied by this
@@ -43,7 +43,7 @@ class ExplosionParams(ObjectParams):
     kind: str = "explosion"
     position: Vec3 = Field((0.0, 0.0, 0.0), description="Centre, units.")
     velocity: Vec3 = Field((0.0, 0.0, 0.0), description="Drift of the whole cloud, units/s.")
-    count: int = Field(COUNT, ge=1, le=5000, description="Number of particles.")
+    count: Count = Field(COUNT, ge=1, le=5000, description="Number of particles.")
     speed_scale: float = Field(SPEED_SCALE, gt=0, le=1000, description="Velocity multiplier.")
     size_scale: float = Field(SIZE_SCALE, gt=0, le=1000, description="Size multiplier.")
 
