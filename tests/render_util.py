@@ -48,3 +48,62 @@ def sun_from(direction) -> Light:
 
 def lum(img: np.ndarray) -> np.ndarray:
     return img.astype(np.float64).mean(axis=-1)
+
+
+def offscreen_renderer(size=SIZE):
+    """Generator for a module fixture: a GLRenderer on a fresh offscreen context."""
+    from game.render.context import Context
+    from game.render.renderer import GLRenderer
+
+    ctx = Context(size, resizable=False)
+    renderer = GLRenderer(ctx.size)
+    yield renderer
+    renderer.close()
+    ctx.close()
+
+
+class FakeTime:
+    """A time source the test moves by hand (seconds)."""
+
+    def __init__(self, now: float = 100.0):
+        self.now = now
+
+    def __call__(self) -> float:
+        return self.now
+
+
+TICK = 1 / 60  # s, one simulation step
+
+
+def open_player(level_src, tmp_path, name: str = "level.toml"):
+    """The real play loop on a copy of ``level_src``, offscreen, with a fake clock."""
+    import shutil
+
+    from game.commands.play import Player
+
+    level = tmp_path / name
+    shutil.copy(level_src, level)
+    clock = FakeTime()
+    p = Player(level, record=tmp_path / "rec.jsonl", size=(96, 64), time_source=clock,
+               screenshots=tmp_path / "shots", max_fps=0)
+    p.fake_time = clock
+    return p
+
+
+def close_player(p) -> None:
+    """Close a player that a test has not closed itself."""
+    import pygame
+
+    if p.ctx.surface is not None and pygame.display.get_init():
+        p.close()
+
+
+def frames(p, n: int, events=()) -> None:
+    """Post ``events``, then run ``n`` frames one tick apart."""
+    import pygame
+
+    for e in events:
+        pygame.event.post(e)
+    for _ in range(n):
+        p.fake_time.now += TICK
+        p.frame()

@@ -8,7 +8,7 @@ import pytest
 from pyglm import glm
 
 from game.core.errors import UserError
-from tests.render_util import SIZE, lum, scene, sun_from
+from tests.render_util import SIZE, lum, offscreen_renderer, scene, sun_from
 
 W, H = SIZE
 ALPHA = 1.0 - 1e-9
@@ -16,14 +16,7 @@ ALPHA = 1.0 - 1e-9
 
 @pytest.fixture(scope="module")
 def r():
-    from game.render.context import Context
-    from game.render.renderer import GLRenderer
-
-    ctx = Context(SIZE, resizable=False)
-    renderer = GLRenderer(ctx.size)
-    yield renderer
-    renderer.close()
-    ctx.close()
+    yield from offscreen_renderer(SIZE)
 
 
 def frame(r, world):

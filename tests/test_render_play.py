@@ -12,45 +12,21 @@ import pytest
 
 from game.core.draw import RecordingRenderer
 from game.core.gameobject import GameObject
+from tests.render_util import TICK, close_player, frames, open_player
 
 ROOT = Path(__file__).resolve().parents[1]
 LEVEL = ROOT / "levels" / "space" / "level1.toml"
-TICK = 1 / 60  # s
-
-
-class FakeTime:
-    def __init__(self):
-        self.now = 100.0
-
-    def __call__(self):
-        return self.now
 
 
 @pytest.fixture
 def player(tmp_path):
-    from game.commands.play import Player
-
-    level = tmp_path / "level.toml"
-    shutil.copy(LEVEL, level)
-    clock = FakeTime()
-    p = Player(level, record=tmp_path / "rec.jsonl", size=(96, 64), time_source=clock,
-               screenshots=tmp_path / "shots", max_fps=0)
-    p.fake_time = clock
+    p = open_player(LEVEL, tmp_path, "level.toml")
     yield p
-    if p.ctx.surface is not None and pygame.display.get_init():
-        p.close()
+    close_player(p)
 
 
 def key(kind, name):
     return pygame.event.Event(kind, key=pygame.key.key_code(name), mod=0)
-
-
-def frames(p, n, events=()):
-    for e in events:
-        pygame.event.post(e)
-    for _ in range(n):
-        p.fake_time.now += TICK
-        p.frame()
 
 
 def test_play_steps_by_the_clock_records_inputs_that_replay_identically(player, tmp_path):

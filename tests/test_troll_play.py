@@ -2,46 +2,22 @@
 
 from __future__ import annotations
 
-import shutil
 from pathlib import Path
 
 import pygame
 import pytest
 
+from tests.render_util import close_player, frames, open_player
+
 ROOT = Path(__file__).resolve().parents[1]
 LEVEL = ROOT / "levels" / "troll" / "level1.toml"
-TICK = 1 / 60  # s
-
-
-class FakeTime:
-    def __init__(self):
-        self.now = 50.0
-
-    def __call__(self):
-        return self.now
 
 
 @pytest.fixture
 def player(tmp_path):
-    from game.commands.play import Player
-
-    level = tmp_path / "level1.toml"
-    shutil.copy(LEVEL, level)
-    clock = FakeTime()
-    p = Player(level, record=tmp_path / "rec.jsonl", size=(96, 64), time_source=clock,
-               screenshots=tmp_path / "shots", max_fps=0)
-    p.fake_time = clock
+    p = open_player(LEVEL, tmp_path, "level1.toml")
     yield p
-    if p.ctx.surface is not None and pygame.display.get_init():
-        p.close()
-
-
-def frames(p, n, events=()):
-    for e in events:
-        pygame.event.post(e)
-    for _ in range(n):
-        p.fake_time.now += TICK
-        p.frame()
+    close_player(p)
 
 
 def key(kind, name):

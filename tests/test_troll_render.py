@@ -8,6 +8,7 @@ from pyglm import glm
 
 from game.core.draw import Light
 from game.core.level import parse_level
+from tests.render_util import offscreen_renderer
 
 SIZE = (160, 120)  # pixels
 LEVEL = """
@@ -26,14 +27,7 @@ ai = { notice_dist = 1.0 }
 
 @pytest.fixture(scope="module")
 def r():
-    from game.render.context import Context
-    from game.render.renderer import GLRenderer
-
-    ctx = Context(SIZE, resizable=False)
-    renderer = GLRenderer(ctx.size)
-    yield renderer
-    renderer.close()
-    ctx.close()
+    yield from offscreen_renderer(SIZE)
 
 
 def troll_frame(r, sun_direction):
