@@ -70,7 +70,8 @@ def test_simulation_never_imports_gl_or_pygame():
         "import game.core.world, game.core.level, game.sim, game.registry\n"
         "from game.registry import games\n"
         "for spec in games().values(): list(spec.kinds.values())\n"
-        f"game.sim.simulate({str(LEVEL)!r}, 30)\n"
+        f"for level in {[str(p) for p in sorted((ROOT / 'levels').rglob('*.toml'))]!r}:\n"
+        "    game.sim.simulate(level, 30)\n"
         "bad = sorted(m for m in sys.modules if m.split('.')[0] in ('OpenGL', 'pygame'))\n"
         "print(json.dumps(bad))\n"
     )
