@@ -6,6 +6,8 @@ import argparse
 import importlib
 import sys
 
+HELP = ("-h", "--help")
+
 # The explicit list of subcommand modules under game.commands, in help order.
 COMMANDS = ["simulate", "play", "render", "bench", "assets", "inspect"]
 COMMANDS += ["validate", "new_level", "docs", "edit"]  # level files and the editor
@@ -28,8 +30,13 @@ def main(argv: list[str] | None = None) -> int:
 
     argv = sys.argv[1:] if argv is None else list(argv)
     parser = build_parser()
-    if not argv and "play" in COMMANDS:
-        argv = ["play"]
+    # No command means play: ``python -m game``, ``python -m game LEVEL --record F``.
+    # A mistyped command still gets argparse's "invalid choice" message.
+    first = argv[0] if argv else ""
+    if "play" in COMMANDS and (
+        not argv or first.endswith(".toml") or (first.startswith("-") and first not in HELP)
+    ):
+        argv = ["play", *argv]
     args = parser.parse_args(argv)
     if not getattr(args, "run", None):
         parser.print_help()

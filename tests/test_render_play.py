@@ -173,3 +173,20 @@ def test_n_after_a_win_opens_the_next_level_and_a_missing_one_is_only_a_message(
     frames(player, 1, [key(pygame.KEYDOWN, "n")])
     assert player.level.path.name == "level2.toml"
     assert player.world.outcome == "running" and player.world.tick == 0
+
+
+def test_play_is_the_default_for_options_and_level_files_but_not_for_typos(monkeypatch, capsys):
+    import game.commands.play as play
+    from game.cli import main
+
+    seen = []
+    monkeypatch.setattr(play, "run", lambda args: seen.append(args) or 0)
+    troll = ROOT / "levels" / "troll" / "level1.toml"
+    assert main(["--record", "r.jsonl"]) == 0
+    assert Path(seen[-1].level) == LEVEL and seen[-1].record == "r.jsonl"
+    assert main([str(troll), "--seed", "3"]) == 0
+    assert Path(seen[-1].level) == troll and seen[-1].seed == 3
+    with pytest.raises(SystemExit) as exc:
+        main(["simulte", "x.toml"])
+    assert exc.value.code == 2 and "invalid choice: 'simulte'" in capsys.readouterr().err
+    assert len(seen) == 2
