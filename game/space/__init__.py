@@ -10,6 +10,7 @@ from __future__ import annotations
 from pydantic import Field
 from pyglm import glm
 
+from game.common.camera import Camera, take_view
 from game.core.draw import Light
 from game.core.errors import UserError
 from game.core.schema import AssetRef, Color, Model, Vec3
@@ -39,7 +40,7 @@ class SpaceSettings(Model):
     )
 
 
-KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion)}
+KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, Camera)}
 SOUNDS = {"fired": "shot", "hit": "hit", "killed": "explosion"}  # event kind -> sound
 
 
@@ -84,6 +85,7 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
     avatars = world.objects_of("avatar")
     avatar = avatars[0] if avatars else None
     world.camera = avatar
+    take_view(world, by_name)  # a level's active camera overrides the avatar's
     world.rules = SpaceRules(avatar, len(world.objects_of("ship")))
     world.settings.update(
         skybox=settings.skybox,

@@ -34,7 +34,8 @@ PLANET_MARGIN = 10.0  # units beyond a planet's zone that the pilot keeps clear 
 
 def choose_keys(world) -> set[str]:
     """The default-layout keys to hold this tick."""
-    me = world.camera
+    avatars = world.objects_of("avatar")  # not world.camera: a level camera may hold it
+    me = avatars[0] if avatars else None
     if me is None or not me.alive:
         return set()
     ships = world.objects_of("ship")

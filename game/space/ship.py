@@ -20,20 +20,34 @@ the shot (the ship's velocity plus the bullet's along the nose) points within
 ``fire_angle`` of the avatar and the avatar is within ``fire_range``, at most once
 per ``fire_cooldown``. A ship that loses its hull points, touches a planet or rams
 the avatar explodes; the avatar scores the ship's ``score`` when its bullets did it.
+
+Patrols: a ship with a ``path`` starts on it and flies it (mode "patrol") while the
+avatar is farther than ``engage_range`` (or there is none); when the avatar comes
+closer it leaves the path and attacks as above, and once the avatar is more than
+``DISENGAGE`` times that far again it flies back to where the path is by then. With
+``path_only`` it never leaves the path. On the path the ship is *steered*, not placed:
+the same force limit and Euler step apply, with the path's acceleration fed forward
+(:mod:`game.common.follow`), so the nose still follows the velocity at the turn rate,
+planets still push, and leaving or rejoining the path is as smooth as any other
+manoeuvre. A path must therefore be flyable: its acceleration within ``force / mass``
+and clear of planets' repulsion zones. A ship fires when aimed in every mode.
 """
 
 from __future__ import annotations
 
 import math
 
-from pydantic import Field
+from pydantic import Field, model_validator
 from pyglm import glm
 
+from game.common.follow import PathTracker
 from game.core.gameobject import GameObject
 from game.core.physics import euler_step
 from game.core.schema import AssetRef, Degrees, NonNegative, ObjectParams, Positive, Vec3
+from game.core.spline import PathParams
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
+from game.space.steering import turn_toward
 
 X = glm.vec3(1.0, 0.0, 0.0)
 Z = glm.vec3(0.0, 0.0, 1.0)
@@ -45,24 +59,10 @@ LOOKAHEAD = 2.0  # s; planets whose zone the ship would reach this soon are avoi
 RAM_DAMAGE = 25.0  # avatar health points lost when a ship rams it
 SEPARATION = 10.0  # units; wingmen closer than this steer apart
 ENEMY_BULLET_COLOR = (1.0, 0.35, 0.2)
-
-
-def turn_toward(q: glm.quat, direction: glm.vec3, max_angle: float) -> glm.quat:
-    """``q`` turned so its nose (+X) moves toward unit ``direction`` by <= max_angle.
-
-    A slerp toward the shortest-arc target; in the antiparallel case the arc is taken
-    about the model's own up axis, so a 180-degree reversal is a smooth yaw.
-    """
-    nose = q * X
-    cos_a = max(-1.0, min(1.0, glm.dot(nose, direction)))
-    angle = math.acos(cos_a)
-    if angle < 1e-5:
-        return q
-    axis = glm.cross(nose, direction)
-    if glm.length(axis) < 1e-4:  # antiparallel: no unique shortest arc
-        axis = q * Z
-    target = glm.angleAxis(angle, glm.normalize(axis)) * q
-    return glm.normalize(glm.slerp(q, target, min(1.0, max_angle / angle)))
+DISENGAGE = 1.5  # engage ranges; a patrolling ship that attacked goes back beyond this
+PATH_RESPONSE = 0.25  # s; on a path the velocity error closes over about this long
+CATCH_UP = 1.0  # s; off the path, the position error closes over about this (4 responses:
+# critically damped)
 
 
 class ShipParams(ObjectParams):
@@ -87,6 +87,19 @@ class ShipParams(ObjectParams):
     breakoff: NonNegative = Field(25.0, description="Flies past when closer, units.")
     score: int = Field(100, ge=0, le=1_000_000, description="Points for destroying it.")
     mesh: AssetRef = Field("enemy", description="Mesh name (assets/meshes/<name>.obj).")
+    path: PathParams | None = Field(
+        None, description="Patrol path, flown while the avatar is beyond engage_range; the "
+        "ship starts on it (position, heading_deg and speed are then unused).")
+    engage_range: NonNegative = Field(
+        80.0, description="With a path: leaves it to attack when the avatar is this close, "
+        "units; flies back once it is 1.5 times as far.")
+    path_only: bool = Field(False, description="With a path: never leave it (still fires).")
+
+    @model_validator(mode="after")
+    def _path_only_needs_a_path(self):
+        if self.path_only and self.path is None:
+            raise ValueError("path_only = true needs a path")
+        return self
 
 
 class Ship(GameObject):
@@ -99,7 +112,8 @@ class Ship(GameObject):
     def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, force=18.0,
                  max_speed=16.0, turn_rate_deg=120.0, hull=3.0, radius=2.0, fire_range=70.0,
                  fire_angle_deg=8.0, fire_cooldown=1.5, bullet_speed=70.0, bullet_damage=6.0,
-                 breakoff=25.0, score=100, mesh="enemy", name=None):
+                 breakoff=25.0, score=100, mesh="enemy", engage_range=80.0, path_only=False,
+                 name=None):
         super().__init__(position=position, radius=radius, name=name)
         self.orientation = glm.angleAxis(math.radians(heading_deg), Z)
         self.velocity = self.orientation * X * float(speed)
@@ -114,10 +128,27 @@ class Ship(GameObject):
         self.mode = "attack"  # or "break"
         self.mode_timer = 0.0  # s left in "break"
         self.desired = self.orientation * X  # unit direction the AI wants to fly
+        self.engage_range, self.path_only = float(engage_range), bool(path_only)
+        self.patrol: PathTracker | None = None  # set by follow()
 
     @classmethod
     def from_params(cls, p: ShipParams, world):
-        return cls(**p.model_dump(exclude={"kind"}))
+        ship = cls(**p.model_dump(exclude={"kind", "path"}))
+        if p.path is not None:
+            ship.follow(p.path, world.time)
+        return ship
+
+    def follow(self, path: PathParams, start: float) -> None:
+        """Patrol ``path`` from simulation time ``start``, beginning on it, nose along it."""
+        self.patrol = PathTracker(path, start)
+        position, velocity, _ = self.patrol.point(start)
+        spline = self.patrol.follower.spline
+        up = glm.vec3(path.up) if path.up is not None else Z  # level flight unless told
+        self.position, self.velocity = glm.vec3(position), glm.vec3(velocity)
+        self.orientation = spline.orientation(spline.start, up)
+        self.save_previous()
+        self.desired = self.nose()
+        self.mode = "patrol"
 
     def nose(self) -> glm.vec3:
         """Unit vector along the model's +X in world space."""
@@ -125,23 +156,55 @@ class Ship(GameObject):
 
     # -- AI ----------------------------------------------------------------------------
     def control(self, dt):
-        """Choose a direction, steer toward it, fire when aimed."""
+        """Fly the path or choose a direction and steer toward it; fire when aimed."""
         self.force = glm.vec3(0.0)
         self.cooldown = max(0.0, self.cooldown - dt)
         avatars = [a for a in self.world.objects_of("avatar") if a.alive]
         fwd = self.nose()
-        if not avatars:
+        to = avatars[0].position - self.position if avatars else None
+        dist = glm.length(to) if avatars else math.inf
+        if self.patrolling(dist):
+            self.fly_path()
+        elif not avatars:
             self.desired = glm.normalize(self.velocity) if glm.length(self.velocity) > 1 else fwd
         else:
-            target = avatars[0]
-            to = target.position - self.position
-            dist = glm.length(to)
             self.think(dt, to, dist, fwd)
+        if avatars:
             shot = glm.normalize(self.velocity + fwd * self.bullet_speed)  # where bullets go
             if (self.cooldown <= 0.0 and dist < self.fire_range and dist > 1e-6
                     and glm.dot(shot, to / dist) > math.cos(self.fire_angle)):
                 Bullet.fire(self, self.bullet_speed, self.bullet_damage, ENEMY_BULLET_COLOR)
                 self.cooldown = self.fire_cooldown
+        if self.mode != "patrol":
+            self.seek(fwd)
+
+    def patrolling(self, dist: float) -> bool:
+        """Whether the ship flies its path this step (switching modes at the ranges)."""
+        if self.patrol is None:
+            return False
+        if self.path_only:
+            self.mode = "patrol"
+        elif self.mode == "patrol" and dist < self.engage_range:
+            self.mode = "attack"
+            self.world.emit("engaged", id=self.id, name=self.name)
+        elif self.mode != "patrol" and dist > self.engage_range * DISENGAGE:
+            self.mode = "patrol"
+            self.world.emit("patrolling", id=self.id, name=self.name)
+        return self.mode == "patrol"
+
+    def fly_path(self) -> None:
+        """The force that keeps the ship on its path (planets and wingmen add theirs)."""
+        accel = self.patrol.acceleration(self.world.time, self.position, self.velocity,
+                                         CATCH_UP, self.max_speed, PATH_RESPONSE)
+        steer = accel * self.mass
+        if glm.length(steer) > self.max_force:
+            steer = glm.normalize(steer) * self.max_force
+        self.force += steer
+        speed = glm.length(self.velocity)
+        self.desired = self.velocity / speed if speed > MIN_SPEED else self.nose()
+
+    def seek(self, fwd: glm.vec3) -> None:
+        """Steer toward ``desired`` at cruise speed, arcing round rather than braking."""
         self.avoid_planets()
         desired = self.desired
         if glm.dot(desired, fwd) < -0.3:  # behind: arc round instead of braking through 0

@@ -10,6 +10,7 @@ from __future__ import annotations
 from pydantic import Field
 from pyglm import glm
 
+from game.common.camera import Camera, take_view
 from game.core.draw import Light
 from game.core.errors import UserError
 from game.core.schema import AssetRef, Color, Model, Vec3
@@ -48,7 +49,7 @@ class TrollSettings(Model):
 
 HELP = "W/S walk  A/D strafe  arrows turn  R/F look up/down  Space throw"
 HELP_SECONDS = 8.0  # s the key help stays on screen at the start
-KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet)}
+KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, Camera)}
 
 
 def rules(world) -> str:
@@ -79,6 +80,7 @@ def setup(world, settings: TrollSettings, by_name: dict) -> None:
         elif isinstance(obj, Avatar):
             obj.position.z = ground_height(world, obj.position.x, obj.position.y) + obj.p.leg_length
     world.camera = avatar
+    take_view(world, by_name)  # a level's active camera overrides the avatar's
     world.rules = rules
     world.settings.update(
         clear_color=settings.clear_color,

@@ -1,10 +1,11 @@
 """``troll``: an MD2 keyframe monster driven by the seed's AI state machine.
 
-States (data in ``STATES``): dont_care (stands), escape (runs away), chase (runs at the
-avatar), attack (swings; the avatar is damaged on the attack clip's hit frame) and
-dying (plays death, lies for ``corpse_time``, then leaves the world). Transitions
-(data in ``TRANSITIONS``) compare three measures with the thresholds of ``AIParams``,
-which a level overrides per troll (``ai = {notice_dist = 12}``):
+States (data in ``STATES``, in :mod:`game.troll.ai`): dont_care (stands), escape (runs
+away), chase (runs at the avatar), attack (swings; the avatar is damaged on the attack
+clip's hit frame) and dying (plays death, lies for ``corpse_time``, then leaves the
+world). Transitions (data in ``TRANSITIONS``) compare three measures with the
+thresholds of ``AIParams``, which a level overrides per troll
+(``ai = {notice_dist = 12}``):
 
 * ``dist``: horizontal distance avatar - troll, m;
 * ``avatar_angle``: angle between the avatar's heading and the direction from the
@@ -15,6 +16,12 @@ The slide's "Chase -> Attack: avatar_angle < 20" is read as the troll facing its
 target (``facing_angle``): a troll swings at what is in front of it. A bullet hit that
 leaves health plays the pain clip (no steering meanwhile); the last hit starts dying.
 A dead avatar counts as infinitely far away.
+
+Patrols: a troll with a ``path`` starts on it and, in dont_care, walks it (x, y from
+the path at the current time, z from the ground + legs; the keys' z is unused) with
+the run clip while it moves; other states are unchanged, and back in dont_care it
+walks to where the path is by then (:mod:`game.common.follow`, catch-up at most
+``run_speed``). Its body turns toward the walk at ``turn_rate_deg``.
 """
 
 from __future__ import annotations
@@ -25,47 +32,22 @@ from pathlib import Path
 from pydantic import Field
 from pyglm import glm
 
+from game.common.follow import PathTracker
 from game.core.errors import UserError
 from game.core.gameobject import GameObject
-from game.core.schema import AssetRef, Degrees, Finite, Model, ObjectParams, Positive
+from game.core.schema import AssetRef, Degrees, Finite, ObjectParams, Positive
+from game.core.spline import PathParams
 from game.md2 import Animator, Md2Model, Move
+from game.troll.ai import STATES, TRANSITIONS, AIParams, angle_between, next_state
 from game.troll.terrain import ground_height, ground_of
 
 ASSETS = Path(__file__).resolve().parents[2] / "assets"
 MODEL_SCALE = 1.0 / 32.0  # m per MD2 unit: the troll model is made at 32 units per metre
 Z = glm.vec3(0.0, 0.0, 1.0)
+PATROL_CATCH_UP = 1.0  # s; off its path a patrolling troll closes the gap over about this
+WALKING = 0.05  # m/s; a patrol slower than this stands (stand clip, heading kept)
 
 
-class AIParams(Model):
-    """Thresholds of the state machine (defaults are the seed's)."""
-
-    notice_dist: float = Field(4.0, gt=0, le=1e4, description="Closer than this it reacts, m.")
-    forget_dist: float = Field(6.0, gt=0, le=1e4, description="Farther than this it calms, m.")
-    escape_angle: float = Field(40.0, ge=0, le=180, description="Looked at below this: flee.")
-    chase_angle: float = Field(60.0, ge=0, le=180, description="Unseen above this: chase.")
-    attack_dist: float = Field(1.0, gt=0, le=1e4, description="Closer than this: attack, m.")
-    attack_angle: float = Field(20.0, ge=0, le=180, description="Facing within this: attack.")
-    hit_dist: float = Field(1.8, gt=0, le=1e4, description="The swing reaches this far, m.")
-
-
-# state -> (move it plays, steering)
-STATES = {
-    "dont_care": ("stand", "idle"),
-    "escape": ("run", "flee"),
-    "chase": ("run", "seek"),
-    "attack": ("attack", "face"),
-    "dying": ("death", "none"),
-}
-# (from, to, conditions): every condition (measure, op, threshold name or number) holds.
-TRANSITIONS = (
-    ("dont_care", "escape", (("dist", "<", "notice_dist"), ("avatar_angle", "<", "escape_angle"))),
-    ("dont_care", "chase", (("dist", "<", "notice_dist"), ("avatar_angle", ">", "chase_angle"))),
-    ("escape", "dont_care", (("dist", ">", "forget_dist"),)),
-    ("chase", "dont_care", (("dist", ">", "forget_dist"),)),
-    ("chase", "attack", (("dist", "<", "attack_dist"), ("facing_angle", "<", "attack_angle"))),
-    ("attack", "chase", (("swing_done", ">", 0.5), ("dist", ">=", "attack_dist"))),
-)
-OPS = {"<": lambda a, b: a < b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
 # move name -> how it is made from the model's clips (the hit frame comes from Params)
 MOVES = {
     "stand": {"clip": "stand"},
@@ -77,17 +59,6 @@ MOVES = {
 _MODELS: dict[Path, Md2Model] = {}  # loaded once per file, shared by every troll
 
 
-def next_state(state: str, measures: dict, ai: AIParams) -> str:
-    """The state after one decision: the first transition out of ``state`` that holds."""
-    for src, dst, conditions in TRANSITIONS:
-        if src != state:
-            continue
-        if all(OPS[op](measures[m], getattr(ai, t) if isinstance(t, str) else t)
-               for m, op, t in conditions):
-            return dst
-    return state
-
-
 def load_model(name: str, where: str) -> Md2Model:
     """``assets/models/<name>.md2``, loaded once."""
     path = ASSETS / "models" / f"{name}.md2"
@@ -96,14 +67,6 @@ def load_model(name: str, where: str) -> Md2Model:
             raise UserError(f"{where}: model: no file {path}")
         _MODELS[path] = Md2Model.load(path, scale=MODEL_SCALE)
     return _MODELS[path]
-
-
-def angle_between(yaw: float, dx: float, dy: float) -> float:
-    """Degrees between heading ``yaw`` and the direction (dx, dy); 0 for a zero vector."""
-    if dx == 0.0 and dy == 0.0:
-        return 0.0
-    d = math.atan2(dy, dx) - yaw
-    return abs(math.degrees(math.atan2(math.sin(d), math.cos(d))))
 
 
 class TrollParams(ObjectParams):
@@ -125,6 +88,9 @@ class TrollParams(ObjectParams):
     hit_frame: int = Field(5, ge=0, le=511, description="Frame of the attack clip that hits.")
     corpse_time: float = Field(1.5, ge=0, le=60, description="Lies dead this long, s.")
     ai: AIParams = Field(default_factory=AIParams)
+    path: PathParams | None = Field(
+        None, description="Patrol path walked in dont_care (the keys' x, y; the ground "
+        "gives z); the troll starts on it, position unused.")
 
 
 class Troll(GameObject):
@@ -157,11 +123,20 @@ class Troll(GameObject):
                 spec["events"] = {p.hit_frame: "hit_frame"}
             self.moves[key] = Move.from_clip(model.clips, clip, name=key, **spec)
         self.anim = Animator(self, self.moves["stand"])
+        self.patrol: PathTracker | None = None
+
+    def follow(self, path: PathParams, start: float) -> None:
+        """Patrol ``path`` from simulation time ``start``, standing on its first point."""
+        self.patrol = PathTracker(path, start)
+        point = self.patrol.point(start)[0]
+        self.position = glm.vec3(point.x, point.y, self.position.z)
 
     @classmethod
     def from_params(cls, p: TrollParams, world):
         where = f"{getattr(world, 'level_path', '<level>')}: troll {p.name or ''}".rstrip()
         troll = cls(p, load_model(p.model, where), where)
+        if p.path is not None:
+            troll.follow(p.path, world.time)
         troll.settle(world)
         return troll
 
@@ -239,8 +214,16 @@ class Troll(GameObject):
         self.set_state(next_state(self.state_name, m, self.ai))
         self.swing = 0
         steer = "none" if self.in_pain else STATES[self.state_name][1]
-        speed, desired = 0.0, self.yaw
-        if steer in ("seek", "face", "flee") and math.isfinite(m["dist"]):
+        speed, desired, walk = 0.0, self.yaw, None
+        if steer == "idle" and self.patrol is not None:
+            walk = self.patrol.desired_velocity(self.world.time, self.position,
+                                                PATROL_CATCH_UP, self.p.run_speed, planar=True)
+            speed = glm.length(walk)
+            desired = math.atan2(walk.y, walk.x) if speed > WALKING else self.yaw
+            move = self.moves["run" if speed > WALKING else "stand"]
+            if self.anim.move is not move:
+                self.anim.move = move
+        elif steer in ("seek", "face", "flee") and math.isfinite(m["dist"]):
             dx = self.target.position.x - self.position.x
             dy = self.target.position.y - self.position.y
             desired = math.atan2(dy, dx) + (math.pi if steer == "flee" else 0.0)
@@ -251,6 +234,8 @@ class Troll(GameObject):
         step = math.radians(self.p.turn_rate_deg) * dt
         self.yaw = math.fmod(self.yaw + max(-step, min(step, err)), 2.0 * math.pi)
         self.velocity = glm.vec3(math.cos(self.yaw), math.sin(self.yaw), 0.0) * speed
+        if walk is not None:  # on a patrol the feet follow the path; the body turns after
+            self.velocity = walk if speed > WALKING else glm.vec3(0.0)
         self.orientation = glm.angleAxis(self.yaw, Z)
 
     def interact(self, other):
@@ -294,3 +279,8 @@ class Troll(GameObject):
         s.update(ai=self.state_name, health=self.health, yaw=self.yaw, pain=self.in_pain,
                  corpse=self.corpse_timer, anim=self.anim.state())
         return s
+
+
+# the state machine lives in game.troll.ai; its names stay importable from here
+__all__ = ["STATES", "TRANSITIONS", "AIParams", "Troll", "TrollParams", "angle_between",
+           "next_state"]

@@ -1,0 +1,1 @@
+"""Kinds and helpers both games use: the level camera, steering along spline paths."""

@@ -1,0 +1,67 @@
+"""The troll's state machine as data: thresholds, states, transitions, and the step.
+
+:mod:`game.troll.troll` describes what the states and measures mean; this module
+holds the tables so they can be read (and tested) on their own.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import Field
+
+from game.core.schema import Model
+
+
+class AIParams(Model):
+    """Thresholds of the state machine (defaults are the seed's)."""
+
+    notice_dist: float = Field(4.0, gt=0, le=1e4, description="Closer than this it reacts, m.")
+    forget_dist: float = Field(6.0, gt=0, le=1e4, description="Farther than this it calms, m.")
+    escape_angle: float = Field(40.0, ge=0, le=180, description="Looked at below this: flee.")
+    chase_angle: float = Field(60.0, ge=0, le=180, description="Unseen above this: chase.")
+    attack_dist: float = Field(1.0, gt=0, le=1e4, description="Closer than this: attack, m.")
+    attack_angle: float = Field(20.0, ge=0, le=180, description="Facing within this: attack.")
+    hit_dist: float = Field(1.8, gt=0, le=1e4, description="The swing reaches this far, m.")
+
+
+# state -> (move it plays, steering)
+STATES = {
+    "dont_care": ("stand", "idle"),
+    "escape": ("run", "flee"),
+    "chase": ("run", "seek"),
+    "attack": ("attack", "face"),
+    "dying": ("death", "none"),
+}
+# (from, to, conditions): every condition (measure, op, threshold name or number) holds.
+TRANSITIONS = (
+    ("dont_care", "escape", (("dist", "<", "notice_dist"), ("avatar_angle", "<", "escape_angle"))),
+    ("dont_care", "chase", (("dist", "<", "notice_dist"), ("avatar_angle", ">", "chase_angle"))),
+    ("escape", "dont_care", (("dist", ">", "forget_dist"),)),
+    ("chase", "dont_care", (("dist", ">", "forget_dist"),)),
+    ("chase", "attack", (("dist", "<", "attack_dist"), ("facing_angle", "<", "attack_angle"))),
+    ("attack", "chase", (("swing_done", ">", 0.5), ("dist", ">=", "attack_dist"))),
+)
+OPS = {"<": lambda a, b: a < b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+
+
+def next_state(state: str, measures: dict, ai: AIParams) -> str:
+    """The state after one decision: the first transition out of ``state`` that holds."""
+    for src, dst, conditions in TRANSITIONS:
+        if src != state:
+            continue
+        if all(OPS[op](measures[m], getattr(ai, t) if isinstance(t, str) else t)
+               for m, op, t in conditions):
+            return dst
+    return state
+
+
+def angle_between(yaw: float, dx: float, dy: float) -> float:
+    """Degrees between heading ``yaw`` and the direction (dx, dy); 0 for a zero vector."""
+    if dx == 0.0 and dy == 0.0:
+        return 0.0
+    d = math.atan2(dy, dx) - yaw
+    return abs(math.degrees(math.atan2(math.sin(d), math.cos(d))))
+
+
+__all__ = ["OPS", "STATES", "TRANSITIONS", "AIParams", "angle_between", "next_state"]
