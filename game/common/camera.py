@@ -57,6 +57,10 @@ class CameraParams(ObjectParams):
     near: float = Field(0.5, gt=0, le=1000, description="Near clipping plane, units.")
     far: float = Field(3000.0, gt=0, le=1e5, description="Far clipping plane, units.")
 
+    def references(self):
+        """Keys that name other objects (the level checker resolves them)."""
+        return ("target",)
+
     @model_validator(mode="after")
     def _consistent(self):
         if self.target is not None and self.look_at is not None:
