@@ -71,7 +71,10 @@ class CameraParams(ObjectParams):
 
 
 class Camera(GameObject):
-    """A level camera: an eye on a path (or fixed) that looks at a target."""
+    """A level camera: an eye on a path (or fixed) that looks at a target, a point or along
+    the path. While active it is the level's view instead of the avatar's: with no avatar
+    a fly-through, with one an intro that hands the view back when its open path ends.
+    """
 
     kind = "camera"
     Params = CameraParams
