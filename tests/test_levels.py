@@ -74,6 +74,8 @@ EXPECTED = {
     "objects_not_tables.toml": 'objects_not_tables.toml: objects: expected [[objects]] tables '
     '(line 1)',
     "parent_loop.toml": "parent_loop.toml: planet 'a': parent chain loops (a -> b -> a)",
+    "particles_huge.toml": 'particles_huge.toml: objects[0].count: expected a number >= 1 and '
+    '<= 5000, got 1000000000 (line 6)',
     "radius_negative.toml": 'radius_negative.toml: objects[0].radius: expected a number > 0 '
     'and <= 1000000, got -1.0 (line 8)',
     "seed_float.toml": 'seed_float.toml: level.seed: expected an integer, got 1.5 (line 3)',
@@ -90,6 +92,14 @@ EXPECTED = {
     '(line 3)',
     "too_many_lights.toml": 'too_many_lights.toml: settings.lights: expected at most 7 '
     'entries, got 8 (line 6)',
+    "troll_cells_huge.toml": 'troll_cells_huge.toml: objects[0].cells: expected a number >= 2 '
+    'and <= 512, got 100000 (line 7)',
+    "troll_heightmap_escape.toml": "troll_heightmap_escape.toml: objects[0].heightmap: '..' is "
+    "not allowed; assets must be inside assets/ or the level folder (line 6)",
+    "troll_heightmap_huge.toml": "troll_heightmap_huge.toml: objects[0].heightmap: asset "
+    "'huge.png': 100000x100000 pixels, at most 8192 a side and 16777216 in all (line 6)",
+    "troll_position_3d.toml": 'troll_position_3d.toml: objects[0].position: expected at most 2 '
+    'values, got 3 (line 6)',
     "truncated.toml": 'truncated.toml: invalid TOML: Unterminated string (at end of document) '
     '(the file may be truncated) (line 8)',
     "unknown_key.toml": "unknown_key.toml: objects[0].radus: unknown key 'radus' (did you mean "
@@ -147,6 +157,18 @@ def test_validate_reports_every_problem_not_just_the_first():
         parse_level(text, "x.toml")
 
 
+def test_a_bad_object_does_not_shift_the_others_messages():
+    text = (
+        '[level]\ngame = "space"\n\n[[objects]]\nkind = "plnet"\n\n'
+        '[[objects]]\nkind = "planet"\nparent = "nobody"\n'
+    )
+    _, issues = check_text(text, "x.toml")
+    assert [str(i) for i in issues] == [
+        "x.toml: objects[0].kind: unknown kind 'plnet' (did you mean 'planet'?) (line 5)",
+        "x.toml: objects[1].parent: no object is named 'nobody' (line 9)",
+    ]
+
+
 def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
     many = tmp_path / "many.toml"
     many.write_text("objects = [" + '{kind="planet"},' * 10_001 + ']\n[level]\ngame = "space"\n')
@@ -157,6 +179,26 @@ def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
     huge.write_text('[level]\ngame = "space"\n' + "objects = [" + '{kind="planet"},' * 1_000_000)
     _, issues = check_file(huge)
     assert str(issues[0]) == f"{huge}: {huge.stat().st_size} bytes, a level file may have 4194304"
+
+
+def test_devices_folders_and_missing_files_are_one_line_errors(tmp_path):
+    for path, message in (
+        ("/dev/zero", "/dev/zero: not a regular file (a device or a pipe?)"),
+        (str(tmp_path), f"{tmp_path}: is a folder, not a level file"),
+        (str(tmp_path / "nope.toml"), f"{tmp_path}/nope.toml: level file not found"),
+    ):
+        with pytest.raises(UserError) as info:
+            load_level(path)
+        assert str(info.value) == message
+
+
+def test_a_field_bound_narrower_than_its_type_is_enforced():
+    # cooldown: NonNegative = Field(0.4, le=60): pydantic keeps the alias's le=1e6
+    text = '[level]\ngame = "troll"\n\n[[objects]]\nkind = "avatar"\ncooldown = 100.0\n'
+    _, issues = check_text(text, "t.toml")
+    assert [str(i) for i in issues] == [
+        "t.toml: objects[0].cooldown: expected a number >= 0 and <= 60, got 100.0 (line 6)"
+    ]
 
 
 @pytest.mark.usefixtures("fake_game")
@@ -305,5 +347,35 @@ def test_committed_docs_are_the_generated_ones():
 
     committed = (ROOT / "docs" / "levels.md").read_text(encoding="utf-8")
     assert committed == generate_docs(), "docs/levels.md is stale: run python -m game docs"
+    check = cli("docs", "--check")
+    assert check.returncode == 0 and check.stdout.strip().endswith("levels.md: current")
     for name in ("planet", "skybox", "radius", "PathKey", "tension"):
         assert name in committed
+
+
+def test_mangled_levels_give_messages_never_exceptions():
+    import random
+
+    rng = random.Random(7)
+    sources = sorted((ROOT / "levels").glob("*/*.toml"))
+    texts = [p.read_text() for p in sources]
+    assert texts
+    outcomes = {"valid": 0, "invalid": 0}
+    for _ in range(300):
+        chars = list(rng.choice(texts))
+        for _ in range(rng.randint(1, 4)):
+            i = rng.randrange(len(chars))
+            if rng.random() < 0.5:
+                chars[i] = rng.choice('[]{}="\n.,-0123456789aez#\\ ')
+            else:
+                del chars[i]
+        level, issues = check_text("".join(chars), "m.toml")
+        if level is not None:
+            try:
+                level.build()
+            except UserError as exc:
+                issues = [exc]
+        outcomes["invalid" if issues else "valid"] += 1
+        for issue in issues:
+            assert str(issue).startswith("m.toml") and "\n" not in str(issue)
+    assert outcomes["invalid"] > 100  # the mutations do break files

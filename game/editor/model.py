@@ -89,6 +89,7 @@ class EditorModel:
             del self.undo_stack[:-MAX_UNDO]
         self.redo_stack.clear()
         self.doc, self.level = doc, level
+        self._world_cache = (after, built)  # the drawing needs this very build
 
     def begin_gesture(self) -> None:
         """Start a drag: the moves until :meth:`end_gesture` are one undo step."""
@@ -255,7 +256,8 @@ class EditorModel:
             n += 1
 
         def change(doc):
-            table = tomlkit.table()
+            inline = isinstance(doc.get("objects"), tomlkit.items.Array)  # objects = [{...}]
+            table = tomlkit.inline_table() if inline else tomlkit.table()
             table["kind"] = kind
             if "name" in model.model_fields:
                 table["name"] = f"{kind}{n}"
@@ -264,8 +266,9 @@ class EditorModel:
                 extra = list(default[2:]) if isinstance(default, tuple) else [0.0]
                 table["position"] = [_round(x), _round(y), *extra]
             if "objects" not in doc:
+                doc.add(tomlkit.nl())
                 doc["objects"] = tomlkit.aot()
-            elif len(doc["objects"]):
+            elif len(doc["objects"]) and not inline:
                 doc["objects"][-1].add(tomlkit.nl())  # a blank line between tables
             doc["objects"].append(table)
 
