@@ -341,8 +341,10 @@ def generate_docs() -> str:
         "table, e.g. `[objects.path]` with `[[objects.path.keys]]`, or inline). The curve "
         "is a Kochanek-Bartels spline through the keys: tension 0 everywhere gives "
         "Catmull-Rom; tension 1 pulls the curve tight at a key, bias leans it toward one "
-        "side, continuity makes a corner. Without `up`, the object turns with the curve's "
-        "Frenet frame.",
+        "side, continuity makes a corner. A `camera` looks along its path with `up` as "
+        "its up vector, or with the curve's Frenet frame when `up` is not given; a "
+        "ship takes only its starting attitude from the path and then turns to its "
+        "velocity; a troll turns left and right to face along the path.",
         "",
         "### `PathParams`",
         "",
@@ -437,7 +439,8 @@ def template(game: str) -> str:
             spot += 1
         lines += ["", f"# {first_line(cls.__doc__)}"]
         if not placed:
-            lines.append("# (made during play; no shipped level places one)")
+            made = "made during play; " if kind in ("bullet", "explosion") else ""
+            lines.append(f"# (optional: {made}uncomment to place one)")
         block = ["[[objects]]"]
         for key, value in entry.items():
             info = cls.Params.model_fields[key]
