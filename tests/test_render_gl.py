@@ -318,3 +318,21 @@ def test_a_missing_or_broken_mesh_names_the_file(r, tmp_path):
     with pytest.raises(UserError, match="no_such_mesh.obj: mesh file not found"):
         frame(r, scene(lambda g: g.mesh("no_such_mesh")))
     r.release_level()
+
+
+def test_the_sky_sphere_is_not_mirrored_from_inside(r):
+    # A panorama whose red channel ramps with u: looking around from inside, u must grow
+    # toward the right of the screen, as it does on the image (turning right = reading on).
+    ramp = np.zeros((8, 256, 3), np.uint8)
+    ramp[:, :, 0] = np.arange(256, dtype=np.uint8)[None, :]
+    r.textures.add_array("ramp", ramp)
+    seamless = 0
+    for target in ((1, 0, 0), (0, 1, 0), (-1, 0, 0), (0, -1, 0)):
+        world = scene(eye=(0, 0, 0), target=target, sky_sphere={"texture": "ramp", "radius": 50})
+        row = frame(r, world)[H // 2, W // 8 : W - W // 8, 0].astype(int)
+        steps = np.diff(row)
+        if np.abs(steps).max() > 30:  # the seam (u = 1 meets u = 0, filtered) is in view
+            continue
+        seamless += 1
+        assert row[-1] - row[0] > 20, f"looking at {target}: u falls left to right"
+    assert seamless >= 3

@@ -249,10 +249,19 @@ class GLRenderer:
         lst = self.lists.get(key, lambda: unit_sphere(self.quadric, slices, stacks, inside))
         self.bind(texture)
         self.material(color, emission)
+        if inside:  # from inside, GLU's s runs right to left: flip it so panoramas read on
+            GL.glMatrixMode(GL.GL_TEXTURE)
+            GL.glPushMatrix()
+            GL.glScalef(-1.0, 1.0, 1.0)
+            GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
         GL.glScalef(radius, radius, radius)
         GL.glCallList(lst)
         GL.glPopMatrix()
+        if inside:
+            GL.glMatrixMode(GL.GL_TEXTURE)
+            GL.glPopMatrix()
+            GL.glMatrixMode(GL.GL_MODELVIEW)
 
     def skybox(self, texture: str, size: float) -> None:
         """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
