@@ -80,6 +80,28 @@ def test_children_die_with_their_parent():
     assert child not in w.objects and not child.alive
 
 
+class Dropper(GameObject):
+    """Joins a child of its own and dies in the same step (a ship leaving a wreck)."""
+
+    kind = "dropper"
+
+    def control(self, dt):
+        self.child = self.world.join(Logger([], "child"))
+        self.child.parent = self
+        self.kill()
+
+
+def test_a_child_joined_in_the_step_its_parent_dies_never_enters_the_world():
+    w = World()
+    dropper = w.join(Dropper())
+    w.step()
+    assert dropper not in w.objects
+    assert dropper.child not in w.objects and not dropper.child.alive
+    log = dropper.child.log
+    w.step()
+    assert log == []  # it never ran a phase with a dead parent
+
+
 class Hunter(GameObject):
     kind = "hunter"
     interacts_with = ("prey",)

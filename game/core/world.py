@@ -133,6 +133,8 @@ class World:
         for obj in pending:
             if obj.alive:
                 self._add(obj)
+        if any(obj.parent is not None for obj in pending):
+            self._reap()  # a parent that died this step takes the children it just joined
         if self.rules is not None and self.outcome == "running":
             self.outcome = self.rules(self)
 
