@@ -68,3 +68,8 @@ def test_live_input_recorded_then_replayed_gives_identical_snapshots(tmp_path):
 def test_missing_input_file_is_a_user_error(tmp_path):
     with pytest.raises(UserError, match="not found"):
         InputScript.load(tmp_path / "none.jsonl")
+
+
+def test_deeply_nested_json_line_is_a_user_error():
+    with pytest.raises(UserError, match=r"rec\.jsonl:2: "):
+        InputScript.parse(HEADER + "[" * 100_000 + "\n", "rec.jsonl")

@@ -123,6 +123,8 @@ class InputScript:
                 obj = json.loads(ln)
             except json.JSONDecodeError as exc:
                 raise UserError(f"{name}:{n}: not JSON ({exc.msg})") from None
+            except RecursionError:
+                raise UserError(f"{name}:{n}: JSON nested too deeply") from None
             if not isinstance(obj, dict):
                 raise UserError(f"{name}:{n}: expected a JSON object")
             return obj
