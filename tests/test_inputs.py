@@ -73,3 +73,13 @@ def test_missing_input_file_is_a_user_error(tmp_path):
 def test_deeply_nested_json_line_is_a_user_error():
     with pytest.raises(UserError, match=r"rec\.jsonl:2: "):
         InputScript.parse(HEADER + "[" * 100_000 + "\n", "rec.jsonl")
+
+
+def test_an_input_path_that_is_a_device_is_refused_without_reading_it():
+    with pytest.raises(UserError, match="not a regular file"):
+        InputScript.load("/dev/zero")  # reading it would never end
+
+
+def test_an_input_path_that_is_a_folder_is_a_user_error(tmp_path):
+    with pytest.raises(UserError, match=str(tmp_path)):
+        InputScript.load(tmp_path)

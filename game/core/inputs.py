@@ -32,6 +32,7 @@ from game.core.errors import UserError
 
 FORMAT = "retro3d-inputs"
 VERSION = 1
+MAX_FILE_BYTES = 256 * 1024 * 1024  # bytes; a change every tick of a 10^6-tick run fits
 
 
 @dataclass(frozen=True)
@@ -103,7 +104,14 @@ class InputScript:
         """Read an input file; a bad one raises UserError naming the file and line."""
         path = Path(path)
         try:
-            text = path.read_text(encoding="utf-8")
+            if path.exists() and not path.is_dir() and not path.is_file():
+                # a device or a pipe: /dev/zero would be read until memory runs out
+                raise UserError(f"{path}: not a regular file (a device or a pipe?)")
+            with open(path, "rb") as f:
+                raw = f.read(MAX_FILE_BYTES + 1)
+            if len(raw) > MAX_FILE_BYTES:
+                raise UserError(f"{path}: over {MAX_FILE_BYTES} bytes, too large for an input file")
+            text = raw.decode("utf-8")
         except FileNotFoundError:
             raise UserError(f"{path}: input file not found") from None
         except (OSError, UnicodeDecodeError) as exc:
