@@ -83,3 +83,14 @@ def test_an_input_path_that_is_a_device_is_refused_without_reading_it():
 def test_an_input_path_that_is_a_folder_is_a_user_error(tmp_path):
     with pytest.raises(UserError, match=str(tmp_path)):
         InputScript.load(tmp_path)
+
+
+def test_live_axes_replay_exactly_as_they_were_played(tmp_path):
+    rec = InputRecorder(60)
+    live = LiveInput(rec)
+    live.set_axes({"move_x": 0.123456789, "look_y": -0.987654321})
+    played = [live.snapshot(0), live.snapshot(1)]
+    rec.save(tmp_path / "rec.jsonl")
+    replay = InputScript.load(tmp_path / "rec.jsonl")
+    assert [replay.snapshot(t) for t in range(2)] == played
+    assert played[0].axis("move_x") != 0.0

@@ -33,6 +33,7 @@ from game.core.errors import UserError
 FORMAT = "retro3d-inputs"
 VERSION = 1
 MAX_FILE_BYTES = 256 * 1024 * 1024  # bytes; a change every tick of a 10^6-tick run fits
+AXIS_DECIMALS = 4  # decimal places an axis keeps, live and in the file alike
 
 
 @dataclass(frozen=True)
@@ -197,7 +198,7 @@ class InputRecorder:
         if up:
             entry["up"] = sorted(up)
         if axes:
-            entry["axes"] = {k: round(float(v), 4) for k, v in sorted(axes.items())}
+            entry["axes"] = {k: round(float(v), AXIS_DECIMALS) for k, v in sorted(axes.items())}
         if len(entry) > 1:
             self.lines.append(json.dumps(entry))
 
@@ -251,7 +252,9 @@ class LiveInput:
                     held.discard(key)
         down = [k for k in went_down if k not in before]
         up = sorted(before - held)
-        axes = {k: v for k, v in self._axes.items() if self.tracker.axes.get(k) != v}
+        # rounded as the recorder writes them, so the live run and its replay see one value
+        axes = {k: round(float(v), AXIS_DECIMALS) for k, v in self._axes.items()}
+        axes = {k: v for k, v in axes.items() if self.tracker.axes.get(k) != v}
         self._events, self._axes, self._deferred = [], {}, deferred
         if self.recorder is not None:
             self.recorder.record(tick, down, up, axes)
