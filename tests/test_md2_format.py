@@ -229,6 +229,11 @@ def test_missing_file_and_folder(tmp_path):
         read_md2(tmp_path)
 
 
+def test_a_device_is_refused_without_reading_it():
+    with pytest.raises(UserError, match="not a regular file"):
+        read_md2("/dev/zero")  # reading it would never end (python -m game inspect hung)
+
+
 def test_every_truncation_point_raises_user_error_only():
     for cut in range(0, len(GOOD), 7):
         with pytest.raises(UserError):

@@ -107,9 +107,14 @@ def read_md2(path: str | os.PathLike) -> Md2:
         size = path.stat().st_size
         if path.is_dir():
             raise UserError(f"{path}: is a folder, not an MD2 file")
+        if not path.is_file():  # a device or a pipe: /dev/zero would never end
+            raise UserError(f"{path}: not a regular file (a device or a pipe?)")
         if size > MAX_FILE_BYTES:
             raise UserError(f"{path}: {size} bytes, an MD2 file may have {MAX_FILE_BYTES}")
-        data = path.read_bytes()
+        with open(path, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)  # the file may grow while we read it
+        if len(data) > MAX_FILE_BYTES:
+            raise UserError(f"{path}: over {MAX_FILE_BYTES} bytes, too large for an MD2 file")
     except FileNotFoundError:
         raise UserError(f"{path}: MD2 file not found") from None
     except OSError as exc:
