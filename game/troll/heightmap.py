@@ -74,7 +74,9 @@ def read_gray_png(path: str | Path) -> np.ndarray:
         if len(body) < length:
             raise UserError(f"{path}: {tag.decode('latin-1')} chunk: truncated")
         if tag == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body[:13])
+            if length != 13:
+                raise UserError(f"{path}: IHDR chunk: {length} bytes, 13 expected")
+            header = struct.unpack(">IIBBBBB", body)
         elif tag == b"IDAT":
             idat.append(body)
         elif tag == b"IEND":
