@@ -188,3 +188,18 @@ def test_chasing_trolls_do_not_merge_into_one():
         world.step(InputState())
         assert math.dist(a.position.xy, b.position.xy) > 0.8 * (a.radius + b.radius)
     assert {a.state_name, b.state_name} <= {"chase", "attack"}
+
+
+def test_a_troll_with_the_default_thresholds_reaches_its_target_and_attacks():
+    # the seed's attack_dist (1 m) is less than where the bodies touch (0.75 + 0.4 m);
+    # the avatar keeps the troll out of its body, so a troll once chased it forever
+    text = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\nposition = [0.0, 0.0]\n'
+            '[[objects]]\nkind = "troll"\nposition = [-3.0, 0.0]\nyaw_deg = 0.0\n')
+    world = parse_level(text, "defaults.toml").build()
+    troll, avatar = world.objects_of("troll")[0], world.objects_of("avatar")[0]
+    assert troll.ai.attack_dist < troll.radius + avatar.radius
+    states = set()
+    for _ in range(600):
+        run(world, 1)
+        states.add(troll.state_name)
+    assert "attack" in states and avatar.health < 100.0

@@ -15,7 +15,9 @@ thresholds of ``AIParams``, which a level overrides per troll
 The slide's "Chase -> Attack: avatar_angle < 20" is read as the troll facing its
 target (``facing_angle``): a troll swings at what is in front of it. A bullet hit that
 leaves health plays the pain clip (no steering meanwhile); the last hit starts dying.
-A dead avatar counts as infinitely far away.
+A dead avatar counts as infinitely far away. The avatar keeps trolls out of its body,
+so the attack distance in use is at least where the bodies touch (troll radius +
+avatar radius + ``REACH_PAD``): the seed's 1 m is less than that at the default radii.
 
 Patrols: a troll with a ``path`` starts on it and, in dont_care, walks it (x, y from
 the path at the current time, z from the ground + legs; the keys' z is unused) with
@@ -46,6 +48,7 @@ MODEL_SCALE = 1.0 / 32.0  # m per MD2 unit: the troll model is made at 32 units 
 Z = glm.vec3(0.0, 0.0, 1.0)
 PATROL_CATCH_UP = 1.0  # s; off its path a patrolling troll closes the gap over about this
 WALKING = 0.05  # m/s; a patrol slower than this stands (stand clip, heading kept)
+REACH_PAD = 0.1  # m; a troll attacks from at least this far beyond touching its target
 
 
 # move name -> how it is made from the model's clips (the hit frame comes from Params)
@@ -124,6 +127,7 @@ class Troll(GameObject):
             self.moves[key] = Move.from_clip(model.clips, clip, name=key, **spec)
         self.anim = Animator(self, self.moves["stand"])
         self.patrol: PathTracker | None = None
+        self._reach_ai: AIParams | None = None  # self.ai with attack_dist raised to contact
 
     def follow(self, path: PathParams, start: float) -> None:
         """Patrol ``path`` from simulation time ``start``, standing on its first point."""
@@ -179,6 +183,22 @@ class Troll(GameObject):
         return {"dist": math.hypot(dx, dy), "avatar_angle": angle_between(t.yaw, dx, dy),
                 "facing_angle": angle_between(self.yaw, -dx, -dy), "swing_done": self.swing}
 
+    def thresholds(self) -> AIParams:
+        """The level's thresholds, with attack_dist at least where the bodies touch.
+
+        The avatar pushes itself out of a troll (radius + radius: 1.15 m at the
+        defaults), so a smaller attack_dist could never be reached.
+        """
+        t = self.target
+        if t is None:
+            return self.ai
+        reach = self.radius + t.radius + REACH_PAD
+        if self.ai.attack_dist >= reach:
+            return self.ai
+        if self._reach_ai is None or self._reach_ai.attack_dist != reach:
+            self._reach_ai = self.ai.model_copy(update={"attack_dist": reach})
+        return self._reach_ai
+
     def set_state(self, state: str) -> None:
         if state == self.state_name:
             return
@@ -211,7 +231,8 @@ class Troll(GameObject):
                     self.kill()
             return
         m = self.measures()
-        self.set_state(next_state(self.state_name, m, self.ai))
+        ai = self.thresholds()
+        self.set_state(next_state(self.state_name, m, ai))
         self.swing = 0
         steer = "none" if self.in_pain else STATES[self.state_name][1]
         speed, desired, walk = 0.0, self.yaw, None
@@ -229,7 +250,7 @@ class Troll(GameObject):
             desired = math.atan2(dy, dx) + (math.pi if steer == "flee" else 0.0)
             speed = {"seek": self.p.run_speed, "flee": self.p.escape_speed}.get(steer, 0.0)
             if steer == "seek":  # don't run through the avatar: stop at the reach
-                speed = min(speed, max(0.0, m["dist"] - 0.5 * self.ai.attack_dist) / dt)
+                speed = min(speed, max(0.0, m["dist"] - 0.5 * ai.attack_dist) / dt)
         err = math.atan2(math.sin(desired - self.yaw), math.cos(desired - self.yaw))
         step = math.radians(self.p.turn_rate_deg) * dt
         self.yaw = math.fmod(self.yaw + max(-step, min(step, err)), 2.0 * math.pi)
