@@ -203,3 +203,18 @@ def test_a_troll_with_the_default_thresholds_reaches_its_target_and_attacks():
         run(world, 1)
         states.add(troll.state_name)
     assert "attack" in states and avatar.health < 100.0
+
+
+def test_a_swing_that_just_ended_is_part_of_the_state_hash():
+    from game.core.statehash import state_hash
+
+    world = world_for(yaw=0.0, tx=-8.0)
+    troll = world.objects_of("troll")[0]
+    for _ in range(1200):
+        run(world, 1)
+        if troll.swing:  # the attack clip just ended: the next decision depends on it
+            break
+    assert troll.swing == 1
+    ended = state_hash(world)
+    troll.swing = 0
+    assert state_hash(world) != ended

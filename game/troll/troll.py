@@ -298,7 +298,7 @@ class Troll(GameObject):
     def state(self):
         s = super().state()
         s.update(ai=self.state_name, health=self.health, yaw=self.yaw, pain=self.in_pain,
-                 corpse=self.corpse_timer, anim=self.anim.state())
+                 corpse=self.corpse_timer, swing=self.swing, anim=self.anim.state())
         return s
 
 
