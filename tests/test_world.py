@@ -172,3 +172,23 @@ def test_interpolated_position_between_steps():
     o.animate = lambda dt: setattr(o, "position", o.position + o.velocity * dt)
     w.step()
     assert o.lerp_position(0.5) == glm.vec3(0.5, 0, 0)
+
+
+def test_the_generators_buffered_draws_are_part_of_the_state_hash():
+    import numpy as np
+
+    from game.core.statehash import state_hash
+
+    # One 32-bit draw leaves half of a 64-bit word buffered; a second uses it up
+    # without moving the generator: equal core states, different next draws.
+    a, b = World(seed=3), World(seed=3)
+    a.np_rng.integers(0, 10, dtype=np.int32)
+    b.np_rng.integers(0, 10, dtype=np.int32)
+    b.np_rng.integers(0, 10, dtype=np.int32)
+    assert state_hash(a) != state_hash(b)
+    # random.gauss makes normals in pairs and keeps the second for the next call
+    c, d = World(seed=3), World(seed=3)
+    c.rng.gauss()
+    d.rng.gauss()
+    d.rng.gauss()
+    assert state_hash(c) != state_hash(d)

@@ -61,9 +61,16 @@ def world_state(world) -> dict:
         "events": dict(sorted(world.event_counts.items())),
         "objects": [[o.id, o.kind, canonical(o.state())] for o in world.objects],
         # The generators are state too: the same seed and draws give the same streams.
-        "rng": canonical(list(world.rng.getstate()[1])),
-        "np_rng": canonical(world.np_rng.bit_generator.state["state"]),
+        # Both also buffer: random.gauss keeps the second normal of a pair, and numpy keeps
+        # the unused half of a 64-bit word after a 32-bit draw; those change the next draws.
+        "rng": canonical([list(world.rng.getstate()[1]), world.rng.getstate()[2]]),
+        "np_rng": canonical(_np_state(world.np_rng.bit_generator.state)),
     }
+
+
+def _np_state(state: dict) -> dict:
+    """A bit generator's state without its name; PCG64's buffered word included."""
+    return {k: v for k, v in state.items() if k != "bit_generator"}
 
 
 def state_hash(world) -> str:
