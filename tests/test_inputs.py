@@ -22,6 +22,9 @@ def test_script_holds_presses_and_releases_at_their_ticks():
         ("", "empty input file"),
         ('{"format": "x", "version": 1}\n', "format"),
         ('{"format": "retro3d-inputs", "version": 2}\n', "version"),
+        # recorded at another rate, every tick number would mean another time
+        ('{"format": "retro3d-inputs", "version": 1, "tick_rate": 30}\n', "tick_rate"),
+        ('{"format": "retro3d-inputs", "version": 1, "tick_rate": "60"}\n', "tick_rate"),
         (HEADER + "not json\n", ":2: not JSON"),
         (HEADER + '{"tick": -1}\n', "tick"),
         (HEADER + '{"tick": 5}\n{"tick": 2}\n', ":3: tick"),

@@ -13,11 +13,12 @@ Input file format, version 1 (JSON lines, UTF-8)::
     {"tick": 45, "down": ["space"], "up": ["up"]}
     {"tick": 46, "up": ["space"], "axes": {"move_x": 0.5}}
 
-The first line is the header. Each further line changes the key state at the start
-of simulation step ``tick`` (0 is the first step): keys in ``down`` become held and
-count as pressed in that step, keys in ``up`` are released, ``axes`` set axis values
-that hold until changed. Ticks must not decrease. Blank lines and lines starting with
-``#`` are ignored.
+The first line is the header; its ``tick_rate``, when given, must be the simulation's
+(``game.core.clock.TICK_RATE``), since tick numbers mean times only at that rate.
+Each further line changes the key state at the start of simulation step ``tick`` (0
+is the first step): keys in ``down`` become held and count as pressed in that step,
+keys in ``up`` are released, ``axes`` set axis values that hold until changed. Ticks
+must not decrease. Blank lines and lines starting with ``#`` are ignored.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from game.core.clock import TICK_RATE
 from game.core.errors import UserError
 
 FORMAT = "retro3d-inputs"
@@ -143,6 +145,9 @@ class InputScript:
             raise UserError(f"{name}:{lines[0][0]}: format: expected {FORMAT!r}")
         if header.get("version") != VERSION:
             raise UserError(f"{name}:{lines[0][0]}: version: expected {VERSION}")
+        rate = header.get("tick_rate", TICK_RATE)  # optional; ticks only mean this rate
+        if rate != TICK_RATE or isinstance(rate, bool):
+            raise UserError(f"{name}:{lines[0][0]}: tick_rate: expected {TICK_RATE}, got {rate!r}")
         changes: dict[int, tuple[list[str], list[str], dict]] = {}
         last = -1
         for n, ln in lines[1:]:
