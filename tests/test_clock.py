@@ -43,6 +43,16 @@ def test_long_frame_is_clamped_and_backlog_dropped():
     assert clock.advance()[0] == 1
 
 
+def test_a_clamped_frame_reads_the_time_source_once():
+    # a time source that advances on every read (a trace, a real clock): a second read
+    # in one frame would count time that belongs to the next frame
+    times = iter([100.0, 110.0 + 0.5 * DT, 110.0 + 1.5 * DT])
+    clock = FixedClock(lambda: next(times), max_steps=5)
+    steps, alpha = clock.advance()
+    assert steps == 5 and alpha == pytest.approx(0.5, abs=1e-6)
+    assert clock.advance()[0] == 1
+
+
 def test_time_going_backwards_never_unsteps():
     now = FakeTime()
     clock = FixedClock(now)

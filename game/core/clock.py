@@ -67,7 +67,7 @@ class FixedClock:
             self.origin += drop / self.tick_rate
             self.dropped_ticks += drop
             steps = self.max_steps
-            due = self._due(self.time_source())
+            due -= drop  # the same instant, seen from the moved origin
         self.ticks_done += steps
         alpha = min(max(due - self.ticks_done, 0.0), 1.0 - 1e-9)
         return steps, alpha
