@@ -143,6 +143,24 @@ def test_a_fast_stone_cannot_pass_through_a_troll():
     assert troll.health == troll.p.health - 1.0
 
 
+def test_a_stone_that_reaches_two_trolls_in_one_step_hits_the_nearer():
+    # the far troll comes first in the file (and in the world's order)
+    level = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\nposition = [-50.0, 0.0]\n'
+             '[[objects]]\nkind = "troll"\nname = "far"\nposition = [1.6, 0.0]\n'
+             'ai = { notice_dist = 1.0 }\n'
+             '[[objects]]\nkind = "troll"\nname = "near"\nposition = [0.9, 0.0]\n'
+             'ai = { notice_dist = 1.0 }\n')
+    world = parse_level(level, "x.toml").build()
+    far, near = world.find("far"), world.find("near")
+    # 200 m/s: 3.3 m per step, into both bounding spheres within the first step
+    world.join(Bullet(glm.vec3(-1.0, 0.0, near.hit_center().z), glm.vec3(200.0, 0, 0),
+                      gravity=0.0))
+    for _ in range(3):
+        world.step(InputState())
+    assert (near.health, far.health) == (near.p.health - 1.0, far.p.health)
+    assert world.event_counts["hit"] == 1
+
+
 def test_a_troll_walking_over_a_hill_stays_on_the_surface():
     text = """
 [level]

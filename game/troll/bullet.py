@@ -3,11 +3,14 @@
 Motion is the seed's: acceleration = (0, 0, -g); velocity += acceleration*dt;
 position += velocity*dt (``game.core.physics.euler_step``). Against trolls it uses
 the swept-sphere test with the velocity it is about to move with, so a fast throw
-never passes through a troll between two steps. Below the terrain it has hit the
-ground.
+never passes through a troll between two steps; when it would reach two in one step,
+the nearer along its flight takes the hit (delivered in ``animate``, as the space
+bullet does). Below the terrain it has hit the ground.
 """
 
 from __future__ import annotations
+
+import math
 
 from pydantic import Field
 from pyglm import glm
@@ -48,25 +51,34 @@ class Bullet(GameObject):
         self.owner = owner
         self.age = 0.0  # s
         self.landed: glm.vec3 | None = None  # where it hit the ground, for tests
+        self._hit = None  # the nearest troll this step's sweep reaches
+        self._hit_t = math.inf  # s into the step
 
     @classmethod
     def from_params(cls, p: BulletParams, world):
         return cls(p.position, p.velocity, p.gravity, p.radius, p.damage, name=p.name)
 
+    def control(self, dt):
+        self._hit, self._hit_t = None, math.inf
+
     def interact(self, other):
-        """Swept sphere against a troll over this step."""
+        """Swept sphere against a troll over this step; keep the nearest hit."""
         if not getattr(other, "hittable", True):
             return
         step_velocity = self.velocity + self.acceleration * self.world.dt
         t = swept_sphere(self.position, step_velocity, self.radius, other.hit_center(),
                          other.velocity, other.radius, self.world.dt)
-        if t is not None:
-            self.world.emit("hit", target="troll", id=other.id, by=self.id)
-            other.on_bullet(self)
-            self.kill()
+        if t is not None and t < self._hit_t:
+            self._hit, self._hit_t = other, t
 
     def animate(self, dt):
         if not self.alive:
+            return
+        target = self._hit
+        if target is not None and target.alive and getattr(target, "hittable", True):
+            self.world.emit("hit", target="troll", id=target.id, by=self.id)
+            target.on_bullet(self)
+            self.kill()
             return
         self.position, self.velocity = euler_step(
             self.position, self.velocity, self.acceleration, dt)
