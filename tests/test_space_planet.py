@@ -48,3 +48,17 @@ def test_an_avatar_flying_into_a_planet_bounces_off_and_loses_health():
     assert avatar.health == pytest.approx(100.0 - PLANET_DAMAGE)
     assert avatar.velocity.x < 0  # bounced back
     assert glm.distance(avatar.position, glm.vec3(20, 0, 0)) > 5.0 + avatar.radius
+
+
+@pytest.mark.parametrize("period", [1e-311, -1e-311, 1e-300])
+def test_a_tiny_period_in_the_allowed_range_steps_without_error(period):
+    # t / period overflowed to inf and math.fmod(inf, 1) raised: a traceback in simulate
+    world = World()
+    sun = world.join(Planet(radius=2.0))
+    moon = world.join(Planet(radius=1.0, distance=5.0, orbit_period=period,
+                             spin_period=period))
+    moon.parent = sun
+    for _ in range(3):
+        world.step()
+    assert glm.length(moon.position) == pytest.approx(5.0)
+    assert 0.0 <= abs(moon.rev_angle) < 2 * 3.1416 and abs(moon.rot_angle) < 2 * 3.1416

@@ -116,13 +116,7 @@ class Planet(GameObject):
     # -- angles and positions, all functions of time ------------------------------
     def angles_at(self, t: float) -> tuple[float, float]:
         """(orbit angle, spin angle) in radians at time t seconds."""
-        rev = self.phase
-        if self.orbit_period:
-            rev += 2.0 * math.pi * math.fmod(t / self.orbit_period, 1.0)
-        rot = 0.0
-        if self.spin_period:
-            rot = 2.0 * math.pi * math.fmod(t / self.spin_period, 1.0)
-        return rev, rot
+        return self.phase + _turns(t, self.orbit_period), _turns(t, self.spin_period)
 
     def position_at(self, t: float) -> glm.vec3:
         """World-space centre at time t, through the whole parent chain."""
@@ -189,3 +183,14 @@ class Planet(GameObject):
         s = super().state()
         s.update(rev_angle=self.rev_angle, rot_angle=self.rot_angle)
         return s
+
+
+def _turns(t: float, period: float) -> float:
+    """2*pi times the fraction of a period that t is into it (negative: clockwise), rad.
+
+    fmod(t, period) is exact, so this stays finite for any period where t / period
+    could overflow (a level may give a period of 1e-311 s).
+    """
+    if not period:
+        return 0.0
+    return 2.0 * math.pi * (math.fmod(t, period) / period)
