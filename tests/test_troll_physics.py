@@ -195,3 +195,14 @@ ai = { notice_dist = 40.0, forget_dist = 60.0 }
     assert troll.state_name in ("chase", "attack")
     assert min(xs) < -10.0 and max(xs) > 5.0  # it crossed the top at x = 0
     assert max(heights) > 0.9 + 5.5  # and went up near the 6 m peak on the way
+
+
+@pytest.mark.parametrize("wavelength, octaves", [(5e-324, 8), (10.0, 1), (100.0, 4)])
+def test_noise_finer_than_the_grid_is_a_user_error_not_a_huge_allocation(wavelength, octaves):
+    # the value-noise lattice has (size / finest wavelength)^2 points: 0.5 m over a
+    # 10 km terrain asked for 48 GB; these cases are small enough to run unfixed
+    text = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n[[objects]]\nkind = "troll"\n'
+            f'[[objects]]\nkind = "terrain"\nsize = 10000.0\ncells = 512\n'
+            f'wavelength = {wavelength!r}\noctaves = {octaves}\n')
+    with pytest.raises(UserError, match=r"objects\[2\].*wavelength"):
+        parse_level(text, "fine.toml").build()

@@ -46,7 +46,8 @@ class TerrainParams(ObjectParams):
     cells: int = Field(128, ge=2, le=MAX_CELLS, description="Grid cells per side.")
     base: Finite = Field(0.0, description="Height added everywhere, m.")
     amplitude: NonNegative = Field(6.0, le=1000, description="Noise amplitude, m.")
-    wavelength: Positive = Field(60.0, description="Largest noise feature, m.")
+    wavelength: Positive = Field(60.0, description="Largest noise feature, m; the finest "
+                                 "octave, wavelength / 2^(octaves-1), at least the grid spacing.")
     octaves: int = Field(4, ge=1, le=8, description="Noise octaves.")
     persistence: float = Field(0.5, gt=0, le=1, description="Weight ratio of octaves.")
     noise_seed: int = Field(1, ge=0, le=2**32 - 1, description="Seed of the noise lattice.")
@@ -91,6 +92,12 @@ class Terrain(GameObject):
             n = p.cells + 1
             cell = p.size / p.cells
             heights = np.full((n, n), p.base)
+            finest = p.wavelength / 2 ** (p.octaves - 1)  # m
+            if p.amplitude and finest < cell:  # its lattice would outnumber the samples
+                raise ValueError(
+                    f"wavelength: the finest octave (wavelength / 2^{p.octaves - 1} = "
+                    f"{finest:g} m) is below the cell size ({cell:g} m = size / cells); "
+                    "raise wavelength or lower octaves")
             if p.amplitude:
                 heights += p.amplitude * value_noise(
                     (n, n), cell, p.wavelength, p.octaves, p.persistence, p.noise_seed)
