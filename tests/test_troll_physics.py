@@ -206,3 +206,27 @@ def test_noise_finer_than_the_grid_is_a_user_error_not_a_huge_allocation(wavelen
             f'wavelength = {wavelength!r}\noctaves = {octaves}\n')
     with pytest.raises(UserError, match=r"objects\[2\].*wavelength"):
         parse_level(text, "fine.toml").build()
+
+
+def test_a_height_map_whose_data_inflates_far_past_its_image_is_read_in_bounded_memory(tmp_path):
+    import tracemalloc
+
+    # a 2x2 image whose IDAT inflates to 64 MB of trailing zeros: a small file, a big inflate
+    z = zlib.compressobj(9)
+    body = z.compress(bytes([0, 10, 20, 0, 30, 40]))
+    body += b"".join(z.compress(bytes(1 << 20)) for _ in range(64)) + z.flush()
+
+    def chunk(tag, data):
+        return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data))
+
+    path = tmp_path / "bomb.png"
+    ihdr = chunk(b"IHDR", struct.pack(">IIBBBBB", 2, 2, 8, 0, 0, 0, 0))
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + ihdr + chunk(b"IDAT", body) + chunk(b"IEND", b""))
+    tracemalloc.start()
+    try:
+        img = read_gray_png(path)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    np.testing.assert_allclose(img * 255.0, [[10, 20], [30, 40]])
+    assert peak < 8 * 1024 * 1024  # bytes; the image needs 6

@@ -90,12 +90,12 @@ def read_gray_png(path: str | Path) -> np.ndarray:
                         f"(got depth {depth}, colour type {ctype}, interlace {interlace})")
     if not (2 <= w <= MAX_PNG_SIDE and 2 <= h <= MAX_PNG_SIDE):
         raise UserError(f"{path}: {w}x{h} pixels, a height map may have 2 to {MAX_PNG_SIDE}")
-    try:
-        raw = zlib.decompress(b"".join(idat))
-    except zlib.error:
-        raise UserError(f"{path}: IDAT: corrupt compressed data") from None
     bpp = CHANNELS[ctype]
     stride = w * bpp
+    try:  # inflate only what the image needs: a small IDAT can inflate to gigabytes
+        raw = zlib.decompressobj().decompress(b"".join(idat), h * (stride + 1))
+    except zlib.error:
+        raise UserError(f"{path}: IDAT: corrupt compressed data") from None
     if len(raw) < h * (stride + 1):
         raise UserError(f"{path}: IDAT: {len(raw)} bytes, {h * (stride + 1)} expected")
     img = np.zeros((h, stride), np.uint8)
