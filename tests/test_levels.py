@@ -169,6 +169,16 @@ def test_a_bad_object_does_not_shift_the_others_messages():
     ]
 
 
+@pytest.mark.parametrize("value, shown", [("[]", "an array of 0"), ("{}", "a table"),
+                                          ("3", "3")])
+def test_a_kind_that_is_not_text_is_an_issue_not_a_traceback(value, shown):
+    # an array or a table is unhashable: 'kind not in spec.kinds' raised TypeError
+    _, issues = check_text(f'[level]\ngame = "space"\n\n[[objects]]\nkind = {value}\n', "x.toml")
+    assert len(issues) == 1
+    assert str(issues[0]).startswith("x.toml: objects[0].kind: expected a kind name in quotes")
+    assert f"got {shown}" in str(issues[0]) and "(line 5)" in str(issues[0])
+
+
 def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
     many = tmp_path / "many.toml"
     many.write_text("objects = [" + '{kind="planet"},' * 10_001 + ']\n[level]\ngame = "space"\n')

@@ -254,6 +254,10 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
         if kind is None:
             c.add(where + ("kind",), f"required key is missing{suggest('', spec.kinds)}")
             continue
+        if not isinstance(kind, str):  # an array or a table cannot even be looked up
+            c.add(where + ("kind",), f"expected a kind name in quotes, got {show(kind)}"
+                  f"{suggest('', spec.kinds)}")
+            continue
         if kind not in spec.kinds:
             c.add(where + ("kind",), f"unknown kind {show(kind)}{suggest(kind, spec.kinds)}")
             continue
