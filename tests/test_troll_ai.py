@@ -218,3 +218,14 @@ def test_a_swing_that_just_ended_is_part_of_the_state_hash():
     ended = state_hash(world)
     troll.swing = 0
     assert state_hash(world) != ended
+
+
+def test_two_trolls_placed_on_the_same_spot_come_apart():
+    # both at the default position: with no direction between them, nothing pushed
+    text = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\nposition = [-20.0, 0.0]\n'
+            '[[objects]]\nkind = "troll"\n[[objects]]\nkind = "troll"\n')
+    world = parse_level(text, "same.toml").build()
+    a, b = world.objects_of("troll")
+    assert a.position == b.position
+    run(world, 60)
+    assert math.dist(a.position.xy, b.position.xy) > 0.8 * (a.radius + b.radius)

@@ -265,7 +265,9 @@ class Troll(GameObject):
             return
         dx, dy = self.position.x - other.position.x, self.position.y - other.position.y
         dist, least = math.hypot(dx, dy), self.radius + other.radius
-        if 1e-9 < dist < least:
+        if dist <= 1e-9:  # on the same spot: no direction, so part them along x by id
+            dx, dy, dist = (1e-9 if self.id > other.id else -1e-9), 0.0, 1e-9
+        if dist < least:
             push = 0.5 * (least - dist) / (dist * self.world.dt)  # 1/s; the other does half
             self.velocity += glm.vec3(dx * push, dy * push, 0.0)
 
