@@ -126,3 +126,15 @@ def test_shooting_a_ship_down_scores_for_the_avatar():
         world.step()
     assert not ship.alive and avatar.score == 250
     assert world.event_counts["scored"] == 1
+
+
+def test_two_ships_placed_on_the_same_spot_separate():
+    # with no direction between them the separation force was skipped: identical
+    # ships then flew identically, one inside the other, for the rest of the level
+    world = World()
+    world.join(Avatar(position=(200, 0, 0)))
+    a = world.join(Ship(position=(0, 0, 0), fire_range=0.0))
+    b = world.join(Ship(position=(0, 0, 0), fire_range=0.0))
+    for _ in range(120):
+        world.step()
+    assert glm.distance(a.position, b.position) > a.radius + b.radius

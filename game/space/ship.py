@@ -50,6 +50,7 @@ from game.space.explosion import Explosion
 from game.space.steering import turn_toward
 
 X = glm.vec3(1.0, 0.0, 0.0)
+Y = glm.vec3(0.0, 1.0, 0.0)
 Z = glm.vec3(0.0, 0.0, 1.0)
 MIN_SPEED = 0.05  # units/s; below this the nose keeps its direction
 RESPONSE = 0.5  # s; the seek steering closes a velocity error over about this long
@@ -252,8 +253,11 @@ class Ship(GameObject):
             if dist < self.radius + other.radius:
                 self.destroy(cause="planet")
         elif other.kind == "ship":  # wingmen keep apart rather than fly through each other
-            if 1e-6 < dist < SEPARATION:
-                away = (self.position - other.position) / dist
+            if dist < SEPARATION:
+                if dist > 1e-6:
+                    away = (self.position - other.position) / dist
+                else:  # on the same spot: no direction, so part sideways, by id
+                    away = self.orientation * Y * (1.0 if self.id > other.id else -1.0)
                 self.force += away * (self.max_force * (1.0 - dist / SEPARATION))
         elif dist < self.radius + other.radius:
             other.take_damage(RAM_DAMAGE, self)
