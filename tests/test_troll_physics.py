@@ -197,8 +197,8 @@ ai = { notice_dist = 40.0, forget_dist = 60.0 }
     assert max(heights) > 0.9 + 5.5  # and went up near the 6 m peak on the way
 
 
-@pytest.mark.parametrize("wavelength, octaves", [(5e-324, 8), (10.0, 1), (100.0, 4)])
-def test_noise_finer_than_the_grid_is_a_user_error_not_a_huge_allocation(wavelength, octaves):
+@pytest.mark.parametrize("wavelength, octaves", [(5e-324, 8), (4.0, 1), (50.0, 5)])
+def test_a_noise_lattice_too_fine_for_memory_is_a_user_error(wavelength, octaves):
     # the value-noise lattice has (size / finest wavelength)^2 points: 0.5 m over a
     # 10 km terrain asked for 48 GB; these cases are small enough to run unfixed
     text = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n[[objects]]\nkind = "troll"\n'
@@ -206,6 +206,8 @@ def test_noise_finer_than_the_grid_is_a_user_error_not_a_huge_allocation(wavelen
             f'wavelength = {wavelength!r}\noctaves = {octaves}\n')
     with pytest.raises(UserError, match=r"objects\[2\].*wavelength"):
         parse_level(text, "fine.toml").build()
+    coarse = text.replace(f"wavelength = {wavelength!r}", "wavelength = 5000.0")
+    assert parse_level(coarse, "coarse.toml").build().objects_of("terrain")  # the same, coarser
 
 
 def test_a_height_map_whose_data_inflates_far_past_its_image_is_read_in_bounded_memory(tmp_path):

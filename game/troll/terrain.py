@@ -27,6 +27,7 @@ from game.troll.heightmap import hills, read_gray_png, value_noise
 
 MAX_CELLS = 512  # cells per side; 513^2 samples is a 1 MB display list at most
 MAX_SIZE = 10_000.0  # m, side of the terrain square
+MAX_LATTICE = 2048  # noise lattice points per side in the finest octave (32 MB of floats)
 
 
 class HillParams(Model):
@@ -46,8 +47,8 @@ class TerrainParams(ObjectParams):
     cells: int = Field(128, ge=2, le=MAX_CELLS, description="Grid cells per side.")
     base: Finite = Field(0.0, description="Height added everywhere, m.")
     amplitude: NonNegative = Field(6.0, le=1000, description="Noise amplitude, m.")
-    wavelength: Positive = Field(60.0, description="Largest noise feature, m; the finest "
-                                 "octave, wavelength / 2^(octaves-1), at least the grid spacing.")
+    wavelength: Positive = Field(60.0, description="Largest noise feature, m; size / "
+                                 "(wavelength / 2^(octaves-1)) may be at most 2048.")
     octaves: int = Field(4, ge=1, le=8, description="Noise octaves.")
     persistence: float = Field(0.5, gt=0, le=1, description="Weight ratio of octaves.")
     noise_seed: int = Field(1, ge=0, le=2**32 - 1, description="Seed of the noise lattice.")
@@ -92,12 +93,11 @@ class Terrain(GameObject):
             n = p.cells + 1
             cell = p.size / p.cells
             heights = np.full((n, n), p.base)
-            finest = p.wavelength / 2 ** (p.octaves - 1)  # m
-            if p.amplitude and finest < cell:  # its lattice would outnumber the samples
+            side = p.size * 2 ** (p.octaves - 1) / p.wavelength  # finest lattice: (side + 2)^2
+            if p.amplitude and side > MAX_LATTICE:
                 raise ValueError(
-                    f"wavelength: the finest octave (wavelength / 2^{p.octaves - 1} = "
-                    f"{finest:g} m) is below the cell size ({cell:g} m = size / cells); "
-                    "raise wavelength or lower octaves")
+                    f"wavelength: size / the finest octave (wavelength / 2^{p.octaves - 1}) "
+                    f"is {side:.4g}, at most {MAX_LATTICE}; raise wavelength or lower octaves")
             if p.amplitude:
                 heights += p.amplitude * value_noise(
                     (n, n), cell, p.wavelength, p.octaves, p.persistence, p.noise_seed)
