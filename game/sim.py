@@ -42,6 +42,6 @@ def simulate(level_path: str, ticks: int, seed: int | None = None, inputs: str |
     """Load, run and summarise; raises UserError on bad input."""
     level = load_level(level_path)
     script = InputScript.load(inputs) if inputs else InputScript()
-    world = level.build(seed)
+    world = level.build(script.seed if seed is None else seed)
     run(world, ticks, script)
     return summary(world, str(level_path), ticks)

@@ -97,3 +97,34 @@ def test_live_axes_replay_exactly_as_they_were_played(tmp_path):
     replay = InputScript.load(tmp_path / "rec.jsonl")
     assert [replay.snapshot(t) for t in range(2)] == played
     assert played[0].axis("move_x") != 0.0
+
+
+def test_a_recording_carries_its_seed_and_simulate_replays_with_it(tmp_path):
+    from pathlib import Path
+
+    from game.core.level import load_level
+    from game.core.statehash import state_hash
+    from game.sim import run, simulate
+
+    level = Path(__file__).resolve().parents[1] / "levels" / "space" / "level2.toml"
+    rec = InputRecorder(60, seed=42)
+    live = LiveInput(rec)
+    world = load_level(level).build(42)
+    for tick in range(120):
+        if tick == 10:
+            live.key_down("space")
+        world.step(live.snapshot(world.tick))
+    path = tmp_path / "rec.jsonl"
+    rec.save(path)
+    assert InputScript.load(path).seed == 42
+    assert simulate(str(level), 120, None, str(path))["state_hash"] == state_hash(world)
+    assert simulate(str(level), 120, 7, str(path))["state_hash"] != state_hash(world)
+    replay = run(load_level(level).build(), 120, InputScript.load(path))  # the level's seed
+    assert state_hash(replay) != state_hash(world)
+
+
+@pytest.mark.parametrize("seed", ['"7"', "-1", "true", "1.5"])
+def test_a_bad_seed_in_the_header_is_a_user_error(seed):
+    text = '{"format": "retro3d-inputs", "version": 1, "seed": ' + seed + "}\n"
+    with pytest.raises(UserError, match="rec.jsonl:1: seed"):
+        InputScript.parse(text, "rec.jsonl")

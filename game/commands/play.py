@@ -117,7 +117,8 @@ class Player:
         self.renderer.release_level()
         self.renderer.set_level_folder(level.path.parent)
         self.level, self.world = level, world
-        self.recorder = InputRecorder(round(1 / world.dt)) if self.record_path else None
+        self.recorder = (InputRecorder(round(1 / world.dt), world.seed)
+                         if self.record_path else None)
         self.live = LiveInput(self.recorder)
         self.loop = GameLoop(world, FixedClock(self.time_source), self.live)
 

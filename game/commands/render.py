@@ -15,7 +15,8 @@ def add_parser(sub) -> None:
     p.add_argument("level", help="level file (TOML)")
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--ticks", type=int, default=0, help="simulation steps before the frame")
-    p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
+    p.add_argument("--seed", type=int, default=None,
+                   help="random seed (default: the input file's, else the level's)")
     p.add_argument("--inputs", default=None, help="input file (JSON lines) to replay")
     p.add_argument("--size", default="960x540", help="image size WxH in pixels")
     p.add_argument("--no-hud", action="store_true", help="leave out the HUD overlay")
@@ -32,7 +33,7 @@ def render_level(level_path, out, ticks=0, seed=None, inputs=None, size=(960, 54
 
     level = load_level(level_path)
     script = InputScript.load(inputs) if inputs else InputScript()
-    world = level.build(seed)
+    world = level.build(script.seed if seed is None else seed)
     run(world, ticks, script)
     ctx = Context(size, title="retro3d render", resizable=False)
     try:

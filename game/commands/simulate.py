@@ -15,7 +15,8 @@ def add_parser(sub) -> None:
     )
     p.add_argument("level", help="level file (TOML)")
     p.add_argument("--ticks", type=int, required=True, help="simulation steps to run")
-    p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
+    p.add_argument("--seed", type=int, default=None,
+                   help="random seed (default: the input file's, else the level's)")
     p.add_argument("--inputs", default=None, help="input file (JSON lines) to replay")
     p.set_defaults(run=run)
 

@@ -14,7 +14,9 @@ Input file format, version 1 (JSON lines, UTF-8)::
     {"tick": 46, "up": ["space"], "axes": {"move_x": 0.5}}
 
 The first line is the header; its ``tick_rate``, when given, must be the simulation's
-(``game.core.clock.TICK_RATE``), since tick numbers mean times only at that rate.
+(``game.core.clock.TICK_RATE``), since tick numbers mean times only at that rate. An
+optional ``seed`` (``play --record`` writes the one it played with) is the seed a
+replay uses unless ``--seed`` says otherwise, so a recording replays as it was played.
 Each further line changes the key state at the start of simulation step ``tick`` (0
 is the first step): keys in ``down`` become held and count as pressed in that step,
 keys in ``up`` are released, ``axes`` set axis values that hold until changed. Ticks
@@ -101,6 +103,7 @@ class InputScript:
     def __init__(self, changes: dict[int, tuple[list[str], list[str], dict]] | None = None):
         self.changes = changes or {}
         self.tracker = InputTracker()
+        self.seed: int | None = None  # the seed the recording was played with, if known
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> InputScript:
@@ -148,6 +151,11 @@ class InputScript:
         rate = header.get("tick_rate", TICK_RATE)  # optional; ticks only mean this rate
         if rate != TICK_RATE or isinstance(rate, bool):
             raise UserError(f"{name}:{lines[0][0]}: tick_rate: expected {TICK_RATE}, got {rate!r}")
+        seed = header.get("seed")
+        if seed is not None and (
+            not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63
+        ):
+            raise UserError(f"{name}:{lines[0][0]}: seed: expected a whole number >= 0")
         changes: dict[int, tuple[list[str], list[str], dict]] = {}
         last = -1
         for n, ln in lines[1:]:
@@ -174,7 +182,9 @@ class InputScript:
             d.extend(down)
             u.extend(up)
             a.update(axes)
-        return cls(changes)
+        script = cls(changes)
+        script.seed = seed
+        return script
 
     def snapshot(self, tick: int) -> InputState:
         """The state for step ``tick``; call once per tick, in increasing order."""
@@ -192,8 +202,11 @@ class InputScript:
 class InputRecorder:
     """Writes the changes of a live session as an input file (``play --record``)."""
 
-    def __init__(self, tick_rate: int):
-        self.lines = [json.dumps({"format": FORMAT, "version": VERSION, "tick_rate": tick_rate})]
+    def __init__(self, tick_rate: int, seed: int | None = None):
+        header = {"format": FORMAT, "version": VERSION, "tick_rate": tick_rate}
+        if seed is not None:
+            header["seed"] = int(seed)
+        self.lines = [json.dumps(header)]
 
     def record(self, tick: int, down=(), up=(), axes=None) -> None:
         """Note the changes that apply from step ``tick`` on."""
