@@ -33,7 +33,10 @@ def run(args: argparse.Namespace) -> int:
             raise UserError(f"{out}: out of date; run: python -m game docs")
         print(f"{out}: current")
         return 0
-    out.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(out, text)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(out, text)
+    except OSError as exc:  # a folder in the way, no permission, read-only disk
+        raise UserError(f"{out}: cannot write the docs ({exc.strerror})") from None
     print(f"wrote {out}")
     return 0

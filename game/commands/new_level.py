@@ -32,6 +32,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"{path}: folder {path.parent} does not exist")
     text = template(args.game)
     parse_level(text, path)  # never write a template that would not load
-    atomic_write_text(path, text)
+    try:
+        atomic_write_text(path, text)
+    except OSError as exc:  # a folder in the way, no permission, read-only disk
+        raise UserError(f"{path}: cannot write the level ({exc.strerror})") from None
     print(f"wrote {path}")
     return 0
