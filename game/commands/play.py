@@ -146,14 +146,24 @@ class Player:
     def say(self, text: str) -> None:
         self.message, self.message_until = text, time.monotonic() + MESSAGE_SECONDS
 
-    def screenshot(self) -> Path:
-        self.screenshots.mkdir(parents=True, exist_ok=True)
+    def screenshot(self) -> Path | None:
+        """F12: save the frame; a folder that cannot be written is a message, not a crash."""
+        from game.core.errors import UserError
+
         base = f"{self.level.path.stem}-{self.world.tick:06d}"
         path, n = self.screenshots / f"{base}.png", 1
-        while path.exists():
-            n += 1
-            path = self.screenshots / f"{base}-{n}.png"
-        self.renderer.screenshot(path)
+        try:
+            self.screenshots.mkdir(parents=True, exist_ok=True)
+            while path.exists():
+                n += 1
+                path = self.screenshots / f"{base}-{n}.png"
+            self.renderer.screenshot(path)
+        except OSError as exc:
+            self.say(f"{self.screenshots}: cannot save a screenshot ({exc.strerror})")
+            return None
+        except UserError as exc:
+            self.say(str(exc))
+            return None
         self.say(f"saved {path}")
         return path
 
@@ -248,10 +258,19 @@ class Player:
         return 0
 
     def close(self) -> None:
-        if self.recorder is not None and self.record_path:
-            self.recorder.save(self.record_path)
-        self.renderer.close()
-        self.ctx.close()
+        """Save the recording (a failure is one UserError line) and close the window."""
+        from game.core.errors import UserError
+
+        try:
+            if self.recorder is not None and self.record_path:
+                try:
+                    self.recorder.save(self.record_path)
+                except OSError as exc:
+                    raise UserError(f"--record: cannot write {self.record_path} "
+                                    f"({exc.strerror})") from None
+        finally:
+            self.renderer.close()
+            self.ctx.close()
 
 
 def axis_names(count: int) -> dict[int, tuple[str, float]]:
@@ -271,13 +290,33 @@ def world_sounds(world) -> dict[str, str]:
     return dict(spec.sounds) if spec is not None else {}
 
 
+def check_writable(path: Path) -> None:
+    """Refuse a --record path before playing, not after: the session would be lost."""
+    import os
+    import tempfile
+
+    from game.core.errors import UserError
+
+    if path.is_dir():
+        raise UserError(f"--record: {str(path)!r} is a folder, not a file name")
+    if not path.resolve().parent.is_dir():
+        raise UserError(f"--record: folder of {str(path)!r} does not exist")
+    try:  # the save makes a temporary file beside it; try that now
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise UserError(f"--record: cannot write into the folder of {str(path)!r} "
+                        f"({exc.strerror})") from None
+
+
 def run(args: argparse.Namespace) -> int:
     from game.core.errors import UserError
     from game.render.context import parse_size
 
     if args.seed is not None and not 0 <= args.seed < 2**63:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
-    if args.record and not Path(args.record).resolve().parent.is_dir():
-        raise UserError(f"--record: folder of {args.record!r} does not exist")
+    if args.record:
+        check_writable(Path(args.record))
     size = parse_size(args.size)
     return Player(args.level, args.seed, args.record, size, args.fullscreen).run()
