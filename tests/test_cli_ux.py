@@ -71,3 +71,47 @@ def test_a_recording_that_cannot_be_saved_is_one_error_and_the_window_still_clos
     with pytest.raises(UserError, match="--record: cannot write"):
         p.close()
     assert not pygame.display.get_init()
+
+
+def test_edit_screenshot_checks_its_path_and_writes_an_opaque_png(tmp_path, capsys):
+    import pygame
+
+    code, _, err = run_cli(capsys, "edit", SPACE1, "--screenshot", tmp_path / "no" / "e.png")
+    assert code == 2 and one_line_error(err, "--screenshot", "does not exist")
+    code, _, err = run_cli(capsys, "edit", SPACE1, "--screenshot", tmp_path / "e.txt")
+    assert code == 2 and one_line_error(err, "--screenshot", ".png")
+    assert not (tmp_path / "e.txt").exists()
+    shot = tmp_path / "e.png"
+    assert run_cli(capsys, "edit", SPACE1, "--screenshot", shot)[0] == 0
+    img = pygame.image.load(str(shot))
+    assert img.get_size() == (1200, 760)
+    assert img.get_at((600, 380))[:3] != (255, 255, 255)
+
+
+def test_an_editor_save_that_cannot_be_written_is_refused_and_keeps_the_edits(tmp_path):
+    import pytest
+
+    from game.core.errors import UserError
+    from game.editor.model import EditorModel
+
+    level = tmp_path / "l.toml"
+    level.write_text(SPACE1.read_text())
+    model = EditorModel(level)
+    model.move_to(0, 12.0, 3.0)
+    with pytest.raises(UserError, match="cannot save"):
+        model.save(tmp_path)  # a folder: the Ctrl+S path when the file became one
+    assert model.dirty
+    assert model.save() == level and not model.dirty
+
+
+def test_edit_without_a_display_says_so_instead_of_an_invisible_window(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("DISPLAY", "WAYLAND_DISPLAY", "SDL_VIDEODRIVER", "PYOPENGL_PLATFORM")}
+    proc = subprocess.run([sys.executable, "-m", "game", "edit", str(SPACE1)], env=env,
+                          capture_output=True, text=True, cwd=ROOT, timeout=60)
+    assert proc.returncode == 2 and "no display" in proc.stderr
+    assert "Traceback" not in proc.stderr and "pygame" not in proc.stdout

@@ -20,6 +20,9 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import os
+
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
     from game.editor.model import EditorModel
 
     model = EditorModel(args.level)  # UserError (exit 2) before any window opens

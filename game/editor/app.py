@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import os
 import zlib
+from pathlib import Path
 
 import pygame
 
@@ -422,17 +423,42 @@ class EditorApp:
             clock.tick(clock_fps)
 
 
+def save_screenshot(surface: pygame.Surface, path) -> None:
+    """Write ``surface`` as a PNG atomically; a bad path is a UserError naming it."""
+    import numpy as np
+
+    from game.assetgen.textures import write_png
+
+    path = Path(path)
+    if path.suffix.lower() != ".png":
+        raise UserError(f"--screenshot: expected a .png file name, got {str(path)!r}")
+    if not path.parent.is_dir():
+        raise UserError(f"--screenshot: folder {str(path.parent)!r} does not exist")
+    w, h = surface.get_size()
+    rgb = np.frombuffer(pygame.image.tobytes(surface, "RGB"), np.uint8).reshape(h, w, 3)
+    try:
+        write_png(path, rgb)
+    except OSError as exc:
+        raise UserError(f"{path}: cannot write the image ({exc.strerror})") from None
+
+
 def main(model: EditorModel, screenshot: str | None = None) -> int:
     """Open the window (or draw one frame into ``screenshot`` and exit)."""
     os.environ.setdefault("SDL_AUDIODRIVER", "dummy")  # the editor makes no sound
-    pygame.init()
     try:
-        if screenshot:
+        if screenshot:  # fonts only: no display, so no video driver's complaints
+            pygame.font.init()
             surface = pygame.Surface(SIZE)
             app = EditorApp(model, surface)
             app.draw()
-            pygame.image.save(surface, screenshot)
+            save_screenshot(surface, screenshot)
             return 0
+        pygame.init()
+        if (os.environ.get("SDL_VIDEODRIVER") != "offscreen"
+                and pygame.display.get_driver() in ("offscreen", "dummy")):
+            # SDL fell back to no screen: the window would run where nobody sees it
+            raise UserError("no display to open the editor on (DISPLAY is not set); "
+                            "--screenshot PNG works headless")
         surface = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
         pygame.display.set_caption(f"retro3d editor: {model.path}")
         EditorApp(model, surface).run()

@@ -126,7 +126,10 @@ class EditorModel:
         path = Path(path) if path is not None else self.path
         text = self.text()
         parse_level(text, path)  # never write a level that would not load
-        atomic_write_text(path, text)
+        try:
+            atomic_write_text(path, text)
+        except OSError as exc:  # the edits stay in memory; the user can fix and retry
+            raise UserError(f"{path}: cannot save ({exc.strerror})") from None
         if path == self.path:
             self.saved_text = text
         return path
