@@ -180,7 +180,7 @@ def test_a_save_interrupted_before_the_rename_leaves_the_old_file(level1, monkey
         raise OSError("power cut")
 
     monkeypatch.setattr(os, "replace", crash)
-    with pytest.raises(OSError, match="power cut"):
+    with pytest.raises(UserError, match="cannot save .power cut."):  # a status line, no crash
         model.save()
     assert level1.read_bytes() == before
     assert sorted(p.name for p in level1.parent.iterdir()) == ["level1.toml"]  # no temp left

@@ -129,7 +129,7 @@ class EditorModel:
         try:
             atomic_write_text(path, text)
         except OSError as exc:  # the edits stay in memory; the user can fix and retry
-            raise UserError(f"{path}: cannot save ({exc.strerror})") from None
+            raise UserError(f"{path}: cannot save ({exc.strerror or exc})") from None
         if path == self.path:
             self.saved_text = text
         return path
