@@ -336,3 +336,12 @@ def test_the_sky_sphere_is_not_mirrored_from_inside(r):
         seamless += 1
         assert row[-1] - row[0] > 20, f"looking at {target}: u falls left to right"
     assert seamless >= 3
+
+
+def test_hud_text_has_a_dark_shadow_so_it_reads_on_a_white_sky(r):
+    world = scene(lambda g: g.hud_text(10, 8, "HUD", (1.0, 1.0, 0.6, 1.0), size=24),
+                  clear_color=(1.0, 1.0, 1.0))
+    img = lum(frame(r, world))
+    box = img[4:40, 6:80]
+    assert img[100:, :].min() > 250  # the sky itself is white
+    assert (box < 80).sum() > 20  # the shadow: dark pixels around the letters

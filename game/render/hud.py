@@ -18,6 +18,8 @@ TEXT_CACHE = 256  # strings kept as textures; the FPS line changes every frame
 BRACKET = 14  # pixels, half-size of the on-screen marker
 ARROW = 16  # pixels, length of the edge arrow
 EDGE = 28  # pixels, how far from the border the edge arrow sits
+SHADOW_DIV = 12  # the text shadow's offset is the font size over this, in pixels (>= 1)
+SHADOW_ALPHA = 0.75  # opacity of the text shadow
 
 
 class Hud:
@@ -97,12 +99,15 @@ class Hud:
         tex, tw, th = self.text_texture(text, size)
         GL.glEnable(GL.GL_TEXTURE_2D)
         GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
-        GL.glColor4f(*color)
-        GL.glBegin(GL.GL_QUADS)
-        for u, v in ((0, 0), (1, 0), (1, 1), (0, 1)):
-            GL.glTexCoord2f(u, v)
-            GL.glVertex2f(x + u * tw, y + v * th)
-        GL.glEnd()
+        # a dark drop shadow first, so light text stays readable over clouds and suns
+        d = max(1, size // SHADOW_DIV)
+        for (ox, oy), c in (((d, d), (0.0, 0.0, 0.0, SHADOW_ALPHA * color[3])), ((0, 0), color)):
+            GL.glColor4f(*c)
+            GL.glBegin(GL.GL_QUADS)
+            for u, v in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                GL.glTexCoord2f(u, v)
+                GL.glVertex2f(x + ox + u * tw, y + oy + v * th)
+            GL.glEnd()
 
     def _marker(self, projected, color) -> None:
         x, y, on_screen = projected
