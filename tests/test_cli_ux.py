@@ -115,3 +115,15 @@ def test_edit_without_a_display_says_so_instead_of_an_invisible_window(tmp_path)
                           capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert proc.returncode == 2 and "no display" in proc.stderr
     assert "Traceback" not in proc.stderr and "pygame" not in proc.stdout
+
+
+def test_the_editor_opens_an_empty_level_at_a_usable_zoom(tmp_path):
+    from game.editor.camera import Camera2D
+    from game.editor.model import EditorModel
+
+    level = tmp_path / "bare.toml"
+    level.write_text('[level]\ngame = "space"\n')
+    cam = Camera2D(viewport=(150, 0, 750, 736))
+    cam.fit(*EditorModel(level).bounds())
+    xmin, ymin, xmax, ymax = cam.window
+    assert xmax - xmin >= 40 and ymax - ymin >= 40  # a planet of radius 5 fits, not 0.1 units

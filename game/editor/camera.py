@@ -9,6 +9,7 @@ from __future__ import annotations
 
 MIN_SCALE = 1e-3  # pixels per unit; zoomed out as far as this
 MAX_SCALE = 1e3  # pixels per unit; zoomed in as far as this
+MIN_FIT_SPAN = 40.0  # units; fitting an empty or one-object level still shows its ground
 
 
 class Camera2D:
@@ -56,6 +57,6 @@ class Camera2D:
         """Show the rectangle, with ``margin`` (a fraction) around it."""
         _, _, w, h = self.viewport
         self.cx, self.cy = (xmin + xmax) / 2, (ymin + ymax) / 2
-        span_x = max(xmax - xmin, 1.0) * (1 + 2 * margin)
-        span_y = max(ymax - ymin, 1.0) * (1 + 2 * margin)
+        span_x = max(xmax - xmin, MIN_FIT_SPAN) * (1 + 2 * margin)
+        span_y = max(ymax - ymin, MIN_FIT_SPAN) * (1 + 2 * margin)
         self.scale = min(max(min(w / span_x, h / span_y), MIN_SCALE), MAX_SCALE)
