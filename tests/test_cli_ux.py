@@ -127,3 +127,24 @@ def test_the_editor_opens_an_empty_level_at_a_usable_zoom(tmp_path):
     cam.fit(*EditorModel(level).bounds())
     xmin, ymin, xmax, ymax = cam.window
     assert xmax - xmin >= 40 and ymax - ymin >= 40  # a planet of radius 5 fits, not 0.1 units
+
+
+def test_assets_into_a_blocked_folder_is_a_one_line_error(tmp_path, capsys):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "textures").write_text("a file where the folder should be")
+    code, _, err = run_cli(capsys, "assets", "--out", out, "--only", "textures")
+    assert code == 2 and one_line_error(err, "--out", "textures")
+
+
+def test_output_into_a_closed_pipe_stops_quietly():
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen([sys.executable, "-m", "game", "validate", str(SPACE1), str(SPACE1)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=ROOT)
+    proc.stdout.close()  # as `| head -0` would, before the command prints
+    err = proc.stderr.read().decode()
+    proc.wait(timeout=60)
+    assert "Traceback" not in err and "BrokenPipe" not in err
+    assert proc.returncode == 141

@@ -42,6 +42,10 @@ def run(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise UserError(f"--out: cannot create {out} ({exc.strerror})") from None
-    files = generate_all(out, args.only)
+    try:
+        files = generate_all(out, args.only)
+    except OSError as exc:  # a file where a folder should be, a folder where a file
+        where = exc.filename2 or exc.filename or out
+        raise UserError(f"--out: cannot write {where} ({exc.strerror})") from None
     print(f"wrote {len(files)} files under {out}")
     return 0
