@@ -97,3 +97,14 @@ def test_bench_prints_its_figures(capsys):
     for label in ("simulation step", "drawn frame", "particle frame", "billboard frame"):
         line = next(ln for ln in out.splitlines() if ln.startswith(label))
         assert float(line.split()[2]) > 0 and line.split()[3] == "ms"
+
+
+def test_bench_says_how_many_billboards_it_timed(capsys):
+    import argparse
+
+    from game.commands.bench import run
+
+    args = argparse.Namespace(level=str(LEVEL), steps=2, frames=1, particles=50, size="32x24")
+    assert run(args) == 0
+    line = next(ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("billboard"))
+    assert "(50 billboard() calls" in line  # not the 2000 it would draw with more particles

@@ -7,6 +7,8 @@ import time
 
 from game.commands.play import DEFAULT_LEVEL
 
+BILLBOARDS = 2000  # billboard() calls per timed frame, at most --particles
+
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
@@ -75,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
 
         class Sprites(Cloud):
             def draw(self, renderer):
-                for p in pos[:2000]:
+                for p in pos[:BILLBOARDS]:
                     renderer.billboard(p, 0.3)
 
         def scene(obj):
@@ -92,5 +94,6 @@ def run(args: argparse.Namespace) -> int:
     print(f"simulation step  {step_ms:8.3f} ms  ({len(world.objects)} objects)")
     print(f"drawn frame      {frame_ms:8.3f} ms  at {ctx.size[0]}x{ctx.size[1]}")
     print(f"particle frame   {particle_ms:8.3f} ms  ({n} particles, one array draw)")
-    print(f"billboard frame  {billboard_ms:8.3f} ms  (2000 billboard() calls, batched)")
+    print(f"billboard frame  {billboard_ms:8.3f} ms  ({min(n, BILLBOARDS)} billboard() calls, "
+          "batched)")
     return 0
