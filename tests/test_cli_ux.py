@@ -148,3 +148,26 @@ def test_output_into_a_closed_pipe_stops_quietly():
     proc.wait(timeout=60)
     assert "Traceback" not in err and "BrokenPipe" not in err
     assert proc.returncode == 141
+
+
+def test_the_result_screen_is_centred_and_fits_a_narrow_window(tmp_path):
+    from game.core.draw import RecordingRenderer
+    from tests.render_util import close_player, open_player
+
+    level = tmp_path / "l.toml"
+    level.write_text(SPACE1.read_text())  # level1 names a next level: the longest hint
+    for w in (960, 300):
+        p = open_player(level, tmp_path)
+        try:
+            p.renderer.resize((w, 600))
+            p.world.outcome = "won"
+            p.say("level.toml: objects[1].radius: expected a number > 0, got -3 (line 12)")
+            rec = RecordingRenderer()
+            p.overlay(rec)
+            for x, _, text, _, size in (c[1] for c in rec.calls if c[0] == "hud_text"):
+                tw = p.text_width(text, size)
+                assert x >= 0 and x + tw <= w, (w, text)
+                if text == "You won" or text.startswith("N for"):
+                    assert abs(x + tw / 2 - w / 2) <= 2, (w, text)
+        finally:
+            close_player(p)

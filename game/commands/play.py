@@ -22,6 +22,8 @@ DEFAULT_LEVEL = Path(__file__).resolve().parents[2] / "levels" / "space" / "leve
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
 DEAD_ZONE = 0.15  # gamepad stick values below this count as centred
 MAX_FPS = 240  # frames per second cap, so a fast machine does not spin
+MIN_TEXT = 12  # pixels, the smallest font a HUD line is shrunk to
+MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD lines
 
 
 def add_parser(sub) -> None:
@@ -216,19 +218,27 @@ class Player:
         elif event.type == pg.JOYBUTTONUP:
             self.live.key_up(f"pad {event.button}")
 
+    def text_width(self, text: str, size: int) -> int:
+        """Pixel width of a HUD line, measured with the font the HUD draws it in."""
+        return self.renderer.hud.font(size).size(text or " ")[0]
+
     def overlay(self, renderer) -> None:
         """The play loop's own HUD lines: messages and the result screen."""
         w, h = self.renderer.size
         if self.message and time.monotonic() < self.message_until:
-            renderer.hud_text(10, h - 50, self.message, (1.0, 0.85, 0.4, 1.0), 20)
+            size = fit_text(self.message, 20, w - 2 * MARGIN, self.text_width)
+            renderer.hud_text(MARGIN, h - 50, self.message, (1.0, 0.85, 0.4, 1.0), size)
         outcome = self.world.outcome
         if outcome in ("won", "lost"):
             title = "You won" if outcome == "won" else "Game over"
-            renderer.hud_text(w // 2 - 80, h // 2 - 40, title, (1, 1, 1, 1), 56)
             hint = "R to restart, Esc to quit"
             if outcome == "won" and self.level.header.next:
                 hint = "N for the next level, " + hint
-            renderer.hud_text(w // 2 - 6 * len(hint), h // 2 + 20, hint, (0.9, 0.9, 0.9, 1), 24)
+            for text, y, color, size in ((title, h // 2 - 40, (1, 1, 1, 1), 56),
+                                         (hint, h // 2 + 20, (0.9, 0.9, 0.9, 1), 24)):
+                size = fit_text(text, size, w - 2 * MARGIN, self.text_width)
+                x = max(MARGIN, (w - self.text_width(text, size)) // 2)
+                renderer.hud_text(x, y, text, color, size)
 
     # -- the loop ------------------------------------------------------------------
     def frame(self) -> None:
@@ -271,6 +281,16 @@ class Player:
         finally:
             self.renderer.close()
             self.ctx.close()
+
+
+def fit_text(text: str, size: int, width: int, measure) -> int:
+    """The font size, at most ``size`` and at least ``MIN_TEXT``, at which ``text`` fits.
+
+    ``measure(text, size)`` is the text's width in pixels in the HUD's font.
+    """
+    while size > MIN_TEXT and measure(text, size) > width:
+        size -= 1
+    return size
 
 
 def axis_names(count: int) -> dict[int, tuple[str, float]]:
