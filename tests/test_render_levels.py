@@ -108,3 +108,25 @@ def test_bench_says_how_many_billboards_it_timed(capsys):
     assert run(args) == 0
     line = next(ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("billboard"))
     assert "(50 billboard() calls" in line  # not the 2000 it would draw with more particles
+
+
+def test_asset_paths_resolve_in_the_level_folder_then_in_assets(tmp_path):
+    import shutil
+
+    from game.commands.render import render_level
+
+    shutil.copy(ROOT / "assets" / "meshes" / "enemy.obj", tmp_path / "mine.obj")
+    level = tmp_path / "paths.toml"
+    level.write_text(
+        '[level]\ngame = "space"\n'
+        '[[objects]]\nkind = "planet"\nradius = 10\nemissive = true\n'
+        'texture = "textures/sun.png"\n'  # the docs' example: found under assets/
+        '[[objects]]\nkind = "ship"\nposition = [0, -30, 0]\nmesh = "mine.obj"\n'
+        '[[objects]]\nkind = "ship"\nposition = [20, -30, 0]\nmesh = "meshes/enemy.obj"\n'
+        '[[objects]]\nkind = "camera"\nposition = [0, -60, 10]\n'
+    )
+    assert subprocess.run([sys.executable, "-m", "game", "validate", str(level)],
+                          cwd=ROOT, capture_output=True).returncode == 0
+    out = render_level(level, tmp_path / "paths.png", size=(96, 64))
+    img = pygame.surfarray.array3d(pygame.image.load(str(out)))
+    assert img[..., 0].max() > 200  # the sun's texture is there, bright

@@ -35,7 +35,7 @@ from game.render.meshes import (
     terrain_arrays,
     unit_sphere,
 )
-from game.render.textures import TextureCache
+from game.render.textures import TextureCache, resolve
 
 SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
 MAX_LIGHTS = 8  # fixed-function GL guarantees eight
@@ -224,11 +224,12 @@ class GLRenderer:
         self._calls.append("mesh")
         key = ("mesh", name)
         if key not in self.lists.names:
-            path = self.assets / "meshes" / f"{name}.obj"
+            path = resolve(name, self.textures.base, self.assets, "meshes", ".obj")
             data = load_obj(path)
             self.lists.get(key, lambda: draw_arrays_indexed(*data))
         if name not in self._mesh_tex:  # a texture named like the mesh skins it
-            self._mesh_tex[name] = name if self.textures.exists(name) else None
+            skin = str(Path(name).with_suffix(".png")) if Path(name).suffix else name
+            self._mesh_tex[name] = skin if self.textures.exists(skin) else None
         self.bind(self._mesh_tex[name])
         self.material(color)
         GL.glCallList(self.lists.names[key])

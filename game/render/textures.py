@@ -20,14 +20,19 @@ from game.render import ASSETS
 MAX_TEXTURE_SIDE = 8192  # texels
 
 
-def resolve(name: str, base: Path | None = None, assets: Path = ASSETS) -> Path:
-    """The file a texture name means."""
-    if name.endswith(".png") or "/" in name:
+def resolve(name: str, base: Path | None = None, assets: Path = ASSETS,
+            category: str = "textures", ext: str = ".png") -> Path:
+    """The file an asset name means: a plain name is ``assets/<category>/<name><ext>``;
+    a path (it has an extension or a ``/``) is looked up in the level's folder, then
+    in ``assets/``, as the level docs say and ``validate`` checks."""
+    if Path(name).suffix or "/" in name:
         path = Path(name)
-        if not path.is_absolute() and base is not None:
-            path = Path(base) / path
-        return path
-    return Path(assets) / "textures" / f"{name}.png"
+        if path.is_absolute():
+            return path
+        tries = [Path(base) / path] if base is not None else []
+        tries.append(Path(assets) / path)
+        return next((p for p in tries if p.is_file()), tries[0])
+    return Path(assets) / category / f"{name}{ext}"
 
 
 def upload(pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
