@@ -171,3 +171,14 @@ def test_the_result_screen_is_centred_and_fits_a_narrow_window(tmp_path):
                     assert abs(x + tw / 2 - w / 2) <= 2, (w, text)
         finally:
             close_player(p)
+
+
+def test_a_window_with_pyopengl_on_egl_asks_sdl_for_an_egl_context_too():
+    from game.render.context import match_sdl_to_pyopengl
+
+    env = {"PYOPENGL_PLATFORM": "egl", "DISPLAY": ":0"}
+    match_sdl_to_pyopengl(env)
+    assert env["SDL_VIDEO_X11_FORCE_EGL"] == "1"  # else GLX window, EGL calls: no context
+    env = {"DISPLAY": ":0"}
+    match_sdl_to_pyopengl(env)
+    assert "SDL_VIDEO_X11_FORCE_EGL" not in env  # the usual GLX path is left alone

@@ -28,11 +28,20 @@ def parse_size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def match_sdl_to_pyopengl(environ) -> None:
+    """A window with ``PYOPENGL_PLATFORM=egl`` (left set from headless work): make SDL
+    create an EGL context on X11 too, or PyOpenGL finds no context and play crashes."""
+    if environ.get("PYOPENGL_PLATFORM", "").lower() == "egl":
+        environ.setdefault("SDL_VIDEO_X11_FORCE_EGL", "1")
+
+
 class Context:
     """Owns the pygame display surface that carries the GL context."""
 
     def __init__(self, size=DEFAULT_SIZE, title="retro3d", fullscreen=False, resizable=True):
         self.offscreen = os.environ.get("SDL_VIDEODRIVER") == "offscreen"
+        if not self.offscreen:
+            match_sdl_to_pyopengl(os.environ)
         try:
             pygame.display.init()
         except pygame.error as exc:
