@@ -357,3 +357,24 @@ def test_objects_are_added_to_empty_levels_and_inline_arrays(tmp_path, text):
     while model.undo():
         pass
     assert model.text() == text
+
+
+def test_typing_into_a_clicked_field_replaces_its_value_and_backspace_edits_it(app):
+    import pygame
+
+    app.model.select(0)  # the sun
+    app.draw()
+    rect = dict((key, r) for r, key in app._param_rows)["radius"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=rect.center, button=1))
+    app.draw()  # shows the old value selected
+    for ch in "12":
+        app.handle(event("TEXTINPUT", text=ch))
+    app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
+    assert app.model.params(0).radius == 12.0  # not the old value with "12" appended
+    app.draw()
+    rect = dict((key, r) for r, key in app._param_rows)["radius"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=rect.center, button=1))
+    app.handle(event("KEYDOWN", key=pygame.K_BACKSPACE, mod=0))  # "12.0" -> "12."
+    app.handle(event("TEXTINPUT", text="5"))
+    app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
+    assert app.model.params(0).radius == 12.5

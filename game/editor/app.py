@@ -70,6 +70,7 @@ class EditorApp:
         self.drag = None  # ("move", dx, dy) | ("key", i, field, k) | ("pan",)
         self.path_field: str | None = None
         self.editing: tuple[str, str] | None = None  # (key, text typed so far)
+        self.edit_fresh = False  # the old value is shown selected: typing replaces it
         self.message = f"{model.path}: {len(model.level.objects)} objects"
         self.message_is_error = False
         self.quit_requested = False
@@ -143,7 +144,8 @@ class EditorApp:
         elif event.type == pygame.MOUSEWHEEL:
             self.camera.zoom_at(*self.mouse, 1.15**event.y)
         elif event.type == pygame.TEXTINPUT and self.editing:
-            self.editing = (self.editing[0], self.editing[1] + event.text)
+            kept = "" if self.edit_fresh else self.editing[1]
+            self.editing, self.edit_fresh = (self.editing[0], kept + event.text), False
         elif event.type == pygame.KEYDOWN:
             self.key_down(event.key, event.mod)
         elif event.type == pygame.VIDEORESIZE:
@@ -235,6 +237,7 @@ class EditorApp:
                     self.attempt(self.model.set_param_text, self.model.selection, key, toggled)
                     return
                 self.editing = (key, "" if value == "none" else value)
+                self.edit_fresh = True  # as a selected text field: typing replaces
                 try:
                     pygame.key.start_text_input()
                 except pygame.error:  # no video system (tests draw offscreen)
@@ -251,8 +254,8 @@ class EditorApp:
                     self.say(f"{name} = {text}")
             elif key == pygame.K_ESCAPE:
                 self.editing = None
-            elif key == pygame.K_BACKSPACE:
-                self.editing = (name, text[:-1])
+            elif key == pygame.K_BACKSPACE:  # edit the old value instead of replacing it
+                self.editing, self.edit_fresh = (name, text[:-1]), False
             return
         if ctrl and key == pygame.K_z:
             done = self.model.redo() if mod & pygame.KMOD_SHIFT else self.model.undo()
@@ -380,6 +383,12 @@ class EditorApp:
                 self._param_rows.append((rect, key))
                 if self.editing and self.editing[0] == key:
                     pygame.draw.rect(self.surface, SELECT, rect, 1)
+                    if self.edit_fresh:  # selected: the first key typed replaces it
+                        label = f"{key}  "
+                        lx = x0 + 10 + self.font.size(label)[0]
+                        sel = pygame.Rect(lx - 1, y - 1, self.font.size(self.editing[1])[0] + 2,
+                                          ROW_H - 4)
+                        pygame.draw.rect(self.surface, (70, 80, 120), sel)
                     self.text(f"{key}  {self.editing[1]}_", (x0 + 10, y), SELECT)
                 else:
                     shown = value if len(value) < 28 else value[:25] + "..."
