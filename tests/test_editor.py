@@ -378,3 +378,21 @@ def test_typing_into_a_clicked_field_replaces_its_value_and_backspace_edits_it(a
     app.handle(event("TEXTINPUT", text="5"))
     app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
     assert app.model.params(0).radius == 12.5
+
+
+def test_clicking_away_drops_an_unfinished_edit_so_it_never_lands_on_another_object(app):
+    import pygame
+
+    model, cam = app.model, app.camera
+    model.select(0)
+    app.draw()
+    rect = dict((key, r) for r, key in app._param_rows)["radius"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=rect.center, button=1))
+    app.handle(event("TEXTINPUT", text="1"))
+    luna = cam.world_to_screen(70.0, 0.0)
+    app.handle(event("MOUSEBUTTONDOWN", pos=luna, button=1))  # select another object
+    app.handle(event("MOUSEBUTTONUP", pos=luna, button=1))
+    before = model.text()
+    app.handle(event("TEXTINPUT", text="2"))
+    app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
+    assert model.selection == 2 and model.text() == before and app.editing is None

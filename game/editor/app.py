@@ -167,6 +167,9 @@ class EditorApp:
 
     def mouse_down(self, pos, button) -> None:
         self.mouse = pos
+        # a click elsewhere drops an unfinished edit: Enter must not later apply it
+        # to whatever the click selected instead
+        self.editing = None
         if pos[0] < PALETTE_W:
             for i, kind in enumerate(self.model.kinds()):
                 if self.palette_rect(i).collidepoint(pos):
