@@ -180,7 +180,7 @@ def test_a_save_interrupted_before_the_rename_leaves_the_old_file(level1, monkey
         raise OSError("power cut")
 
     monkeypatch.setattr(os, "replace", crash)
-    with pytest.raises(OSError, match="power cut"):
+    with pytest.raises(UserError, match="cannot save .power cut."):  # a status line, no crash
         model.save()
     assert level1.read_bytes() == before
     assert sorted(p.name for p in level1.parent.iterdir()) == ["level1.toml"]  # no temp left
@@ -357,3 +357,42 @@ def test_objects_are_added_to_empty_levels_and_inline_arrays(tmp_path, text):
     while model.undo():
         pass
     assert model.text() == text
+
+
+def test_typing_into_a_clicked_field_replaces_its_value_and_backspace_edits_it(app):
+    import pygame
+
+    app.model.select(0)  # the sun
+    app.draw()
+    rect = dict((key, r) for r, key in app._param_rows)["radius"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=rect.center, button=1))
+    app.draw()  # shows the old value selected
+    for ch in "12":
+        app.handle(event("TEXTINPUT", text=ch))
+    app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
+    assert app.model.params(0).radius == 12.0  # not the old value with "12" appended
+    app.draw()
+    rect = dict((key, r) for r, key in app._param_rows)["radius"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=rect.center, button=1))
+    app.handle(event("KEYDOWN", key=pygame.K_BACKSPACE, mod=0))  # "12.0" -> "12."
+    app.handle(event("TEXTINPUT", text="5"))
+    app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
+    assert app.model.params(0).radius == 12.5
+
+
+def test_clicking_away_drops_an_unfinished_edit_so_it_never_lands_on_another_object(app):
+    import pygame
+
+    model, cam = app.model, app.camera
+    model.select(0)
+    app.draw()
+    rect = dict((key, r) for r, key in app._param_rows)["radius"]
+    app.handle(event("MOUSEBUTTONDOWN", pos=rect.center, button=1))
+    app.handle(event("TEXTINPUT", text="1"))
+    luna = cam.world_to_screen(70.0, 0.0)
+    app.handle(event("MOUSEBUTTONDOWN", pos=luna, button=1))  # select another object
+    app.handle(event("MOUSEBUTTONUP", pos=luna, button=1))
+    before = model.text()
+    app.handle(event("TEXTINPUT", text="2"))
+    app.handle(event("KEYDOWN", key=pygame.K_RETURN, mod=0))
+    assert model.selection == 2 and model.text() == before and app.editing is None

@@ -22,6 +22,8 @@ DEFAULT_LEVEL = Path(__file__).resolve().parents[2] / "levels" / "space" / "leve
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
 DEAD_ZONE = 0.15  # gamepad stick values below this count as centred
 MAX_FPS = 240  # frames per second cap, so a fast machine does not spin
+MIN_TEXT = 12  # pixels, the smallest font a HUD line is shrunk to
+MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD lines
 
 
 def add_parser(sub) -> None:
@@ -147,14 +149,24 @@ class Player:
     def say(self, text: str) -> None:
         self.message, self.message_until = text, time.monotonic() + MESSAGE_SECONDS
 
-    def screenshot(self) -> Path:
-        self.screenshots.mkdir(parents=True, exist_ok=True)
+    def screenshot(self) -> Path | None:
+        """F12: save the frame; a folder that cannot be written is a message, not a crash."""
+        from game.core.errors import UserError
+
         base = f"{self.level.path.stem}-{self.world.tick:06d}"
         path, n = self.screenshots / f"{base}.png", 1
-        while path.exists():
-            n += 1
-            path = self.screenshots / f"{base}-{n}.png"
-        self.renderer.screenshot(path)
+        try:
+            self.screenshots.mkdir(parents=True, exist_ok=True)
+            while path.exists():
+                n += 1
+                path = self.screenshots / f"{base}-{n}.png"
+            self.renderer.screenshot(path)
+        except OSError as exc:
+            self.say(f"{self.screenshots}: cannot save a screenshot ({exc.strerror})")
+            return None
+        except UserError as exc:
+            self.say(str(exc))
+            return None
         self.say(f"saved {path}")
         return path
 
@@ -207,19 +219,27 @@ class Player:
         elif event.type == pg.JOYBUTTONUP:
             self.live.key_up(f"pad {event.button}")
 
+    def text_width(self, text: str, size: int) -> int:
+        """Pixel width of a HUD line, measured with the font the HUD draws it in."""
+        return self.renderer.hud.font(size).size(text or " ")[0]
+
     def overlay(self, renderer) -> None:
         """The play loop's own HUD lines: messages and the result screen."""
         w, h = self.renderer.size
         if self.message and time.monotonic() < self.message_until:
-            renderer.hud_text(10, h - 50, self.message, (1.0, 0.85, 0.4, 1.0), 20)
+            size = fit_text(self.message, 20, w - 2 * MARGIN, self.text_width)
+            renderer.hud_text(MARGIN, h - 50, self.message, (1.0, 0.85, 0.4, 1.0), size)
         outcome = self.world.outcome
         if outcome in ("won", "lost"):
             title = "You won" if outcome == "won" else "Game over"
-            renderer.hud_text(w // 2 - 80, h // 2 - 40, title, (1, 1, 1, 1), 56)
             hint = "R to restart, Esc to quit"
             if outcome == "won" and self.level.header.next:
                 hint = "N for the next level, " + hint
-            renderer.hud_text(w // 2 - 6 * len(hint), h // 2 + 20, hint, (0.9, 0.9, 0.9, 1), 24)
+            for text, y, color, size in ((title, h // 2 - 40, (1, 1, 1, 1), 56),
+                                         (hint, h // 2 + 20, (0.9, 0.9, 0.9, 1), 24)):
+                size = fit_text(text, size, w - 2 * MARGIN, self.text_width)
+                x = max(MARGIN, (w - self.text_width(text, size)) // 2)
+                renderer.hud_text(x, y, text, color, size)
 
     # -- the loop ------------------------------------------------------------------
     def frame(self) -> None:
@@ -249,10 +269,29 @@ class Player:
         return 0
 
     def close(self) -> None:
-        if self.recorder is not None and self.record_path:
-            self.recorder.save(self.record_path)
-        self.renderer.close()
-        self.ctx.close()
+        """Save the recording (a failure is one UserError line) and close the window."""
+        from game.core.errors import UserError
+
+        try:
+            if self.recorder is not None and self.record_path:
+                try:
+                    self.recorder.save(self.record_path)
+                except OSError as exc:
+                    raise UserError(f"--record: cannot write {self.record_path} "
+                                    f"({exc.strerror})") from None
+        finally:
+            self.renderer.close()
+            self.ctx.close()
+
+
+def fit_text(text: str, size: int, width: int, measure) -> int:
+    """The font size, at most ``size`` and at least ``MIN_TEXT``, at which ``text`` fits.
+
+    ``measure(text, size)`` is the text's width in pixels in the HUD's font.
+    """
+    while size > MIN_TEXT and measure(text, size) > width:
+        size -= 1
+    return size
 
 
 def axis_names(count: int) -> dict[int, tuple[str, float]]:
@@ -272,13 +311,33 @@ def world_sounds(world) -> dict[str, str]:
     return dict(spec.sounds) if spec is not None else {}
 
 
+def check_writable(path: Path) -> None:
+    """Refuse a --record path before playing, not after: the session would be lost."""
+    import os
+    import tempfile
+
+    from game.core.errors import UserError
+
+    if path.is_dir():
+        raise UserError(f"--record: {str(path)!r} is a folder, not a file name")
+    if not path.resolve().parent.is_dir():
+        raise UserError(f"--record: folder of {str(path)!r} does not exist")
+    try:  # the save makes a temporary file beside it; try that now
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise UserError(f"--record: cannot write into the folder of {str(path)!r} "
+                        f"({exc.strerror})") from None
+
+
 def run(args: argparse.Namespace) -> int:
     from game.core.errors import UserError
     from game.render.context import parse_size
 
     if args.seed is not None and not 0 <= args.seed < 2**63:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
-    if args.record and not Path(args.record).resolve().parent.is_dir():
-        raise UserError(f"--record: folder of {args.record!r} does not exist")
+    if args.record:
+        check_writable(Path(args.record))
     size = parse_size(args.size)
     return Player(args.level, args.seed, args.record, size, args.fullscreen).run()

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import os
 import zlib
+from pathlib import Path
 
 import pygame
 
@@ -69,6 +70,7 @@ class EditorApp:
         self.drag = None  # ("move", dx, dy) | ("key", i, field, k) | ("pan",)
         self.path_field: str | None = None
         self.editing: tuple[str, str] | None = None  # (key, text typed so far)
+        self.edit_fresh = False  # the old value is shown selected: typing replaces it
         self.message = f"{model.path}: {len(model.level.objects)} objects"
         self.message_is_error = False
         self.quit_requested = False
@@ -142,7 +144,8 @@ class EditorApp:
         elif event.type == pygame.MOUSEWHEEL:
             self.camera.zoom_at(*self.mouse, 1.15**event.y)
         elif event.type == pygame.TEXTINPUT and self.editing:
-            self.editing = (self.editing[0], self.editing[1] + event.text)
+            kept = "" if self.edit_fresh else self.editing[1]
+            self.editing, self.edit_fresh = (self.editing[0], kept + event.text), False
         elif event.type == pygame.KEYDOWN:
             self.key_down(event.key, event.mod)
         elif event.type == pygame.VIDEORESIZE:
@@ -164,6 +167,9 @@ class EditorApp:
 
     def mouse_down(self, pos, button) -> None:
         self.mouse = pos
+        # a click elsewhere drops an unfinished edit: Enter must not later apply it
+        # to whatever the click selected instead
+        self.editing = None
         if pos[0] < PALETTE_W:
             for i, kind in enumerate(self.model.kinds()):
                 if self.palette_rect(i).collidepoint(pos):
@@ -234,6 +240,7 @@ class EditorApp:
                     self.attempt(self.model.set_param_text, self.model.selection, key, toggled)
                     return
                 self.editing = (key, "" if value == "none" else value)
+                self.edit_fresh = True  # as a selected text field: typing replaces
                 try:
                     pygame.key.start_text_input()
                 except pygame.error:  # no video system (tests draw offscreen)
@@ -250,8 +257,8 @@ class EditorApp:
                     self.say(f"{name} = {text}")
             elif key == pygame.K_ESCAPE:
                 self.editing = None
-            elif key == pygame.K_BACKSPACE:
-                self.editing = (name, text[:-1])
+            elif key == pygame.K_BACKSPACE:  # edit the old value instead of replacing it
+                self.editing, self.edit_fresh = (name, text[:-1]), False
             return
         if ctrl and key == pygame.K_z:
             done = self.model.redo() if mod & pygame.KMOD_SHIFT else self.model.undo()
@@ -379,6 +386,12 @@ class EditorApp:
                 self._param_rows.append((rect, key))
                 if self.editing and self.editing[0] == key:
                     pygame.draw.rect(self.surface, SELECT, rect, 1)
+                    if self.edit_fresh:  # selected: the first key typed replaces it
+                        label = f"{key}  "
+                        lx = x0 + 10 + self.font.size(label)[0]
+                        sel = pygame.Rect(lx - 1, y - 1, self.font.size(self.editing[1])[0] + 2,
+                                          ROW_H - 4)
+                        pygame.draw.rect(self.surface, (70, 80, 120), sel)
                     self.text(f"{key}  {self.editing[1]}_", (x0 + 10, y), SELECT)
                 else:
                     shown = value if len(value) < 28 else value[:25] + "..."
@@ -422,17 +435,42 @@ class EditorApp:
             clock.tick(clock_fps)
 
 
+def save_screenshot(surface: pygame.Surface, path) -> None:
+    """Write ``surface`` as a PNG atomically; a bad path is a UserError naming it."""
+    import numpy as np
+
+    from game.assetgen.textures import write_png
+
+    path = Path(path)
+    if path.suffix.lower() != ".png":
+        raise UserError(f"--screenshot: expected a .png file name, got {str(path)!r}")
+    if not path.parent.is_dir():
+        raise UserError(f"--screenshot: folder {str(path.parent)!r} does not exist")
+    w, h = surface.get_size()
+    rgb = np.frombuffer(pygame.image.tobytes(surface, "RGB"), np.uint8).reshape(h, w, 3)
+    try:
+        write_png(path, rgb)
+    except OSError as exc:
+        raise UserError(f"{path}: cannot write the image ({exc.strerror})") from None
+
+
 def main(model: EditorModel, screenshot: str | None = None) -> int:
     """Open the window (or draw one frame into ``screenshot`` and exit)."""
     os.environ.setdefault("SDL_AUDIODRIVER", "dummy")  # the editor makes no sound
-    pygame.init()
     try:
-        if screenshot:
+        if screenshot:  # fonts only: no display, so no video driver's complaints
+            pygame.font.init()
             surface = pygame.Surface(SIZE)
             app = EditorApp(model, surface)
             app.draw()
-            pygame.image.save(surface, screenshot)
+            save_screenshot(surface, screenshot)
             return 0
+        pygame.init()
+        if (os.environ.get("SDL_VIDEODRIVER") != "offscreen"
+                and pygame.display.get_driver() in ("offscreen", "dummy")):
+            # SDL fell back to no screen: the window would run where nobody sees it
+            raise UserError("no display to open the editor on (DISPLAY is not set); "
+                            "--screenshot PNG works headless")
         surface = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
         pygame.display.set_caption(f"retro3d editor: {model.path}")
         EditorApp(model, surface).run()
