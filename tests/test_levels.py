@@ -389,3 +389,16 @@ def test_mangled_levels_give_messages_never_exceptions():
         for issue in issues:
             assert str(issue).startswith("m.toml") and "\n" not in str(issue)
     assert outcomes["invalid"] > 100  # the mutations do break files
+
+
+def test_a_bare_asset_name_that_names_no_file_is_caught_by_validation(tmp_path):
+    from game.core.level import check_file
+
+    path = tmp_path / "typo.toml"
+    path.write_text('[level]\ngame = "space"\n[[objects]]\nkind = "planet"\ntexture = "sunn"\n')
+    level, issues = check_file(path)
+    assert level is None and len(issues) == 1
+    assert issues[0].loc == "objects[0].texture" and issues[0].line == 5
+    assert "no asset is named 'sunn'" in issues[0].message
+    (tmp_path / "sunn.png").write_bytes((ROOT / "assets" / "textures" / "sun.png").read_bytes())
+    assert check_file(path)[1] == []  # the level's own folder counts

@@ -46,8 +46,9 @@ def check_asset(ref: str, level_dir: Path) -> str | None:
 
     Every file it may resolve to must really be (after following links) inside
     ``assets/`` or the level's folder. A reference with a file extension must exist;
-    a bare name (``sun``) names a generated asset the renderer finds by its category
-    (``assets/textures/sun.png``) and may be missing here.
+    a bare name (``sun``) names an asset the renderer finds by its category
+    (``assets/textures/sun.png``), so some file of that name must exist in a folder of
+    assets/ or in the level's folder: a typo is caught here, not at the first draw.
     """
     roots = [Path(os.path.realpath(r)) for r in (level_dir, ASSETS_DIR)]
     candidates = asset_candidates(ref, level_dir)
@@ -55,8 +56,10 @@ def check_asset(ref: str, level_dir: Path) -> str | None:
         if not _inside(p, roots):
             return f"{ref!r} is a link that leads outside assets/ and the level folder"
     files = [p for p in candidates if p.is_file()]
-    if Path(ref).suffix and not files:
-        return f"asset {ref!r} not found in the level folder or assets/"
+    if not files:
+        if Path(ref).suffix:
+            return f"asset {ref!r} not found in the level folder or assets/"
+        return f"no asset is named {ref!r} (looked for {ref}.* in assets/*/ and the level folder)"
     for p in files:
         size = p.stat().st_size
         if size > MAX_ASSET_BYTES:
