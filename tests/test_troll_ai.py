@@ -71,7 +71,7 @@ def test_the_table_covers_every_transition_and_state():
 
 
 def test_a_level_overrides_the_thresholds():
-    ai = AIParams(notice_dist=12, chase_angle=30)
+    ai = AIParams(notice_dist=12, forget_dist=15, chase_angle=30)
     assert next_state("dont_care", measures(11, 50), ai) == "chase"
     assert next_state("dont_care", measures(11, 50), AI) == "dont_care"
 
@@ -229,3 +229,18 @@ def test_two_trolls_placed_on_the_same_spot_come_apart():
     assert a.position == b.position
     run(world, 60)
     assert math.dist(a.position.xy, b.position.xy) > 0.8 * (a.radius + b.radius)
+
+
+@pytest.mark.parametrize("ai, fragment", [
+    ("{ forget_dist = 3.0 }", "forget_dist (3.0) must be at least notice_dist (4.0)"),
+    ("{ notice_dist = 12.0 }", "forget_dist (6.0) must be at least notice_dist (12.0)"),
+])
+def test_thresholds_that_would_flip_states_every_tick_are_refused(ai, fragment):
+    from game.core.errors import UserError
+    from game.core.level import parse_level
+
+    text = ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n'
+            f'[[objects]]\nkind = "troll"\nai = {ai}\n')
+    with pytest.raises(UserError, match=r"bad.toml: objects\[1\].ai: ") as info:
+        parse_level(text, "bad.toml")
+    assert fragment in str(info.value)

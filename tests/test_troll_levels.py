@@ -202,3 +202,15 @@ def test_the_avatar_cannot_walk_through_a_troll_and_the_hud_marks_the_aim():
     draw_hud(world, r)
     marks = [c[1][0] for c in r.calls if c[0] == "hud_marker"]
     assert any(abs(m.z) < 0.5 for m in marks)  # the predicted landing, on the ground
+
+
+@pytest.mark.parametrize("settings, fragment", [
+    ("fog = { start = 200.0, end = 100.0 }", "settings.fog: start (200.0) must be less than end"),
+    ("sun = { direction = [0.0, 0.0, 0.0] }", "settings.sun.direction: a direction must not be"),
+])
+def test_settings_that_would_render_nothing_useful_are_refused(settings, fragment):
+    text = (f'[level]\ngame = "troll"\n[settings]\n{settings}\n'
+            '[[objects]]\nkind = "avatar"\n[[objects]]\nkind = "troll"\n')
+    with pytest.raises(UserError) as info:
+        parse_level(text, "bad.toml")
+    assert str(info.value).startswith("bad.toml: " + fragment)

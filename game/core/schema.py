@@ -7,7 +7,7 @@ them and ``python -m game docs`` writes ``docs/levels.md`` from them.
 Kinds use the typed aliases below rather than bare ``float``/``int``/``str``:
 
 * ``Finite``/``Coord`` (any coordinate), ``Positive``, ``NonNegative``, ``Unit``
-  (0..1), ``Degrees``, ``Seconds``, ``Vec3``, ``Color``;
+  (0..1), ``Degrees``, ``Seconds``, ``Vec3``, ``Direction`` (not zero), ``Color``;
 * ``Count`` for how many things an object makes (particles, debris, enemies): each
   is at most ``MAX_COUNT`` and the level's total at most ``MAX_TOTAL_COUNT``, so a
   level cannot ask for 10^9 particles;
@@ -85,6 +85,15 @@ Seconds = Annotated[float, Field(allow_inf_nan=False, ge=0, le=MAX_SECONDS)]
 Count = Annotated[int, Field(ge=0, le=MAX_COUNT), COUNT]
 GridSize = Annotated[int, Field(ge=2, le=MAX_GRID)]
 Vec3 = tuple[Coord, Coord, Coord]
+
+
+def _not_zero(v):
+    if not any(v):
+        raise ValueError("a direction must not be [0, 0, 0]")
+    return v
+
+
+Direction = Annotated[Vec3, AfterValidator(_not_zero)]  # any length but zero
 Color = tuple[Unit, Unit, Unit]
 Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
 AssetRef = Annotated[

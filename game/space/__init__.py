@@ -13,7 +13,7 @@ from pyglm import glm
 from game.common.camera import Camera, take_view
 from game.core.draw import Light
 from game.core.errors import UserError
-from game.core.schema import AssetRef, Color, Model, Vec3
+from game.core.schema import AssetRef, Color, Direction, Model
 from game.registry import GameSpec
 from game.space.avatar import Avatar
 from game.space.bullet import Bullet
@@ -25,7 +25,7 @@ from game.space.ship import Ship
 class LightParams(Model):
     """A directional light: ``direction`` points from the scene toward the light."""
 
-    direction: Vec3 = (0.3, -0.5, 0.8)
+    direction: Direction = (0.3, -0.5, 0.8)
     color: Color = (1.0, 1.0, 1.0)
 
 

@@ -7,13 +7,13 @@ troll; a terrain is optional (without one the ground is the plane z = 0).
 
 from __future__ import annotations
 
-from pydantic import Field
+from pydantic import Field, model_validator
 from pyglm import glm
 
 from game.common.camera import Camera, take_view
 from game.core.draw import Light
 from game.core.errors import UserError
-from game.core.schema import AssetRef, Color, Model, Vec3
+from game.core.schema import AssetRef, Color, Direction, Model
 from game.registry import GameSpec
 from game.troll.avatar import Avatar
 from game.troll.bullet import Bullet
@@ -25,14 +25,20 @@ class FogParams(Model):
     """Linear fog from ``start`` to ``end`` metres from the eye."""
 
     color: Color = (0.62, 0.7, 0.78)
-    start: float = Field(30.0, ge=0, le=1e5)
-    end: float = Field(160.0, gt=0, le=1e5)
+    start: float = Field(30.0, ge=0, le=1e5, description="Fog begins this far from the eye, m.")
+    end: float = Field(160.0, gt=0, le=1e5, description="Fog is full this far from the eye, m.")
+
+    @model_validator(mode="after")
+    def _start_before_end(self):
+        if self.start >= self.end:  # GL would fog everything flat grey
+            raise ValueError(f"start ({self.start}) must be less than end ({self.end})")
+        return self
 
 
 class SunParams(Model):
     """A directional light: ``direction`` points from the scene toward the light."""
 
-    direction: Vec3 = (0.4, 0.3, 0.85)
+    direction: Direction = (0.4, 0.3, 0.85)
     color: Color = (1.0, 0.95, 0.85)
 
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from game.core.schema import Model
 
@@ -23,6 +23,15 @@ class AIParams(Model):
     attack_dist: float = Field(1.0, gt=0, le=1e4, description="Closer than this: attack, m.")
     attack_angle: float = Field(20.0, ge=0, le=180, description="Facing within this: attack.")
     hit_dist: float = Field(1.8, gt=0, le=1e4, description="The swing reaches this far, m.")
+
+    @model_validator(mode="after")
+    def _forget_beyond_notice(self):
+        if self.forget_dist < self.notice_dist:  # else it would flip states every tick
+            raise ValueError(
+                f"forget_dist ({self.forget_dist}) must be at least notice_dist "
+                f"({self.notice_dist})"
+            )
+        return self
 
 
 # state -> (move it plays, steering)
