@@ -402,3 +402,9 @@ def test_a_bare_asset_name_that_names_no_file_is_caught_by_validation(tmp_path):
     assert "no asset is named 'sunn'" in issues[0].message
     (tmp_path / "sunn.png").write_bytes((ROOT / "assets" / "textures" / "sun.png").read_bytes())
     assert check_file(path)[1] == []  # the level's own folder counts
+
+
+def test_a_level_saved_with_a_utf8_bom_loads_like_one_without(tmp_path):
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf" + LEVEL1.read_bytes())
+    assert load_level(path).header == load_level(LEVEL1).header

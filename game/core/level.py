@@ -345,7 +345,7 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
     if b"\x00" in raw:
         return None, Issue(p, None, "", "not a text file (contains NUL bytes)")
     try:
-        return raw.decode("utf-8"), None
+        return raw.decode("utf-8-sig"), None  # -sig: a BOM (Notepad writes one) is not text
     except UnicodeDecodeError as exc:
         line = raw[: exc.start].count(b"\n") + 1
         return None, Issue(p, line, "", "not a text file (invalid UTF-8)")
