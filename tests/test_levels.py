@@ -74,12 +74,12 @@ EXPECTED = {
     "objects_not_tables.toml": 'objects_not_tables.toml: objects: expected [[objects]] tables '
     '(line 1)',
     "parent_loop.toml": "parent_loop.toml: planet 'a': parent chain loops (a -> b -> a)",
-    "particles_huge.toml": 'particles_huge.toml: objects[0].count: expected a number >= 1 and '
+    "particles_huge.toml": 'particles_huge.toml: objects[0].count: expected an integer >= 1 and '
     '<= 5000, got 1000000000 (line 6)',
     "radius_negative.toml": 'radius_negative.toml: objects[0].radius: expected a number > 0 '
     'and <= 1000000, got -1.0 (line 8)',
     "seed_float.toml": 'seed_float.toml: level.seed: expected an integer, got 1.5 (line 3)',
-    "seed_negative.toml": 'seed_negative.toml: level.seed: expected a number >= 0 and <= '
+    "seed_negative.toml": 'seed_negative.toml: level.seed: expected an integer >= 0 and <= '
     '9223372036854775807, got -1 (line 3)',
     "skybox_empty.toml": 'skybox_empty.toml: settings.skybox: must not be empty (line 6)',
     "syntax_bare_value.toml": 'syntax_bare_value.toml: invalid TOML: Invalid value (at line 8, '
@@ -92,7 +92,7 @@ EXPECTED = {
     '(line 3)',
     "too_many_lights.toml": 'too_many_lights.toml: settings.lights: expected at most 7 '
     'entries, got 8 (line 6)',
-    "troll_cells_huge.toml": 'troll_cells_huge.toml: objects[0].cells: expected a number >= 2 '
+    "troll_cells_huge.toml": 'troll_cells_huge.toml: objects[0].cells: expected an integer >= 2 '
     'and <= 512, got 100000 (line 7)',
     "troll_heightmap_escape.toml": "troll_heightmap_escape.toml: objects[0].heightmap: '..' is "
     "not allowed; assets must be inside assets/ or the level folder (line 6)",
@@ -220,11 +220,11 @@ def test_counts_grids_and_paths_are_bounded_for_any_kind():
         return str(issues[0]) if issues else None
 
     assert first("particles = 1000000000\n") == (
-        "f.toml: objects[0].particles: expected a number >= 0 and <= 100000, got 1000000000 "
+        "f.toml: objects[0].particles: expected an integer >= 0 and <= 100000, got 1000000000 "
         "(line 6)"
     )
     assert first("grid = [100000, 100000]\n") == (
-        "f.toml: objects[0].grid[0]: expected a number >= 2 and <= 4097, got 100000 (line 6)"
+        "f.toml: objects[0].grid[0]: expected an integer >= 2 and <= 4097, got 100000 (line 6)"
     )
     budget = head + "particles = 100000\n" + ('\n[[objects]]\nkind = "marker"\nparticles = 100000\n'
                                                 * 10)

@@ -173,7 +173,8 @@ def explain(err: dict, model: type) -> str:
     if kind in ("greater_than", "greater_than_equal", "less_than", "less_than_equal"):
         found = schema.annotation_at(model, loc)
         rng = range_words(schema.bounds(found[1]) if found else {}) or _bound(ctx)
-        return f"expected a number {rng}, got {show(value)}"
+        what = "an integer" if isinstance(value, int) and found and found[0] is int else "a number"
+        return f"expected {what} {rng}, got {show(value)}"
     if kind == "finite_number":
         return f"expected a finite number, got {show(value)}"
     if kind in ("too_long", "too_short"):
