@@ -192,3 +192,15 @@ def test_the_generators_buffered_draws_are_part_of_the_state_hash():
     d.rng.gauss()
     d.rng.gauss()
     assert state_hash(c) != state_hash(d)
+
+
+def test_the_event_log_keeps_the_newest_events_and_counts_them_all():
+    from game.core.world import MAX_EVENTS
+
+    w = World()
+    for i in range(MAX_EVENTS + 5):
+        w.emit("fired", n=i)
+    assert len(w.events) == MAX_EVENTS
+    assert w.events[0].data["n"] == 5 and w.events[-1].data["n"] == MAX_EVENTS + 4
+    assert w.event_counts["fired"] == MAX_EVENTS + 5
+    assert [e.data["n"] for e in w.events_since(0)][-2:] == [MAX_EVENTS + 3, MAX_EVENTS + 4]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import random
-from collections import Counter
+from collections import Counter, deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -13,6 +13,8 @@ from pyglm import glm
 from game.core.clock import DT
 from game.core.gameobject import GameObject
 from game.core.inputs import InputState
+
+MAX_EVENTS = 10_000  # events kept in world.events (the HUD and tests read recent ones)
 
 
 @dataclass(frozen=True)
@@ -48,7 +50,9 @@ class World:
         self._stepping = False
         self.rng = random.Random(self.seed)
         self.np_rng = np.random.default_rng(self.seed)
-        self.events: list[Event] = []
+        # The newest events; counts are kept whole in event_counts. Bounded so that a
+        # ten-million-tick simulate does not hold every shot ever fired.
+        self.events: deque[Event] = deque(maxlen=MAX_EVENTS)
         self.event_counts: Counter[str] = Counter()
         self.input = InputState()
         self.outcome = "running"  # "running", "won" or "lost"
