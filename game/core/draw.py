@@ -59,6 +59,17 @@ class Light:
     directional: bool = False
 
 
+def default_camera(world) -> Camera:
+    """A view that frames every object, from the -Y side and above."""
+    objs = [o for o in world.objects if o.alive]
+    if not objs:
+        return Camera(glm.vec3(0, -20, 10), glm.vec3(0))
+    centre = sum((o.position for o in objs), glm.vec3(0)) / len(objs)
+    extent = max(glm.distance(o.position, centre) + o.radius for o in objs)
+    eye = centre + glm.normalize(glm.vec3(0.0, -1.0, 0.55)) * extent * 2.0
+    return Camera(eye, centre, far=max(2000.0, extent * 10))
+
+
 class RecordingRenderer:
     """A renderer that records calls as ``(name, args)`` tuples; no GL needed."""
 

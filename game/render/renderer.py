@@ -23,7 +23,7 @@ import numpy as np
 from OpenGL import GL, GLU
 from pyglm import glm
 
-from game.core.draw import Camera
+from game.core.draw import Camera, default_camera
 from game.core.errors import UserError
 from game.render import ASSETS
 from game.render.billboards import BillboardBatch
@@ -46,17 +46,6 @@ SHININESS = 24.0  # Phong exponent
 def as4(c, a=1.0) -> tuple[float, float, float, float]:
     c = tuple(float(x) for x in c)
     return c if len(c) == 4 else (*c[:3], a)
-
-
-def default_camera(world) -> Camera:
-    """A view that frames every object, from the -Y side and above."""
-    objs = [o for o in world.objects if o.alive]
-    if not objs:
-        return Camera(glm.vec3(0, -20, 10), glm.vec3(0))
-    centre = sum((o.position for o in objs), glm.vec3(0)) / len(objs)
-    extent = max(glm.distance(o.position, centre) + o.radius for o in objs)
-    eye = centre + glm.normalize(glm.vec3(0.0, -1.0, 0.55)) * extent * 2.0
-    return Camera(eye, centre, far=max(2000.0, extent * 10))
 
 
 class GLRenderer:
