@@ -107,3 +107,10 @@ def frames(p, n: int, events=()) -> None:
     for _ in range(n):
         p.fake_time.now += TICK
         p.frame()
+
+
+def key(kind, name: str):
+    """A pygame KEYDOWN/KEYUP event for the key called ``name``."""
+    import pygame
+
+    return pygame.event.Event(kind, key=pygame.key.key_code(name), mod=0)

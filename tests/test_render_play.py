@@ -12,7 +12,7 @@ import pytest
 
 from game.core.draw import RecordingRenderer
 from game.core.gameobject import GameObject
-from tests.render_util import TICK, close_player, frames, open_player
+from tests.render_util import TICK, close_player, frames, key, open_player
 
 ROOT = Path(__file__).resolve().parents[1]
 LEVEL = ROOT / "levels" / "space" / "level1.toml"
@@ -23,10 +23,6 @@ def player(tmp_path):
     p = open_player(LEVEL, tmp_path, "level.toml")
     yield p
     close_player(p)
-
-
-def key(kind, name):
-    return pygame.event.Event(kind, key=pygame.key.key_code(name), mod=0)
 
 
 def test_play_steps_by_the_clock_records_inputs_that_replay_identically(player, tmp_path):

@@ -7,7 +7,7 @@ from pathlib import Path
 import pygame
 import pytest
 
-from tests.render_util import close_player, frames, open_player
+from tests.render_util import close_player, frames, key, open_player
 
 ROOT = Path(__file__).resolve().parents[1]
 LEVEL = ROOT / "levels" / "troll" / "level1.toml"
@@ -18,10 +18,6 @@ def player(tmp_path):
     p = open_player(LEVEL, tmp_path, "level1.toml")
     yield p
     close_player(p)
-
-
-def key(kind, name):
-    return pygame.event.Event(kind, key=pygame.key.key_code(name), mod=0)
 
 
 def test_keys_walk_turn_and_throw_in_the_play_loop(player):
