@@ -27,9 +27,13 @@ def frame(r, world):
 def test_the_offscreen_context_uses_pyopengl_egl(r):
     from OpenGL import GL
 
-    from game.render import platform_name
+    import OpenGL.platform
 
-    assert platform_name() == "EGLPlatform"
+    from game.render import platform_serves_egl
+
+    assert platform_serves_egl()
+    # The platform really sees the context pygame made (PyOpenGL 3.1 and 4.0 alike).
+    assert OpenGL.platform.PLATFORM.GetCurrentContext()
     assert b"Compatibility" in GL.glGetString(GL.GL_VERSION)
 
 

@@ -31,20 +31,32 @@ def use_offscreen() -> None:
     """Select SDL's offscreen driver and PyOpenGL's EGL platform (no display needed).
 
     Must run before the first ``import OpenGL`` in the process; raises RuntimeError
-    when OpenGL was already imported on another platform, because drawing with
-    client arrays would then fail far from the cause.
+    when OpenGL was already imported on a platform that cannot reach an EGL context,
+    because drawing with client arrays would then fail far from the cause.
     """
     os.environ.update(OFFSCREEN_ENV)
     if "OpenGL" in sys.modules:
         import OpenGL.platform
 
-        name = type(OpenGL.platform.PLATFORM).__name__
-        if name != "EGLPlatform":
+        if not platform_serves_egl():
+            name = type(OpenGL.platform.PLATFORM).__name__
             raise RuntimeError(f"OpenGL was imported before use_offscreen() (platform {name})")
 
 
+def platform_serves_egl() -> bool:
+    """Whether PyOpenGL's platform can find a current EGL context.
+
+    Asked by behaviour, not by class name: PyOpenGL 3.1 has an ``EGLPlatform``
+    class, 4.0 one ``LinuxPlatform`` that asks EGL and GLX at run time; both carry
+    a loaded ``EGL`` library, and GLX or OSMesa platforms carry none.
+    """
+    import OpenGL.platform
+
+    return getattr(OpenGL.platform.PLATFORM, "EGL", None) is not None
+
+
 def platform_name() -> str:
-    """The class name of the PyOpenGL platform in use (``EGLPlatform`` offscreen)."""
+    """The class name of the PyOpenGL platform in use (for messages)."""
     import OpenGL.platform
 
     return type(OpenGL.platform.PLATFORM).__name__
