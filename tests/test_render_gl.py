@@ -25,9 +25,8 @@ def frame(r, world):
 
 
 def test_the_offscreen_context_uses_pyopengl_egl(r):
-    from OpenGL import GL
-
     import OpenGL.platform
+    from OpenGL import GL
 
     from game.render import platform_serves_egl
 
