@@ -6,7 +6,9 @@ import argparse
 import importlib
 from pathlib import Path
 
-ASSETS = Path(__file__).resolve().parents[2] / "assets"
+from game.core.paths import ASSETS_DIR
+
+ASSETS = ASSETS_DIR
 
 # The explicit list of generator modules under game.assetgen, run in this order.
 GENERATORS = ["textures", "meshes", "sounds", "troll"]

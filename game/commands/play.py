@@ -18,7 +18,9 @@ import argparse
 import time
 from pathlib import Path
 
-DEFAULT_LEVEL = Path(__file__).resolve().parents[2] / "levels" / "space" / "level1.toml"
+from game.core.paths import LEVELS_DIR
+
+DEFAULT_LEVEL = LEVELS_DIR / "space" / "level1.toml"
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
 DEAD_ZONE = 0.15  # gamepad stick values below this count as centred
 MAX_FPS = 240  # frames per second cap, so a fast machine does not spin

@@ -11,7 +11,8 @@ import os
 import re
 from pathlib import Path
 
-ASSETS_DIR = Path(__file__).resolve().parents[2] / "assets"
+from game.core.paths import ASSETS_DIR
+
 MAX_ASSET_BYTES = 64 * 1024 * 1024  # bytes; one referenced asset file
 MAX_IMAGE_SIDE = 8192  # pixels; a referenced PNG's width or height
 MAX_IMAGE_PIXELS = 4096 * 4096  # pixels; a referenced PNG's width * height

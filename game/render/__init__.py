@@ -14,11 +14,12 @@ from __future__ import annotations
 
 import os
 import sys
-from pathlib import Path
+
+from game.core.paths import ASSETS_DIR
 
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
 
-ASSETS = Path(__file__).resolve().parents[2] / "assets"  # the repository's assets folder
+ASSETS = ASSETS_DIR  # the shipped assets folder (checkout or wheel)
 
 OFFSCREEN_ENV = {
     "SDL_VIDEODRIVER": "offscreen",

@@ -37,13 +37,14 @@ from pyglm import glm
 from game.common.follow import PathTracker
 from game.core.errors import UserError
 from game.core.gameobject import GameObject
+from game.core.paths import ASSETS_DIR
 from game.core.schema import AssetRef, Degrees, Finite, ObjectParams, Positive
 from game.core.spline import PathParams
 from game.md2 import Animator, Md2Model, Move
 from game.troll.ai import STATES, TRANSITIONS, AIParams, angle_between, next_state
 from game.troll.terrain import ground_height, ground_of
 
-ASSETS = Path(__file__).resolve().parents[2] / "assets"
+ASSETS = ASSETS_DIR
 MODEL_SCALE = 1.0 / 32.0  # m per MD2 unit: the troll model is made at 32 units per metre
 Z = glm.vec3(0.0, 0.0, 1.0)
 PATROL_CATCH_UP = 1.0  # s; off its path a patrolling troll closes the gap over about this
