@@ -132,10 +132,13 @@ class LevelRun:
 
     def set_axes(self, **axes: float) -> LevelRun:
         """Set gamepad axes (``move_x=0.5``), each in [-1, 1], from the next step on."""
+        from game.core.inputs import AXIS_DECIMALS
+
         for name, value in axes.items():
             if not -1.0 <= float(value) <= 1.0:
                 raise ValueError(f"axis {name}: expected a value in [-1, 1], got {value}")
-        self._now[2].update({k: float(v) for k, v in axes.items()})
+        # rounded as play and its recordings round them, so save_inputs replays exactly
+        self._now[2].update({k: round(float(v), AXIS_DECIMALS) for k, v in axes.items()})
         return self
 
     def hold(self, *keys: str, ticks: int) -> LevelRun:
