@@ -13,4 +13,8 @@ The simulation (``game.core`` and the game-object kinds in ``game.space`` and
 ``game.troll``) never imports OpenGL or ``pygame``; only ``game.render`` does.
 """
 
+import os as _os
+
 __version__ = "0.1.0"
+
+_os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # pygame's banner is not our output

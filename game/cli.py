@@ -10,7 +10,7 @@ HELP = ("-h", "--help")
 
 # The explicit list of subcommand modules under game.commands, in help order.
 COMMANDS = ["simulate", "play", "render", "bench", "assets", "inspect"]
-COMMANDS += ["validate", "new_level", "docs", "edit"]  # level files and the editor
+COMMANDS += ["levels", "validate", "new_level", "docs", "edit"]  # levels and the editor
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -27,6 +27,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Parse, dispatch, and turn a UserError into one line on stderr and exit 2."""
     from game.core.errors import UserError
+    from game.core.paths import packaged_level
 
     argv = sys.argv[1:] if argv is None else list(argv)
     parser = build_parser()
@@ -35,6 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     first = argv[0] if argv else ""
     if "play" in COMMANDS and (
         not argv or first.endswith(".toml") or (first.startswith("-") and first not in HELP)
+        or (first not in COMMANDS and packaged_level(first) is not None)  # `space/level2`
     ):
         argv = ["play", *argv]
     args = parser.parse_args(argv)

@@ -17,7 +17,8 @@ def add_parser(sub) -> None:
         description="Time simulation steps of LEVEL, drawn frames of it, and frames of "
         "N particles and billboards on the offscreen EGL context; print the figures.",
     )
-    p.add_argument("level", nargs="?", default=str(DEFAULT_LEVEL), help="level file (TOML)")
+    p.add_argument("level", nargs="?", default=str(DEFAULT_LEVEL),
+                   help="level file (TOML) or shipped level name (space/level1)")
     p.add_argument("--steps", type=int, default=600, help="simulation steps to time")
     p.add_argument("--frames", type=int, default=60, help="frames to time per case")
     p.add_argument("--particles", type=int, default=10_000, help="particles per frame")

@@ -15,10 +15,12 @@ inputs of the last run, replayable from tick 0.
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
 from game.core.paths import LEVELS_DIR
+from game.quiet import c_stderr_captured
 
 DEFAULT_LEVEL = LEVELS_DIR / "space" / "level1.toml"
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
@@ -36,7 +38,8 @@ def add_parser(sub) -> None:
         "Esc quits, F3 shows FPS, F5 reloads the level, F12 saves a screenshot, "
         "R restarts after the end, N after a win opens the next level.",
     )
-    p.add_argument("level", nargs="?", default=str(DEFAULT_LEVEL), help="level file (TOML)")
+    p.add_argument("level", nargs="?", default=str(DEFAULT_LEVEL),
+                   help="level file (TOML) or shipped level name (space/level1)")
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
     p.add_argument("--record", default=None, help="save the inputs to this file on exit")
     p.add_argument("--size", default="960x540", help="window size WxH in pixels")
@@ -53,9 +56,11 @@ class Sounds:
         self.folder = Path(folder)
         self.cache: dict = {}
         try:
-            pygame.mixer.init()
+            with c_stderr_captured():  # ALSA prints a dozen lines on a machine with no card
+                pygame.mixer.init()
             self.ok = True
-        except pygame.error:  # no audio device: the game runs silent
+        except pygame.error as exc:  # no audio device: the game runs silent
+            print(f"note: no sound ({exc}); playing silent", file=sys.stderr)
             self.ok = False
 
     def play(self, name: str) -> bool:

@@ -12,7 +12,7 @@ def add_parser(sub) -> None:
         description="Simulate LEVEL for N ticks (as `simulate` does), then draw that frame "
         "on an offscreen EGL context and write it to FILE.png atomically.",
     )
-    p.add_argument("level", help="level file (TOML)")
+    p.add_argument("level", help="level file (TOML) or shipped level name (space/level1)")
     p.add_argument("--out", required=True, help="PNG file to write")
     p.add_argument("--ticks", type=int, default=0, help="simulation steps before the frame")
     p.add_argument("--seed", type=int, default=None,

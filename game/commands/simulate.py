@@ -13,7 +13,7 @@ def add_parser(sub) -> None:
         description="Run LEVEL for N ticks without a window or GL, then print one JSON object "
         "with level, seed, ticks, sim_time, objects, events, outcome and state_hash.",
     )
-    p.add_argument("level", help="level file (TOML)")
+    p.add_argument("level", help="level file (TOML) or shipped level name (space/level1)")
     p.add_argument("--ticks", type=int, required=True, help="simulation steps to run")
     p.add_argument("--seed", type=int, default=None,
                    help="random seed (default: the input file's, else the level's)")

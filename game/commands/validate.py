@@ -14,7 +14,8 @@ def add_parser(sub) -> None:
         "every problem as FILE: FIELD: what was expected (line N). Also builds each valid level "
         "once, to catch problems between objects. Exit 2 if any file is invalid, else 0.",
     )
-    p.add_argument("paths", nargs="+", metavar="PATH", help="level files (TOML)")
+    p.add_argument("paths", nargs="+", metavar="PATH",
+                   help="level files (TOML) or shipped level names")
     p.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     p.set_defaults(run=run)
 

@@ -55,6 +55,7 @@ from game.core.levelmsg import (
     show,
     suggest,
 )
+from game.core.paths import level_path
 from game.core.schema import Model, Name
 from game.core.world import World
 
@@ -337,7 +338,8 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         if len(raw) > MAX_FILE_BYTES:
             return None, Issue(p, None, "", f"over {MAX_FILE_BYTES} bytes, too large for a level")
     except FileNotFoundError:
-        return None, Issue(p, None, "", "level file not found")
+        hint = "" if path.suffix else " (shipped levels are listed by: python -m game levels)"
+        return None, Issue(p, None, "", f"level file not found{hint}")
     except OSError as exc:
         return None, Issue(p, None, "", f"cannot read level file ({exc.strerror})")
     if not raw.strip():
@@ -352,8 +354,11 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
 
 
 def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
-    """Read and validate a level file: (level, []) or (None, issues)."""
-    path = Path(path)
+    """Read and validate a level file: (level, []) or (None, issues).
+
+    ``path`` may also name a shipped level (``space/level1``; ``python -m game levels``).
+    """
+    path = level_path(path)
     text, issue = read_level_text(path)
     if issue:
         return None, [issue]

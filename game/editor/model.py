@@ -23,6 +23,7 @@ from game.core import schema
 from game.core.errors import UserError
 from game.core.files import atomic_write_text
 from game.core.level import Level, parse_level, read_level_text
+from game.core.paths import level_path
 from game.core.spline import PathParams, Spline
 
 MAX_UNDO = 500  # edits kept for undo
@@ -47,7 +48,7 @@ class EditorModel:
     """One level being edited: its document, validated level, selection and history."""
 
     def __init__(self, path, text: str | None = None):
-        self.path = Path(path)
+        self.path = level_path(path)  # a file, or a shipped level's name
         if text is None:
             text, issue = read_level_text(self.path)
             if issue:

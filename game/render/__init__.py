@@ -12,12 +12,17 @@ its first import and SDL picks its video driver when the display starts.
 
 from __future__ import annotations
 
+import logging
 import os
 import sys
 
 from game.core.paths import ASSETS_DIR
 
 os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
+# PyOpenGL 4.0 beside accelerate 3.1 logs "Incompatible version of OpenGL_accelerate"
+# on every import and runs unaccelerated; pyproject's bounds keep the two on one major,
+# and a stray mismatched install must not add a line to every message we print.
+logging.getLogger("OpenGL.acceleratesupport").setLevel(logging.ERROR)
 
 ASSETS = ASSETS_DIR  # the shipped assets folder (checkout or wheel)
 

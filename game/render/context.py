@@ -8,10 +8,12 @@ so the same drawing code runs in both.
 from __future__ import annotations
 
 import os
+import sys
 
 import pygame
 
 from game.core.errors import UserError
+from game.quiet import c_stderr_captured
 
 DEFAULT_SIZE = (960, 540)  # pixels
 MAX_SIZE = 8192  # pixels per side
@@ -35,6 +37,35 @@ def match_sdl_to_pyopengl(environ) -> None:
         environ.setdefault("SDL_VIDEO_X11_FORCE_EGL", "1")
 
 
+HEADLESS_HINT = "`render` works headless"
+
+
+def choose_window_driver(environ, platform: str = sys.platform) -> None:
+    """Before SDL starts a window on Linux: refuse when there is no display at all,
+    and go straight to X11 when only DISPLAY is set.
+
+    Left to itself SDL probes X11, then Wayland, and its Wayland probe prints
+    "XDG_RUNTIME_DIR is invalid or not set" to stderr before our message.
+    """
+    if not platform.startswith("linux") or environ.get("SDL_VIDEODRIVER"):
+        return  # the player chose a driver, or another OS has its own display
+    if environ.get("WAYLAND_DISPLAY"):
+        return
+    if not environ.get("DISPLAY"):
+        raise UserError("no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY "
+                        f"is set); {HEADLESS_HINT}")
+    environ["SDL_VIDEODRIVER"] = "x11"
+
+
+def display_failure(environ, exc) -> str:
+    """Our one line for SDL refusing to start the display."""
+    display = environ.get("DISPLAY")
+    if environ.get("SDL_VIDEODRIVER") == "x11" and display:
+        return f"cannot reach the X display {display!r} (DISPLAY is set, but no X server " \
+               f"answers there); {HEADLESS_HINT}"
+    return f"cannot open a display ({exc}); {HEADLESS_HINT}"
+
+
 class Context:
     """Owns the pygame display surface that carries the GL context."""
 
@@ -42,14 +73,15 @@ class Context:
         self.offscreen = os.environ.get("SDL_VIDEODRIVER") == "offscreen"
         if not self.offscreen:
             match_sdl_to_pyopengl(os.environ)
+            choose_window_driver(os.environ)
         try:
-            pygame.display.init()
+            with c_stderr_captured():  # SDL's own lines; ours says what went wrong
+                pygame.display.init()
         except pygame.error as exc:
-            raise UserError(f"cannot open a display ({exc}); `render` works headless") from None
+            raise UserError(display_failure(os.environ, exc)) from None
         if not self.offscreen and pygame.display.get_driver() in ("offscreen", "dummy"):
             pygame.display.quit()  # SDL fell back to no screen: a window nobody sees
-            raise UserError("no display to open a window on (DISPLAY is not set); "
-                            "`render` works headless")
+            raise UserError(f"no display to open a window on; {HEADLESS_HINT}")
         pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
         pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
         self.flags = pygame.OPENGL | pygame.DOUBLEBUF
