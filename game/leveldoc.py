@@ -318,6 +318,7 @@ def generate_docs() -> str:
         nested: dict[str, type] = {}
         _nested_models(spec.settings, nested)
         out += [f"## Game `{game_name}`", "", f"Set `game = \"{game_name}\"` in `[level]`.", ""]
+        out += level_pictures(game_name)
         out += ["### `[settings]`", "", first_line(spec.settings.__doc__), ""]
         out += key_table(spec.settings) + [""]
         out += [f"### Object kinds of `{game_name}`", ""]
@@ -366,6 +367,24 @@ def generate_docs() -> str:
 
 
 TEMPLATE_SPACING = 40.0  # units between the template's objects along +X
+
+
+def level_pictures(game: str) -> list[str]:
+    """Markdown pictures of the game's shipped levels (``docs --images`` makes them)."""
+    import tomllib
+
+    lines = []
+    for path in sorted((LEVELS_DIR / game).glob("*.toml")):
+        try:
+            title = tomllib.loads(path.read_text(encoding="utf-8-sig"))["level"].get("name", "")
+        except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, KeyError, AttributeError):
+            title = ""
+        name = f"{game}/{path.stem}"
+        label = f"{name}: {title}" if title else name
+        lines.append(f'<img src="images/{game}-{path.stem}.png" width="390" alt="{label}" '
+                     f'title="{label}">')
+    return ["Its shipped levels (`python -m game docs --images` renders them):", "",
+            *lines, ""] if lines else []
 
 
 def shipped_kinds(game: str) -> set[str]:

@@ -5,7 +5,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-DOCS = Path(__file__).resolve().parents[2] / "docs" / "levels.md"
+ROOT = Path(__file__).resolve().parents[2]  # the checkout the docs live in
+DOCS = ROOT / "docs" / "levels.md"
+IMAGES = ROOT / "docs" / "images"
 
 
 def add_parser(sub) -> None:
@@ -17,6 +19,11 @@ def add_parser(sub) -> None:
     )
     p.add_argument("--out", default=str(DOCS), help="where to write (default: docs/levels.md)")
     p.add_argument("--check", action="store_true", help="exit 2 if the file is not current")
+    p.add_argument("--images", action="store_true",
+                   help="also render every shipped level, the editor and a contact sheet "
+                   "into docs/images/ (offscreen, deterministic; takes a minute)")
+    p.add_argument("--images-out", default=str(IMAGES), metavar="DIR",
+                   help="folder for --images (default: docs/images)")
     p.set_defaults(run=run)
 
 
@@ -39,4 +46,8 @@ def run(args: argparse.Namespace) -> int:
     except OSError as exc:  # a folder in the way, no permission, read-only disk
         raise UserError(f"{out}: cannot write the docs ({exc.strerror})") from None
     print(f"wrote {out}")
+    if args.images:
+        from game.docimages import write_images
+
+        write_images(Path(args.images_out), ROOT)
     return 0
