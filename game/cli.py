@@ -11,6 +11,7 @@ HELP = ("-h", "--help")
 # The explicit list of subcommand modules under game.commands, in help order.
 COMMANDS = ["simulate", "play", "render", "bench", "assets", "inspect"]
 COMMANDS += ["levels", "validate", "new_level", "docs", "edit"]  # levels and the editor
+COMMANDS += ["games"]  # the installed games (plugins)
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -246,7 +246,7 @@ def toml_block(table: str, entry: dict) -> list[str]:
 
 def generate_docs() -> str:
     """The whole of docs/levels.md."""
-    from game.registry import games
+    from game.core.registry import games
 
     registry = games()
     out = [
@@ -414,14 +414,13 @@ def template(game: str) -> str:
     Every settings key is commented out with its default; one example object of each
     kind follows, spread along +X (kinds no shipped level places are commented out).
     """
+    from game.core import registry
     from game.core.errors import UserError
-    from game.core.levelmsg import suggest
-    from game.registry import games
 
-    registry = games()
-    if game not in registry:
-        raise UserError(f"--game: unknown game {game!r}{suggest(game, registry)}")
-    spec = registry[game]
+    try:
+        spec = registry.get(game)
+    except UserError as exc:
+        raise UserError(f"--game: {exc}") from None
     lines = [
         f"# A new {game} level. Keys and ranges: docs/levels.md",
         "# Check it with: python -m game validate THIS_FILE",

@@ -16,8 +16,8 @@ from game.core.schema import (
     Positive,
     Vec3,
 )
+from game.core.spec import GameSpec
 from game.core.spline import PathFollower, PathParams
-from game.registry import GameSpec
 
 
 class FakeSettings(Model):
@@ -87,14 +87,9 @@ SPEC = GameSpec(
 
 
 @pytest.fixture
-def fake_game(monkeypatch):
-    """Register the fake game next to the real ones."""
-    import game.registry
+def fake_game():
+    """Register the fake game next to the installed ones."""
+    from game.core.registry import registered
 
-    real = game.registry.games
-
-    def games():
-        return {**real(), "fake": SPEC}
-
-    monkeypatch.setattr(game.registry, "games", games)
-    return SPEC
+    with registered(SPEC):
+        yield SPEC

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from pyglm import glm
 
-from game.core.draw import Camera, Light
+from game.core.draw import Light, RenderSettings, View
 from game.core.gameobject import GameObject
 from game.core.world import World
 
@@ -32,13 +32,9 @@ def scene(*fns, eye=(0, -6, 0), target=(0, 0, 0), up=(0, 0, 1), lights=(), ambie
     world = World(seed=0)
     for fn in fns:
         world.join(Drawer(fn, transparent=transparent))
-    world.settings.update(
-        camera=Camera(glm.vec3(eye), glm.vec3(target), glm.vec3(up), fov_deg=60, near=0.1,
-                      far=100),
-        lights=list(lights),
-        ambient=ambient,
-        **settings,
-    )
+    world.viewer = View(glm.vec3(eye), glm.vec3(target), glm.vec3(up), fov_deg=60, near=0.1,
+                        far=100)
+    world.settings = RenderSettings(lights=list(lights), ambient=ambient, **settings)
     return world
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from pyglm import glm
 
-from game.common.camera import Camera
+from game.common.camera import LevelCamera
 from game.core.errors import UserError
 from game.core.level import load_level, parse_level
 from game.core.spline import Spline
@@ -66,13 +66,13 @@ def close(a, b, tol=1e-4):
 def test_the_eye_is_on_the_spline_between_steps_and_looks_at_the_target():
     world, cam, spline = space()
     terra = world.find("terra")
-    assert world.camera is cam
-    assert close(cam.camera(1.0).eye, spline.position(0.0))
+    assert world.viewer is cam
+    assert close(cam.view(1.0).eye, spline.position(0.0))
     for _ in range(200):
         world.step()
         for alpha in (0.0, 0.25, 0.5, 1.0):
             t = world.time - (1.0 - alpha) * world.dt
-            view = cam.camera(alpha)
+            view = cam.view(alpha)
             assert close(view.eye, spline.position(t))
             assert close(view.target, terra.lerp_position(alpha))
     assert close(cam.position, spline.position(world.time))  # the state follows it too
@@ -83,7 +83,7 @@ def test_without_a_target_it_looks_along_the_path_with_its_frenet_frame():
     world, cam, spline = space(extra="")
     for _ in range(100):
         world.step()
-    view = cam.camera(1.0)
+    view = cam.view(1.0)
     t = world.time
     forward = glm.normalize(view.target - view.eye)
     assert close(forward, glm.normalize(spline.velocity(t)))
@@ -95,7 +95,7 @@ def test_an_explicit_up_keeps_the_view_upright():
     world, cam, spline = space(extra="", up="up = [0.0, 0.0, 1.0]")
     for _ in range(100):
         world.step()
-        view = cam.camera(0.5)
+        view = cam.view(0.5)
         forward = glm.normalize(view.target - view.eye)
         assert abs(glm.dot(view.up, forward)) < 1e-4
         assert view.up.z > 0.9  # the path climbs gently: up stays near +Z
@@ -104,10 +104,10 @@ def test_an_explicit_up_keeps_the_view_upright():
 def test_a_fixed_point_and_a_fixed_camera():
     world, cam, spline = space(extra="look_at = [1.0, 2.0, 3.0]")
     world.step()
-    assert close(cam.camera(1.0).target, (1, 2, 3))
+    assert close(cam.view(1.0).target, (1, 2, 3))
     text = '[level]\ngame = "space"\n[[objects]]\nkind = "camera"\nposition = [0.0, 0.0, 40.0]\n'
     world = parse_level(text, "fixed.toml").build()
-    view = world.camera.camera(0.5)
+    view = world.viewer.view(0.5)
     assert close(view.eye, (0, 0, 40)) and close(view.target, (0, 0, 0))
     assert glm.length(glm.cross(view.up, view.target - view.eye)) > 1.0  # straight down: ok
 
@@ -115,13 +115,13 @@ def test_a_fixed_point_and_a_fixed_camera():
 def test_an_intro_camera_hands_the_view_to_the_avatar_when_its_open_path_ends():
     world, cam, spline = space(loop="false", avatar=AVATAR)
     avatar = world.find("me")
-    assert world.camera is cam and cam.fallback is avatar
+    assert world.viewer is cam and cam.fallback is avatar
     ticks = 0
-    while world.camera is cam:
+    while world.viewer is cam:
         world.step()
         ticks += 1
         assert ticks < 1000
-    assert world.camera is avatar
+    assert world.viewer is avatar
     assert ticks == pytest.approx(spline.end / world.dt, abs=1.5)
     assert world.event_counts["view"] == 1
 
@@ -131,12 +131,12 @@ def test_a_loop_or_hand_over_false_keeps_the_view(extra, loop):
     world, cam, _ = space(extra=extra, loop=loop, avatar=AVATAR)
     for _ in range(int(12.0 / world.dt)):
         world.step()
-    assert world.camera is cam
+    assert world.viewer is cam
 
 
 def test_an_inactive_camera_leaves_the_view_to_the_avatar():
     world, cam, _ = space(extra="active = false", avatar=AVATAR)
-    assert world.camera is world.find("me")
+    assert world.viewer is world.find("me")
 
 
 @pytest.mark.parametrize("extra, message", [
@@ -176,8 +176,8 @@ position = [0.0, -10.0, 5.0]
 """
     world = parse_level(text, "t.toml").build()
     cam = world.objects_of("camera")[0]
-    assert isinstance(cam, Camera) and world.camera is cam
-    assert close(cam.camera(1.0).target, world.find("grim").position)
+    assert isinstance(cam, LevelCamera) and world.viewer is cam
+    assert close(cam.view(1.0).target, world.find("grim").position)
     assert world.intersect((0.0, -20.0, 5.0), (0.0, 1.0, 0.0))[0] is not cam  # no body
 
 
@@ -195,8 +195,8 @@ def test_the_flyby_demo_is_deterministic_and_its_ships_stay_on_their_paths():
     assert a["state_hash"] == b["state_hash"]
     assert a["objects"] == {"camera": 1, "planet": 3, "ship": 2} and a["outcome"] == "running"
     world = load_level(FLYBY).build()
-    cam = world.camera
-    assert isinstance(cam, Camera) and cam.target is world.find("sun")
+    cam = world.viewer
+    assert isinstance(cam, LevelCamera) and cam.target is world.find("sun")
     ships = world.objects_of("ship")
     for _ in range(900):
         world.step()
@@ -206,5 +206,5 @@ def test_the_flyby_demo_is_deterministic_and_its_ships_stay_on_their_paths():
             assert glm.distance(cam.position, planet.position) > planet.radius * 3
     assert all(ship.alive and ship.mode == "patrol" for ship in ships)
     assert all(isinstance(p, Planet) for p in world.objects_of("planet"))
-    view = cam.camera(1.0)
+    view = cam.view(1.0)
     assert math.isfinite(view.eye.x) and close(view.target, world.find("sun").position)

@@ -265,8 +265,8 @@ def test_asset_links_inside_the_level_folder_are_fine_and_outside_are_not(tmp_pa
 def test_every_number_in_every_schema_has_a_range():
     from game.core import schema
     from game.core.level import LevelHeader
+    from game.core.registry import games
     from game.leveldoc import _nested_models
-    from game.registry import games
 
     models = {"LevelHeader": LevelHeader}
     for spec in games().values():
@@ -341,9 +341,9 @@ def test_new_level_writes_a_template_that_validates_and_never_overwrites(tmp_pat
 def test_every_template_and_docs_example_validates():
     import tomllib
 
+    from game.core.registry import games
     from game.core.spline import PathParams
     from game.leveldoc import PATH_EXAMPLE, example_entry, template
-    from game.registry import games
 
     for name, spec in games().items():
         parse_level(template(name), f"{name}.toml")
@@ -358,7 +358,7 @@ def test_committed_docs_are_the_generated_ones():
     committed = (ROOT / "docs" / "levels.md").read_text(encoding="utf-8")
     assert committed == generate_docs(), "docs/levels.md is stale: run python -m game docs"
     check = cli("docs", "--check")
-    assert check.returncode == 0 and check.stdout.strip().endswith("levels.md: current")
+    assert check.returncode == 0 and "levels.md: current" in check.stdout
     for name in ("planet", "skybox", "radius", "PathKey", "tension"):
         assert name in committed
 

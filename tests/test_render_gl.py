@@ -7,6 +7,7 @@ import pygame
 import pytest
 from pyglm import glm
 
+from game.core.draw import Fog, SkySphere
 from game.core.errors import UserError
 from tests.render_util import SIZE, lum, offscreen_renderer, scene, sun_from
 
@@ -51,7 +52,7 @@ def test_a_lit_sphere_is_brighter_on_its_lit_side(r):
     left, right = row[W // 2 - 25: W // 2 - 5].mean(), row[W // 2 + 5: W // 2 + 25].mean()
     assert right > 100 and right > 3 * left
     # the same sphere lit from the other side flips the result
-    world.settings["lights"] = [sun_from((-1, 0, 0))]
+    world.settings.lights = [sun_from((-1, 0, 0))]
     row = lum(frame(r, world))[H // 2]
     assert row[W // 2 - 25: W // 2 - 5].mean() > 3 * row[W // 2 + 5: W // 2 + 25].mean()
 
@@ -157,7 +158,7 @@ def test_the_saved_png_is_not_upside_down(r, tmp_path):
 
 def test_hud_text_lands_at_its_pixel_position_from_the_top_left(r):
     world = scene(lambda g: g.hud_text(10, 8, "HUD", size=24))
-    world.settings["camera"].eye = glm.vec3(0, -6, 0)
+    world.viewer.eye = glm.vec3(0, -6, 0)
     img = lum(frame(r, world))
     ys, xs = np.nonzero(img > 100)
     assert len(xs) > 20
@@ -220,7 +221,7 @@ def test_terrain_is_drawn_textured_and_lit_from_above(r):
     px = frame(r, world).astype(int)
     centre = px[H // 2, W // 2]
     assert np.abs(centre - (40, 200, 60)).max() <= 8  # white light straight down
-    world.settings["lights"] = [sun_from((0, 0, -1))]  # light from below: the top is dark
+    world.settings.lights = [sun_from((0, 0, -1))]  # light from below: the top is dark
     assert frame(r, world)[H // 2, W // 2].max() < 10
 
 
@@ -275,7 +276,7 @@ def test_a_missing_or_broken_texture_names_the_file(r, tmp_path):
 def test_a_huge_sky_is_still_drawn_inside_the_far_plane(r):
     r.textures.add_array("blue", np.tile(np.array([0, 0, 200], np.uint8), (4, 4, 1)))
     for sky in ({"skybox": "blue", "skybox_size": 5000.0},
-                {"sky_sphere": {"texture": "blue", "radius": 5000.0}}):
+                {"sky_sphere": SkySphere("blue", 5000.0)}):
         px = frame(r, scene(**sky)).astype(int)  # the camera's far plane is 100
         assert np.abs(px[H // 2, W // 2] - (0, 0, 200)).max() <= 4
         assert np.abs(px[5, 5] - (0, 0, 200)).max() <= 4
@@ -288,7 +289,7 @@ def test_linear_fog_fades_far_things_to_the_fog_colour(r):
         g.sphere(3.0, color=(0, 0, 0, 1), emission=(1, 1, 1))  # about 40 units away
 
     world = scene(spheres, clear_color=(0.2, 0.4, 0.2),
-                  fog={"color": (0.2, 0.4, 0.2), "start": 10.0, "end": 40.0})
+                  fog=Fog((0.2, 0.4, 0.2), 10.0, 40.0))
     px = frame(r, world).astype(int)
     assert px[H // 2, W // 2].min() > 240  # near: untouched
     far_x = W // 2 + int(8 / 39 * H / (2 * np.tan(np.radians(30))))
@@ -331,7 +332,7 @@ def test_the_sky_sphere_is_not_mirrored_from_inside(r):
     r.textures.add_array("ramp", ramp)
     seamless = 0
     for target in ((1, 0, 0), (0, 1, 0), (-1, 0, 0), (0, -1, 0)):
-        world = scene(eye=(0, 0, 0), target=target, sky_sphere={"texture": "ramp", "radius": 50})
+        world = scene(eye=(0, 0, 0), target=target, sky_sphere=SkySphere("ramp", 50))
         row = frame(r, world)[H // 2, W // 8 : W - W // 8, 0].astype(int)
         steps = np.diff(row)
         if np.abs(steps).max() > 30:  # the seam (u = 1 meets u = 0, filtered) is in view

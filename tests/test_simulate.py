@@ -67,8 +67,8 @@ def test_simulate_bad_arguments_exit_2_with_one_line(args, fragment):
 def test_simulation_never_imports_gl_or_pygame():
     code = (
         "import sys, json\n"
-        "import game.core.world, game.core.level, game.sim, game.registry\n"
-        "from game.registry import games\n"
+        "import game.core.world, game.core.level, game.sim, game.core.registry\n"
+        "from game.core.registry import games\n"
         "for spec in games().values(): list(spec.kinds.values())\n"
         f"for level in {[str(p) for p in sorted((ROOT / 'levels').rglob('*.toml'))]!r}:\n"
         "    game.sim.simulate(level, 30)\n"

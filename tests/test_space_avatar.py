@@ -65,7 +65,7 @@ def test_an_unknown_action_in_the_level_is_a_one_line_error():
 
 def test_chase_camera_sits_behind_and_above_looking_along_the_heading():
     _, avatar = fly({"heading_deg": 90.0, "position": (5, 5, 0)}, steps=1)
-    cam = avatar.camera(1.0)
+    cam = avatar.view(1.0)
     assert cam.eye.y == pytest.approx(5 - CAM_BACK) and cam.eye.z > 0
     assert cam.target.y > avatar.position.y
     assert glm.dot(cam.up, Z) == pytest.approx(1.0)
@@ -75,7 +75,7 @@ def test_health_reaching_zero_kills_the_avatar_and_loses_the_level():
     from game.core.level import load_level
 
     world = load_level("levels/space/level1.toml").build()
-    avatar = world.camera
+    avatar = world.viewer
     assert isinstance(avatar, Avatar)
     avatar.take_damage(avatar.health)
     world.step()
@@ -92,7 +92,7 @@ def test_the_camera_holds_still_once_the_avatar_is_dead():
     for _ in range(10):
         world.step()
     assert not avatar.alive and avatar.prev_position != avatar.position  # died mid-flight
-    assert avatar.camera(0.0).eye == avatar.camera(0.9).eye
+    assert avatar.view(0.0).eye == avatar.view(0.9).eye
 
 
 def test_the_gamepad_thrusts_and_fires():

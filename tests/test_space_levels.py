@@ -85,7 +85,7 @@ def test_every_object_draws_only_through_the_drawing_interface(path):
     kinds_drawn = set()
     for _ in range(12):  # frames at different moments: bullets, explosions appear
         run(world, 50, script)
-        r = StrictRenderer(alpha=0.5, eye=world.camera.camera(0.5).eye)
+        r = StrictRenderer(alpha=0.5, eye=world.viewer.view(0.5).eye)
         world.draw(r)
         level.spec.hud(world, r)
         names = r.names()

@@ -128,7 +128,7 @@ def test_every_object_draws_through_the_interface_only():
     assert kinds == {"terrain", "avatar", "troll", "bullet"}
     r = StrictRenderer(alpha=0.25)
     world.draw(r)
-    world.camera.camera(0.25)
+    world.viewer.view(0.25)
     md2 = [c for c in r.calls if c[0] == "md2"]
     assert len(md2) == len(world.objects_of("troll"))
     troll = world.objects_of("troll")[0]
@@ -154,10 +154,10 @@ def test_every_object_draws_through_the_interface_only():
 def test_setup_fills_the_world_settings_for_the_renderer():
     world = load_level(LEVELS[0]).build()
     s = world.settings
-    assert s["sky_sphere"]["texture"] == "sky" and s["sky_sphere"]["radius"] > 100
-    assert s["fog"]["end"] > s["fog"]["start"]
-    assert len(s["lights"]) == 1 and s["lights"][0].directional
-    assert world.camera is world.objects_of("avatar")[0]
+    assert s.sky_sphere.texture == "sky" and s.sky_sphere.radius > 100
+    assert s.fog.end > s.fog.start
+    assert len(s.lights) == 1 and s.lights[0].directional
+    assert world.viewer is world.objects_of("avatar")[0]
     assert world.rules is rules
 
 

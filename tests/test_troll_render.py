@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from pyglm import glm
 
-from game.core.draw import Light
+from game.core.draw import Light, RenderSettings
 from game.core.level import parse_level
 from tests.render_util import offscreen_renderer
 
@@ -32,10 +32,9 @@ def r():
 
 def troll_frame(r, sun_direction):
     world = parse_level(LEVEL, "render.toml").build()
-    for key in ("sky_sphere", "fog"):
-        world.settings.pop(key, None)
-    world.settings.update(clear_color=(0, 0, 0), ambient=(0.05, 0.05, 0.05),
-                          lights=[Light(glm.vec3(sun_direction), (1, 1, 1), directional=True)])
+    world.settings = RenderSettings(
+        clear_color=(0, 0, 0), ambient=(0.05, 0.05, 0.05),
+        lights=[Light(glm.vec3(sun_direction), (1, 1, 1), directional=True)])
     world.step()
     r.draw_frame(world, 1.0 - 1e-9, hud=False)
     return r.read_pixels().astype(np.float64)

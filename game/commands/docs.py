@@ -1,4 +1,4 @@
-"""``docs``: write docs/levels.md from the schema in code (or check it is current)."""
+"""``docs``: write docs/levels.md and docs/api.md from the code (or check they are current)."""
 
 from __future__ import annotations
 
@@ -8,16 +8,20 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]  # the checkout the docs live in
 DOCS = ROOT / "docs" / "levels.md"
 IMAGES = ROOT / "docs" / "images"
+API_DOCS = DOCS.with_name("api.md")
 
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "docs",
-        help="write docs/levels.md from the level schema",
+        help="write docs/levels.md from the level schema and docs/api.md from game.api",
         description="Generate the level-file reference (every key with type, unit, range, "
-        "default and description, and an example per object kind) from the pydantic models.",
+        "default and description, and an example per object kind) from the pydantic models, "
+        "and the reference of the public API (game.api) from its code.",
     )
     p.add_argument("--out", default=str(DOCS), help="where to write (default: docs/levels.md)")
+    p.add_argument("--api-out", default=str(API_DOCS),
+                   help="where to write the API reference (default: docs/api.md)")
     p.add_argument("--check", action="store_true", help="exit 2 if the file is not current")
     p.add_argument("--images", action="store_true",
                    help="also render every shipped level, the editor and a contact sheet "
@@ -28,26 +32,32 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from game.core.errors import UserError
-    from game.core.files import atomic_write_text
+    from game.apidoc import generate_api_docs
     from game.leveldoc import generate_docs
 
-    text = generate_docs()
-    out = Path(args.out)
-    if args.check:
+    for text, out in ((generate_docs(), Path(args.out)),
+                      (generate_api_docs(), Path(args.api_out))):
+        write_or_check(text, out, args.check)
+    if args.images and not args.check:
+        from game.docimages import write_images
+
+        write_images(Path(args.images_out), ROOT)
+    return 0
+
+
+def write_or_check(text: str, out: Path, check: bool) -> None:
+    from game.core.errors import UserError
+    from game.core.files import atomic_write_text
+
+    if check:
         current = out.read_text(encoding="utf-8") if out.is_file() else ""
         if current != text:
             raise UserError(f"{out}: out of date; run: python -m game docs")
         print(f"{out}: current")
-        return 0
+        return
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_text(out, text)
     except OSError as exc:  # a folder in the way, no permission, read-only disk
         raise UserError(f"{out}: cannot write the docs ({exc.strerror})") from None
     print(f"wrote {out}")
-    if args.images:
-        from game.docimages import write_images
-
-        write_images(Path(args.images_out), ROOT)
-    return 0

@@ -312,9 +312,7 @@ def axis_names(count: int) -> dict[int, tuple[str, float]]:
 
 
 def world_sounds(world) -> dict[str, str]:
-    from game.registry import games
-
-    spec = games().get(world.game)
+    spec = world.spec
     return dict(spec.sounds) if spec is not None else {}
 
 

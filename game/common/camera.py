@@ -1,7 +1,7 @@
 """``camera``: a level's own view: an eye on a spline path (or fixed), looking somewhere.
 
 Both games register this kind. The eye is on ``path`` at the simulation time (exactly:
-``camera(alpha)`` evaluates the spline between steps, it does not interpolate), or at
+``view(alpha)`` evaluates the spline between steps, it does not interpolate), or at
 ``position`` when there is no path. It looks at, in this order of preference:
 
 * ``target``: the object of that name (its interpolated position; a destroyed object
@@ -28,7 +28,7 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 from pyglm import glm
 
-from game.core.draw import Camera as View
+from game.core.draw import View
 from game.core.errors import UserError
 from game.core.gameobject import GameObject
 from game.core.schema import Name, ObjectParams, Vec3
@@ -70,10 +70,11 @@ class CameraParams(ObjectParams):
         return self
 
 
-class Camera(GameObject):
-    """A level camera: an eye on a path (or fixed) that looks at a target, a point or along
-    the path. While active it is the level's view instead of the avatar's: with no avatar
-    a fly-through, with one an intro that hands the view back when its open path ends.
+class LevelCamera(GameObject):
+    """A level's own view: an eye on a path (or fixed) looking at a target, a point or ahead.
+
+    While active it is the level's view instead of the avatar's: with no avatar a
+    fly-through, with one an intro that hands the view back when its open path ends.
     """
 
     kind = "camera"
@@ -98,14 +99,14 @@ class Camera(GameObject):
 
     @property
     def viewing(self) -> bool:
-        return self.world is not None and self.world.camera is self
+        return self.world is not None and self.world.viewer is self
 
     # -- the phases ------------------------------------------------------------------
     def control(self, dt):
         """Hand the view back to the avatar once an open path has ended."""
         if (self.viewing and self.p.hand_over and self.fallback is not None
                 and self.follower is not None and self.follower.finished(self.world.time)):
-            self.world.camera = self.fallback
+            self.world.viewer = self.fallback
             self.world.emit("view", id=self.id, name=self.name, to=self.fallback.id)
 
     def animate(self, dt):
@@ -125,7 +126,7 @@ class Camera(GameObject):
         """Where the eye is at simulation time t."""
         return self.follower.position_at(t) if self.follower else glm.vec3(self.p.position)
 
-    def camera(self, alpha: float) -> View:
+    def view(self, alpha: float) -> View:
         """The view at ``alpha`` of the way through the last step."""
         t = self.world.time - (1.0 - alpha) * self.world.dt if self.world else 0.0
         eye = self.eye_at(max(t, 0.0))
@@ -157,7 +158,7 @@ def take_view(world, by_name: dict) -> None:
     """
     where = getattr(world, "level_path", "<level>")
     order = getattr(world, "level_objects", [])
-    cameras = [o for o in world.objects if isinstance(o, Camera)]
+    cameras = [o for o in world.objects if isinstance(o, LevelCamera)]
 
     def field(cam, key):
         i = order.index(cam) if cam in order else None
@@ -175,5 +176,5 @@ def take_view(world, by_name: dict) -> None:
     if len(active) > 1:
         raise UserError(f"{field(active[1], 'active')}: only one camera may be active")
     if active:
-        active[0].fallback = world.camera
-        world.camera = active[0]
+        active[0].fallback = world.viewer
+        world.viewer = active[0]

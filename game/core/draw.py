@@ -12,15 +12,11 @@ are drawn in the current model space. Angles are radians.
 
 What the renderer reads from the world each frame (games set these in their setup):
 
-* ``world.camera``: an object with ``camera(alpha) -> Camera``; when None the
-  renderer uses ``world.settings["camera"]`` (a Camera) or a default view.
-* ``world.lights()``: level lights plus objects' ``light()`` (suns).
-* ``world.settings`` keys, all optional:
-  ``clear_color`` (r, g, b); ``ambient`` (r, g, b);
-  ``skybox`` texture base name and ``skybox_size`` half-size (a cube around the eye,
-  faces ``<name>_px``, ``_nx``, ``_py``, ``_ny``, ``_pz``, ``_nz`` or one texture ``<name>``);
-  ``sky_sphere`` {"texture": name, "radius": units} (seen from inside, around the eye);
-  ``fog`` {"color": (r, g, b), "start": units, "end": units}.
+* ``world.viewer``: what the frame is seen through, anything with
+  ``view(alpha) -> View`` (the avatar, a level camera, or a fixed :class:`View`);
+  when None, :func:`default_view` frames every object.
+* ``world.lights()``: ``world.settings.lights`` plus objects' ``light()`` (suns).
+* ``world.settings``: a :class:`RenderSettings` (background, ambient light, sky, fog).
 * ``GameSpec.hud(world, renderer)`` draws the game's overlay with ``hud_text`` and
   ``hud_marker``; ``GameSpec.sounds`` maps event kinds to sounds.
 
@@ -33,13 +29,18 @@ in [-1, 1] (y up positive) and buttons as keys ``pad 0``, ``pad 1``, ...
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Protocol
 
 from pyglm import glm
 
 
 @dataclass
-class Camera:
-    """Where the eye is and where it looks; the renderer makes the matrices."""
+class View:
+    """Where the eye is and where it looks; the renderer makes the matrices.
+
+    A View is its own viewer (``view(alpha)`` returns it), so ``world.viewer`` may be a
+    fixed View as well as an object that moves.
+    """
 
     eye: glm.vec3
     target: glm.vec3
@@ -47,6 +48,10 @@ class Camera:
     fov_deg: float = 60.0  # degrees, vertical field of view
     near: float = 0.1  # units
     far: float = 2000.0  # units; far/near of 2e4 keeps a 24-bit depth buffer clean
+
+    def view(self, alpha: float) -> View:
+        """The same view at every alpha: a still camera."""
+        return self
 
 
 @dataclass
@@ -59,15 +64,148 @@ class Light:
     directional: bool = False
 
 
-def default_camera(world) -> Camera:
+@dataclass
+class SkySphere:
+    """A textured sphere seen from inside, centred on the eye (drawn first, unlit)."""
+
+    texture: str | None = None  # texture name; None: untextured
+    radius: float = 500.0  # units; kept inside the far plane
+
+
+@dataclass
+class Fog:
+    """Linear fog (GL_LINEAR) by distance from the eye."""
+
+    color: tuple[float, float, float] = (0.5, 0.5, 0.5)  # r, g, b in [0, 1]
+    start: float = 10.0  # units from the eye where fog begins
+    end: float = 100.0  # units from the eye where fog is full
+
+
+@dataclass
+class RenderSettings:
+    """How a world looks apart from its objects; the renderer reads it every frame.
+
+    ``skybox`` is a texture base name for a cube of half-size ``skybox_size`` units
+    around the eye: faces ``<name>_px``, ``_nx``, ``_py``, ``_ny``, ``_pz``, ``_nz``, or
+    the one texture ``<name>`` on all six. ``sky_sphere`` and ``skybox`` may both be set
+    (the box is drawn first). Colours are (r, g, b) in [0, 1].
+    """
+
+    clear_color: tuple[float, float, float] = (0.0, 0.0, 0.0)  # background
+    ambient: tuple[float, float, float] = (0.2, 0.2, 0.2)  # global ambient light
+    lights: list[Light] = field(default_factory=list)  # level lights; suns add theirs
+    skybox: str | None = None  # texture base name; None: no box
+    skybox_size: float = 500.0  # units, half the cube's side
+    sky_sphere: SkySphere | None = None  # None: no sky sphere
+    fog: Fog | None = None  # None: no fog
+
+
+def default_view(world) -> View:
     """A view that frames every object, from the -Y side and above."""
     objs = [o for o in world.objects if o.alive]
     if not objs:
-        return Camera(glm.vec3(0, -20, 10), glm.vec3(0))
+        return View(glm.vec3(0, -20, 10), glm.vec3(0))
     centre = sum((o.position for o in objs), glm.vec3(0)) / len(objs)
     extent = max(glm.distance(o.position, centre) + o.radius for o in objs)
     eye = centre + glm.normalize(glm.vec3(0.0, -1.0, 0.55)) * extent * 2.0
-    return Camera(eye, centre, far=max(2000.0, extent * 10))
+    return View(eye, centre, far=max(2000.0, extent * 10))
+
+
+class Renderer(Protocol):
+    """The drawing interface: what ``draw(renderer)`` may call. The reference.
+
+    :class:`RecordingRenderer` (tests) and ``game.render.renderer.GLRenderer`` implement
+    every method with these signatures (a test checks it). ``alpha`` is this frame's
+    interpolation between the last two steps, in [0, 1); ``eye`` is the camera position.
+    """
+
+    alpha: float
+    eye: glm.vec3
+
+    # -- the matrix stack ----------------------------------------------------------
+    def push(self) -> None:
+        """glPushMatrix."""
+
+    def pop(self) -> None:
+        """glPopMatrix."""
+
+    def translate(self, v) -> None:
+        """Move the model space by vector ``v``."""
+
+    def rotate(self, angle: float, axis) -> None:
+        """Rotate the model space by ``angle`` radians about ``axis``."""
+
+    def rotate_quat(self, q) -> None:
+        """Rotate the model space by quaternion ``q`` (model -> world)."""
+
+    def scale(self, s) -> None:
+        """Scale the model space by a number or a vector."""
+
+    # -- primitives ----------------------------------------------------------------
+    def mesh(self, name: str, color=(1.0, 1.0, 1.0, 1.0)) -> None:
+        """A static mesh from ``assets/meshes/<name>.obj`` (a display list, made once)."""
+
+    def sphere(
+        self,
+        radius: float,
+        texture: str | None = None,
+        color=(1.0, 1.0, 1.0, 1.0),
+        emission=(0.0, 0.0, 0.0),
+        inside: bool = False,
+        slices: int = 32,
+        stacks: int = 20,
+    ) -> None:
+        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
+
+    def skybox(self, texture: str, size: float) -> None:
+        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+
+    def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
+        """A camera-facing quad, additively blended; batched into one draw per frame.
+
+        ``size`` is the half-width, units: the seed scales r and u to it and draws the
+        quad at position +- r +- u. ``particles`` sizes mean the same.
+        """
+
+    def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
+        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
+
+    def terrain(self, field) -> None:
+        """A height field, compiled once into a display list (keyed by the object).
+
+        ``field`` has: ``heights`` (ny, nx) float32 array of z values, units;
+        ``origin`` (x0, y0) of sample [0, 0]; ``cell`` the sample spacing, units
+        (sample [j, i] lies at x0 + i*cell, y0 + j*cell); ``normals()`` -> (ny, nx, 3)
+        float32 unit normals; ``texture`` a texture name; ``texture_repeat`` how many
+        cells one texture tile spans.
+        """
+
+    def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
+        """An MD2 keyframe model morphed between two frames by t in [0, 1].
+
+        ``model`` is the loaded model the object already holds (``game.md2``); the
+        renderer uses ``model.texcoords`` (K, 2) float32, ``model.morph(a, b, t)`` ->
+        (vertices (K, 3), normals (K, 3)) float32 triangle corners in engine space
+        (Z up, counter-clockwise), and ``model.skin`` (a texture name) unless ``skin``
+        is given. Drawn through client arrays, never glBegin per vertex.
+        """
+
+    def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
+        """A polyline (paths, debug), unlit."""
+
+    # -- passes --------------------------------------------------------------------
+    def begin_transparent(self) -> None:
+        """Start the blended pass: depth writes off, additive blending."""
+
+    def end_transparent(self) -> None:
+        """End the blended pass."""
+
+    # -- the HUD (screen space: pixels from the top-left corner) -------------------
+    def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
+        """Text in the 2D overlay."""
+
+    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
+        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
 
 
 class RecordingRenderer:

@@ -8,6 +8,12 @@ step the world calls, in this fixed order over all objects:
 2. ``animate(dt)`` on every object.
 
 Then each drawn frame calls ``draw(renderer)``. Every phase is a no-op by default.
+
+Kinds declare what they are instead of being listed in other kinds' files:
+``hittable`` (projectiles aim at it), ``team`` (projectiles never hit their owner's
+team) and one damage protocol, ``take_damage(amount, source)``, which bullets,
+rams, planets and clubs all call. A projectile lists :data:`HITTABLE` in
+``interacts_with`` to meet every hittable kind of its game.
 """
 
 from __future__ import annotations
@@ -21,6 +27,8 @@ from game.core.physics import ray_sphere
 if TYPE_CHECKING:
     from game.core.world import World
 
+HITTABLE = "*hittable"  # in interacts_with: every kind whose class sets hittable = True
+
 
 class GameObject:
     """A thing in the world with position, velocity, acceleration and orientation.
@@ -31,12 +39,17 @@ class GameObject:
     * ``interacts_with``: kinds whose objects this one's ``interact`` is called with.
     * ``transparent``: drawn in the blended pass, after all opaque objects.
     * ``Params``: a pydantic model of the level-file keys (see ``game.core.level``).
+    * ``hittable``: projectiles (kinds that list :data:`HITTABLE`) test against it.
+    * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
+      owner's team. None: no side, hit by everyone's shots.
     """
 
     kind: ClassVar[str] = "object"
     interacts_with: ClassVar[tuple[str, ...]] = ()
     transparent: ClassVar[bool] = False
     Params: ClassVar[Any] = None
+    hittable: ClassVar[bool] = False
+    team: ClassVar[str | None] = None
 
     def __init__(
         self,
@@ -99,6 +112,28 @@ class GameObject:
     def light(self):
         """A ``game.core.draw.Light`` this object casts (a sun), or None."""
         return None
+
+    # -- damage: the one protocol every kind shares ---------------------------------
+    def take_damage(self, amount: float, source: GameObject | None = None) -> None:
+        """Lose ``amount`` health (hull, hit points) dealt by ``source`` (or None).
+
+        Called by whatever hurts: a bullet (source: its shooter), a ram, a planet, a
+        troll's club. The default ignores it (a planet is not hurt by shots).
+        """
+
+    def vulnerable(self) -> bool:
+        """Whether a hit now lands; a dying troll lets stones pass. Default: alive."""
+        return self.alive
+
+    def hit_center(self) -> glm.vec3:
+        """The centre of the sphere (of ``radius``) that projectiles test against."""
+        return self.position
+
+    def hostile_to(self, other: GameObject) -> bool:
+        """Whether this object's shots may hit ``other``: not itself, not its own team."""
+        if other is self:
+            return False
+        return self.team is None or other.team is None or self.team != other.team
 
     # -- helpers -------------------------------------------------------------------
     def kill(self) -> None:

@@ -43,7 +43,7 @@ from pathlib import Path
 
 from pydantic import Field, ValidationError
 
-from game.core import schema
+from game.core import registry, schema
 from game.core.assetref import check_asset
 from game.core.errors import UserError
 from game.core.levelmsg import (
@@ -96,7 +96,7 @@ class Level:
     def __init__(self, path: Path, header: LevelHeader, spec, settings, objects: list):
         self.path = path
         self.header = header
-        self.spec = spec  # game.registry.GameSpec
+        self.spec = spec  # game.core.spec.GameSpec
         self.settings = settings
         self.objects = objects  # validated Params, in file order
 
@@ -121,6 +121,7 @@ class Level:
         """
         seed = self.header.seed if seed is None else seed
         world = World(seed=seed, game=self.header.game)
+        world.spec = self.spec
         world.level_path = self.path
         world.assets_dir = self.path.parent
         world.level_objects = []
@@ -201,8 +202,6 @@ def _syntax_line(exc: tomllib.TOMLDecodeError, text: str) -> tuple[int | None, s
 
 def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     """Validate level text: (the level, []) or (None, every issue found)."""
-    from game.registry import games
-
     c = _Checker(text, path)
     try:
         data = tomllib.loads(text)
@@ -225,11 +224,11 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     header = c.validate(LevelHeader, data["level"], ("level",))
     if header is None:
         return None, c.issues
-    registry = games()
-    if header.game not in registry:
-        c.add(("level", "game"), f"unknown game {header.game!r}{suggest(header.game, registry)}")
+    try:
+        spec = registry.get(header.game)
+    except UserError as exc:  # unknown, or a broken plugin: the message names it
+        c.add(("level", "game"), str(exc))
         return None, c.issues
-    spec = registry[header.game]
     settings = c.validate(spec.settings, data.get("settings", {}), ("settings",))
     entries = data.get("objects", [])
     if not isinstance(entries, list):

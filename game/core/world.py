@@ -11,7 +11,8 @@ import numpy as np
 from pyglm import glm
 
 from game.core.clock import DT
-from game.core.gameobject import GameObject
+from game.core.draw import RenderSettings
+from game.core.gameobject import HITTABLE, GameObject
 from game.core.inputs import InputState
 
 MAX_EVENTS = 10_000  # events kept in world.events (the HUD and tests read recent ones)
@@ -42,10 +43,13 @@ class World:
         self.seed = int(seed)
         self.dt = dt
         self.game = game
+        self.spec = None  # the GameSpec the level was built with (HUD, sounds), if any
         self.tick = 0
         self.objects: list[GameObject] = []
         self._by_kind: dict[str, list[GameObject]] = {}
         self._pending: list[GameObject] = []
+        self._hittable_kinds: list[str] = []  # in order of first join: a stable order
+        self._partners: dict[type, tuple[str, ...]] = {}  # class -> kinds it interacts with
         self._next_id = 1
         self._stepping = False
         self.rng = random.Random(self.seed)
@@ -57,8 +61,8 @@ class World:
         self.input = InputState()
         self.outcome = "running"  # "running", "won" or "lost"
         self.rules = None  # callable(world) -> outcome, run after every step
-        self.camera = None  # the object whose camera(alpha) the renderer uses
-        self.settings: dict = {}  # level-wide settings: lights, fog, sky colour, ...
+        self.viewer = None  # what the renderer looks through: has view(alpha) -> View
+        self.settings = RenderSettings()  # how the world looks: sky, fog, lights, ...
         self.assets_dir = None  # where the level's textures, meshes and models live
 
     @property
@@ -81,6 +85,22 @@ class World:
     def _add(self, obj: GameObject) -> None:
         self.objects.append(obj)
         self._by_kind.setdefault(obj.kind, []).append(obj)
+        if obj.hittable and obj.kind not in self._hittable_kinds:
+            self._hittable_kinds.append(obj.kind)
+            self._partners = {}
+
+    def partners(self, obj: GameObject) -> tuple[str, ...]:
+        """The kinds ``obj`` interacts with: ``interacts_with``, HITTABLE expanded."""
+        cls = type(obj)
+        kinds = self._partners.get(cls)
+        if kinds is None:
+            kinds = []
+            for kind in cls.interacts_with:
+                for k in (self._hittable_kinds if kind == HITTABLE else (kind,)):
+                    if k not in kinds:
+                        kinds.append(k)
+            kinds = self._partners[cls] = tuple(kinds)
+        return kinds
 
     def objects_of(self, kind: str) -> list[GameObject]:
         """The live objects of one kind, in iteration order (a shared list: don't edit)."""
@@ -122,7 +142,7 @@ class World:
                 if not obj.alive:
                     continue
                 obj.control(dt)
-                for kind in obj.interacts_with:
+                for kind in self.partners(obj):
                     for other in self._by_kind.get(kind, ()):
                         if other is not obj and other.alive and obj.alive:
                             obj.interact(other)
@@ -196,7 +216,7 @@ class World:
 
     def lights(self) -> list:
         """The lights of this frame: level lights, then those objects cast."""
-        out = list(self.settings.get("lights", []))
+        out = list(self.settings.lights)
         for obj in self.objects:
             light = obj.light()
             if light is not None:

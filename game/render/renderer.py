@@ -23,7 +23,7 @@ import numpy as np
 from OpenGL import GL, GLU
 from pyglm import glm
 
-from game.core.draw import Camera, default_camera
+from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
 from game.render import ASSETS
 from game.render.billboards import BillboardBatch
@@ -111,7 +111,7 @@ class GLRenderer:
             self.quadric = None
 
     # -- camera --------------------------------------------------------------------
-    def set_camera(self, cam: Camera) -> None:
+    def set_view(self, cam: View) -> None:
         w, h = self.size
         self.proj = glm.perspective(math.radians(cam.fov_deg), w / h, cam.near, cam.far)
         self.view = glm.lookAt(glm.vec3(cam.eye), glm.vec3(cam.target), glm.vec3(cam.up))
@@ -127,11 +127,11 @@ class GLRenderer:
         self.model = glm.mat4(1.0)
         self._stack.clear()
 
-    def camera_of(self, world, alpha: float) -> Camera:
-        if world.camera is not None:
-            return world.camera.camera(alpha)
-        cam = world.settings.get("camera")
-        return cam if isinstance(cam, Camera) else default_camera(world)
+    def view_of(self, world, alpha: float) -> View:
+        """The viewer's view at ``alpha``, or one that frames every object."""
+        if world.viewer is not None:
+            return world.viewer.view(alpha)
+        return default_view(world)
 
     # -- lights and materials ------------------------------------------------------
     def set_lights(self, lights, ambient=(0.2, 0.2, 0.2)) -> None:
@@ -409,22 +409,20 @@ class GLRenderer:
         self.alpha = float(alpha)
         settings = world.settings
         GL.glViewport(0, 0, *self.size)
-        GL.glClearColor(*as4(settings.get("clear_color", (0.0, 0.0, 0.0))))
+        GL.glClearColor(*as4(settings.clear_color))
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
         GL.glDepthMask(GL.GL_TRUE)
         GL.glDisable(GL.GL_BLEND)
-        self.set_camera(self.camera_of(world, self.alpha))
+        self.set_view(self.view_of(world, self.alpha))
         self.draw_sky(settings)
         GL.glEnable(GL.GL_LIGHTING)
-        self.set_lights(world.lights(), settings.get("ambient", (0.2, 0.2, 0.2)))
-        self.set_fog(settings.get("fog"))
+        self.set_lights(world.lights(), settings.ambient)
+        self.set_fog(settings.fog)
         world.draw(self)
         self.batch.flush(self)
         GL.glDisable(GL.GL_FOG)
         if hud:
-            from game.registry import games
-
-            spec = games().get(world.game)
+            spec = world.spec  # the game's HUD comes with the world it built
             if spec is not None and spec.hud is not None:
                 spec.hud(world, self)
             if overlay is not None:
@@ -441,31 +439,31 @@ class GLRenderer:
         fps = 1.0 / max(avg, 1e-9)
         return f"FPS {fps:.0f}  frame {avg * 1000:.1f} ms  draw {self.draw_ms:.1f} ms"
 
-    def draw_sky(self, settings) -> None:
+    def draw_sky(self, settings: RenderSettings) -> None:
         GL.glDisable(GL.GL_LIGHTING)
-        if settings.get("skybox"):
-            self.skybox(settings["skybox"], float(settings.get("skybox_size", 500.0)))
-        sky = settings.get("sky_sphere")
-        if sky:
+        if settings.skybox:
+            self.skybox(settings.skybox, float(settings.skybox_size))
+        sky = settings.sky_sphere
+        if sky is not None:
             GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
             GL.glDisable(GL.GL_FOG)
             GL.glDepthMask(GL.GL_FALSE)
             GL.glPushMatrix()
             GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
-            radius = min(float(sky.get("radius", 500.0)), self.far * 0.9)  # inside the far plane
-            self.sphere(radius, sky.get("texture"), inside=True)
+            radius = min(float(sky.radius), self.far * 0.9)  # inside the far plane
+            self.sphere(radius, sky.texture, inside=True)
             GL.glPopMatrix()
             GL.glPopAttrib()
 
-    def set_fog(self, fog) -> None:
-        if not fog:
+    def set_fog(self, fog: Fog | None) -> None:
+        if fog is None:
             GL.glDisable(GL.GL_FOG)
             return
         GL.glEnable(GL.GL_FOG)
         GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
-        GL.glFogfv(GL.GL_FOG_COLOR, as4(fog.get("color", (0.5, 0.5, 0.5))))
-        GL.glFogf(GL.GL_FOG_START, float(fog.get("start", 10.0)))
-        GL.glFogf(GL.GL_FOG_END, float(fog.get("end", 100.0)))
+        GL.glFogfv(GL.GL_FOG_COLOR, as4(fog.color))
+        GL.glFogf(GL.GL_FOG_START, float(fog.start))
+        GL.glFogf(GL.GL_FOG_END, float(fog.end))
 
     def finish(self) -> None:
         """Wait until GL has drawn everything (glFinish), for timing."""

@@ -10,11 +10,11 @@ from __future__ import annotations
 from pydantic import Field
 from pyglm import glm
 
-from game.common.camera import Camera, take_view
-from game.core.draw import Light
+from game.common.camera import LevelCamera, take_view
+from game.core.draw import Light, RenderSettings
 from game.core.errors import UserError
 from game.core.schema import AssetRef, Color, Direction, Model
-from game.registry import GameSpec
+from game.core.spec import GameSpec
 from game.space.avatar import Avatar
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
@@ -40,7 +40,7 @@ class SpaceSettings(Model):
     )
 
 
-KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, Camera)}
+KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, LevelCamera)}
 SOUNDS = {"fired": "shot", "hit": "hit", "killed": "explosion"}  # event kind -> sound
 
 
@@ -84,10 +84,10 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
             obj.link(by_name)
     avatars = world.objects_of("avatar")
     avatar = avatars[0] if avatars else None
-    world.camera = avatar
+    world.viewer = avatar
     take_view(world, by_name)  # a level's active camera overrides the avatar's
     world.rules = SpaceRules(avatar, len(world.objects_of("ship")))
-    world.settings.update(
+    world.settings = RenderSettings(
         skybox=settings.skybox,
         skybox_size=settings.skybox_size,
         ambient=settings.ambient,
@@ -122,4 +122,4 @@ def hud(world, renderer) -> None:
 
 
 SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,
-                sounds=SOUNDS)
+                sounds=SOUNDS, description="A space shooter: destroy every raider ship.")

@@ -34,7 +34,7 @@ PLANET_MARGIN = 10.0  # units beyond a planet's zone that the pilot keeps clear 
 
 def choose_keys(world) -> set[str]:
     """The default-layout keys to hold this tick."""
-    avatars = world.objects_of("avatar")  # not world.camera: a level camera may hold it
+    avatars = world.objects_of("avatar")  # not world.viewer: a level camera may hold it
     me = avatars[0] if avatars else None
     if me is None or not me.alive:
         return set()

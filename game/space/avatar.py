@@ -28,7 +28,7 @@ import math
 from pydantic import Field, field_validator
 from pyglm import glm
 
-from game.core.draw import Camera
+from game.core.draw import View
 from game.core.gameobject import GameObject
 from game.core.physics import euler_step
 from game.core.schema import Degrees, NonNegative, ObjectParams, Positive, Vec3
@@ -95,6 +95,8 @@ class Avatar(GameObject):
     kind = "avatar"
     interacts_with = ("planet",)
     Params = AvatarParams
+    hittable = True
+    team = "player"
 
     def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, thrust=30.0,
                  max_speed=30.0, yaw_rate_deg=90.0, pitch_rate_deg=70.0, health=100.0,
@@ -189,7 +191,7 @@ class Avatar(GameObject):
             self.world.emit("killed", what=self.kind, id=self.id, name=self.name)
 
     # -- view ----------------------------------------------------------------------------
-    def camera(self, alpha: float) -> Camera:
+    def view(self, alpha: float) -> View:
         """Chase camera: behind and above, looking along the heading, ship's own up."""
         if not self.alive:  # no more steps: hold still over the wreck instead of jittering
             alpha = 1.0
@@ -197,7 +199,7 @@ class Avatar(GameObject):
         q = self.lerp_orientation(alpha)
         nose, up = q * X, q * Z
         eye = p - nose * CAM_BACK + up * CAM_UP
-        return Camera(eye, p + nose * CAM_AHEAD, up, fov_deg=60.0, near=0.5, far=3000.0)
+        return View(eye, p + nose * CAM_AHEAD, up, fov_deg=60.0, near=0.5, far=3000.0)
 
     def draw(self, renderer):
         """The player's mesh at the interpolated pose (once dead, nothing)."""

@@ -5,9 +5,11 @@ sphere against every possible target along the relative velocity (the seed's ray
 method through :func:`game.core.physics.swept_sphere`): a hit is a ray parameter t
 below dt, so no speed tunnels through a ship. The nearest hit of the step wins.
 
-Teams: a bullet fired by the avatar hits ships and planets; one fired by a ship
-hits the avatar and planets (no friendly fire among enemies). A bullet with no
-owner hits all three. It never hits its owner. A hit leaves a small spark burst.
+Targets are the kinds that declare ``hittable`` (ships, the avatar, planets), except
+those of the owner's ``team`` (no friendly fire among enemies; planets have no team,
+so every shot hits them). A bullet with no owner hits all of them; it never hits
+its owner. A hit calls the target's ``take_damage(damage, owner)`` and leaves a
+small spark burst.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ import math
 from pydantic import Field
 from pyglm import glm
 
-from game.core.gameobject import GameObject
+from game.core.gameobject import HITTABLE, GameObject
 from game.core.physics import euler_step, swept_sphere
 from game.core.schema import Color, NonNegative, ObjectParams, Positive, Vec3
 from game.space.explosion import Explosion
@@ -28,11 +30,6 @@ SIZE = 1.6  # units, half the drawn billboard's width (the seed scales r and u t
 SPARK_COUNT = 24  # particles of the small burst a hit leaves, so a player sees it land
 SPARK_SPEED = 5.0  # speed scale of that burst (see explosion.py)
 SPARK_SIZE = 2.5  # size scale of that burst
-HITTABLE = ("ship", "avatar", "planet")
-TEAM_TARGETS = {
-    "avatar": ("ship", "planet"),
-    "ship": ("avatar", "planet"),
-}
 
 
 class BulletParams(ObjectParams):
@@ -51,7 +48,7 @@ class Bullet(GameObject):
     """A straight-flying shot; dies on its first hit or at the end of its lifetime."""
 
     kind = "bullet"
-    interacts_with = HITTABLE
+    interacts_with = (HITTABLE,)
     transparent = True
     Params = BulletParams
 
@@ -68,7 +65,6 @@ class Bullet(GameObject):
     ):
         super().__init__(position=position, velocity=velocity, radius=radius, name=name)
         self.owner = owner
-        self.targets = TEAM_TARGETS.get(getattr(owner, "kind", None), HITTABLE)
         self.lifetime = float(lifetime)
         self.damage = float(damage)
         self.color = tuple(color)
@@ -100,10 +96,12 @@ class Bullet(GameObject):
 
     def interact(self, other):
         """Sweep against one target; remember it if it is the nearest hit so far."""
-        if other is self.owner or other.kind not in self.targets:
+        if other is self.owner or (self.owner is not None and not self.owner.hostile_to(other)):
+            return
+        if not other.vulnerable():
             return
         t = swept_sphere(self.position, self.velocity, self.radius,
-                         other.position, other.velocity, other.radius, self.world.dt)
+                         other.hit_center(), other.velocity, other.radius, self.world.dt)
         if t is not None and t < self._hit_t:
             self._hit, self._hit_t = other, t
 
@@ -117,9 +115,7 @@ class Bullet(GameObject):
                                       SPARK_SPEED, SPARK_SIZE))
             self.world.emit("hit", target=target.kind, id=target.id,
                             by=getattr(self.owner, "kind", None))
-            take_damage = getattr(target, "take_damage", None)
-            if take_damage is not None:
-                take_damage(self.damage, self.owner)
+            target.take_damage(self.damage, self.owner)
             self.kill()
             return
         self.position, self.velocity = euler_step(self.position, self.velocity, glm.vec3(0.0), dt)

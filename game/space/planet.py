@@ -62,6 +62,7 @@ class Planet(GameObject):
 
     kind = "planet"
     Params = PlanetParams
+    hittable = True  # shots stop at a planet (it takes no damage: no team, no health)
 
     def __init__(
         self,

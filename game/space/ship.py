@@ -109,6 +109,8 @@ class Ship(GameObject):
     kind = "ship"
     interacts_with = ("planet", "avatar", "ship")
     Params = ShipParams
+    hittable = True
+    team = "raiders"
 
     def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, force=18.0,
                  max_speed=16.0, turn_rate_deg=120.0, hull=3.0, radius=2.0, fire_range=70.0,

@@ -10,11 +10,11 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 from pyglm import glm
 
-from game.common.camera import Camera, take_view
-from game.core.draw import Light
+from game.common.camera import LevelCamera, take_view
+from game.core.draw import Fog, Light, RenderSettings, SkySphere
 from game.core.errors import UserError
 from game.core.schema import AssetRef, Color, Direction, Model
-from game.registry import GameSpec
+from game.core.spec import GameSpec
 from game.troll.avatar import Avatar
 from game.troll.bullet import Bullet
 from game.troll.terrain import Terrain, ground_height
@@ -55,7 +55,7 @@ class TrollSettings(Model):
 
 HELP = "W/S walk  A/D strafe  arrows turn  R/F look up/down  Space throw"
 HELP_SECONDS = 8.0  # s the key help stays on screen at the start
-KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, Camera)}
+KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, LevelCamera)}
 
 
 def rules(world) -> str:
@@ -85,18 +85,17 @@ def setup(world, settings: TrollSettings, by_name: dict) -> None:
             obj.settle(world)
         elif isinstance(obj, Avatar):
             obj.position.z = ground_height(world, obj.position.x, obj.position.y) + obj.p.leg_length
-    world.camera = avatar
+    world.viewer = avatar
     take_view(world, by_name)  # a level's active camera overrides the avatar's
     world.rules = rules
-    world.settings.update(
+    fog = settings.fog
+    world.settings = RenderSettings(
         clear_color=settings.clear_color,
         ambient=settings.ambient,
-        sky_sphere={"texture": settings.sky, "radius": settings.sky_radius},
+        sky_sphere=SkySphere(settings.sky, settings.sky_radius),
         lights=[Light(glm.vec3(settings.sun.direction), settings.sun.color, directional=True)],
+        fog=Fog(fog.color, fog.start, fog.end) if fog is not None else None,
     )
-    if settings.fog is not None:
-        world.settings["fog"] = {"color": settings.fog.color, "start": settings.fog.start,
-                                 "end": settings.fog.end}
 
 
 def hud(world, renderer) -> None:
@@ -126,4 +125,5 @@ def hud(world, renderer) -> None:
 SPEC = GameSpec(
     name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud,
     sounds={"fired": "shot", "hit": "hit", "killed": "explosion"},
+    description="A troll hunt on foot: stone every troll on the terrain.",
 )

@@ -18,7 +18,7 @@ from typing import Literal
 from pydantic import Field
 from pyglm import glm
 
-from game.core.draw import Camera
+from game.core.draw import View
 from game.core.gameobject import GameObject
 from game.core.schema import Degrees, Finite, NonNegative, ObjectParams, Positive
 from game.troll.bullet import GRAVITY, Bullet
@@ -57,6 +57,7 @@ class Avatar(GameObject):
     kind = "avatar"
     Params = AvatarParams
     interacts_with = ("troll",)
+    team = "player"
 
     def __init__(self, p: AvatarParams):
         super().__init__(position=(*p.position, 0.0), radius=p.radius, name=p.name)
@@ -84,7 +85,7 @@ class Avatar(GameObject):
     def dead(self) -> bool:
         return self.health <= 0.0
 
-    def damage(self, amount: float) -> None:
+    def take_damage(self, amount: float, source=None) -> None:
         """Lose health; at zero the avatar is dead (and the level is lost)."""
         if self.dead:
             return
@@ -116,7 +117,7 @@ class Avatar(GameObject):
 
     def interact(self, other):
         """Trolls are solid: this step's motion also backs out of one that overlaps."""
-        if not other.hittable:
+        if not other.vulnerable():
             return
         dx, dy = self.position.x - other.position.x, self.position.y - other.position.y
         dist, least = math.hypot(dx, dy), self.radius + other.radius
@@ -174,7 +175,7 @@ class Avatar(GameObject):
         d = math.atan2(math.sin(self.yaw - self.prev_yaw), math.cos(self.yaw - self.prev_yaw))
         return self.prev_yaw + d * alpha
 
-    def camera(self, alpha: float) -> Camera:
+    def view(self, alpha: float) -> View:
         """First person at the eye, or third person behind and above it."""
         yaw = self.view_yaw(alpha)
         heading = glm.vec3(math.cos(yaw), math.sin(yaw), 0.0)
@@ -185,8 +186,8 @@ class Avatar(GameObject):
             eye = eye - Z * (self.p.eye_height - 0.4)
         if self.p.camera == "third":
             back = eye - heading * 5.0 + Z * 1.5
-            return Camera(back, eye + look * 4.0, fov_deg=60.0, near=0.1, far=2000.0)
-        return Camera(eye, eye + look, fov_deg=70.0, near=0.1, far=2000.0)
+            return View(back, eye + look * 4.0, fov_deg=60.0, near=0.1, far=2000.0)
+        return View(eye, eye + look, fov_deg=70.0, near=0.1, far=2000.0)
 
     def draw(self, renderer):
         if self.p.camera != "third":

@@ -1,4 +1,4 @@
-"""``bullet``: a stone thrown under gravity; it hits trolls or the ground.
+"""``bullet``: a stone thrown under gravity; it hits trolls (any hittable kind) or the ground.
 
 Motion is the seed's: acceleration = (0, 0, -g); velocity += acceleration*dt;
 position += velocity*dt (``game.core.physics.euler_step``). Against trolls it uses
@@ -15,7 +15,7 @@ import math
 from pydantic import Field
 from pyglm import glm
 
-from game.core.gameobject import GameObject
+from game.core.gameobject import HITTABLE, GameObject
 from game.core.physics import euler_step, swept_sphere
 from game.core.schema import Finite, NonNegative, ObjectParams, Positive, Vec3
 from game.troll.terrain import ground_height, ground_of
@@ -41,7 +41,7 @@ class Bullet(GameObject):
 
     kind = "bullet"
     Params = BulletParams
-    interacts_with = ("troll",)
+    interacts_with = (HITTABLE,)
 
     def __init__(self, position, velocity, gravity=GRAVITY, radius=RADIUS, damage=1.0,
                  owner=None, name=None):
@@ -62,8 +62,8 @@ class Bullet(GameObject):
         self._hit, self._hit_t = None, math.inf
 
     def interact(self, other):
-        """Swept sphere against a troll over this step; keep the nearest hit."""
-        if not getattr(other, "hittable", True):
+        """Swept sphere against a hittable object over this step; keep the nearest hit."""
+        if not other.vulnerable() or (self.owner is not None and not self.owner.hostile_to(other)):
             return
         step_velocity = self.velocity + self.acceleration * self.world.dt
         t = swept_sphere(self.position, step_velocity, self.radius, other.hit_center(),
@@ -75,9 +75,9 @@ class Bullet(GameObject):
         if not self.alive:
             return
         target = self._hit
-        if target is not None and target.alive and getattr(target, "hittable", True):
-            self.world.emit("hit", target="troll", id=target.id, by=self.id)
-            target.on_bullet(self)
+        if target is not None and target.alive and target.vulnerable():
+            self.world.emit("hit", target=target.kind, id=target.id, by=self.id)
+            target.take_damage(self.damage, self.owner)
             self.kill()
             return
         self.position, self.velocity = euler_step(

@@ -103,6 +103,8 @@ class Troll(GameObject):
     kind = "troll"
     Params = TrollParams
     interacts_with = ("troll",)
+    hittable = True
+    team = "trolls"
 
     def __init__(self, p: TrollParams, model: Md2Model, where: str = "troll"):
         super().__init__(position=(*p.position, 0.0), radius=p.radius * p.size, name=p.name)
@@ -155,7 +157,7 @@ class Troll(GameObject):
         m = self.measures()
         if m["dist"] < self.ai.hit_dist and m["facing_angle"] < 90.0:
             self.world.emit("hit", target="avatar", by=self.id, damage=self.p.damage)
-            self.target.damage(self.p.damage)
+            self.target.take_damage(self.p.damage, self)
 
     def swing_done(self):
         self.swing = 1
@@ -168,9 +170,9 @@ class Troll(GameObject):
         self.corpse_timer = self.p.corpse_time
 
     # -- the state machine ---------------------------------------------------------------
-    @property
-    def hittable(self) -> bool:
-        return self.state_name != "dying"
+    def vulnerable(self) -> bool:
+        """Stones hit a troll until it starts dying; the corpse is not solid either."""
+        return self.alive and self.state_name != "dying"
 
     def hit_center(self) -> glm.vec3:
         return self.position + glm.vec3(0.0, 0.0, 0.3 * self.p.size)
@@ -210,11 +212,11 @@ class Troll(GameObject):
         if not self.in_pain:
             self.anim.move = self.moves[STATES[state][0]]
 
-    def on_bullet(self, bullet) -> None:
-        """A bullet hit: pain, or the start of dying."""
-        if not self.hittable:
+    def take_damage(self, amount: float, source=None) -> None:
+        """A stone's hit: pain, or the start of dying."""
+        if not self.vulnerable():
             return
-        self.health -= bullet.damage
+        self.health -= amount
         if self.health <= 0.0:
             self.world.emit("killed", what="troll", id=self.id)
             self.set_state("dying")
@@ -262,7 +264,7 @@ class Troll(GameObject):
 
     def interact(self, other):
         """Trolls don't walk into each other: an overlap is pushed apart within one step."""
-        if not (self.hittable and other.hittable):
+        if not (self.vulnerable() and other.vulnerable()):
             return
         dx, dy = self.position.x - other.position.x, self.position.y - other.position.y
         dist, least = math.hypot(dx, dy), self.radius + other.radius

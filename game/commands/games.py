@@ -1,0 +1,46 @@
+"""``games``: list the installed games, the package each comes from, and their kinds."""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "games",
+        help="list the installed games, their packages and object kinds",
+        description="List every game registered through the entry-point group "
+        "retro3d.games: its name (what [level] game names), the package it comes from, "
+        "and each object kind with a one-line description. A broken plugin is listed "
+        "with its problem; it stops only the levels that need it.",
+    )
+    p.set_defaults(run=run)
+
+
+def summary(doc: str | None) -> str:
+    """The first paragraph of a docstring on one line ("" without one)."""
+    return " ".join(inspect.cleandoc(doc or "").split("\n\n")[0].split())
+
+
+def run(args: argparse.Namespace) -> int:
+    import sys
+
+    from game.core.registry import GROUP, entries
+
+    found = entries()
+    if not found:
+        print(f"no games installed (the entry-point group {GROUP} is empty)", file=sys.stderr)
+        return 0
+    for name, entry in found.items():
+        print(f"{name}  ({entry.dist}, {entry.value})")
+        if entry.problem:
+            print(f"  broken: {entry.problem}")
+            continue
+        spec = entry.spec
+        if spec.description:
+            print(f"  {spec.description}")
+        width = max(len(k) for k in spec.kinds)
+        for kind, cls in sorted(spec.kinds.items()):
+            print(f"  {kind:<{width}}  {summary(cls.__doc__)}")
+    return 0
