@@ -43,7 +43,7 @@ from pathlib import Path
 
 from pydantic import Field, ValidationError
 
-from game.core import schema
+from game.core import registry, schema
 from game.core.assetref import check_asset
 from game.core.errors import UserError
 from game.core.levelmsg import (
@@ -55,6 +55,7 @@ from game.core.levelmsg import (
     show,
     suggest,
 )
+from game.core.paths import level_path
 from game.core.schema import Model, Name
 from game.core.world import World
 
@@ -95,7 +96,7 @@ class Level:
     def __init__(self, path: Path, header: LevelHeader, spec, settings, objects: list):
         self.path = path
         self.header = header
-        self.spec = spec  # game.registry.GameSpec
+        self.spec = spec  # game.core.spec.GameSpec
         self.settings = settings
         self.objects = objects  # validated Params, in file order
 
@@ -120,6 +121,7 @@ class Level:
         """
         seed = self.header.seed if seed is None else seed
         world = World(seed=seed, game=self.header.game)
+        world.spec = self.spec
         world.level_path = self.path
         world.assets_dir = self.path.parent
         world.level_objects = []
@@ -200,8 +202,6 @@ def _syntax_line(exc: tomllib.TOMLDecodeError, text: str) -> tuple[int | None, s
 
 def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     """Validate level text: (the level, []) or (None, every issue found)."""
-    from game.registry import games
-
     c = _Checker(text, path)
     try:
         data = tomllib.loads(text)
@@ -224,11 +224,11 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     header = c.validate(LevelHeader, data["level"], ("level",))
     if header is None:
         return None, c.issues
-    registry = games()
-    if header.game not in registry:
-        c.add(("level", "game"), f"unknown game {header.game!r}{suggest(header.game, registry)}")
+    try:
+        spec = registry.get(header.game)
+    except UserError as exc:  # unknown, or a broken plugin: the message names it
+        c.add(("level", "game"), str(exc))
         return None, c.issues
-    spec = registry[header.game]
     settings = c.validate(spec.settings, data.get("settings", {}), ("settings",))
     entries = data.get("objects", [])
     if not isinstance(entries, list):
@@ -337,7 +337,8 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         if len(raw) > MAX_FILE_BYTES:
             return None, Issue(p, None, "", f"over {MAX_FILE_BYTES} bytes, too large for a level")
     except FileNotFoundError:
-        return None, Issue(p, None, "", "level file not found")
+        hint = "" if path.suffix else " (shipped levels are listed by: python -m game levels)"
+        return None, Issue(p, None, "", f"level file not found{hint}")
     except OSError as exc:
         return None, Issue(p, None, "", f"cannot read level file ({exc.strerror})")
     if not raw.strip():
@@ -352,8 +353,11 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
 
 
 def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
-    """Read and validate a level file: (level, []) or (None, issues)."""
-    path = Path(path)
+    """Read and validate a level file: (level, []) or (None, issues).
+
+    ``path`` may also name a shipped level (``space/level1``; ``python -m game levels``).
+    """
+    path = level_path(path)
     text, issue = read_level_text(path)
     if issue:
         return None, [issue]
