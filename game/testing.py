@@ -40,8 +40,8 @@ def resolve_level(ref: str | os.PathLike, base: str | os.PathLike | None = None)
 
     * a path (it ends in ``.toml``, or is a ``Path``): absolute, or relative to
       ``base`` (the test file's folder; the current directory without one);
-    * a packaged name ``GAME/STEM`` such as ``space/level1``: the shipped level
-      ``levels/GAME/STEM.toml``.
+    * a packaged name such as ``space/level1``: a level shipped with retro3d, as
+      ``python -m game levels`` lists them.
 
     Raises UserError naming what was looked for.
     """
@@ -53,15 +53,13 @@ def resolve_level(ref: str | os.PathLike, base: str | os.PathLike | None = None)
         if not path.is_file():
             raise UserError(f"{path}: level file not found")
         return path
-    from game.core.paths import LEVELS_DIR
+    from game.core.paths import packaged_level, packaged_levels
 
-    parts = text.split("/")
-    if len(parts) != 2 or not all(parts):
-        raise UserError(f"{text!r}: expected a level file (*.toml) or a name like 'space/level1'")
-    path = LEVELS_DIR / parts[0] / f"{parts[1]}.toml"
-    if not path.is_file():
-        known = sorted(f"{p.parent.name}/{p.stem}" for p in LEVELS_DIR.glob("*/*.toml"))
-        raise UserError(f"{text!r}: no packaged level of that name (known: {', '.join(known)})")
+    path = packaged_level(text)  # the names `python -m game levels` lists
+    if path is None:
+        known = ", ".join(name for name, _ in packaged_levels())
+        raise UserError(f"{text!r}: not a level file (*.toml) nor a packaged level name "
+                        f"(python -m game levels lists them: {known})")
     return path
 
 
