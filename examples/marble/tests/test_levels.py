@@ -1,0 +1,38 @@
+"""The shipped levels: each can be won, and each run is pinned by a golden state hash."""
+
+from __future__ import annotations
+
+import pytest
+from autopilot import LEVEL1, LEVEL2, fly
+
+LEVELS = {"level1": LEVEL1, "level2": LEVEL2}
+
+
+@pytest.mark.parametrize("name", sorted(LEVELS))
+def test_the_level_can_be_won_and_the_win_is_golden(retro3d, name, tmp_path):
+    run = retro3d.load(f"../levels/{name}.toml")
+    gems = len(run.objects("gem"))
+    fly(run, LEVELS[name])
+    run.step(2)  # the rules decide after the step that reached the goal
+    assert run.outcome == "won", f"stuck at {run.find('player').position} after {run.tick}"
+    assert run.event_counts["collected"] == gems and not run.objects("gem")
+    marble = run.find("player")
+    assert marble.lives == marble.p.lives  # won without a fall
+    retro3d.check_golden(run)
+
+
+@pytest.mark.level("../levels/level2.toml", ticks=360, inputs="inputs/level2_bridge.jsonl")
+def test_a_scripted_push_rolls_onto_the_bridge_and_takes_its_gem(level_run, retro3d):
+    m = level_run.find("player")
+    assert -4.0 < m.position.x < 2.0 and abs(m.position.y) < 0.75  # on the bridge
+    assert [e.data["gem"] for e in level_run.events("collected")] == ["gem2"]
+    assert "fell" not in level_run.event_counts
+    retro3d.check_golden(level_run)
+
+
+def test_idle_levels_stay_put(retro3d):
+    for name in LEVELS:
+        run = retro3d.run(f"../levels/{name}.toml", 120)
+        m = run.find("player")
+        assert m.position == m.start and m.velocity.x == m.velocity.y == 0.0
+        assert run.outcome == "running" and run.event_counts == {}
