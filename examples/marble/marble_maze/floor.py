@@ -8,6 +8,8 @@ on a dark block that gives the board its thickness.
 
 from __future__ import annotations
 
+from typing import Annotated
+
 import numpy as np
 from pydantic import Field, field_validator
 from pyglm import glm
@@ -19,12 +21,15 @@ THICKNESS = 0.4  # m, how deep the board is drawn below its top
 TILE = 2.0  # m, one texture tile (2x2 checker squares of 1 m)
 
 
+Side = Annotated[float, Field(ge=CELL, le=500)]  # m, one side of a floor
+
+
 class FloorParams(ObjectParams):
     """Level keys of a floor."""
 
     kind: str = "floor"
     position: tuple[Coord, Coord] = Field((0.0, 0.0), description="Centre, m.")
-    size: tuple[float, float] = Field(
+    size: tuple[Side, Side] = Field(
         (10.0, 10.0), description=f"Extent along x and y, m; multiples of {CELL} m, at most 500.")
     texture: AssetRef = Field("floor", description="Surface texture, tiled every 2 m.")
 
@@ -32,8 +37,8 @@ class FloorParams(ObjectParams):
     @classmethod
     def _whole_cells(cls, size):
         for side in size:
-            if not CELL <= side <= 500 or abs(side / CELL - round(side / CELL)) > 1e-9:
-                raise ValueError(f"each side must be a multiple of {CELL} m from {CELL} to 500")
+            if abs(side / CELL - round(side / CELL)) > 1e-9:
+                raise ValueError(f"each side must be a multiple of {CELL} m")
         return size
 
 

@@ -7,10 +7,14 @@ any wall taller than the marble stops it). Walls never move.
 
 from __future__ import annotations
 
+from typing import Annotated
+
 from pydantic import Field
 from pyglm import glm
 
-from game.api import Coord, GameObject, ObjectParams, Positive
+from game.api import Coord, GameObject, ObjectParams
+
+Side = Annotated[float, Field(gt=0, le=500)]  # m, one side of a wall
 
 
 class WallParams(ObjectParams):
@@ -18,7 +22,7 @@ class WallParams(ObjectParams):
 
     kind: str = "wall"
     position: tuple[Coord, Coord] = Field((0.0, 0.0), description="Centre on the board, m.")
-    size: tuple[Positive, Positive] = Field((1.0, 0.25), description="Extent along x and y, m.")
+    size: tuple[Side, Side] = Field((1.0, 0.25), description="Extent along x and y, m.")
     height: float = Field(0.6, gt=0, le=20, description="Drawn height above the floor, m.")
 
 
