@@ -245,10 +245,16 @@ def toml_block(table: str, entry: dict) -> list[str]:
 
 
 def generate_docs() -> str:
-    """The whole of docs/levels.md."""
-    from game.core.registry import games
+    """The whole of docs/levels.md: the games retro3d itself registers.
 
-    registry = games()
+    Games from other installed packages (examples/marble, yours) are left out, so the
+    committed file does not depend on what else is installed; each documents its
+    own keys in its Params models.
+    """
+    from game.core.registry import entries
+
+    registry = {name: e.spec for name, e in entries().items()
+                if e.spec is not None and e.dist.split(" ")[0] == "retro3d"}
     out = [
         HEADER_NOTE,
         "",
