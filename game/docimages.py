@@ -56,7 +56,7 @@ def image_name(level_name: str) -> str:
 
 def example_levels(root: Path) -> list[tuple[str, Path]]:
     """Levels of the example games in a checkout (``examples/NAME/levels/*.toml``)."""
-    return [(f"{p.parents[2].name}/{p.stem}", p)
+    return [(f"{p.parents[1].name}/{p.stem}", p)
             for p in sorted(root.glob("examples/*/levels/*.toml"))]
 
 
