@@ -1,4 +1,9 @@
-"""The layers: game/core imports no game and no renderer; game/render imports no game."""
+"""The layers: game/core imports only game/core; game/render imports no game.
+
+game/render may use the engine and helpers (game.core, game.md2, game.assetgen,
+game.quiet) but nothing that is a game (any registered game's package, game.common's
+shared kinds) or sits above the renderer (commands, the editor, the API).
+"""
 
 from __future__ import annotations
 
@@ -7,12 +12,15 @@ from pathlib import Path
 
 GAME = Path(__file__).resolve().parents[1] / "game"
 
-# package -> the game packages its modules may import (besides the standard library and
-# third-party libraries)
-ALLOWED = {
-    "core": {"game.core"},
-    "render": {"game.core", "game.render", "game.md2", "game.assetgen"},
-}
+ABOVE_RENDER = {"game.common", "game.commands", "game.editor", "game.cli", "game.sim",
+                "game.api", "game.apidoc", "game.leveldoc", "game.registry", "game.docimages"}
+
+
+def game_packages() -> set[str]:
+    """The package of every registered game (game.space, game.troll, plugins)."""
+    from game.core.registry import entries
+
+    return {e.value.split(":")[0] for e in entries().values()}
 
 
 def imports_of(path: Path) -> list[tuple[int, str]]:
@@ -29,22 +37,27 @@ def imports_of(path: Path) -> list[tuple[int, str]]:
     return out
 
 
-def offenders(package: str) -> list[str]:
-    allowed = ALLOWED[package]
+def within(module: str, packages) -> bool:
+    return any(module == p or module.startswith(p + ".") for p in packages)
+
+
+def offenders(package: str, ok) -> list[str]:
     bad = []
     for path in sorted((GAME / package).rglob("*.py")):
         for line, module in imports_of(path):
-            if not any(module == a or module.startswith(a + ".") for a in allowed):
+            if not ok(module):
                 bad.append(f"{path.relative_to(GAME.parent)}:{line}: imports {module}")
     return bad
 
 
 def test_core_imports_only_core():
-    assert offenders("core") == []
+    assert offenders("core", lambda m: within(m, {"game.core"})) == []
 
 
 def test_render_imports_no_game():
-    assert offenders("render") == []
+    forbidden = game_packages() | ABOVE_RENDER
+    assert {"game.space", "game.troll"} <= forbidden
+    assert offenders("render", lambda m: not within(m, forbidden)) == []
 
 
 def test_the_check_sees_lazy_imports_inside_functions(tmp_path):
