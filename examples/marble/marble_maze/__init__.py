@@ -103,11 +103,13 @@ def hud(world, renderer) -> None:
     renderer.hud_text(16, 12, f"GEMS LEFT {gems}   SCORE {marble.score}", HUD, 22)
     renderer.hud_text(16, 40, f"LIVES {max(marble.lives, 0)}", WARN if marble.lives == 1
                       else HUD, 22)
+    y = 68  # pixels from the top: the next free line
     left = rules.time_left(world)
     if left is not None:
-        renderer.hud_text(16, 68, f"TIME {left:5.1f}", WARN if left < 10 else HUD, 22)
+        renderer.hud_text(16, y, f"TIME {left:5.1f}", WARN if left < 10 else HUD, 22)
+        y += 28
     if gems and world.outcome == "running":
-        renderer.hud_text(16, 96, "collect every gem to open the goal", HUD, 16)
+        renderer.hud_text(16, y, "collect every gem to open the goal", HUD, 16)
 
 
 SPEC = GameSpec(
