@@ -17,13 +17,15 @@ internal and may change. ``docs/api.md`` lists these names with their signatures
 * Physics and paths: :func:`euler_step`, :func:`swept_sphere`, :func:`ray_sphere`,
   :func:`rand`; :class:`PathParams`, :class:`PathFollower`, :class:`PathTracker`, ...
 * Running levels (tools, tests): :func:`load_level`, :func:`run`, :func:`state_hash`,
-  :class:`InputState`, :class:`InputScript`, :func:`registered`, :func:`games`.
+  :class:`InputState`, :class:`InputScript`, :func:`registered`, :func:`games`;
+  :class:`Assets`, the one resolver of asset names (``world.assets``).
 """
 
 from __future__ import annotations
 
 from game.common.camera import CameraParams, LevelCamera, take_view
 from game.common.follow import PathTracker
+from game.core.assets import Assets
 from game.core.clock import DT, TICK_RATE
 from game.core.draw import (
     Fog,
@@ -50,13 +52,18 @@ from game.core.schema import (
     Direction,
     Finite,
     GridSize,
+    HeightmapRef,
+    MeshRef,
     Model,
+    ModelRef,
     Name,
     NonNegative,
     ObjectParams,
     Positive,
     Seconds,
     Signed,
+    SoundRef,
+    TextureRef,
     Unit,
     Vec3,
 )
@@ -74,7 +81,7 @@ __all__ = [
     # level keys
     "Model", "ObjectParams", "AssetRef", "Color", "Coord", "Count", "Degrees", "Direction",
     "Finite", "GridSize", "Name", "NonNegative", "Positive", "Seconds", "Signed", "Unit",
-    "Vec3",
+    "Vec3", "TextureRef", "MeshRef", "ModelRef", "SoundRef", "HeightmapRef",
     # drawing
     "Renderer", "RecordingRenderer", "View", "Light", "RenderSettings", "SkySphere", "Fog",
     "default_view",
@@ -83,5 +90,5 @@ __all__ = [
     "PathParams", "PathKey", "Spline", "PathFollower", "PathTracker",
     # running levels
     "Level", "load_level", "parse_level", "check_file", "run", "state_hash", "InputState",
-    "InputScript", "games", "registered",
+    "InputScript", "games", "registered", "Assets",
 ]

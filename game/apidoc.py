@@ -20,13 +20,15 @@ SECTIONS = [  # (title, names); every name of game.api.__all__ is in one
     ("A game", ["GameSpec", "LevelCamera", "CameraParams", "take_view", "UserError"]),
     ("Level keys", ["Model", "ObjectParams", "AssetRef", "Color", "Coord", "Count", "Degrees",
                     "Direction", "Finite", "GridSize", "Name", "NonNegative", "Positive",
-                    "Seconds", "Signed", "Unit", "Vec3"]),
+                    "Seconds", "Signed", "Unit", "Vec3", "TextureRef", "MeshRef", "ModelRef",
+                    "SoundRef", "HeightmapRef"]),
     ("Drawing", ["Renderer", "RecordingRenderer", "View", "Light", "RenderSettings",
                  "SkySphere", "Fog", "default_view"]),
     ("Physics and paths", ["euler_step", "swept_sphere", "ray_sphere", "rand", "PathParams",
                            "PathKey", "Spline", "PathFollower", "PathTracker"]),
     ("Running levels", ["Level", "load_level", "parse_level", "check_file", "run",
-                        "state_hash", "InputState", "InputScript", "games", "registered"]),
+                        "state_hash", "InputState", "InputScript", "games", "registered",
+                        "Assets"]),
 ]
 
 INTRO = """\

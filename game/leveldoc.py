@@ -55,7 +55,10 @@ def type_text(ann, meta) -> str:
 def _type_text(tp, meta) -> str:
     origin, args = get_origin(tp), get_args(tp)
     if schema.has_marker(meta, schema.ASSET):
-        return "asset reference"
+        from game.core.assets import NOUNS
+
+        category = schema.asset_category(meta)
+        return f"{NOUNS[category]} reference" if category in NOUNS else "asset reference"
     if schema.has_marker(meta, schema.COUNT):
         return "count (integer)"
     if tp is bool:
@@ -286,12 +289,17 @@ def generate_docs() -> str:
         "* Errors read `FILE: FIELD: what was expected (line N)`, e.g. "
         "`level.toml: objects[1].radius: expected a number > 0 and <= 1000000, got -3 "
         "(line 12)`.",
-        "* Asset references (textures, meshes, models, heightmaps, sounds) are a name "
-        "(`sun` means `assets/textures/sun.png` for a texture) or a relative path of plain "
-        "parts (`textures/sun.png`, `my_sky.png`), looked up in the level's own folder, "
-        "then in `assets/`. Absolute paths, `..` and links that lead outside those two "
-        "folders are errors; a path with a file extension must exist. Referenced PNG "
-        "images may have at most 8192 pixels a side and 4096 x 4096 pixels in all.",
+        "* Asset references (textures, meshes, MD2 models, height maps, sounds) are a name "
+        "(`sun`) or a relative path of plain parts (`textures/sun.png`, `my_sky.png`), "
+        "looked up in the level's own folder first, then in the game's own assets folder "
+        "(a game installed as a package may ship one), then in the shared `assets/`. In "
+        "each, a texture `sun` is `textures/sun.png` or `sun.png` (meshes `.obj` under "
+        "`meshes/`, models `.md2` under `models/`, sounds `.wav` under `sounds/`, height "
+        "maps `.png` under `heightmaps/`), and `mine.md2` is `mine.md2` or `models/mine.md2`. "
+        "`validate`, the editor, the renderer and the loaders all resolve a reference so. "
+        "Absolute paths, `..` and links that lead outside those folders are errors. "
+        "Referenced PNG images may have at most 8192 pixels a side and 4096 x 4096 pixels "
+        "in all.",
         f"* Limits: a file has at most {MAX_FILE_BYTES // (1024 * 1024)} MB and "
         f"{MAX_OBJECTS} objects; a count key at most {schema.MAX_COUNT} and all counts of a "
         f"level together at most {schema.MAX_TOTAL_COUNT}; a grid or height-field side at "

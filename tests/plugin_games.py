@@ -12,6 +12,7 @@ from game.api import (
     ObjectParams,
     Positive,
     RenderSettings,
+    TextureRef,
     Vec3,
 )
 
@@ -29,6 +30,7 @@ class RockParams(ObjectParams):
     position: Vec3 = Field((0.0, 0.0, 0.0), description="Centre, units.")
     radius: Positive = Field(2.0, description="Size, units.")
     health: Positive = Field(3.0, description="Hits it takes.")
+    skin: TextureRef | None = Field(None, description="Surface texture.")
 
 
 class Rock(GameObject):

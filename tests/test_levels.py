@@ -29,7 +29,7 @@ EXPECTED = {
     "name (letters, digits, _ . - only, no leading .) (line 8)",
     "asset_huge_png.toml": "asset_huge_png.toml: objects[0].texture: asset 'huge.png': "
     "100000x100000 pixels, at most 8192 a side and 16777216 in all (line 8)",
-    "asset_missing.toml": "asset_missing.toml: objects[0].texture: asset 'nowhere.png' not "
+    "asset_missing.toml": "asset_missing.toml: objects[0].texture: texture 'nowhere.png' not "
     "found in the level folder or assets/ (line 8)",
     "asset_odd_chars.toml": "asset_odd_chars.toml: objects[0].texture: 'sun;rm -rf' is not a "
     "plain file name (letters, digits, _ . - only, no leading .) (line 8)",
@@ -399,7 +399,8 @@ def test_a_bare_asset_name_that_names_no_file_is_caught_by_validation(tmp_path):
     level, issues = check_file(path)
     assert level is None and len(issues) == 1
     assert issues[0].loc == "objects[0].texture" and issues[0].line == 5
-    assert "no asset is named 'sunn'" in issues[0].message
+    assert issues[0].message == ("no texture is named 'sunn' (looked for sunn.png in the level "
+                                 "folder or assets/)")
     (tmp_path / "sunn.png").write_bytes((ROOT / "assets" / "textures" / "sun.png").read_bytes())
     assert check_file(path)[1] == []  # the level's own folder counts
 

@@ -263,7 +263,8 @@ def test_the_ship_mesh_draws_nose_along_plus_x(r):
 
 def test_a_missing_or_broken_texture_names_the_file(r, tmp_path):
     world = scene(lambda g: g.sphere(1, texture="no_such_texture"))
-    with pytest.raises(UserError, match="no_such_texture.png: texture file not found"):
+    with pytest.raises(UserError, match=r"no texture is named .no_such_texture. "
+                                        r"\(looked for no_such_texture.png in assets/\)"):
         frame(r, world)
     bad = tmp_path / "broken.png"
     bad.write_bytes(b"\x89PNG not really")
@@ -319,7 +320,8 @@ def test_a_point_light_lights_the_side_that_faces_it(r):
 
 
 def test_a_missing_or_broken_mesh_names_the_file(r, tmp_path):
-    with pytest.raises(UserError, match="no_such_mesh.obj: mesh file not found"):
+    with pytest.raises(UserError, match=r"no mesh is named .no_such_mesh. "
+                                        r"\(looked for no_such_mesh.obj in assets/\)"):
         frame(r, scene(lambda g: g.mesh("no_such_mesh")))
     r.release_level()
 

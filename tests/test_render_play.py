@@ -124,16 +124,18 @@ def test_events_named_in_the_game_sounds_play_and_missing_files_are_silent(
     frames(player, 2)
     assert played == ["bang", "bang"]
 
-    folder = tmp_path / "sounds"
-    folder.mkdir()
-    with wave.open(str(folder / "bang.wav"), "wb") as w:
+    from game.core.assets import Assets
+
+    with wave.open(str(tmp_path / "bang.wav"), "wb") as w:  # beside the level
         w.setnchannels(1)
         w.setsampwidth(2)
         w.setframerate(22050)
         w.writeframes(b"\x00\x10" * 2205)
-    sounds = play.Sounds(folder)
+    sounds = play.Sounds(Assets(tmp_path))
+    assert sounds.assets.find("bang", "sounds") == tmp_path / "bang.wav"
     assert sounds.play("bang") is sounds.ok
     assert sounds.play("nothing") is False
+    assert sounds.play("shot") is sounds.ok  # the shared assets/sounds/shot.wav
 
 
 def test_no_arguments_runs_play_on_the_first_space_level(monkeypatch):

@@ -166,7 +166,7 @@ def test_setup_fills_the_world_settings_for_the_renderer():
     ('[[objects]]\nkind = "troll"\nai = { notice = 3.0 }\n', "objects[2].ai.notice: unknown key"),
     ('[[objects]]\nkind = "troll"\nai = { attack_angle = 200.0 }\n', "ai.attack_angle"),
     ('[[objects]]\nkind = "terrain"\ncells = 4096\n', "objects[2].cells"),
-    ('[[objects]]\nkind = "troll"\nmodel = "nothing"\n', "model: no asset is named 'nothing'"),
+    ('[[objects]]\nkind = "troll"\nmodel = "nothing"\n', "model: no MD2 model is named 'nothing'"),
     ('[[objects]]\nkind = "troll"\nhit_frame = 30\n', "hit_frame: beyond the attack clip"),
 ])
 def test_bad_troll_levels_are_one_line_errors(extra, fragment):

@@ -48,12 +48,13 @@ def add_parser(sub) -> None:
 
 
 class Sounds:
-    """Plays ``assets/sounds/<name>.wav``; silent when there is no audio or no file."""
+    """Plays sounds by name, found as every asset is (the level's folder, the game's,
+    then ``assets/sounds/<name>.wav``); silent when there is no audio or no file."""
 
-    def __init__(self, folder: Path):
+    def __init__(self, assets=None):
         import pygame
 
-        self.folder = Path(folder)
+        self.assets = assets  # a game.core.assets.Assets; start() gives the world's
         self.cache: dict = {}
         try:
             with c_stderr_captured():  # ALSA prints a dozen lines on a machine with no card
@@ -63,16 +64,21 @@ class Sounds:
             print(f"note: no sound ({exc}); playing silent", file=sys.stderr)
             self.ok = False
 
+    def use(self, assets) -> None:
+        """Find sounds through ``assets`` from now on (a new level may bring its own)."""
+        if assets != self.assets:
+            self.assets, self.cache = assets, {}
+
     def play(self, name: str) -> bool:
         """Start a sound; False when it could not be played."""
         import pygame
 
-        if not self.ok:
+        if not self.ok or self.assets is None:
             return False
         if name not in self.cache:
-            path = self.folder / f"{name}.wav"
+            path = self.assets.find(name, "sounds")
             try:
-                self.cache[name] = pygame.mixer.Sound(str(path)) if path.is_file() else None
+                self.cache[name] = pygame.mixer.Sound(str(path)) if path is not None else None
             except pygame.error:
                 self.cache[name] = None
         sound = self.cache[name]
@@ -90,7 +96,6 @@ class Player:
         import pygame
 
         from game.core.level import load_level
-        from game.render import ASSETS
         from game.render.context import Context
         from game.render.renderer import GLRenderer
 
@@ -104,7 +109,7 @@ class Player:
         self.ctx = Context(size, title=f"retro3d - {self.level.header.name or 'play'}",
                            fullscreen=fullscreen)
         self.renderer = GLRenderer(self.ctx.size)
-        self.sounds = Sounds(ASSETS / "sounds")
+        self.sounds = Sounds()
         self.pace = pygame.time.Clock()
         self.joysticks: dict = {}
         pygame.joystick.init()
@@ -124,7 +129,8 @@ class Player:
 
         world = level.build(self.seed)  # may raise UserError: the old level stays
         self.renderer.release_level()
-        self.renderer.set_level_folder(level.path.parent)
+        self.renderer.use_assets(world.assets)
+        self.sounds.use(world.assets)
         self.level, self.world = level, world
         self.recorder = (InputRecorder(round(1 / world.dt), world.seed)
                          if self.record_path else None)

@@ -1,67 +1,43 @@
-"""Asset references in levels: they resolve only inside ``assets/`` or the level's folder.
+"""Checks of asset references in levels: safe, present, and sane files.
 
-A reference is a plain name (looked up by category, e.g. ``assets/textures/<name>.png``)
-or a relative path. Absolute paths, ``..`` and links that lead outside are rejected;
-a referenced PNG is checked by its header only (size limits), never decoded here.
+Which file a reference means is :mod:`game.core.assets`' job (the level's folder,
+the game's assets, the shared ``assets/``); this module judges it. Absolute paths,
+``..`` and links that lead outside are rejected; a referenced PNG is checked by its
+header only (size limits), never decoded here.
 """
 
 from __future__ import annotations
 
 import os
-import re
 from pathlib import Path
 
-from game.core.paths import ASSETS_DIR
+from game.core.assets import Assets
 
 MAX_ASSET_BYTES = 64 * 1024 * 1024  # bytes; one referenced asset file
 MAX_IMAGE_SIDE = 8192  # pixels; a referenced PNG's width or height
 MAX_IMAGE_PIXELS = 4096 * 4096  # pixels; a referenced PNG's width * height
 
-def _inside(path: Path, roots) -> bool:
-    real = Path(os.path.realpath(path))
-    return any(real == r or r in real.parents for r in roots)
-
-
-def asset_candidates(ref: str, level_dir: Path) -> list[Path]:
-    """Existing files a reference may mean, in the level folder and under assets/."""
-    found = []
-    for root in (Path(level_dir), ASSETS_DIR):
-        p = root / ref
-        if os.path.lexists(p):
-            found.append(p)
-        if not Path(ref).suffix:
-            if p.parent.is_dir():
-                found += sorted(p.parent.glob(glob_escape(p.name) + ".*"))
-            if "/" not in ref and root.is_dir():
-                found += sorted(root.glob(f"*/{glob_escape(ref)}.*"))
-    return found
-
-
-def glob_escape(name: str) -> str:
-    """Names are plain (letters, digits, _ . -), so only [ would matter; be safe anyway."""
-    return re.sub(r"([\[\]*?])", r"[\1]", name)
-
-
-def check_asset(ref: str, level_dir: Path) -> str | None:
+def check_asset(ref: str, level_dir, category: str | None = None) -> str | None:
     """Why an asset reference is unsafe or broken, or None if it is fine.
 
-    Every file it may resolve to must really be (after following links) inside
-    ``assets/`` or the level's folder. A reference with a file extension must exist;
-    a bare name (``sun``) names an asset the renderer finds by its category
-    (``assets/textures/sun.png``), so some file of that name must exist in a folder of
-    assets/ or in the level's folder: a typo is caught here, not at the first draw.
+    ``level_dir`` is the level's folder or a :class:`~game.core.assets.Assets` (which
+    adds the game's own assets folder); ``category`` ("textures", "models", ...) is the
+    kind of asset the key names, None for a generic reference. The lookup is the
+    resolver's, the one the renderer, the MD2 loader and sounds use, so what validates
+    is what loads. Every file a reference may mean must really (after following links)
+    be inside those folders; the file it resolves to must exist and pass the checks
+    of its content below (size limits, a PNG's header). Without a category, any file
+    of that name in a folder or its category folders will do, and all are checked.
     """
-    roots = [Path(os.path.realpath(r)) for r in (level_dir, ASSETS_DIR)]
-    candidates = asset_candidates(ref, level_dir)
+    assets = level_dir if isinstance(level_dir, Assets) else Assets(level_dir)
+    candidates = assets.candidates(ref, category)
     for p in candidates:
-        if not _inside(p, roots):
+        if os.path.lexists(p) and not assets.inside(p):
             return f"{ref!r} is a link that leads outside assets/ and the level folder"
     files = [p for p in candidates if p.is_file()]
     if not files:
-        if Path(ref).suffix:
-            return f"asset {ref!r} not found in the level folder or assets/"
-        return f"no asset is named {ref!r} (looked for {ref}.* in assets/*/ and the level folder)"
-    for p in files:
+        return assets.missing(ref, category)
+    for p in files if category is None else files[:1]:
         size = p.stat().st_size
         if size > MAX_ASSET_BYTES:
             return f"asset {ref!r} is {size} bytes, at most {MAX_ASSET_BYTES}"

@@ -45,6 +45,7 @@ from pydantic import Field, ValidationError
 
 from game.core import registry, schema
 from game.core.assetref import check_asset
+from game.core.assets import Assets
 from game.core.errors import UserError
 from game.core.levelmsg import (
     dotted,
@@ -123,7 +124,7 @@ class Level:
         world = World(seed=seed, game=self.header.game)
         world.spec = self.spec
         world.level_path = self.path
-        world.assets_dir = self.path.parent
+        world.assets = Assets(self.path.parent, self.spec.assets)
         world.level_objects = []
         by_name = {}
         for i, params in enumerate(self.objects):
@@ -276,7 +277,7 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
                 c.add(("objects", i, key), f"no object is named {ref!r}{suggest(ref, names)}")
     if c.issues:
         return None, _cap(c.issues)
-    _check_values(c, Path(path).parent, settings, objects)
+    _check_values(c, Assets(Path(path).parent, spec.assets), settings, objects)
     if c.issues:
         return None, _cap(c.issues)
     return Level(Path(path), header, spec, settings, objects), []
@@ -290,10 +291,10 @@ def _cap(issues: list[Issue]) -> list[Issue]:
     return issues
 
 
-def _check_values(c: _Checker, level_dir: Path, settings, objects) -> None:
+def _check_values(c: _Checker, assets: Assets, settings, objects) -> None:
     """Generic checks over every validated value: assets, counts, finite numbers."""
     total, first_count = 0, None
-    seen: dict[str, str | None] = {}  # ref -> problem; many objects share a texture
+    seen: dict[tuple, str | None] = {}  # (ref, category) -> problem; objects share textures
     tables = [(("settings",), settings)] + [(("objects", i), p) for i, p in enumerate(objects)]
     for prefix, model in tables:
         for loc, value, meta in schema.walk(model):
@@ -308,9 +309,10 @@ def _check_values(c: _Checker, level_dir: Path, settings, objects) -> None:
                     total += value
                     first_count = first_count or (loc if value else None)
             elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
-                if value not in seen:
-                    seen[value] = check_asset(value, level_dir)
-                problem = seen[value]
+                key = (value, schema.asset_category(meta))
+                if key not in seen:
+                    seen[key] = check_asset(value, assets, key[1])
+                problem = seen[key]
                 if problem:
                     c.add(loc, problem)
     if total > schema.MAX_TOTAL_COUNT:

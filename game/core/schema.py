@@ -12,8 +12,10 @@ Kinds use the typed aliases below rather than bare ``float``/``int``/``str``:
   is at most ``MAX_COUNT`` and the level's total at most ``MAX_TOTAL_COUNT``, so a
   level cannot ask for 10^9 particles;
 * ``GridSize`` for a side of a grid or height field (at most ``MAX_GRID``);
-* ``AssetRef`` for any texture, mesh, model, heightmap or sound: a name or a relative
-  path that may only resolve inside ``assets/`` or the level's own folder.
+* ``TextureRef``, ``MeshRef``, ``ModelRef``, ``SoundRef``, ``HeightmapRef`` for a texture,
+  mesh, MD2 model, sound or height map: a name or a relative path, resolved as the
+  loaders resolve it (:mod:`game.core.assets`: the level's folder, the game's assets,
+  the shared ``assets/``); ``AssetRef`` for an asset of no one category.
 
 A field's description is its documentation; put the unit in it ("..., units").
 ``Field(examples=[...])`` gives the value used in generated examples and templates
@@ -48,6 +50,17 @@ class Marker:
 
 ASSET = Marker("asset")  # the value names a file under assets/ or the level's folder
 COUNT = Marker("count")  # the value is a number of things to create (summed per level)
+
+
+class AssetKind(Marker):
+    """Metadata of a typed asset reference: the category its file is looked up in."""
+
+    def __init__(self, category: str):
+        super().__init__("asset kind")
+        self.category = category  # "textures", "meshes", "models", "sounds", "heightmaps"
+
+    def __repr__(self) -> str:
+        return f"AssetKind({self.category!r})"
 
 _ASSET_PART = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.\-]*$")
 
@@ -99,6 +112,16 @@ Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\
 AssetRef = Annotated[
     str, Field(min_length=1, max_length=200), AfterValidator(check_asset_ref), ASSET
 ]
+TextureRef = Annotated[AssetRef, AssetKind("textures")]
+MeshRef = Annotated[AssetRef, AssetKind("meshes")]
+ModelRef = Annotated[AssetRef, AssetKind("models")]
+SoundRef = Annotated[AssetRef, AssetKind("sounds")]
+HeightmapRef = Annotated[AssetRef, AssetKind("heightmaps")]
+
+
+def asset_category(meta) -> str | None:
+    """The category of a typed asset reference's metadata, None for a generic one."""
+    return next((m.category for m in meta if isinstance(m, AssetKind)), None)
 
 
 class Model(BaseModel):

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pyglm import glm
 
+from game.core.assets import Assets
 from game.core.clock import DT
 from game.core.draw import RenderSettings
 from game.core.gameobject import HITTABLE, GameObject
@@ -63,7 +64,7 @@ class World:
         self.rules = None  # callable(world) -> outcome, run after every step
         self.viewer = None  # what the renderer looks through: has view(alpha) -> View
         self.settings = RenderSettings()  # how the world looks: sky, fog, lights, ...
-        self.assets_dir = None  # where the level's textures, meshes and models live
+        self.assets = Assets()  # where asset names resolve: level folder, game, shared
 
     @property
     def time(self) -> float:

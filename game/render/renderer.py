@@ -23,9 +23,9 @@ import numpy as np
 from OpenGL import GL, GLU
 from pyglm import glm
 
+from game.core.assets import Assets
 from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
-from game.render import ASSETS
 from game.render.billboards import BillboardBatch
 from game.render.hud import Hud
 from game.render.meshes import (
@@ -35,7 +35,7 @@ from game.render.meshes import (
     terrain_arrays,
     unit_sphere,
 )
-from game.render.textures import TextureCache, resolve
+from game.render.textures import TextureCache
 
 SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
 MAX_LIGHTS = 8  # fixed-function GL guarantees eight
@@ -51,11 +51,11 @@ def as4(c, a=1.0) -> tuple[float, float, float, float]:
 class GLRenderer:
     """Draws a world with legacy OpenGL into the current context (window or offscreen)."""
 
-    def __init__(self, size=(960, 540), assets: Path = ASSETS):
+    def __init__(self, size=(960, 540), assets: Assets | None = None):
         self.alpha = 1.0  # interpolation alpha of this frame, in [0, 1)
         self.eye = glm.vec3(0.0)  # the camera position this frame
         self.size = (int(size[0]), int(size[1]))
-        self.assets = Path(assets)
+        self.assets = assets if assets is not None else Assets()  # where asset names resolve
         self.textures = TextureCache(self.assets)
         self.lists = ListCache()
         self.hud = Hud(self)
@@ -94,8 +94,18 @@ class GLRenderer:
         GL.glViewport(0, 0, *self.size)
 
     def set_level_folder(self, folder) -> None:
-        """Where texture paths in the level's files are relative to."""
-        self.textures.base = Path(folder) if folder is not None else None
+        """Resolve asset names in ``folder`` first (a world's own resolver overrides it)."""
+        self.use_assets(Assets(folder))
+
+    def use_assets(self, assets: Assets) -> None:
+        """Resolve asset names through ``assets``; a different resolver frees the caches.
+
+        A name may mean another file under another resolver (a level's own texture
+        named like a shared one), so cached textures and meshes are dropped.
+        """
+        if assets != self.assets:
+            self.release_level()
+            self.assets = self.textures.assets = assets
 
     def release_level(self) -> None:
         """Free every texture and display list (the level is being unloaded)."""
@@ -213,7 +223,7 @@ class GLRenderer:
         self._calls.append("mesh")
         key = ("mesh", name)
         if key not in self.lists.names:
-            path = resolve(name, self.textures.base, self.assets, "meshes", ".obj")
+            path = self.assets.path(name, "meshes")
             data = load_obj(path)
             self.lists.get(key, lambda: draw_arrays_indexed(*data))
         if name not in self._mesh_tex:  # a texture named like the mesh skins it
@@ -407,6 +417,7 @@ class GLRenderer:
         self._last_frame = start
         self._calls = []
         self.alpha = float(alpha)
+        self.use_assets(world.assets)
         settings = world.settings
         GL.glViewport(0, 0, *self.size)
         GL.glClearColor(*as4(settings.clear_color))

@@ -1,7 +1,7 @@
 """Textures: loaded once from PNG files or numpy arrays, mip-mapped, cached by name.
 
-A texture name resolves to ``assets/textures/<name>.png``; a name that ends in
-``.png`` or holds a ``/`` is a path (relative to the level's folder when given one).
+A texture name resolves through the one asset resolver (:mod:`game.core.assets`):
+the level's folder, the game's assets, then ``assets/`` (``textures/<name>.png``).
 Images are uploaded bottom row first (``tobytes(img, "RGBA", True)``), so texture
 coordinate t = 0 is the image's bottom and t = 1 its top, as GL expects.
 """
@@ -14,25 +14,10 @@ import numpy as np
 import pygame
 from OpenGL import GL
 
+from game.core.assets import Assets
 from game.core.errors import UserError
-from game.render import ASSETS
 
 MAX_TEXTURE_SIDE = 8192  # texels
-
-
-def resolve(name: str, base: Path | None = None, assets: Path = ASSETS,
-            category: str = "textures", ext: str = ".png") -> Path:
-    """The file an asset name means: a plain name is ``assets/<category>/<name><ext>``;
-    a path (it has an extension or a ``/``) is looked up in the level's folder, then
-    in ``assets/``, as the level docs say and ``validate`` checks."""
-    if Path(name).suffix or "/" in name:
-        path = Path(name)
-        if path.is_absolute():
-            return path
-        tries = [Path(base) / path] if base is not None else []
-        tries.append(Path(assets) / path)
-        return next((p for p in tries if p.is_file()), tries[0])
-    return Path(assets) / category / f"{name}{ext}"
 
 
 def upload(pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
@@ -81,9 +66,8 @@ def load_pixels(path: Path) -> np.ndarray:
 class TextureCache:
     """GL texture names by key; ``release()`` frees every one (a level unload)."""
 
-    def __init__(self, assets: Path = ASSETS):
-        self.assets = Path(assets)
-        self.base: Path | None = None  # the level's folder, for texture paths
+    def __init__(self, assets: Assets | None = None):
+        self.assets = assets if assets is not None else Assets()  # where names resolve
         self.names: dict = {}
         self.arrays: dict[str, np.ndarray] = {}  # procedural textures by name
 
@@ -94,7 +78,7 @@ class TextureCache:
         if tex is None:
             pixels = self.arrays.get(name)
             if pixels is None:
-                pixels = load_pixels(resolve(name, self.base, self.assets))
+                pixels = load_pixels(self.assets.path(name, "textures"))
             tex = self.names[key] = upload(pixels, wrap, filter)
         return tex
 
@@ -102,7 +86,7 @@ class TextureCache:
         """True when the texture is loaded, procedural, or its file is there."""
         if name in self.arrays or any(k[0] == name for k in self.names):
             return True
-        return resolve(name, self.base, self.assets).is_file()
+        return self.assets.find(name, "textures") is not None
 
     def add_array(self, name: str, pixels: np.ndarray) -> None:
         """Name a procedural texture: an (h, w, 3|4) uint8 array, row 0 at the BOTTOM."""

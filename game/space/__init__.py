@@ -13,7 +13,7 @@ from pyglm import glm
 from game.common.camera import LevelCamera, take_view
 from game.core.draw import Light, RenderSettings
 from game.core.errors import UserError
-from game.core.schema import AssetRef, Color, Direction, Model
+from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import GameSpec
 from game.space.avatar import Avatar
 from game.space.bullet import Bullet
@@ -32,7 +32,7 @@ class LightParams(Model):
 class SpaceSettings(Model):
     """The ``[settings]`` table of a space level."""
 
-    skybox: AssetRef = Field("starfield", description="Skybox texture name.")
+    skybox: TextureRef = Field("starfield", description="Skybox texture name.")
     skybox_size: float = Field(500.0, gt=1, le=1e5, description="Half-size of the sky cube.")
     ambient: Color = Field((0.15, 0.15, 0.2), description="Ambient light colour.")
     lights: list[LightParams] = Field(

@@ -25,7 +25,7 @@ from pyglm import glm
 
 from game.core.draw import Light
 from game.core.gameobject import GameObject
-from game.core.schema import AssetRef, Color, Name, NonNegative, ObjectParams, Positive, Vec3
+from game.core.schema import Color, Name, NonNegative, ObjectParams, Positive, TextureRef, Vec3
 
 Z = glm.vec3(0.0, 0.0, 1.0)
 ZONE_FACTOR = 1.6  # planet radii; the repulsion zone's radius, besides ZONE_PAD
@@ -48,7 +48,7 @@ class PlanetParams(ObjectParams):
         0.0, ge=-1e5, le=1e5, description="Seconds per turn about its own axis; 0 = no spin."
     )
     phase_deg: float = Field(0.0, ge=-360, le=360, description="Orbit angle at t = 0, degrees.")
-    texture: AssetRef | None = Field(None, description="Surface texture name or PNG path.")
+    texture: TextureRef | None = Field(None, description="Surface texture name or PNG path.")
     color: Color = Field((1.0, 1.0, 1.0), description="Tint multiplied with the texture.")
     emissive: bool = Field(False, description="A sun: glows and lights the scene.")
 

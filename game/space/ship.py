@@ -43,7 +43,7 @@ from pyglm import glm
 from game.common.follow import PathTracker
 from game.core.gameobject import GameObject
 from game.core.physics import euler_step
-from game.core.schema import AssetRef, Degrees, NonNegative, ObjectParams, Positive, Vec3
+from game.core.schema import Degrees, MeshRef, NonNegative, ObjectParams, Positive, Vec3
 from game.core.spline import PathParams
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
@@ -87,7 +87,7 @@ class ShipParams(ObjectParams):
     bullet_damage: NonNegative = Field(6.0, description="Avatar health a hit takes.")
     breakoff: NonNegative = Field(25.0, description="Flies past when closer, units.")
     score: int = Field(100, ge=0, le=1_000_000, description="Points for destroying it.")
-    mesh: AssetRef = Field("enemy", description="Mesh name (assets/meshes/<name>.obj).")
+    mesh: MeshRef = Field("enemy", description="Mesh name (assets/meshes/<name>.obj).")
     path: PathParams | None = Field(
         None, description="Patrol path, flown while the avatar is beyond engage_range; the "
         "ship starts on it (position, heading_deg and speed are then unused).")

@@ -13,7 +13,7 @@ from pyglm import glm
 from game.common.camera import LevelCamera, take_view
 from game.core.draw import Fog, Light, RenderSettings, SkySphere
 from game.core.errors import UserError
-from game.core.schema import AssetRef, Color, Direction, Model
+from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import GameSpec
 from game.troll.avatar import Avatar
 from game.troll.bullet import Bullet
@@ -45,7 +45,7 @@ class SunParams(Model):
 class TrollSettings(Model):
     """The ``[settings]`` table of a troll level."""
 
-    sky: AssetRef = Field("sky", description="Sky sphere texture name.")
+    sky: TextureRef = Field("sky", description="Sky sphere texture name.")
     sky_radius: float = Field(600.0, gt=1, le=1e5, description="Sky sphere radius, m.")
     clear_color: Color = Field((0.62, 0.7, 0.78), description="Background colour.")
     ambient: Color = Field((0.35, 0.35, 0.4), description="Ambient light colour.")

@@ -15,14 +15,21 @@ black is ``base`` and white ``base + png_height``.
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 from pydantic import Field
 from pyglm import glm
 
 from game.core.gameobject import GameObject
-from game.core.schema import AssetRef, Finite, Model, NonNegative, ObjectParams, Positive
+from game.core.schema import (
+    Finite,
+    HeightmapRef,
+    Model,
+    NonNegative,
+    ObjectParams,
+    Positive,
+    TextureRef,
+)
 from game.troll.heightmap import hills, read_gray_png, value_noise
 
 MAX_CELLS = 512  # cells per side; 513^2 samples is a 1 MB display list at most
@@ -53,9 +60,9 @@ class TerrainParams(ObjectParams):
     persistence: float = Field(0.5, gt=0, le=1, description="Weight ratio of octaves.")
     noise_seed: int = Field(1, ge=0, le=2**32 - 1, description="Seed of the noise lattice.")
     hills: list[HillParams] = Field(default_factory=list, max_length=64)
-    heightmap: AssetRef | None = Field(None, description="Grayscale PNG, relative to the level.")
+    heightmap: HeightmapRef | None = Field(None, description="Grayscale PNG height map.")
     png_height: float = Field(20.0, ge=0, le=1000, description="Height of white, m.")
-    texture: AssetRef = Field("grass", description="Ground texture name.")
+    texture: TextureRef = Field("grass", description="Ground texture name.")
     texture_repeat: Positive = Field(4.0, description="Cells one texture tile spans.")
 
 
@@ -84,8 +91,7 @@ class Terrain(GameObject):
     @classmethod
     def from_params(cls, p: TerrainParams, world):
         if p.heightmap:
-            base_dir = Path(getattr(world, "level_path", ".")).parent
-            img = read_gray_png(base_dir / p.heightmap)[::-1]  # image top = north = +y
+            img = read_gray_png(world.assets.path(p.heightmap, "heightmaps"))[::-1]  # top = +y
             ny, nx = img.shape
             cell = p.size / (max(nx, ny) - 1)
             heights = p.base + p.png_height * img

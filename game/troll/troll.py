@@ -29,22 +29,20 @@ walks to where the path is by then (:mod:`game.common.follow`, catch-up at most
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 from pydantic import Field
 from pyglm import glm
 
 from game.common.follow import PathTracker
+from game.core.assets import Assets
 from game.core.errors import UserError
 from game.core.gameobject import GameObject
-from game.core.paths import ASSETS_DIR
-from game.core.schema import AssetRef, Degrees, Finite, ObjectParams, Positive
+from game.core.schema import Degrees, Finite, ModelRef, ObjectParams, Positive, TextureRef
 from game.core.spline import PathParams
 from game.md2 import Animator, Md2Model, Move
 from game.troll.ai import STATES, TRANSITIONS, AIParams, angle_between, next_state
 from game.troll.terrain import ground_height, ground_of
 
-ASSETS = ASSETS_DIR
 MODEL_SCALE = 1.0 / 32.0  # m per MD2 unit: the troll model is made at 32 units per metre
 Z = glm.vec3(0.0, 0.0, 1.0)
 PATROL_CATCH_UP = 1.0  # s; off its path a patrolling troll closes the gap over about this
@@ -60,17 +58,19 @@ MOVES = {
     "pain": {"clip": "pain", "loop": False, "on_end": "pain_done"},
     "death": {"clip": "death", "loop": False, "on_end": "death_done"},
 }
-_MODELS: dict[Path, Md2Model] = {}  # loaded once per file, shared by every troll
+_MODELS: dict[tuple, Md2Model] = {}  # loaded once per file version, shared by every troll
 
 
-def load_model(name: str, where: str) -> Md2Model:
-    """``assets/models/<name>.md2``, loaded once."""
-    path = ASSETS / "models" / f"{name}.md2"
-    if path not in _MODELS:
-        if not path.is_file():
-            raise UserError(f"{where}: model: no file {path}")
-        _MODELS[path] = Md2Model.load(path, scale=MODEL_SCALE)
-    return _MODELS[path]
+def load_model(assets: Assets, name: str, where: str) -> Md2Model:
+    """The MD2 model ``name`` means (the level's folder, the game's, assets/), loaded once."""
+    path = assets.find(name, "models")
+    if path is None:
+        raise UserError(f"{where}: model: {assets.missing(name, 'models')}")
+    stat = path.stat()
+    key = (path.resolve(), stat.st_mtime_ns, stat.st_size)  # an edited file loads anew
+    if key not in _MODELS:
+        _MODELS[key] = Md2Model.load(path, scale=MODEL_SCALE)
+    return _MODELS[key]
 
 
 class TrollParams(ObjectParams):
@@ -79,8 +79,8 @@ class TrollParams(ObjectParams):
     kind: str = "troll"
     position: tuple[Finite, Finite] = Field((10.0, 0.0), description="(x, y) on the ground, m.")
     yaw_deg: Degrees = 180.0
-    model: AssetRef = Field("troll", description="MD2 model name under assets/models.")
-    skin: AssetRef | None = Field(None, description="Skin texture; default: the model's.")
+    model: ModelRef = Field("troll", description="MD2 model name (models/<name>.md2).")
+    skin: TextureRef | None = Field(None, description="Skin texture; default: the model's.")
     size: float = Field(1.0, gt=0.1, le=10, description="Scale of model, legs and radius.")
     leg_length: Positive = Field(0.9, le=100, description="Hip above the ground, m (size 1).")
     radius: Positive = Field(0.75, le=100, description="Bounding sphere, m (size 1).")
@@ -141,7 +141,7 @@ class Troll(GameObject):
     @classmethod
     def from_params(cls, p: TrollParams, world):
         where = f"{getattr(world, 'level_path', '<level>')}: troll {p.name or ''}".rstrip()
-        troll = cls(p, load_model(p.model, where), where)
+        troll = cls(p, load_model(world.assets, p.model, where), where)
         if p.path is not None:
             troll.follow(p.path, world.time)
         troll.settle(world)
