@@ -1,8 +1,8 @@
-"""The GL renderer offers every method of the drawing interface, with the same signature."""
+"""The drawing interface: the Renderer protocol is the reference; both renderers follow it."""
 
 import inspect
 
-from game.core.draw import RecordingRenderer
+from game.core.draw import RecordingRenderer, Renderer
 
 
 def public_methods(cls):
@@ -13,19 +13,28 @@ def public_methods(cls):
     }
 
 
-def test_glrenderer_has_every_recording_renderer_method_with_the_same_signature():
+def same_parameters(a, b) -> bool:
+    return ([(p.name, p.kind, p.default) for p in a.parameters.values()]
+            == [(p.name, p.kind, p.default) for p in b.parameters.values()])
+
+
+def test_both_renderers_have_every_method_of_the_protocol_with_its_signature():
     from game.render.renderer import GLRenderer
 
-    reference = public_methods(RecordingRenderer)
-    mine = public_methods(GLRenderer)
+    reference = public_methods(Renderer)
     assert len(reference) >= 18
-    missing = sorted(set(reference) - set(mine))
-    assert not missing, f"GLRenderer lacks {missing}"
-    for name, sig in reference.items():
-        ours = mine[name]
-        ref_params = [(p.name, p.kind, p.default) for p in sig.parameters.values()]
-        our_params = [(p.name, p.kind, p.default) for p in ours.parameters.values()]
-        assert our_params == ref_params, f"{name}: {ours} != {sig}"
+    for cls in (RecordingRenderer, GLRenderer):
+        mine = public_methods(cls)
+        missing = sorted(set(reference) - set(mine))
+        assert not missing, f"{cls.__name__} lacks {missing}"
+        for name, sig in reference.items():
+            assert same_parameters(mine[name], sig), f"{cls.__name__}.{name}: {mine[name]} != {sig}"
+
+
+def test_the_recording_renderer_records_nothing_the_protocol_lacks():
+    extra = sorted(set(public_methods(RecordingRenderer)) - set(public_methods(Renderer))
+                   - {"names"})
+    assert not extra, f"add {extra} to game.core.draw.Renderer, the reference interface"
 
 
 def test_only_game_render_imports_opengl():

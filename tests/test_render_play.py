@@ -48,10 +48,14 @@ def test_play_steps_by_the_clock_records_inputs_that_replay_identically(player, 
     assert state_hash(replay) == live_hash
 
 
-def test_f3_toggles_fps_and_f12_saves_an_upright_screenshot(player, tmp_path):
+def test_f3_toggles_fps_and_f12_saves_an_upright_screenshot(player, tmp_path, monkeypatch):
+    texts = []
+    draw_text = player.renderer.hud_text
+    monkeypatch.setattr(player.renderer, "hud_text",
+                        lambda x, y, text, *a: texts.append(text) or draw_text(x, y, text, *a))
     frames(player, 1, [key(pygame.KEYDOWN, "f3")])
     assert player.renderer.show_fps
-    assert "hud_text" in player.renderer.names()
+    assert any(t.startswith("FPS") for t in texts)
     frames(player, 1, [key(pygame.KEYDOWN, "f3"), key(pygame.KEYDOWN, "f12")])
     assert not player.renderer.show_fps
     shots = list((tmp_path / "shots").glob("*.png"))

@@ -3,8 +3,9 @@
 Objects describe how they look by calling these methods in ``draw(renderer)``; the
 OpenGL renderer (``game.render``) implements them with fixed-function GL, and
 :class:`RecordingRenderer` records them for tests without a GL context. The
-recording renderer is the reference list of methods: the GL renderer has each one,
-with the same signature (a test checks this).
+:class:`Renderer` protocol is the reference: both renderers have each of its
+methods with the same signature, and the recording renderer has no drawing method
+the protocol lacks (tests check both). A new drawing method goes into all three.
 
 Transforms compose like OpenGL's model-view stack: ``push``/``pop`` bracket changes;
 ``translate``/``rotate``/``scale`` multiply onto the current matrix, and primitives

@@ -25,6 +25,7 @@ from pyglm import glm
 from game.core.physics import ray_sphere
 
 if TYPE_CHECKING:
+    from game.core.draw import Renderer
     from game.core.world import World
 
 HITTABLE = "*hittable"  # in interacts_with: every kind whose class sets hittable = True
@@ -95,8 +96,8 @@ class GameObject:
     def animate(self, dt: float) -> None:
         """Move: integrate acceleration and velocity, advance angles and keyframes."""
 
-    def draw(self, renderer) -> None:
-        """Describe how the object looks through ``renderer`` (game.core.draw).
+    def draw(self, renderer: Renderer) -> None:
+        """Describe how the object looks through ``renderer`` (game.core.draw.Renderer).
 
         Use ``self.lerp_position(renderer.alpha)`` for smooth motion. Never call
         OpenGL from here: the renderer owns all GL state.

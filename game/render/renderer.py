@@ -67,7 +67,6 @@ class GLRenderer:
         self.far = 2000.0  # units, the far plane of this frame's camera
         self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
         self._stack: list[glm.mat4] = []
-        self._calls: list[str] = []
         self.batch = BillboardBatch()
         self._mesh_tex: dict[str, str | None] = {}
         self.show_fps = False
@@ -179,40 +178,34 @@ class GLRenderer:
     # -- the matrix stack ----------------------------------------------------------
     def push(self) -> None:
         """glPushMatrix."""
-        self._calls.append("push")
         self._stack.append(glm.mat4(self.model))
         GL.glPushMatrix()
 
     def pop(self) -> None:
         """glPopMatrix."""
-        self._calls.append("pop")
         self.model = self._stack.pop() if self._stack else glm.mat4(1.0)
         GL.glPopMatrix()
 
     def translate(self, v) -> None:
         """Move the model space by vector ``v``."""
-        self._calls.append("translate")
         v = glm.vec3(v)
         self.model = glm.translate(self.model, v)
         GL.glTranslatef(v.x, v.y, v.z)
 
     def rotate(self, angle: float, axis) -> None:
         """Rotate the model space by ``angle`` radians about ``axis``."""
-        self._calls.append("rotate")
         axis = glm.vec3(axis)
         self.model = glm.rotate(self.model, float(angle), axis)
         GL.glRotatef(math.degrees(angle), axis.x, axis.y, axis.z)
 
     def rotate_quat(self, q) -> None:
         """Rotate the model space by quaternion ``q`` (model -> world)."""
-        self._calls.append("rotate_quat")
         m = glm.mat4_cast(glm.quat(q))
         self.model = self.model * m
         GL.glMultMatrixf(np.asarray(m, np.float32).T)
 
     def scale(self, s) -> None:
         """Scale the model space by a number or a vector."""
-        self._calls.append("scale")
         v = glm.vec3(s) if not isinstance(s, int | float) else glm.vec3(float(s))
         self.model = glm.scale(self.model, v)
         GL.glScalef(v.x, v.y, v.z)
@@ -220,7 +213,6 @@ class GLRenderer:
     # -- primitives ----------------------------------------------------------------
     def mesh(self, name: str, color=(1.0, 1.0, 1.0, 1.0)) -> None:
         """A static mesh from ``assets/meshes/<name>.obj`` (a display list, made once)."""
-        self._calls.append("mesh")
         key = ("mesh", name)
         if key not in self.lists.names:
             path = self.assets.path(name, "meshes")
@@ -244,7 +236,6 @@ class GLRenderer:
         stacks: int = 20,
     ) -> None:
         """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
-        self._calls.append("sphere")
         key = ("sphere", int(slices), int(stacks), bool(inside))
         lst = self.lists.get(key, lambda: unit_sphere(self.quadric, slices, stacks, inside))
         self.bind(texture)
@@ -265,7 +256,6 @@ class GLRenderer:
 
     def skybox(self, texture: str, size: float) -> None:
         """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
-        self._calls.append("skybox")
         faces = [f"{texture}_{f}" for f in SKY_FACES]
         if not all(self.textures.exists(f) for f in faces):
             faces = [texture] * 6
@@ -298,13 +288,11 @@ class GLRenderer:
 
     def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
         """A camera-facing quad, additively blended; batched into one draw per frame."""
-        self._calls.append("billboard")
         p = self.model * glm.vec4(glm.vec3(position), 1.0)
         self.batch.add(texture, (p.x, p.y, p.z), size, as4(color))
 
     def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
         """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
-        self._calls.append("particles")
         pos = np.asarray(positions, np.float32).reshape(-1, 3)
         if len(pos) == 0:
             return
@@ -315,7 +303,6 @@ class GLRenderer:
 
     def terrain(self, field) -> None:
         """A height field, compiled once into a display list (keyed by the object)."""
-        self._calls.append("terrain")
         key = ("terrain", id(field))
         lst = self.lists.get(key, lambda: draw_arrays_indexed(*terrain_arrays(field)), keep=field)
         self.bind(getattr(field, "texture", None))
@@ -324,7 +311,6 @@ class GLRenderer:
 
     def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
         """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
-        self._calls.append("md2")
         verts, normals = model.morph(frame_a, frame_b, t)
         verts = np.ascontiguousarray(verts, np.float32)
         normals = np.ascontiguousarray(normals, np.float32)
@@ -344,7 +330,6 @@ class GLRenderer:
 
     def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
         """A polyline (paths, debug), unlit."""
-        self._calls.append("lines")
         GL.glPushAttrib(GL.GL_ENABLE_BIT)
         GL.glDisable(GL.GL_LIGHTING)
         GL.glDisable(GL.GL_TEXTURE_2D)
@@ -358,14 +343,12 @@ class GLRenderer:
     # -- passes --------------------------------------------------------------------
     def begin_transparent(self) -> None:
         """Start the blended pass: depth writes off, additive blending."""
-        self._calls.append("begin_transparent")
         GL.glDepthMask(GL.GL_FALSE)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
 
     def end_transparent(self) -> None:
         """End the blended pass."""
-        self._calls.append("end_transparent")
         self.batch.flush(self)
         GL.glDisable(GL.GL_BLEND)
         GL.glDepthMask(GL.GL_TRUE)
@@ -373,12 +356,10 @@ class GLRenderer:
     # -- the HUD (screen space: pixels from the top-left corner) -------------------
     def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
         """Text in the 2D overlay."""
-        self._calls.append("hud_text")
         self.hud.queue(("text", int(x), int(y), str(text), as4(color), int(size)))
 
     def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
         """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
-        self._calls.append("hud_marker")
         self.hud.queue(("marker", self.project(world_position), as4(color)))
 
     def project(self, world_position):
@@ -401,10 +382,6 @@ class GLRenderer:
         d = glm.normalize(d) if glm.length(d) > 0 else glm.vec2(0, 1)
         return (d.x, d.y, False)
 
-    def names(self) -> list[str]:
-        """The names of the drawing calls made so far this frame, in order."""
-        return list(self._calls)
-
     # -- the frame -----------------------------------------------------------------
     def draw_frame(self, world, alpha: float, hud: bool = True, overlay=None) -> None:
         """Clear, camera, sky, lights, fog, the world, billboards, then the HUD.
@@ -415,7 +392,6 @@ class GLRenderer:
         if self._last_frame is not None:
             self.frame_times.append(start - self._last_frame)
         self._last_frame = start
-        self._calls = []
         self.alpha = float(alpha)
         self.use_assets(world.assets)
         settings = world.settings
