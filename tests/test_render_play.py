@@ -48,10 +48,14 @@ def test_play_steps_by_the_clock_records_inputs_that_replay_identically(player, 
     assert state_hash(replay) == live_hash
 
 
-def test_f3_toggles_fps_and_f12_saves_an_upright_screenshot(player, tmp_path):
+def test_f3_toggles_fps_and_f12_saves_an_upright_screenshot(player, tmp_path, monkeypatch):
+    texts = []
+    draw_text = player.renderer.hud_text
+    monkeypatch.setattr(player.renderer, "hud_text",
+                        lambda x, y, text, *a: texts.append(text) or draw_text(x, y, text, *a))
     frames(player, 1, [key(pygame.KEYDOWN, "f3")])
     assert player.renderer.show_fps
-    assert "hud_text" in player.renderer.names()
+    assert any(t.startswith("FPS") for t in texts)
     frames(player, 1, [key(pygame.KEYDOWN, "f3"), key(pygame.KEYDOWN, "f12")])
     assert not player.renderer.show_fps
     shots = list((tmp_path / "shots").glob("*.png"))
@@ -124,16 +128,18 @@ def test_events_named_in_the_game_sounds_play_and_missing_files_are_silent(
     frames(player, 2)
     assert played == ["bang", "bang"]
 
-    folder = tmp_path / "sounds"
-    folder.mkdir()
-    with wave.open(str(folder / "bang.wav"), "wb") as w:
+    from game.core.assets import Assets
+
+    with wave.open(str(tmp_path / "bang.wav"), "wb") as w:  # beside the level
         w.setnchannels(1)
         w.setsampwidth(2)
         w.setframerate(22050)
         w.writeframes(b"\x00\x10" * 2205)
-    sounds = play.Sounds(folder)
+    sounds = play.Sounds(Assets(tmp_path))
+    assert sounds.assets.find("bang", "sounds") == tmp_path / "bang.wav"
     assert sounds.play("bang") is sounds.ok
     assert sounds.play("nothing") is False
+    assert sounds.play("shot") is sounds.ok  # the shared assets/sounds/shot.wav
 
 
 def test_no_arguments_runs_play_on_the_first_space_level(monkeypatch):
