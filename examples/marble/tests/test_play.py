@@ -69,3 +69,12 @@ def test_f12_saves_a_picture_of_the_board(player, tmp_path):
     assert len(shots) == 1
     img = pygame.surfarray.array3d(pygame.image.load(str(shots[0]))).astype(float)
     assert img.std() > 20  # the board, not a flat clear colour
+
+
+def test_the_games_own_sounds_are_found_for_its_events(player):
+    from marble_maze import SOUNDS
+
+    assert set(SOUNDS.values()) == {"pickup", "bump", "fall", "win"}
+    for name in SOUNDS.values():  # from marble_maze/assets/sounds, not the shared assets/
+        assert player.sounds.play(name) is player.sounds.ok, name
+    assert player.sounds.play("no_such_sound") is False
