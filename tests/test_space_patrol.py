@@ -24,7 +24,7 @@ def circle_path(r=R, lap=LAP, n=8, z=0.0, loop=True) -> PathParams:
 
 
 def patrol_ship(world, path, **kw) -> Ship:
-    ship = Ship(**kw)
+    ship = Ship(path=path, **kw)  # the keys a level would give; follow() starts it
     ship.follow(path, world.time)
     return world.join(ship)
 

@@ -98,25 +98,29 @@ class Avatar(GameObject):
     hittable = True
     team = "player"
 
-    def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, thrust=30.0,
-                 max_speed=30.0, yaw_rate_deg=90.0, pitch_rate_deg=70.0, health=100.0,
-                 radius=1.5, fire_cooldown=0.18, bullet_speed=120.0, bullet_damage=1.0,
-                 keys=None, name=None):
-        super().__init__(position=position, radius=radius, name=name)
-        self.orientation = glm.angleAxis(math.radians(heading_deg), Z)
-        self.velocity = self.orientation * X * float(speed)
-        self.mass, self.thrust, self.max_speed = float(mass), float(thrust), float(max_speed)
-        self.yaw_rate, self.pitch_rate = math.radians(yaw_rate_deg), math.radians(pitch_rate_deg)
-        self.health = self.max_health = float(health)
-        self.fire_cooldown, self.cooldown = float(fire_cooldown), 0.0  # s
-        self.bullet_speed, self.bullet_damage = float(bullet_speed), float(bullet_damage)
-        self.keys = {**DEFAULT_KEYS, **(keys or {})}
+    def __init__(self, p: AvatarParams | None = None, **keys):
+        """The ship from its level keys: ``p``, or the keys themselves (``Avatar(health=5)``).
+
+        The defaults live in AvatarParams alone.
+        """
+        p = p if p is not None else AvatarParams(**keys)
+        super().__init__(position=p.position, radius=p.radius, name=p.name)
+        self.p = p
+        self.orientation = glm.angleAxis(math.radians(p.heading_deg), Z)
+        self.velocity = self.orientation * X * p.speed
+        self.mass, self.thrust, self.max_speed = p.mass, p.thrust, p.max_speed
+        self.yaw_rate = math.radians(p.yaw_rate_deg)  # rad/s
+        self.pitch_rate = math.radians(p.pitch_rate_deg)  # rad/s
+        self.health = self.max_health = p.health
+        self.fire_cooldown, self.cooldown = p.fire_cooldown, 0.0  # s
+        self.bullet_speed, self.bullet_damage = p.bullet_speed, p.bullet_damage
+        self.keys = {**DEFAULT_KEYS, **p.keys}
         self.force = glm.vec3(0.0)
         self.score = 0
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
-        return cls(**p.model_dump(exclude={"kind"}))
+        return cls(p)
 
     def nose(self) -> glm.vec3:
         return self.orientation * X

@@ -112,31 +112,33 @@ class Ship(GameObject):
     hittable = True
     team = "raiders"
 
-    def __init__(self, position=(0, 0, 0), heading_deg=0.0, speed=0.0, mass=1.0, force=18.0,
-                 max_speed=16.0, turn_rate_deg=120.0, hull=3.0, radius=2.0, fire_range=70.0,
-                 fire_angle_deg=8.0, fire_cooldown=1.5, bullet_speed=70.0, bullet_damage=6.0,
-                 breakoff=25.0, score=100, mesh="enemy", engage_range=80.0, path_only=False,
-                 name=None):
-        super().__init__(position=position, radius=radius, name=name)
-        self.orientation = glm.angleAxis(math.radians(heading_deg), Z)
-        self.velocity = self.orientation * X * float(speed)
-        self.mass, self.max_force, self.max_speed = float(mass), float(force), float(max_speed)
-        self.turn_rate = math.radians(turn_rate_deg)  # rad/s
-        self.hull = float(hull)
-        self.fire_range, self.fire_angle = float(fire_range), math.radians(fire_angle_deg)
-        self.fire_cooldown, self.cooldown = float(fire_cooldown), 0.0  # s
-        self.bullet_speed, self.bullet_damage = float(bullet_speed), float(bullet_damage)
-        self.breakoff, self.score, self.mesh = float(breakoff), int(score), mesh
+    def __init__(self, p: ShipParams | None = None, **keys):
+        """A ship from its level keys: ``p``, or the keys themselves (``Ship(hull=1)``).
+
+        The defaults live in ShipParams alone; a ``path`` is followed by from_params.
+        """
+        p = p if p is not None else ShipParams(**keys)
+        super().__init__(position=p.position, radius=p.radius, name=p.name)
+        self.p = p
+        self.orientation = glm.angleAxis(math.radians(p.heading_deg), Z)
+        self.velocity = self.orientation * X * p.speed
+        self.mass, self.max_force, self.max_speed = p.mass, p.force, p.max_speed
+        self.turn_rate = math.radians(p.turn_rate_deg)  # rad/s
+        self.hull = p.hull
+        self.fire_range, self.fire_angle = p.fire_range, math.radians(p.fire_angle_deg)
+        self.fire_cooldown, self.cooldown = p.fire_cooldown, 0.0  # s
+        self.bullet_speed, self.bullet_damage = p.bullet_speed, p.bullet_damage
+        self.breakoff, self.score, self.mesh = p.breakoff, p.score, p.mesh
         self.force = glm.vec3(0.0)
         self.mode = "attack"  # or "break"
         self.mode_timer = 0.0  # s left in "break"
         self.desired = self.orientation * X  # unit direction the AI wants to fly
-        self.engage_range, self.path_only = float(engage_range), bool(path_only)
+        self.engage_range, self.path_only = p.engage_range, p.path_only
         self.patrol: PathTracker | None = None  # set by follow()
 
     @classmethod
     def from_params(cls, p: ShipParams, world):
-        ship = cls(**p.model_dump(exclude={"kind", "path"}))
+        ship = cls(p)
         if p.path is not None:
             ship.follow(p.path, world.time)
         return ship
