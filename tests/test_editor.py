@@ -114,8 +114,8 @@ def test_every_edit_then_undo_restores_the_file_exactly(level1):
     model.set_param(i, "color", [0.5, 0.5, 1.0])
     model.move_to(0, -5.0, 5.0)
     model.begin_gesture()
-    for _ in range(10):  # a drag: many live moves, one undo step
-        model.move_by(i, 1.0, 0.5)
+    for step in range(1, 11):  # a drag: many live moves, one undo step
+        model.move_to(i, 30.0 + step, 40.0 + 0.5 * step)
     model.end_gesture()
     states.append(model.text())
     model.remove_param(i, "radius")
@@ -208,8 +208,6 @@ def test_paths_are_drawn_and_edited_live_and_undo_cleanly(tmp_path):
     model.end_gesture()
     moved = model.path_points(0, "path", 21)
     assert moved[10] == pytest.approx((20.0, 0.0)) and moved != curve
-    assert model.pick_key(19.8, 0.1, 0.5) == (0, "path", 1)
-    model.set_key_param(0, "path", 1, "tension", 0.5)
     model.delete_path_key(0, "path", 2)
     assert len(model.path_of(0, "path").keys) == 2
     saved = model.save(tmp_path / "out.toml")

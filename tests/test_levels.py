@@ -73,7 +73,8 @@ EXPECTED = {
     '1)',
     "objects_not_tables.toml": 'objects_not_tables.toml: objects: expected [[objects]] tables '
     '(line 1)',
-    "parent_loop.toml": "parent_loop.toml: planet 'a': parent chain loops (a -> b -> a)",
+    "parent_loop.toml": "parent_loop.toml: objects[0].parent: parent chain loops (a -> b -> a) "
+    "(line 8)",
     "particles_huge.toml": 'particles_huge.toml: objects[0].count: expected an integer >= 1 and '
     '<= 5000, got 1000000000 (line 6)',
     "radius_negative.toml": 'radius_negative.toml: objects[0].radius: expected a number > 0 '

@@ -29,7 +29,6 @@ from pydantic import Field, model_validator
 from pyglm import glm
 
 from game.core.draw import View
-from game.core.errors import UserError
 from game.core.gameobject import GameObject
 from game.core.schema import Name, ObjectParams, Vec3
 from game.core.spline import PathFollower, PathParams
@@ -151,30 +150,31 @@ class LevelCamera(GameObject):
         return s
 
 
+def check_cameras(objects: list, report) -> None:
+    """Validation (a GameSpec.check helper): no camera looks at itself; one is active."""
+    active = 0
+    for i, p in enumerate(objects):
+        if not isinstance(p, CameraParams):
+            continue
+        if p.target is not None and p.target == p.name:
+            report(("objects", i, "target"), "a camera cannot look at itself")
+        if p.active:
+            active += 1
+            if active == 2:
+                report(("objects", i, "active"), "only one camera may be active")
+
+
 def take_view(world, by_name: dict) -> None:
     """Link cameras to their targets and give the view to the active one.
 
-    Games call this at the end of their setup, after giving the view to the avatar.
+    Games call this at the end of their setup, after giving the view to the avatar;
+    their check calls :func:`check_cameras`, so the level's cameras are sound here.
     """
-    where = getattr(world, "level_path", "<level>")
-    order = getattr(world, "level_objects", [])
     cameras = [o for o in world.objects if isinstance(o, LevelCamera)]
-
-    def field(cam, key):
-        i = order.index(cam) if cam in order else None
-        return f"{where}: objects[{i}].{key}" if i is not None else f"{where}: camera.{key}"
-
     for cam in cameras:
         if cam.p.target is not None:
-            obj = by_name.get(cam.p.target)
-            if obj is None:
-                raise UserError(f"{field(cam, 'target')}: no object named {cam.p.target!r}")
-            if obj is cam:
-                raise UserError(f"{field(cam, 'target')}: a camera cannot look at itself")
-            cam.target = obj
+            cam.target = by_name[cam.p.target]
     active = [c for c in cameras if c.p.active]
-    if len(active) > 1:
-        raise UserError(f"{field(active[1], 'active')}: only one camera may be active")
     if active:
         active[0].fallback = world.viewer
         world.viewer = active[0]

@@ -278,6 +278,8 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     if c.issues:
         return None, _cap(c.issues)
     _check_values(c, Assets(Path(path).parent, spec.assets), settings, objects)
+    if not c.issues and spec.check is not None:  # the game's rules between sound objects
+        spec.check(objects, lambda loc, message: c.add(tuple(loc), message))
     if c.issues:
         return None, _cap(c.issues)
     return Level(Path(path), header, spec, settings, objects), []

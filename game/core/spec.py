@@ -44,9 +44,11 @@ class GameSpec:
     * ``sounds``: event kind -> sound name, played by ``play`` when such an event is emitted.
     * ``assets``: the game's own assets folder (``textures/``, ``meshes/``, ``models/``,
       ``sounds/``), searched after the level's folder and before the shared ``assets/``.
-    * ``check(level, report)``: cast rules checked at validation, before anything is
-      built: call ``report(loc, message)`` per problem, ``loc`` a tuple such as
-      ``("objects", 3, "parent")`` or ``("objects",)`` (the line is found from it).
+    * ``check(objects, report)``: rules between objects, checked at validation (so
+      ``validate``, the editor and F5 agree) before anything is built: ``objects`` is the
+      list of validated Params in file order; call ``report(loc, message)`` per problem,
+      ``loc`` a tuple such as ``("objects", 3, "parent")`` or ``("objects",)`` (the line
+      is found from it). Build (``from_params``, ``setup``) should then not fail.
     * ``description``: one line for ``python -m game games``.
     """
 
@@ -57,7 +59,7 @@ class GameSpec:
     hud: Callable | None = None  # hud(world, renderer): the overlay
     sounds: dict[str, str] = field(default_factory=dict)  # event kind -> sound name
     assets: Path | None = None  # the game's own assets folder
-    check: Callable | None = None  # check(level, report): cast rules at validation
+    check: Callable | None = None  # check(objects, report): rules between objects
     description: str = ""  # one line for python -m game games
 
 

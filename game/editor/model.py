@@ -231,18 +231,6 @@ class EditorModel:
             return []
         return [(p.x, p.y) for p in Spline.from_params(path).sample(samples)]
 
-    def pick_key(self, x: float, y: float, tolerance: float) -> tuple[int, str, int] | None:
-        """(object, path key, key index) of the path key nearest the point, if close."""
-        best, best_d = None, tolerance
-        for i in range(len(self.level.objects)):
-            for field in self.path_fields(i):
-                path = self.path_of(i, field)
-                for k, key in enumerate(path.keys if path else ()):
-                    d = math.hypot(key.position[0] - x, key.position[1] - y)
-                    if d <= best_d:
-                        best, best_d = (i, field, k), d
-        return best
-
     # -- edits -------------------------------------------------------------------
     def select(self, index: int | None) -> None:
         if index is not None and not 0 <= index < len(self.level.objects):
@@ -313,10 +301,6 @@ class EditorModel:
 
         self._apply(change, check)
 
-    def move_by(self, index: int, dx: float, dy: float) -> None:
-        p = self.params(index).position
-        self.move_to(index, p[0] + dx, p[1] + dy)
-
     def set_param(self, index: int, key: str, value) -> None:
         """Set one key of an object (validated like the file)."""
 
@@ -379,14 +363,6 @@ class EditorModel:
         def change(doc):
             pos = doc["objects"][index][field]["keys"][k]["position"]
             pos[0], pos[1] = _round(x), _round(y)
-
-        self._apply(change)
-
-    def set_key_param(self, index: int, field: str, k: int, key: str, value) -> None:
-        """Set a key's time, tension, bias or continuity."""
-
-        def change(doc):
-            doc["objects"][index][field]["keys"][k][key] = value
 
         self._apply(change)
 

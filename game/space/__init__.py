@@ -10,15 +10,14 @@ from __future__ import annotations
 from pydantic import Field
 from pyglm import glm
 
-from game.common.camera import LevelCamera, take_view
+from game.common.camera import LevelCamera, check_cameras, take_view
 from game.core.draw import Light, RenderSettings
-from game.core.errors import UserError
 from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import GameSpec
 from game.space.avatar import Avatar
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
-from game.space.planet import Planet
+from game.space.planet import Planet, PlanetParams
 from game.space.ship import Ship
 
 
@@ -59,26 +58,32 @@ class SpaceRules:
         return "running"
 
 
+def check(objects: list, report) -> None:
+    """Validation: every planet's parent is a planet and no parent chain loops."""
+    by_name = {p.name: p for p in objects if p is not None and p.name}
+    looped: set[str] = set()  # a loop is reported once, at its first planet in the file
+    for i, p in enumerate(objects):
+        if not isinstance(p, PlanetParams) or not p.parent or p.name in looped:
+            continue
+        chain, cur = [p.name], by_name[p.parent]
+        while True:
+            if not isinstance(cur, PlanetParams):
+                report(("objects", i, "parent"), f"{cur.name!r} is not a planet")
+                break
+            if cur.name in chain:
+                report(("objects", i, "parent"),
+                       f"parent chain loops ({' -> '.join(chain + [cur.name])})")
+                looped.update(chain)
+                break
+            chain.append(cur.name)
+            if not cur.parent:
+                break
+            cur = by_name[cur.parent]
+    check_cameras(objects, report)
+
+
 def setup(world, settings: SpaceSettings, by_name: dict) -> None:
     """Link the planet hierarchy and copy the settings into the world."""
-    for obj in world.objects:
-        if isinstance(obj, Planet) and obj.parent_name:
-            chain, cur = [obj.name], by_name[obj.parent_name]
-            while True:
-                if not isinstance(cur, Planet):
-                    raise UserError(
-                        f"{world.level_path}: planet {obj.name!r}: parent "
-                        f"{cur.name!r} is not a planet"
-                    )
-                if cur.name in chain:
-                    raise UserError(
-                        f"{world.level_path}: planet {obj.name!r}: parent chain "
-                        f"loops ({' -> '.join(chain + [cur.name])})"
-                    )
-                chain.append(cur.name)
-                if not cur.parent_name:
-                    break
-                cur = by_name[cur.parent_name]
     for obj in world.objects:
         if isinstance(obj, Planet):
             obj.link(by_name)
@@ -122,4 +127,5 @@ def hud(world, renderer) -> None:
 
 
 SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,
-                sounds=SOUNDS, description="A space shooter: destroy every raider ship.")
+                sounds=SOUNDS, check=check,
+                description="A space shooter: destroy every raider ship.")

@@ -10,9 +10,8 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 from pyglm import glm
 
-from game.common.camera import LevelCamera, take_view
+from game.common.camera import LevelCamera, check_cameras, take_view
 from game.core.draw import Fog, Light, RenderSettings, SkySphere
-from game.core.errors import UserError
 from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import GameSpec
 from game.troll.avatar import Avatar
@@ -68,17 +67,25 @@ def rules(world) -> str:
     return "running"
 
 
-def setup(world, settings: TrollSettings, by_name: dict) -> None:
-    """Check the cast, aim every troll at the avatar, copy the settings into the world."""
-    where = getattr(world, "level_path", "<level>")
-    avatars = world.objects_of("avatar")
+def check(objects: list, report) -> None:
+    """Validation: one avatar, at least one troll, at most one terrain; sound cameras."""
+    def where(kind):
+        return [i for i, p in enumerate(objects) if p is not None and p.kind == kind]
+
+    avatars, terrains = where("avatar"), where("terrain")
     if len(avatars) != 1:
-        raise UserError(f"{where}: objects: a troll level needs one avatar, has {len(avatars)}")
-    if not world.objects_of("troll"):
-        raise UserError(f"{where}: objects: a troll level needs at least one troll")
-    if len(world.objects_of("terrain")) > 1:
-        raise UserError(f"{where}: objects: at most one terrain")
-    avatar = avatars[0]
+        loc = ("objects", avatars[1]) if avatars else ("objects",)
+        report(loc, f"a troll level needs one avatar, has {len(avatars)}")
+    if not where("troll"):
+        report(("objects",), "a troll level needs at least one troll")
+    if len(terrains) > 1:
+        report(("objects", terrains[1]), "at most one terrain")
+    check_cameras(objects, report)
+
+
+def setup(world, settings: TrollSettings, by_name: dict) -> None:
+    """Aim every troll at the avatar, copy the settings into the world."""
+    avatar = world.objects_of("avatar")[0]  # check() made sure there is exactly one
     for obj in world.objects:  # terrain may come after the walkers in the file
         if isinstance(obj, Troll):
             obj.target = avatar
@@ -124,6 +131,6 @@ def hud(world, renderer) -> None:
 
 SPEC = GameSpec(
     name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud,
-    sounds={"fired": "shot", "hit": "hit", "killed": "explosion"},
+    sounds={"fired": "shot", "hit": "hit", "killed": "explosion"}, check=check,
     description="A troll hunt on foot: stone every troll on the terrain.",
 )
