@@ -80,6 +80,14 @@ def signature(obj) -> str:
     return re.sub(r"\bgame\.[a-z_.]+\.(?=[A-Z])", "", str(sig).replace("pyglm.glm.", "glm."))
 
 
+def whole_doc(doc: str | None) -> str:
+    """A docstring as Markdown: ``code`` in single backticks, bullets and paragraphs kept."""
+    if not doc:
+        return ""
+    text = inspect.cleandoc(doc).replace("``", "`")
+    return re.sub(r":(?:class|func|data|mod|meth):`~?([^`]+)`", r"`\1`", text)
+
+
 def field_comments(cls) -> dict[str, str]:
     """``name: type = default  # comment`` lines of a class body: name -> comment."""
     try:
@@ -109,7 +117,7 @@ def class_block(name: str, cls) -> list[str]:
         head = f"@dataclass class {name}"
     if is_model(cls):
         head = f"class {name}({cls.__bases__[0].__name__})"
-    lines = [f"### `{name}`", "", "```python", head, "```", "", first_line(cls.__doc__), ""]
+    lines = [f"### `{name}`", "", "```python", head, "```", "", whole_doc(cls.__doc__), ""]
     bases = [b.__name__ for b in cls.__bases__ if b is not object and b.__name__ != "Protocol"]
     if bases and not is_model(cls):
         lines[-1:] = [f"Subclass of {', '.join(f'`{b}`' for b in bases)}.", ""]
@@ -134,6 +142,7 @@ def class_block(name: str, cls) -> list[str]:
         lines += ["Implements every method of `Renderer` (above); besides:", ""]
         members = [(n, m) for n, m in members if not hasattr(Renderer, n)]
     if members:
+        lines += ["Methods:", ""]
         for member_name, member in members:
             doc = first_line(member.__doc__)
             if isinstance(member, property):
@@ -155,7 +164,7 @@ def block(name: str, obj) -> list[str]:
         return class_block(name, obj)
     if inspect.isfunction(obj):
         return [f"### `{name}`", "", "```python", f"def {name}{signature(obj)}", "```", "",
-                first_line(obj.__doc__), ""]
+                whole_doc(obj.__doc__), ""]
     origin = typing.get_origin(obj)
     if origin is not None:  # a level-key type (Annotated or a tuple)
         rng = range_text(obj, ())

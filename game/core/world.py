@@ -45,6 +45,8 @@ class World:
         self.dt = dt
         self.game = game
         self.spec = None  # the GameSpec the level was built with (HUD, sounds), if any
+        self.level_path = None  # the level file it was built from, for messages
+        self.level_objects: list[GameObject] = []  # the object of each [[objects]] entry
         self.tick = 0
         self.objects: list[GameObject] = []
         self._by_kind: dict[str, list[GameObject]] = {}

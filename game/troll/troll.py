@@ -140,7 +140,7 @@ class Troll(GameObject):
 
     @classmethod
     def from_params(cls, p: TrollParams, world):
-        where = f"{getattr(world, 'level_path', '<level>')}: troll {p.name or ''}".rstrip()
+        where = f"{world.level_path or '<level>'}: troll {p.name or ''}".rstrip()
         troll = cls(p, load_model(world.assets, p.model, where), where)
         if p.path is not None:
             troll.follow(p.path, world.time)
