@@ -74,9 +74,13 @@ def setup(world, settings: MarbleSettings, by_name: dict) -> None:
     )
 
 
-def check(level, report) -> None:
-    """Rules a level must follow beyond its keys: one marble on a floor, a goal."""
-    objects = list(enumerate(level.objects))
+def check(params: list, report) -> None:
+    """Rules a level must follow beyond its keys: one marble on a floor, a goal.
+
+    ``params`` are the level's validated object tables in file order; ``report(loc,
+    message)`` records a problem that ``validate`` prints with its line.
+    """
+    objects = list(enumerate(params))
     marbles = [(i, p) for i, p in objects if p.kind == "marble"]
     floors = [Floor(p) for _, p in objects if p.kind == "floor"]
     if len(marbles) != 1:

@@ -103,7 +103,8 @@ def test_a_hole_swallows_the_marble_which_starts_again_with_a_life_less(retro3d,
 
 def test_rolling_off_the_edge_is_a_fall_too(retro3d, level):
     small = obj("floor", position=(0.0, 0.0), size=(4.0, 4.0))
-    run = retro3d.load(level(small, obj("marble", name="m"), floor=False))
+    island = obj("floor", position=(18.0, 18.0), size=(2.0, 2.0))  # the goal's
+    run = retro3d.load(level(small, island, obj("marble", name="m"), floor=False))
     run.hold("left", ticks=150)
     assert run.events("fell")[0].data["into"] == "edge"
 
