@@ -29,8 +29,11 @@ class FloorParams(ObjectParams):
 
     kind: str = "floor"
     position: tuple[Coord, Coord] = Field((0.0, 0.0), description="Centre, m.")
+    # new-level's template puts one object of each kind 40 m apart along +X: its
+    # example floor is a strip long enough to lie under all of them
     size: tuple[Side, Side] = Field(
-        (10.0, 10.0), description=f"Extent along x and y, m; multiples of {CELL} m, at most 500.")
+        (10.0, 10.0), examples=[(480.0, 20.0)],
+        description=f"Extent along x and y, m; multiples of {CELL} m, at most 500.")
     texture: AssetRef = Field("floor", description="Surface texture, tiled every 2 m.")
 
     @field_validator("size")
