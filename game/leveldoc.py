@@ -354,12 +354,19 @@ def generate_docs() -> str:
         "## Paths",
         "",
         "Kinds that follow a spline path have a key of type `PathParams` (write it as a "
-        "table, e.g. `[objects.path]` with `[[objects.path.keys]]`, or inline). The curve "
-        "is a Kochanek-Bartels spline through the keys: tension 0 everywhere gives "
-        "Catmull-Rom; tension 1 pulls the curve tight at a key, bias leans it toward one "
-        "side, continuity makes a corner. A `camera` looks along its path with `up` as "
-        "its up vector, or with the curve's Frenet frame when `up` is not given; a "
-        "ship takes only its starting attitude from the path and then turns to its "
+        "table, e.g. `[objects.path]` with `[[objects.path.keys]]`, or inline). `curve` "
+        "picks the curve. `\"kochanek-bartels\"` (the default) is a spline through the "
+        "keys: tension 0 everywhere gives Catmull-Rom; tension 1 pulls the curve tight at "
+        "a key, bias leans it toward one side, continuity makes a corner. "
+        "`\"catmull-rom\"` is the same with all three 0. `\"bezier\"` makes the keys the "
+        "control points of one Bezier curve (degree = keys - 1, evaluated by de "
+        "Casteljau): it starts at the first key along the line to the second, ends at the "
+        "last arriving from the one before, and is only pulled toward the keys between; "
+        "it runs uniformly from the first key's time to the last's, and a looping one "
+        "returns to the first key after `period`. The editor draws every curve as you "
+        "drag its keys, and a bezier's control polygon with it. A `camera` looks along "
+        "its path with `up` as its up vector, or with the curve's Frenet frame when `up` "
+        "is not given; a ship takes only its starting attitude from the path and then turns to its "
         "velocity; a troll turns left and right to face along the path.",
         "",
         "### `PathParams`",

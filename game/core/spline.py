@@ -1,4 +1,10 @@
-"""Spline paths: Kochanek-Bartels curves through timed keys, and a follower.
+"""Spline paths: Kochanek-Bartels, Catmull-Rom or Bezier curves through timed keys.
+
+A path's ``curve`` picks the kind: ``"kochanek-bartels"`` (the default; each key's
+tension, continuity and bias shape it), ``"catmull-rom"`` (the same with all three
+0, so the keys may not set them) or ``"bezier"`` (the keys are the control points of
+one Bezier curve of degree keys - 1, evaluated by de Casteljau's algorithm in
+:mod:`game.core.bezier`; it passes through the first and last key only).
 
 Each key ``i`` has a position ``r_i``, a time ``t_i`` and tension ``T``, bias ``B``,
 continuity ``C`` (all 0 by default). With the velocities of the neighbouring chords
@@ -25,6 +31,10 @@ explicit up vector, forward is the tangent and up is the given vector made
 perpendicular; without one, the Frenet frame (tangent, normal, binormal), falling
 back to world +Z up where the path is straight.
 
+Every curve offers the same questions (:class:`Curve`): ``position``, ``velocity``,
+``acceleration``, ``orientation`` at a time, ``sample`` for drawing, ``start``/``end``;
+:func:`make_curve` builds the one a level's path asks for.
+
 A kind adopts a path with a key ``path: PathParams | None = Field(None, ...)`` in
 its Params, a ``PathFollower(params.path)`` made in ``from_params``, and in
 ``animate(dt)``, with ``t = (world.tick + 1) * dt``: ``position = follower.position_at(t)``,
@@ -36,6 +46,7 @@ key of type PathParams.
 from __future__ import annotations
 
 import math
+from typing import Literal
 
 from pydantic import Field, model_validator
 from pyglm import glm
@@ -43,6 +54,8 @@ from pyglm import glm
 from game.core.schema import MAX_SECONDS, Model, Seconds, Signed, Vec3
 
 MAX_KEYS = 1000  # keys per path
+MAX_BEZIER_KEYS = 32  # control points of a bezier path: de Casteljau costs keys^2 per point
+CURVES = ("kochanek-bartels", "catmull-rom", "bezier")
 EPS = 1e-9  # seconds or units; below this a chord or tangent counts as zero
 
 
@@ -80,9 +93,25 @@ class PathParams(Model):
     up: Vec3 | None = Field(
         None, description="Up vector for orientation; none = the curve's Frenet frame."
     )
+    curve: Literal["kochanek-bartels", "catmull-rom", "bezier"] = Field(
+        "kochanek-bartels",
+        description="kochanek-bartels: through every key, shaped by each key's tension, "
+        "continuity and bias; catmull-rom: the same with those all 0; bezier: the keys are "
+        f"control points (at most {MAX_BEZIER_KEYS}) of one curve through the first and last "
+        "key only, timed from the first key's time to the last's (or the period).",
+    )
 
     @model_validator(mode="after")
     def _times_increase(self):
+        if self.curve != "kochanek-bartels":
+            for i, k in enumerate(self.keys):
+                for name in ("tension", "continuity", "bias"):
+                    if getattr(k, name):
+                        raise ValueError(f"keys[{i}].{name}: only a kochanek-bartels path "
+                                         f"uses {name}; this one is {self.curve}")
+        if self.curve == "bezier" and len(self.keys) > MAX_BEZIER_KEYS:
+            raise ValueError(f"a bezier path has at most {MAX_BEZIER_KEYS} keys, "
+                             f"this one {len(self.keys)}")
         for a, b in zip(self.keys, self.keys[1:], strict=False):
             if b.time <= a.time:
                 raise ValueError(f"key times must increase: {b.time:g} follows {a.time:g}")
@@ -95,7 +124,67 @@ class PathParams(Model):
         return self
 
 
-class Spline:
+class Curve:
+    """What every path curve answers; subclasses give position, velocity, acceleration.
+
+    Subclasses set ``loop`` and define ``start`` and ``end`` (seconds).
+    """
+
+    loop = False
+
+    @property
+    def start(self) -> float:
+        raise NotImplementedError
+
+    @property
+    def end(self) -> float:
+        raise NotImplementedError
+
+    def position(self, t: float) -> glm.vec3:
+        raise NotImplementedError
+
+    def velocity(self, t: float) -> glm.vec3:
+        raise NotImplementedError
+
+    def acceleration(self, t: float) -> glm.vec3:
+        raise NotImplementedError
+
+    def sample(self, count: int = 64) -> list[glm.vec3]:
+        """``count`` points evenly spaced in time from start to end (for drawing)."""
+        count = max(2, int(count))
+        t0, t1 = self.start, self.end
+        pts = [self.position(t0 + (t1 - t0) * k / (count - 1)) for k in range(count - 1)]
+        pts.append(self.position(t1 - EPS if self.loop else t1))
+        return pts
+
+    def orientation(self, t: float, up=None) -> glm.quat:
+        """Model-to-world rotation at time t: +X along the path, +Z toward ``up``.
+
+        With ``up`` None, the Frenet frame: +Z along the binormal (so a left turn
+        keeps +Z up), falling back to world +Z where the curve is straight.
+        """
+        forward = self.velocity(t)
+        if glm.length(forward) < EPS:  # at rest: look along the chord instead
+            forward = self.position(min(t + 1e-3, self.end)) - self.position(max(t - 1e-3, 0))
+        if glm.length(forward) < EPS:
+            return glm.quat()
+        x = glm.normalize(forward)
+        if up is None:
+            b = glm.cross(forward, self.acceleration(t))
+            ref = b if glm.length(b) > 1e-6 * max(1.0, glm.length(forward)) ** 2 else None
+            ref = ref if ref is not None else glm.vec3(0, 0, 1)
+        else:
+            ref = glm.vec3(up)
+        y = glm.cross(ref, x)
+        if glm.length(y) < EPS:  # up is parallel to forward: pick any perpendicular
+            y = glm.cross(glm.vec3(0, 1, 0) if abs(x.z) > 0.9 else glm.vec3(0, 0, 1), x)
+            y = glm.cross(x, glm.cross(y, x))
+        y = glm.normalize(y)
+        z = glm.cross(x, y)
+        return glm.quat_cast(glm.mat3(x, y, z))
+
+
+class Spline(Curve):
     """A Kochanek-Bartels spline through ``points`` at ``times`` (glm.vec3, seconds)."""
 
     def __init__(self, points, times, tension=None, bias=None, continuity=None, loop=False,
@@ -121,7 +210,9 @@ class Spline:
 
     @classmethod
     def from_params(cls, p: PathParams) -> Spline:
-        """The spline a level's path describes."""
+        """The spline a level's path describes (a bezier path: see :func:`make_curve`)."""
+        if p.curve == "bezier":
+            raise ValueError("a bezier path is not a spline; use make_curve")
         return cls(
             [k.position for k in p.keys],
             [k.time for k in p.keys],
@@ -222,39 +313,14 @@ class Spline:
         (_, _, _, _, a2, a3), s = self._locate(t)
         return 2 * a2 + 6 * a3 * s
 
-    def sample(self, count: int = 64) -> list[glm.vec3]:
-        """``count`` points evenly spaced in time from start to end (for drawing)."""
-        count = max(2, int(count))
-        t0, t1 = self.start, self.end
-        pts = [self.position(t0 + (t1 - t0) * k / (count - 1)) for k in range(count - 1)]
-        pts.append(self.position(t1 - EPS if self.loop else t1))
-        return pts
 
-    def orientation(self, t: float, up=None) -> glm.quat:
-        """Model-to-world rotation at time t: +X along the path, +Z toward ``up``.
+def make_curve(p: PathParams) -> Curve:
+    """The curve a level's path asks for: a Spline, or a Bezier for ``curve = "bezier"``."""
+    if p.curve == "bezier":
+        from game.core.bezier import Bezier
 
-        With ``up`` None, the Frenet frame: +Z along the binormal (so a left turn
-        keeps +Z up), falling back to world +Z where the curve is straight.
-        """
-        forward = self.velocity(t)
-        if glm.length(forward) < EPS:  # at rest: look along the chord instead
-            forward = self.position(min(t + 1e-3, self.end)) - self.position(max(t - 1e-3, 0))
-        if glm.length(forward) < EPS:
-            return glm.quat()
-        x = glm.normalize(forward)
-        if up is None:
-            b = glm.cross(forward, self.acceleration(t))
-            ref = b if glm.length(b) > 1e-6 * max(1.0, glm.length(forward)) ** 2 else None
-            ref = ref if ref is not None else glm.vec3(0, 0, 1)
-        else:
-            ref = glm.vec3(up)
-        y = glm.cross(ref, x)
-        if glm.length(y) < EPS:  # up is parallel to forward: pick any perpendicular
-            y = glm.cross(glm.vec3(0, 1, 0) if abs(x.z) > 0.9 else glm.vec3(0, 0, 1), x)
-            y = glm.cross(x, glm.cross(y, x))
-        y = glm.normalize(y)
-        z = glm.cross(x, y)
-        return glm.quat_cast(glm.mat3(x, y, z))
+        return Bezier.from_params(p)
+    return Spline.from_params(p)  # catmull-rom's keys are checked to hold T = C = B = 0
 
 
 class PathFollower:
@@ -266,7 +332,7 @@ class PathFollower:
 
     def __init__(self, path: PathParams, start: float = 0.0, speed: float = 1.0):
         self.params = path
-        self.spline = Spline.from_params(path)
+        self.spline = make_curve(path)
         self.up = glm.vec3(path.up) if path.up is not None else None
         self.start = float(start)
         self.speed = float(speed)
@@ -291,4 +357,5 @@ class PathFollower:
         return not self.spline.loop and self._local(t) >= self.spline.end
 
 
-__all__ = ["MAX_SECONDS", "PathFollower", "PathKey", "PathParams", "Spline"]
+__all__ = ["MAX_SECONDS", "Curve", "PathFollower", "PathKey", "PathParams", "Spline",
+           "make_curve"]

@@ -37,6 +37,7 @@ TEXT = (220, 222, 230)
 DIM = (140, 144, 160)
 SELECT = (255, 220, 60)
 PATH = (90, 200, 255)
+HULL = (110, 120, 150)  # a bezier path's control polygon
 ERROR = (255, 110, 100)
 
 
@@ -350,8 +351,14 @@ class EditorApp:
             return
         screen = [self.camera.world_to_screen(x, y) for x, y in points]
         selected = i == self.model.selection
+        hull = [self.camera.world_to_screen(x, y) for x, y in self.model.control_polygon(i, field)]
+        if len(hull) >= 2:  # a bezier's keys pull the curve from off it: show what pulls
+            pygame.draw.lines(self.surface, HULL if selected else (50, 60, 80), False, hull, 1)
         pygame.draw.lines(self.surface, PATH if selected else (60, 110, 140), False, screen, 2)
-        for k, key in enumerate(self.model.path_of(i, field).keys):
+        path = self.model.path_of(i, field)
+        if selected:
+            self.text(path.curve, (screen[0][0] + 7, screen[0][1] - 16), DIM)
+        for k, key in enumerate(path.keys):
             sx, sy = self.camera.world_to_screen(*key.position[:2])
             rect = pygame.Rect(0, 0, 2 * KEY_SIZE, 2 * KEY_SIZE)
             rect.center = (int(sx), int(sy))

@@ -24,7 +24,7 @@ from game.core.errors import UserError
 from game.core.files import atomic_write_text
 from game.core.level import Level, parse_level, read_level_text
 from game.core.paths import level_path
-from game.core.spline import PathParams, Spline
+from game.core.spline import PathParams, make_curve
 
 MAX_UNDO = 500  # edits kept for undo
 DIGITS = 3  # decimals kept for coordinates the editor writes (mm in metres)
@@ -225,11 +225,20 @@ class EditorModel:
         return getattr(self.params(index), field)
 
     def path_points(self, index: int, field: str, samples: int = PATH_SAMPLES):
-        """The curve as (x, y) points, for drawing it live."""
+        """The curve as (x, y) points, for drawing it live (any ``curve`` kind)."""
         path = self.path_of(index, field)
         if path is None:
             return []
-        return [(p.x, p.y) for p in Spline.from_params(path).sample(samples)]
+        return [(p.x, p.y) for p in make_curve(path).sample(samples)]
+
+    def control_polygon(self, index: int, field: str) -> list[tuple[float, float]]:
+        """A bezier path's control polygon as (x, y) points (closed when it loops), else []:
+        its keys are off the curve, so the editor draws the polygon that pulls it."""
+        path = self.path_of(index, field)
+        if path is None or path.curve != "bezier":
+            return []
+        pts = [tuple(k.position[:2]) for k in path.keys]
+        return pts + pts[:1] if path.loop else pts
 
     # -- edits -------------------------------------------------------------------
     def select(self, index: int | None) -> None:
