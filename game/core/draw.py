@@ -158,6 +158,13 @@ class Renderer(Protocol):
     ) -> None:
         """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
 
+    def box(self, size, color=(1.0, 1.0, 1.0, 1.0)) -> None:
+        """A lit box centred on the origin; ``size`` its extents (a number or x, y, z), units."""
+
+    def cylinder(self, radius: float, length: float, color=(1.0, 1.0, 1.0, 1.0),
+                 slices: int = 16) -> None:
+        """A lit, capped cylinder along z, centred on the origin, units."""
+
     def skybox(self, texture: str, size: float) -> None:
         """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
 
@@ -262,6 +269,15 @@ class RecordingRenderer:
     ) -> None:
         """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
         self._rec("sphere", radius, texture, tuple(color), tuple(emission), inside)
+
+    def box(self, size, color=(1.0, 1.0, 1.0, 1.0)) -> None:
+        """A lit box centred on the origin; ``size`` its extents (a number or x, y, z), units."""
+        self._rec("box", glm.vec3(size), tuple(color))
+
+    def cylinder(self, radius: float, length: float, color=(1.0, 1.0, 1.0, 1.0),
+                 slices: int = 16) -> None:
+        """A lit, capped cylinder along z, centred on the origin, units."""
+        self._rec("cylinder", float(radius), float(length), tuple(color))
 
     def skybox(self, texture: str, size: float) -> None:
         """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""

@@ -35,6 +35,7 @@ from game.render.meshes import (
     terrain_arrays,
     unit_sphere,
 )
+from game.render.shapes import ShapeMixin
 from game.render.textures import TextureCache
 
 SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
@@ -48,7 +49,7 @@ def as4(c, a=1.0) -> tuple[float, float, float, float]:
     return c if len(c) == 4 else (*c[:3], a)
 
 
-class GLRenderer:
+class GLRenderer(ShapeMixin):
     """Draws a world with legacy OpenGL into the current context (window or offscreen)."""
 
     def __init__(self, size=(960, 540), assets: Assets | None = None):

@@ -11,6 +11,7 @@ from pydantic import Field
 from pyglm import glm
 
 from game.common.camera import LevelCamera, check_cameras, take_view
+from game.common.figure import Figure
 from game.core.draw import Light, RenderSettings
 from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import GameSpec
@@ -39,7 +40,7 @@ class SpaceSettings(Model):
     )
 
 
-KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, LevelCamera)}
+KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, LevelCamera, Figure)}
 SOUNDS = {"fired": "shot", "hit": "hit", "killed": "explosion"}  # event kind -> sound
 
 
