@@ -193,7 +193,8 @@ def simulate(ticks, hash_seed):
 def test_the_flyby_demo_is_deterministic_and_its_ships_stay_on_their_paths():
     a, b = simulate(900, "0"), simulate(900, "5")
     assert a["state_hash"] == b["state_hash"]
-    assert a["objects"] == {"camera": 1, "planet": 3, "ship": 3} and a["outcome"] == "running"
+    assert a["objects"] == {"camera": 1, "emitter": 3, "planet": 3, "ship": 3}
+    assert a["outcome"] == "running"
     world = load_level(FLYBY).build()
     cam = world.viewer
     assert isinstance(cam, LevelCamera) and cam.target is world.find("sun")

@@ -59,7 +59,7 @@ EXPECTED = {
     "inf.toml": 'inf.toml: objects[0].spin_period: expected a number >= -100000 and <= 100000, '
     'got inf (line 8)',
     "kind_missing.toml": 'kind_missing.toml: objects[0].kind: required key is missing '
-    '(expected one of: avatar, bullet, camera, explosion, figure, planet, ship) (line 5)',
+    '(expected one of: avatar, bullet, camera, emitter, explosion, figure, planet, ship) (line 5)',
     "kind_unknown.toml": "kind_unknown.toml: objects[0].kind: unknown kind 'plant' (did you "
     "mean 'planet'?) (line 6)",
     "latin1.toml": 'latin1.toml: not a text file (invalid UTF-8) (line 3)',

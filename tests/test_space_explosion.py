@@ -45,7 +45,7 @@ def test_colour_fades_and_the_draw_is_one_array_call():
     assert np.all(e.color[:, 3] < alpha0[: e.count])
     r = RecordingRenderer(alpha=0.5)
     e.draw(r)
-    assert r.calls == [("particles", (e.count, "glow"))]
+    assert r.calls == [("particles", (e.count, "glow", "add"))]
 
 
 def test_same_seed_same_particles():

@@ -67,11 +67,11 @@ def test_the_committed_input_file_is_what_the_autopilot_records():
 class StrictRenderer(RecordingRenderer):
     """Checks the array shapes that the recording renderer only counts."""
 
-    def particles(self, positions, sizes, colors, texture="glow"):
+    def particles(self, positions, sizes, colors, texture="glow", blend="add"):
         n = len(positions)
         assert np.shape(positions) == (n, 3) and np.shape(sizes) == (n,)
-        assert np.shape(colors) == (n, 4)
-        super().particles(positions, sizes, colors, texture)
+        assert np.shape(colors) == (n, 4) and blend in ("add", "alpha")
+        super().particles(positions, sizes, colors, texture, blend)
 
 
 INTERFACE = {n for n in dir(RecordingRenderer) if not n.startswith("_")} - {"names"}

@@ -191,6 +191,19 @@ def glow() -> np.ndarray:
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
+def puff() -> np.ndarray:
+    """A white sprite of soft, lumpy alpha (smoke, dust): a glow broken up by noise."""
+    g = GLOW_SIZE
+    c = (np.arange(g) + 0.5) / g * 2 - 1
+    r2 = c[None, :] ** 2 + c[:, None] ** 2
+    body = np.clip(1.0 - r2, 0, 1) ** 1.5
+    lumps = tile_noise(g, 61, cells=4, octaves=3)
+    alpha = np.clip(body * (0.45 + 0.9 * lumps), 0, 1)
+    img = np.full((g, g, 4), 255.0)
+    img[..., 3] = alpha * 255
+    return np.clip(img, 0, 255).astype(np.uint8)
+
+
 def grass() -> np.ndarray:
     n = tile_noise(TILE_SIZE, 21)
     fine = tile_noise(TILE_SIZE, 22, cells=32, octaves=2)
@@ -238,8 +251,8 @@ def enemy() -> np.ndarray:
 def images() -> dict[str, np.ndarray]:
     """Every texture by name."""
     out = {name: planet(name) for name in PLANETS}
-    out.update(starfield=starfield(), glow=glow(), grass=grass(), rock=rock(), sky=sky(),
-               ship=ship(), enemy=enemy())
+    out.update(starfield=starfield(), glow=glow(), puff=puff(), grass=grass(), rock=rock(),
+               sky=sky(), ship=ship(), enemy=enemy())
     return out
 
 

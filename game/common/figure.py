@@ -36,6 +36,7 @@ from pyglm import glm
 
 from game.common import villager
 from game.common.follow import PathTracker
+from game.common.ground import ground_of, height_at
 from game.common.skeleton import Part, Skeleton
 from game.core import ik
 from game.core.gameobject import GameObject
@@ -249,16 +250,6 @@ def build_clip(c: ClipParams) -> Clip:
     return Clip(c.name, c.duration, tracks, c.loop, c.speed)
 
 
-def ground_of(world):
-    """The terrain object (anything of kind "terrain" with ``height(x, y)``), or None."""
-    if world is None:
-        return None
-    for obj in world.objects_of("terrain"):
-        if hasattr(obj, "height"):
-            return obj
-    return None
-
-
 class Figure(GameObject):
     """A villager (or any tree of parts) animated by clips and IK."""
 
@@ -305,8 +296,7 @@ class Figure(GameObject):
 
     # -- ground ----------------------------------------------------------------------
     def ground(self, x: float, y: float) -> float:
-        terrain = ground_of(self.world)
-        return terrain.height(x, y) if terrain is not None else self.base_z
+        return height_at(self.world, x, y, self.base_z)
 
     def settle(self) -> None:
         """Stand on the ground and take the pose of this moment."""

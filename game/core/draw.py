@@ -175,8 +175,13 @@ class Renderer(Protocol):
         quad at position +- r +- u. ``particles`` sizes mean the same.
         """
 
-    def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
-        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
+    def particles(self, positions, sizes, colors, texture: str = "glow",
+                  blend: str = "add") -> None:
+        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw per texture.
+
+        ``blend`` "add" glows (light adds up, order free); "alpha" covers what is behind
+        by the particle's alpha (smoke, dust), drawn sorted back to front before the glows.
+        """
 
     def terrain(self, field) -> None:
         """A height field, compiled once into a display list (keyed by the object).
@@ -291,9 +296,14 @@ class RecordingRenderer:
         """
         self._rec("billboard", glm.vec3(position), size, texture, tuple(color))
 
-    def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
-        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
-        self._rec("particles", len(positions), texture)
+    def particles(self, positions, sizes, colors, texture: str = "glow",
+                  blend: str = "add") -> None:
+        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw per texture.
+
+        ``blend`` "add" glows (light adds up, order free); "alpha" covers what is behind
+        by the particle's alpha (smoke, dust), drawn sorted back to front before the glows.
+        """
+        self._rec("particles", len(positions), texture, blend)
 
     def terrain(self, field) -> None:
         """A height field, compiled once into a display list (keyed by the object).

@@ -2,7 +2,9 @@
 
 Each quad faces the eye as the seed builds it: w = eye - p, r = w x up, u = r x w,
 both scaled to the size (the half-width); corners p -r -u, p +r -u, p +r +u, p -r +u.
-Drawn additively (GL_SRC_ALPHA, GL_ONE) with depth writes off, unlit.
+Drawn additively (GL_SRC_ALPHA, GL_ONE) with depth writes off, unlit; a batch made
+with ``blend="alpha"`` draws over what is behind (GL_ONE_MINUS_SRC_ALPHA) instead,
+each texture's quads sorted back to front (smoke and dust, which must darken).
 """
 
 from __future__ import annotations
@@ -37,7 +39,8 @@ def billboard_quads(eye, pos, sizes, colors):
 class BillboardBatch:
     """The billboards and particles queued this frame, grouped by texture."""
 
-    def __init__(self):
+    def __init__(self, blend: str = "add"):
+        self.blend = blend  # "add" or "alpha"
         self._single: dict[str, list] = {}  # texture -> [(x, y, z, size, r, g, b, a)]
         self._arrays: dict[str, list] = {}  # texture -> [(pos, sizes, colors)]
 
@@ -76,7 +79,8 @@ class BillboardBatch:
         GL.glDisable(GL.GL_CULL_FACE)
         GL.glDepthMask(GL.GL_FALSE)
         GL.glEnable(GL.GL_BLEND)
-        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA,
+                       GL.GL_ONE if self.blend == "add" else GL.GL_ONE_MINUS_SRC_ALPHA)
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
         GL.glLoadMatrixf(np.asarray(renderer.view, np.float32).T)
@@ -84,6 +88,10 @@ class BillboardBatch:
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glEnableClientState(GL.GL_COLOR_ARRAY)
         for tex, (pos, sizes, colors) in groups.items():
+            if self.blend != "add":  # over-blending needs the farthest drawn first
+                order = np.argsort(-((pos - np.asarray(renderer.eye, np.float32)) ** 2).sum(1),
+                                   kind="stable")
+                pos, sizes, colors = pos[order], sizes[order], colors[order]
             verts, tc, cols = billboard_quads(renderer.eye, pos, sizes, colors)
             renderer.bind(tex, "clamp")
             GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)

@@ -69,6 +69,7 @@ class GLRenderer(ShapeMixin):
         self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
         self._stack: list[glm.mat4] = []
         self.batch = BillboardBatch()
+        self.smoke = BillboardBatch("alpha")  # particles(blend="alpha"): drawn first
         self._mesh_tex: dict[str, str | None] = {}
         self.show_fps = False
         self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
@@ -292,7 +293,8 @@ class GLRenderer(ShapeMixin):
         p = self.model * glm.vec4(glm.vec3(position), 1.0)
         self.batch.add(texture, (p.x, p.y, p.z), size, as4(color))
 
-    def particles(self, positions, sizes, colors, texture: str = "glow") -> None:
+    def particles(self, positions, sizes, colors, texture: str = "glow",
+                  blend: str = "add") -> None:
         """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
         pos = np.asarray(positions, np.float32).reshape(-1, 3)
         if len(pos) == 0:
@@ -300,7 +302,7 @@ class GLRenderer(ShapeMixin):
         if self.model != glm.mat4(1.0):
             m = np.asarray(self.model, np.float32)  # column-major rows: m[col][row]
             pos = pos @ m[:3, :3] + m[3, :3]
-        self.batch.add_many(texture, pos, sizes, colors)
+        (self.batch if blend == "add" else self.smoke).add_many(texture, pos, sizes, colors)
 
     def terrain(self, field) -> None:
         """A height field, compiled once into a display list (keyed by the object)."""
@@ -350,6 +352,7 @@ class GLRenderer(ShapeMixin):
 
     def end_transparent(self) -> None:
         """End the blended pass."""
+        self.smoke.flush(self)
         self.batch.flush(self)
         GL.glDisable(GL.GL_BLEND)
         GL.glDepthMask(GL.GL_TRUE)
@@ -407,6 +410,7 @@ class GLRenderer(ShapeMixin):
         self.set_lights(world.lights(), settings.ambient)
         self.set_fog(settings.fog)
         world.draw(self)
+        self.smoke.flush(self)
         self.batch.flush(self)
         GL.glDisable(GL.GL_FOG)
         if hud:

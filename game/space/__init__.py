@@ -11,6 +11,8 @@ from pydantic import Field
 from pyglm import glm
 
 from game.common.camera import LevelCamera, check_cameras, take_view
+from game.common.effects import EXHAUST
+from game.common.emitter import Emitter
 from game.common.figure import Figure
 from game.core.draw import Light, RenderSettings
 from game.core.schema import Color, Direction, Model, TextureRef
@@ -38,9 +40,12 @@ class SpaceSettings(Model):
     lights: list[LightParams] = Field(
         default_factory=list, max_length=7, description="Directional lights besides suns."
     )
+    exhaust: bool = Field(True, description="Every ship and the avatar trail an engine "
+                          "exhaust (an emitter scaled by the throttle).")
 
 
-KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, LevelCamera, Figure)}
+KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, LevelCamera, Figure,
+                                    Emitter)}
 SOUNDS = {"fired": "shot", "hit": "hit", "killed": "explosion"}  # event kind -> sound
 
 
@@ -88,6 +93,9 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
     for obj in world.objects:
         if isinstance(obj, Planet):
             obj.link(by_name)
+    if settings.exhaust:  # after every ship, so each exhaust moves after its ship
+        for ship in [o for o in world.objects if o.kind in ("ship", "avatar")]:
+            Emitter.on(ship, EXHAUST, offset=(-1.05 * ship.radius, 0.0, 0.0))
     avatars = world.objects_of("avatar")
     avatar = avatars[0] if avatars else None
     world.viewer = avatar

@@ -55,6 +55,7 @@ CAM_BACK = 11.0  # units behind the ship
 CAM_UP = 3.5  # units above it, along the ship's own up
 CAM_AHEAD = 20.0  # units ahead: the point the camera looks at
 PLAYER_BULLET_COLOR = (0.5, 0.9, 1.0)
+IDLE_THROTTLE = 0.15  # the engine's burn (0..1) with no thrust held
 
 
 class AvatarParams(ObjectParams):
@@ -117,6 +118,7 @@ class Avatar(GameObject):
         self.keys = {**DEFAULT_KEYS, **p.keys}
         self.force = glm.vec3(0.0)
         self.score = 0
+        self.throttle = IDLE_THROTTLE  # 0..1, how hard the engine burns (its exhaust reads it)
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
@@ -142,6 +144,7 @@ class Avatar(GameObject):
         nose = self.nose()
         throttle = _clamp(self._held("thrust") - self._held("brake") + inp.axis("move_y"))
         speed = glm.length(self.velocity)
+        self.throttle = IDLE_THROTTLE + (1.0 - IDLE_THROTTLE) * max(0.0, throttle)
         if throttle > 0.0:
             self.force += nose * (self.thrust * throttle)
         elif throttle < 0.0 and speed > 0.1:

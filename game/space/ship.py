@@ -60,6 +60,7 @@ LOOKAHEAD = 2.0  # s; planets whose zone the ship would reach this soon are avoi
 RAM_DAMAGE = 25.0  # avatar health points lost when a ship rams it
 SEPARATION = 10.0  # units; wingmen closer than this steer apart
 ENEMY_BULLET_COLOR = (1.0, 0.35, 0.2)
+IDLE_THROTTLE = 0.35  # the engine's burn (0..1) at cruise, with no steering force
 DISENGAGE = 1.5  # engage ranges; a patrolling ship that attacked goes back beyond this
 PATH_RESPONSE = 0.25  # s; on a path the velocity error closes over about this long
 CATCH_UP = 1.0  # s; off the path, the position error closes over about this (4 responses:
@@ -135,6 +136,7 @@ class Ship(GameObject):
         self.desired = self.orientation * X  # unit direction the AI wants to fly
         self.engage_range, self.path_only = p.engage_range, p.path_only
         self.patrol: PathTracker | None = None  # set by follow()
+        self.throttle = 1.0  # 0..1, how hard the engine burns (its exhaust reads it)
 
     @classmethod
     def from_params(cls, p: ShipParams, world):
@@ -270,6 +272,8 @@ class Ship(GameObject):
     # -- motion ------------------------------------------------------------------------
     def animate(self, dt):
         """Euler step, then the nose follows the velocity at the turn rate."""
+        burn = min(1.0, glm.length(self.force) / self.max_force) if self.max_force else 0.0
+        self.throttle = IDLE_THROTTLE + (1.0 - IDLE_THROTTLE) * burn
         acceleration = self.force / self.mass
         self.acceleration = acceleration
         self.position, self.velocity = euler_step(self.position, self.velocity, acceleration, dt)

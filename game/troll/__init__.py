@@ -11,6 +11,7 @@ from pydantic import Field, model_validator
 from pyglm import glm
 
 from game.common.camera import LevelCamera, check_cameras, take_view
+from game.common.emitter import Emitter
 from game.common.figure import Figure
 from game.core.draw import Fog, Light, RenderSettings, SkySphere
 from game.core.schema import Color, Direction, Model, TextureRef
@@ -55,7 +56,8 @@ class TrollSettings(Model):
 
 HELP = "W/S walk  A/D strafe  arrows turn  R/F look up/down  Space throw"
 HELP_SECONDS = 8.0  # s the key help stays on screen at the start
-KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, LevelCamera, Figure)}
+KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, LevelCamera, Figure,
+                                    Emitter)}
 
 
 def rules(world) -> str:

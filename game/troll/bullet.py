@@ -15,6 +15,8 @@ import math
 from pydantic import Field
 from pyglm import glm
 
+from game.common.effects import DUST
+from game.common.emitter import Emitter
 from game.core.gameobject import HITTABLE, GameObject
 from game.core.physics import euler_step, swept_sphere
 from game.core.schema import Finite, NonNegative, ObjectParams, Positive, Vec3
@@ -86,6 +88,8 @@ class Bullet(GameObject):
         ground = ground_height(self.world, self.position.x, self.position.y)
         if self.position.z < ground:
             self.landed = glm.vec3(self.position)
+            puff = glm.vec3(self.position.x, self.position.y, ground)  # on it, not under it
+            self.world.join(Emitter(DUST, puff))
             self.world.emit("hit", target="ground", by=self.id)
             self.kill()
             return

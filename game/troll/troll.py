@@ -33,6 +33,8 @@ import math
 from pydantic import Field
 from pyglm import glm
 
+from game.common.effects import SMOKE
+from game.common.emitter import Emitter
 from game.common.follow import PathTracker
 from game.core.assets import Assets
 from game.core.errors import UserError
@@ -209,6 +211,7 @@ class Troll(GameObject):
         self.state_name = state
         if state == "dying":
             self.in_pain = False
+            Emitter.on(self, SMOKE, offset=(0.0, 0.0, 0.3 * self.p.size))  # smoke off the body
         if not self.in_pain:
             self.anim.move = self.moves[STATES[state][0]]
 

@@ -1,4 +1,4 @@
-"""The figure's primitives and the villager on the offscreen GL context."""
+"""The figure's primitives, the villager and particles on the offscreen GL context."""
 
 from __future__ import annotations
 
@@ -85,3 +85,39 @@ palette = { chest = [1.0, 0.0, 0.0], crown = [0.0, 0.0, 1.0], l_foot = [0.0, 1.0
     # image rows grow downward: hat above chest above foot
     assert rows_of(blue).max() < rows_of(red).min()
     assert rows_of(red).max() < rows_of(green).min()
+
+
+def test_alpha_particles_darken_what_is_behind_and_additive_ones_brighten_it(r):
+    pos = np.zeros((3, 3), np.float32)
+    pos[:, 1] = [-1.0, 0.0, 1.0]  # one behind another along the view
+    sizes = np.full(3, 1.5, np.float32)
+    dark = np.tile(np.array([0.1, 0.1, 0.1, 0.9], np.float32), (3, 1))
+
+    def smoke(g):
+        g.particles(pos, sizes, dark, "puff", "alpha")
+
+    def glow(g):
+        g.particles(pos, sizes, dark, "glow", "add")
+
+    grey = (0.7, 0.7, 0.7)
+    behind = lum(frame(r, scene(transparent=True, clear_color=grey)))[H // 2, W // 2]
+    covered = lum(frame(r, scene(smoke, transparent=True, clear_color=grey)))[H // 2, W // 2]
+    lit = lum(frame(r, scene(glow, transparent=True, clear_color=grey)))[H // 2, W // 2]
+    assert covered < behind - 60  # dark smoke hides the grey behind it
+    assert lit > behind + 20  # a glow only ever adds light
+
+
+def test_an_emitter_draws_its_particles_where_it_is(r):
+    from game.common.emitter import Emitter, EmitterSpec, rand, rgba
+
+    spec = EmitterSpec(rate=rand(0.0), burst=200, lifetime=rand(5.0), speed=rand(0.5, 0.2),
+                       spread_deg=rand(180.0), size_start=rand(0.3), size_end=rand(0.3),
+                       color_start=rgba((1.0, 0.2, 0.1, 1.0)),
+                       color_end=rgba((1.0, 0.2, 0.1, 1.0)))
+    world = scene(clear_color=(0, 0, 0))
+    world.join(Emitter(spec, (1.5, 0.0, 0.0)))  # right of the centre, seen from -Y
+    world.step()
+    img = frame(r, world).astype(int)
+    red = img[..., 0] > 60
+    cols = np.where(red.any(axis=0))[0]
+    assert red.sum() > 50 and cols.min() > W // 2  # all on the right half

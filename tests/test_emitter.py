@@ -1,0 +1,215 @@
+"""Continuous particle emitters: Rand draws, rate, motion, life, attachment, determinism."""
+
+import math
+
+import numpy as np
+import pytest
+from pyglm import glm
+
+from game.common.effects import DUST, EXHAUST, SMOKE
+from game.common.emitter import Emitter, EmitterSpec, Rand, rand, rgba
+from game.core.draw import RecordingRenderer
+from game.core.gameobject import GameObject
+from game.core.level import check_text, parse_level
+from game.core.statehash import state_hash
+from game.core.world import World
+from game.sim import run
+
+DT = 1 / 60
+
+
+def spec(**kw) -> EmitterSpec:
+    base = dict(rate=rand(0.0), lifetime=rand(100.0), speed=rand(0.0), spread_deg=rand(0.0),
+                size_start=rand(1.0), size_end=rand(1.0))
+    base.update(kw)
+    return EmitterSpec(**base)
+
+
+def lone(sp: EmitterSpec, seed=0, position=(0, 0, 0)):
+    w = World(seed=seed)
+    em = w.join(Emitter(sp, position))
+    return w, em
+
+
+def test_rand_is_uniform_between_mean_minus_and_plus_variance():
+    rng = np.random.default_rng(1)
+    x = Rand(mean=5.0, variance=2.0).draw(rng, 20000)
+    assert x.min() >= 3.0 and x.max() <= 7.0
+    assert x.mean() == pytest.approx(5.0, abs=0.05)
+    assert x.std() == pytest.approx(4.0 / math.sqrt(12), abs=0.02)  # uniform on a width of 4
+    assert (Rand(mean=1.5).draw(rng, 5) == 1.5).all()
+
+
+def test_the_rate_is_kept_on_average_with_the_fraction_carried_over():
+    w, em = lone(spec(rate=rand(30.0)))
+    run(w, 120)  # two seconds
+    assert em.count == 60
+    w, em = lone(spec(rate=rand(30.0, 20.0)))
+    run(w, 600)
+    assert em.count == pytest.approx(300, abs=25)  # the mean rate, drawn each step
+    w, em = lone(spec(rate=rand(0.0), burst=40))
+    w.step()
+    assert em.count == 40
+    run(w, 60)
+    assert em.count == 40  # a burst once, at the start
+
+
+def test_particles_fall_under_gravity_slow_by_drag_and_start_inside_their_cone():
+    w, em = lone(spec(burst=1, speed=rand(10.0), direction=(1, 0, 0), gravity=rand(9.81)))
+    n = 60
+    run(w, n + 1)  # emitted in the first step, then n steps of motion
+    t = n * DT
+    # the semi-implicit Euler steps: v_k = -g k dt, z = -g dt^2 n (n + 1) / 2
+    assert em.pos[0, 2] == pytest.approx(-9.81 * DT * DT * n * (n + 1) / 2, rel=1e-9)
+    assert em.pos[0, 2] == pytest.approx(-0.5 * 9.81 * t * t, rel=0.02)
+    assert em.pos[0, 0] == pytest.approx(10.0 * t, rel=1e-9)
+    w, em = lone(spec(burst=1, speed=rand(10.0), direction=(1, 0, 0), drag=rand(0.5)))
+    run(w, n + 1)
+    assert em.vel[0, 0] == pytest.approx(10.0 * (1 - 0.5 * DT) ** n, rel=1e-9)
+    w, em = lone(spec(burst=500, speed=rand(1.0), direction=(0, 1, 1), spread_deg=rand(20, 10)))
+    w.step()
+    axis = np.array([0, 1, 1]) / math.sqrt(2)
+    angles = np.degrees(np.arccos(np.clip(em.vel @ axis / np.linalg.norm(em.vel, axis=1),
+                                          -1, 1)))
+    assert angles.max() <= 30.0 + 1e-6 and angles.min() >= 10.0 - 1e-6
+    assert np.linalg.norm(em.vel, axis=1) == pytest.approx(1.0)
+
+
+def test_colour_and_size_go_from_start_to_end_over_each_life():
+    sp = spec(burst=1, lifetime=rand(1.0), size_start=rand(0.2), size_end=rand(1.0),
+              color_start=rgba((1, 0, 0, 1)), color_end=rgba((0, 0, 1, 0)))
+    w, em = lone(sp)
+    run(w, 31)  # half a life
+    _, sizes, colors = em.look()
+    assert sizes[0] == pytest.approx(0.6, abs=1e-6)
+    assert colors[0] == pytest.approx([0.5, 0, 0.5, 0.5], abs=1e-6)
+    run(w, 31)
+    assert em.count == 0  # past its lifetime
+
+
+def test_an_emitter_with_a_duration_stops_and_leaves_when_its_last_particle_dies():
+    w, em = lone(spec(rate=rand(60.0), duration=0.5, lifetime=rand(1.0)))
+    run(w, 29)
+    assert em.emitting and em.count == 29
+    run(w, 10)
+    assert not em.emitting and em.alive
+    run(w, 70)
+    assert not em.alive and em not in w.objects
+
+
+class Host(GameObject):
+    kind = "host"
+
+    def __init__(self):
+        super().__init__(position=(10, 0, 0), velocity=(4, 0, 0))
+        self.throttle = 1.0
+
+    def animate(self, dt):
+        self.position += self.velocity * dt
+
+
+def test_an_attached_emitter_rides_its_host_turns_with_it_and_outlives_it():
+    w = World(seed=2)
+    host = w.join(Host())
+    host.orientation = glm.angleAxis(math.pi / 2, glm.vec3(0, 0, 1))  # nose along +Y
+    em = Emitter.on(host, spec(rate=rand(60.0), speed=rand(2.0), direction=(-1, 0, 0),
+                               inherit=1.0), offset=(-1.0, 0.0, 0.0))
+    w.step()
+    assert glm.distance(em.position, host.position + glm.vec3(0, -1, 0)) < 1e-5
+    # out of the tail (-Y in the world) at 2 units/s, plus the host's velocity
+    assert em.vel[0] == pytest.approx([4.0, -2.0, 0.0], abs=1e-6)
+    host.throttle = 0.25
+    before = em.count
+    run(w, 60)
+    assert em.count - before == 15  # the rate scaled by the throttle
+    host.kill()
+    run(w, 2)
+    assert em.alive and not em.emitting
+    left = em.count
+    run(w, 6000)
+    assert left > 0 and not em.alive
+
+
+def test_emitters_are_deterministic_from_the_worlds_generator():
+    def hashed(seed):
+        w, em = lone(spec(rate=rand(40.0, 10.0), speed=rand(3.0, 1.0), spread_deg=rand(40, 20),
+                          lifetime=rand(1.0, 0.5)), seed=seed)
+        run(w, 200)
+        return state_hash(w), em
+
+    (a, em), (b, _), (c, _) = hashed(7), hashed(7), hashed(8)
+    assert a == b and a != c
+    assert em.count > 10
+
+
+LEVEL = """[level]
+game = "troll"
+[[objects]]
+kind = "avatar"
+name = "player"
+[[objects]]
+kind = "troll"
+position = [30.0, 0.0]
+[[objects]]
+kind = "emitter"
+name = "fire"
+position = [5.0, 0.0, 0.2]
+rate = {{ mean = 30.0, variance = 5.0 }}
+lifetime = {{ mean = {life}, variance = 1.0 }}
+color_start = {{ mean = [1.0, 0.6, 0.1, 1.0] }}
+{extra}
+"""
+
+
+def test_a_level_places_an_emitter_and_checks_its_ranges_with_the_line():
+    w = parse_level(LEVEL.format(life=2.0, extra=""), "e.toml").build()
+    run(w, 60)
+    fire = w.find("fire")
+    assert 20 < fire.count < 40
+    rec = RecordingRenderer()
+    fire.draw(rec)
+    assert rec.calls == [("particles", (fire.count, "glow", "add"))]
+    level, issues = check_text(LEVEL.format(life=0.5, extra=""), "e.toml")
+    assert level is None and "lifetime: mean - variance" in issues[0].message
+    assert issues[0].line == 9
+    attached = LEVEL.format(life=2.0, extra='attach = "player"\noffset = [0.0, 0.0, 1.0]')
+    w = parse_level(attached, "e.toml").build()
+    run(w, 3)
+    player = w.find("player")
+    assert glm.distance(w.find("fire").position, player.position + glm.vec3(0, 0, 1)) < 1e-5
+    level, issues = check_text(attached.replace('attach = "player"', 'attach = "playr"'),
+                               "e.toml")
+    assert level is None and issues[0].loc == "objects[2].attach"
+
+
+def test_the_games_attach_exhaust_smoke_and_dust():
+    from types import SimpleNamespace
+
+    from game.core.level import load_level
+    from tests.test_troll_levels import ROOT
+
+    w = load_level(ROOT / "levels" / "space" / "level1.toml").build()
+    hosts = {em.host for em in w.objects_of("emitter")}
+    assert hosts == set(w.objects_of("ship")) | set(w.objects_of("avatar"))
+    assert all(em.spec == EXHAUST for em in w.objects_of("emitter"))
+    run(w, 30)
+    assert all(em.count > 5 for em in w.objects_of("emitter"))
+
+    w = load_level(ROOT / "levels" / "troll" / "level1.toml").build()
+    troll = w.objects_of("troll")[0]
+    troll.take_damage(1e3)
+    w.step()
+    smoke = [em for em in w.objects_of("emitter") if em.host is troll]
+    assert len(smoke) == 1 and smoke[0].spec == SMOKE
+    run(w, 30)
+    assert smoke[0].count > 5 and (smoke[0].vel[:, 2] > 0).mean() > 0.9  # it rises
+
+    from game.troll.bullet import Bullet
+
+    ground = w.objects_of("terrain")[0].height(3.0, 0.0)
+    stone = w.join(Bullet((3.0, 0.0, ground + 0.05), (0.0, 0.0, -5.0)))
+    run(w, 2)
+    assert stone.landed is not None
+    dust = [em for em in w.objects_of("emitter") if em.spec == DUST]
+    assert len(dust) == 1 and dust[0].count == DUST.burst
+    assert dust[0].position.z == pytest.approx(ground, abs=0.05)
