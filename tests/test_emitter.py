@@ -183,7 +183,6 @@ def test_a_level_places_an_emitter_and_checks_its_ranges_with_the_line():
 
 
 def test_the_games_attach_exhaust_smoke_and_dust():
-    from types import SimpleNamespace
 
     from game.core.level import load_level
     from tests.test_troll_levels import ROOT

@@ -41,6 +41,7 @@ from game.common.skeleton import Part, Skeleton
 from game.core import ik
 from game.core.gameobject import GameObject
 from game.core.keyframes import Clip, Track, blend, euler_deg, slerp_short
+from game.core.physics import ray_sphere
 from game.core.schema import (
     AssetRef,
     Color,
@@ -61,6 +62,7 @@ REACH_FADE = 0.4  # s, for the reaching arm to come up or go down
 CATCH_UP = 1.0  # s; off its path the figure closes the gap over about this
 WALKING = 0.05  # m/s; slower than this the figure stands
 MAX_PARTS = 64  # parts of one figure
+BODY_RADIUS = 0.9  # m at scale 1: the bounding sphere, around the middle of a 1.8 m body
 MAX_KEYS = 256  # keys of one track
 CCD_ITERATIONS = 12  # sweeps of the reaching arm's CCD per step
 CCD_TOLERANCE = 0.005  # m; the hand is close enough
@@ -257,7 +259,7 @@ class Figure(GameObject):
     Params = FigureParams
 
     def __init__(self, p: FigureParams):
-        super().__init__(position=p.position, radius=0.5 * p.scale, name=p.name)
+        super().__init__(position=p.position, radius=BODY_RADIUS * p.scale, name=p.name)
         self.p = p
         self.scale = float(p.scale)
         self.skeleton = build_skeleton(p)
@@ -497,6 +499,11 @@ class Figure(GameObject):
         renderer.pop()
 
     # -- queries ---------------------------------------------------------------------
+    def intersect(self, origin, direction):
+        """Ray query against the body's bounding sphere, centred half way up it."""
+        centre = self.position + Z * (self.radius + self.root_z)
+        return ray_sphere(glm.vec3(origin), glm.vec3(direction), centre, self.radius)
+
     def world_pose(self):
         """(positions, rotations) of every joint now, in world space (for tests and tools)."""
         origin, turn = self.frame()

@@ -166,17 +166,19 @@ class World:
             self.outcome = self.rules(self)
 
     # -- queries -------------------------------------------------------------------
-    def intersect(self, origin, direction, max_t: float = math.inf, ignore=()):
+    def intersect(self, origin, direction, max_t: float = math.inf, ignore=(), kinds=None):
         """Nearest object hit by the ray origin + t*direction, t in [0, max_t].
 
         Returns ``(object, t)`` or ``(None, None)``. ``ignore`` holds objects to skip
-        (the shooter, say).
+        (the shooter, say); ``kinds``, when given, the only kinds that count (a lock
+        looks for ships and the planets that hide them, not for bullets or smoke).
         """
         origin = glm.vec3(origin)
         direction = glm.vec3(direction)
         best, best_t = None, max_t
+        wanted = None if kinds is None else frozenset(kinds)
         for obj in self.objects:
-            if not obj.alive or obj in ignore:
+            if not obj.alive or obj in ignore or (wanted is not None and obj.kind not in wanted):
                 continue
             t = obj.intersect(origin, direction)
             if t is not None and t <= best_t:

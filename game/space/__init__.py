@@ -114,6 +114,7 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
 HUD_COLOR = (0.7, 1.0, 0.8, 1.0)
 LOW_HEALTH_COLOR = (1.0, 0.35, 0.25, 1.0)
 MARKER_COLOR = (1.0, 0.3, 0.2, 1.0)
+LOCK_COLOR = (1.0, 0.9, 0.2, 1.0)  # the locked ship's marker and its line
 
 
 def hud(world, renderer) -> None:
@@ -127,8 +128,13 @@ def hud(world, renderer) -> None:
         renderer.hud_text(16, 40, f"HEALTH {avatar.health:.0f}",
                           LOW_HEALTH_COLOR if low else HUD_COLOR, 22)
     renderer.hud_text(16, 68, f"ENEMIES {len(ships)}", HUD_COLOR, 22)
+    locked = avatar.lock.target if avatar is not None else None
     for ship in ships:
-        renderer.hud_marker(ship.lerp_position(renderer.alpha), MARKER_COLOR)
+        renderer.hud_marker(ship.lerp_position(renderer.alpha),
+                            LOCK_COLOR if ship is locked else MARKER_COLOR)
+    if locked is not None and avatar.alive:
+        dist = glm.distance(locked.position, avatar.position)
+        renderer.hud_text(16, 124, f"LOCK {locked.name or 'ship'} {dist:.0f}", LOCK_COLOR, 22)
     if world.outcome != "running":  # the play loop draws the big result screen
         text = "ALL ENEMIES DESTROYED" if world.outcome == "won" else "SHIP LOST"
         renderer.hud_text(16, 96, text, HUD_COLOR if world.outcome == "won" else

@@ -6,7 +6,9 @@ the level with ``keys = { action = ["key", ...] }``):
 * thrust ``up``/``w``, brake ``down``/``s``: force along the ship's own nose;
 * left ``left``/``a``, right ``right``/``d``: yaw about the ship's own up axis;
 * climb ``e``/``page up``, dive ``q``/``page down``: pitch about its own right axis;
-* fire ``space`` (held: repeats at the fire cooldown).
+* fire ``space`` (held: repeats at the fire cooldown);
+* lock ``t``: lock onto the ship under the reticle, then cycle through the others
+  (:mod:`game.space.lock`, by the world's ray query).
 
 A gamepad adds: axis ``move_x`` yaws, ``move_y`` thrusts (+) or brakes (-),
 ``look_y`` pitches; button ``pad 0`` fires.
@@ -34,6 +36,7 @@ from game.core.physics import euler_step
 from game.core.schema import Degrees, NonNegative, ObjectParams, Positive, Vec3
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
+from game.space.lock import TargetLock
 
 X = glm.vec3(1.0, 0.0, 0.0)
 Y = glm.vec3(0.0, 1.0, 0.0)
@@ -46,6 +49,7 @@ DEFAULT_KEYS = {
     "climb": ["e", "page up"],
     "dive": ["q", "page down"],
     "fire": ["space", "pad 0"],
+    "lock": ["t"],
 }
 GRIP = 2.5  # 1/s; how fast sideways velocity decays
 RIGHTING = 1.5  # 1/s; rate of the self-righting roll
@@ -119,6 +123,7 @@ class Avatar(GameObject):
         self.force = glm.vec3(0.0)
         self.score = 0
         self.throttle = IDLE_THROTTLE  # 0..1, how hard the engine burns (its exhaust reads it)
+        self.lock = TargetLock()
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
@@ -136,6 +141,9 @@ class Avatar(GameObject):
         inp = self.world.input
         self.force = glm.vec3(0.0)
         self.cooldown = max(0.0, self.cooldown - dt)
+        self.lock.update(self)
+        if inp.hit(*self.keys["lock"]):
+            self.lock.cycle(self)
         turn = _clamp(self._held("left") - self._held("right") - inp.axis("move_x"))
         pitch = _clamp(self._held("climb") - self._held("dive") + inp.axis("look_y"))
         q = self.orientation * glm.angleAxis(turn * self.yaw_rate * dt, Z)
@@ -221,7 +229,8 @@ class Avatar(GameObject):
 
     def state(self):
         s = super().state()
-        s.update(health=self.health, cooldown=self.cooldown, score=self.score, force=self.force)
+        s.update(health=self.health, cooldown=self.cooldown, score=self.score, force=self.force,
+                 lock=self.lock.target)
         return s
 
 

@@ -39,6 +39,7 @@ from game.common.follow import PathTracker
 from game.core.assets import Assets
 from game.core.errors import UserError
 from game.core.gameobject import GameObject
+from game.core.physics import ray_sphere
 from game.core.schema import Degrees, Finite, ModelRef, ObjectParams, Positive, TextureRef
 from game.core.spline import PathParams
 from game.md2 import Animator, Md2Model, Move
@@ -179,6 +180,12 @@ class Troll(GameObject):
     def hit_center(self) -> glm.vec3:
         return self.position + glm.vec3(0.0, 0.0, 0.3 * self.p.size)
 
+    def intersect(self, origin, direction):
+        """Ray query against the sphere stones hit (around ``hit_center``); none once dying."""
+        if not self.vulnerable():
+            return None
+        return ray_sphere(origin, direction, self.hit_center(), self.radius)
+
     def measures(self) -> dict:
         t = self.target
         if t is None or not t.alive or getattr(t, "health", 1.0) <= 0.0:
@@ -310,6 +317,16 @@ class Troll(GameObject):
         return s
 
 
+def troll_on_ray(world, origin, direction, max_t: float = math.inf, ignore=()):
+    """(troll, t): the first live troll the ray origin + t*direction meets, t <= max_t.
+
+    The world's ray query restricted to trolls, so smoke, villagers, stones and the
+    avatar never stand in the way; (None, None) when it meets none. A stone's flight
+    asks it step by step with ``direction`` = the step's displacement and max_t = 1.
+    """
+    return world.intersect(origin, direction, max_t, ignore, kinds=("troll",))
+
+
 # the state machine lives in game.troll.ai; its names stay importable from here
 __all__ = ["STATES", "TRANSITIONS", "AIParams", "Troll", "TrollParams", "angle_between",
-           "next_state"]
+           "next_state", "troll_on_ray"]
