@@ -7,6 +7,7 @@ from pyglm import glm
 
 from game.core.world import World
 from game.space.avatar import Avatar
+from game.space.collide import HULL_PER_SPEED
 from game.space.planet import Planet
 from game.space.ship import Ship, turn_toward
 
@@ -103,15 +104,84 @@ def test_ai_avoids_a_planet_between_it_and_a_stationary_avatar():
     assert not any(e.data.get("cause") == "planet" for e in world.events)
 
 
-def test_a_ship_touching_a_planet_explodes_without_scoring():
+def test_a_ship_that_hits_a_planet_hard_explodes_without_scoring():
     world = World()
     world.join(Planet(radius=6.0, position=(0, 0, 0)))
-    ship = world.join(Pushed(position=(9, 0, 0), heading_deg=180.0, speed=30.0))
+    ship = world.join(Pushed(position=(8.5, 0, 0), heading_deg=180.0, speed=60.0))
     for _ in range(30):
         world.step()
     assert not ship.alive
     assert world.event_counts["killed"] == 1 and world.event_counts["scored"] == 0
+    assert [e.data["cause"] for e in world.events if e.kind == "killed"] == ["planet"]
     assert world.objects_of("explosion")
+
+
+def test_a_ship_that_touches_a_planet_slowly_bounces_off_and_loses_hull_by_its_speed():
+    world = World()
+    planet = world.join(Planet(radius=6.0, position=(0, 0, 0)))
+    ship = world.join(Pushed(position=(7.95, 0, 0), heading_deg=180.0, speed=8.0))
+    world.step()
+    assert ship.alive and world.event_counts["crashed"] == 1
+    # it met the planet at 8 units/s: that costs 0.8 hull, and it leaves at half of it
+    # (plus one step of the repulsion, under 1 unit/s)
+    assert 3.0 - ship.hull == pytest.approx(8.0 * HULL_PER_SPEED, abs=1e-6)
+    assert 4.0 < ship.velocity.x < 5.0
+    assert glm.distance(ship.position, planet.position) >= ship.radius + planet.radius
+    for _ in range(30):
+        world.step()
+    assert world.event_counts["crashed"] == 1 and ship.alive  # one touch, one bounce
+
+
+def test_two_ships_that_collide_bounce_apart_keeping_momentum_and_both_lose_hull():
+    world = World()
+    a = world.join(Pushed(position=(-1.95, 0, 0), heading_deg=0.0, speed=10.0, mass=1.0))
+    b = world.join(Pushed(position=(1.95, 0, 0), heading_deg=180.0, speed=10.0, mass=3.0))
+    momentum = a.velocity * a.mass + b.velocity * b.mass
+    world.step()
+    assert world.event_counts["crashed"] == 1
+    assert b.velocity.x - a.velocity.x > 0  # apart
+    assert glm.distance(a.velocity * a.mass + b.velocity * b.mass, momentum) < 1e-4
+    # they part at half their closing speed (and one step of the wingmen's separation)
+    assert (b.velocity.x - a.velocity.x) == pytest.approx(0.5 * 20.0, abs=0.5)
+    assert a.hull == pytest.approx(3.0 - 2.0) and b.hull == pytest.approx(3.0 - 2.0)
+    assert glm.distance(a.position, b.position) >= a.radius + b.radius
+    # at cruise speed, head on, both are destroyed and nobody scores
+    world = World()
+    c = world.join(Pushed(position=(-2.2, 0, 0), heading_deg=0.0, speed=16.0))
+    d = world.join(Pushed(position=(2.2, 0, 0), heading_deg=180.0, speed=16.0))
+    world.step()
+    world.step()
+    assert not c.alive and not d.alive and world.event_counts["scored"] == 0
+    assert {e.data["cause"] for e in world.events if e.kind == "killed"} == {"collision"}
+
+
+def test_with_the_avatar_dead_the_ships_break_off_and_circle_where_they_started():
+    from game.core.spline import PathParams
+
+    world = World()
+    avatar = world.join(Avatar(position=(0, 0, 0)))
+    raider = world.join(Ship(position=(60, 0, 0), heading_deg=180.0, speed=16.0,
+                             fire_range=0.0))
+    patrol = world.join(Ship(fire_range=0.0, engage_range=500.0))
+    path = PathParams.model_validate({"loop": True, "keys": [
+        {"position": [0, 150, 0], "time": 0}, {"position": [40, 190, 0], "time": 4},
+        {"position": [0, 230, 0], "time": 8}, {"position": [-40, 190, 0], "time": 12}]})
+    patrol.follow(path, 0.0)
+    for _ in range(120):
+        world.step()
+    assert raider.mode in ("attack", "break") and patrol.mode == "attack"
+    avatar.take_damage(1e6)  # shot down
+    for _ in range(60 * 20):
+        world.step()
+    assert raider.mode == patrol.mode == "patrol"
+    assert world.event_counts["patrolling"] == 2
+    home = glm.vec3(60, 0, 0)
+    radii = []
+    for _ in range(60 * 15):
+        world.step()
+        radii.append(glm.distance(raider.position, home))
+    assert 20.0 < min(radii) and max(radii) < 45.0  # round and round its start
+    assert glm.distance(patrol.position, patrol.patrol.point(world.time)[0]) < 2.0
 
 
 def test_shooting_a_ship_down_scores_for_the_avatar():

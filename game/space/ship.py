@@ -18,8 +18,14 @@ planets whose repulsion zone lies ahead; rather than braking to reverse, turn in
 arc when the target is behind; fire when
 the shot (the ship's velocity plus the bullet's along the nose) points within
 ``fire_angle`` of the avatar and the avatar is within ``fire_range``, at most once
-per ``fire_cooldown``. A ship that loses its hull points, touches a planet or rams
-the avatar explodes; the avatar scores the ship's ``score`` when its bullets did it.
+per ``fire_cooldown``. With no avatar left (it was shot down) the ships break off
+and patrol: those with a path go back to it, the others circle ``PATROL_RADIUS``
+round the point they started from.
+
+Collisions (:mod:`game.space.collide`): a ship that touches a planet or another ship
+bounces off it and loses hull points in proportion to the speed they met at; a ship
+whose hull reaches 0 explodes, and one that rams the avatar explodes too. The avatar
+scores the ship's ``score`` when its bullets did it.
 
 Patrols: a ship with a ``path`` starts on it and flies it (mode "patrol") while the
 avatar is farther than ``engage_range`` (or there is none); when the avatar comes
@@ -46,6 +52,7 @@ from game.core.physics import euler_step
 from game.core.schema import Degrees, MeshRef, NonNegative, ObjectParams, Positive, Vec3
 from game.core.spline import PathParams
 from game.space.bullet import Bullet
+from game.space.collide import HULL_PER_SPEED, bounce
 from game.space.explosion import Explosion
 from game.space.steering import turn_toward
 
@@ -63,6 +70,7 @@ ENEMY_BULLET_COLOR = (1.0, 0.35, 0.2)
 IDLE_THROTTLE = 0.35  # the engine's burn (0..1) at cruise, with no steering force
 DISENGAGE = 1.5  # engage ranges; a patrolling ship that attacked goes back beyond this
 PATH_RESPONSE = 0.25  # s; on a path the velocity error closes over about this long
+PATROL_RADIUS = 30.0  # units; with no avatar, a ship without a path circles its start
 CATCH_UP = 1.0  # s; off the path, the position error closes over about this (4 responses:
 # critically damped)
 
@@ -137,6 +145,7 @@ class Ship(GameObject):
         self.engage_range, self.path_only = p.engage_range, p.path_only
         self.patrol: PathTracker | None = None  # set by follow()
         self.throttle = 1.0  # 0..1, how hard the engine burns (its exhaust reads it)
+        self.home = glm.vec3(self.position)  # where it circles when there is no avatar
 
     @classmethod
     def from_params(cls, p: ShipParams, world):
@@ -173,7 +182,7 @@ class Ship(GameObject):
         if self.patrolling(dist):
             self.fly_path()
         elif not avatars:
-            self.desired = glm.normalize(self.velocity) if glm.length(self.velocity) > 1 else fwd
+            self.circle_home(fwd)
         else:
             self.think(dt, to, dist, fwd)
         if avatars:
@@ -182,8 +191,23 @@ class Ship(GameObject):
                     and glm.dot(shot, to / dist) > math.cos(self.fire_angle)):
                 Bullet.fire(self, self.bullet_speed, self.bullet_damage, ENEMY_BULLET_COLOR)
                 self.cooldown = self.fire_cooldown
-        if self.mode != "patrol":
+        if not (self.mode == "patrol" and self.patrol is not None):
             self.seek(fwd)
+
+    def circle_home(self, fwd: glm.vec3) -> None:
+        """No one to fight: fly a level circle of PATROL_RADIUS round the home point."""
+        if self.mode != "patrol":
+            self.mode = "patrol"
+            self.world.emit("patrolling", id=self.id, name=self.name)
+        out = self.position - self.home
+        out.z = 0.0
+        r = glm.length(out)
+        out = out / r if r > 1e-6 else glm.normalize(glm.vec3(fwd.x, fwd.y, 0.0) +
+                                                      glm.vec3(1e-6, 0.0, 0.0))
+        along = glm.cross(Z, out)  # counter-clockwise seen from above
+        back = max(-1.0, min(1.0, 2.0 * (r - PATROL_RADIUS) / PATROL_RADIUS))
+        climb = max(-0.5, min(0.5, (self.home.z - self.position.z) / PATROL_RADIUS))
+        self.desired = glm.normalize(along - out * back + Z * climb)
 
     def patrolling(self, dist: float) -> bool:
         """Whether the ship flies its path this step (switching modes at the ranges)."""
@@ -252,13 +276,22 @@ class Ship(GameObject):
             self.desired = glm.normalize(desired)
 
     def interact(self, other):
-        """Planets push and destroy; ramming the avatar destroys the ship and hurts it."""
+        """Planets push; ships and planets bounce and damage; ramming the avatar destroys."""
         dist = glm.distance(self.position, other.position)
         if other.kind == "planet":
             self.force += other.repulsion(self.position) * self.mass
-            if dist < self.radius + other.radius:
-                self.destroy(cause="planet")
+            speed = bounce(self, other)
+            if speed > 0.0:
+                self.world.emit("crashed", what=self.kind, id=self.id, into=other.name)
+                self.take_damage(speed * HULL_PER_SPEED, other, cause="planet")
         elif other.kind == "ship":  # wingmen keep apart rather than fly through each other
+            if self.id < other.id and other.alive:  # each touching pair once a step
+                speed = bounce(self, other, b_mass=other.mass)
+                if speed > 0.0:
+                    self.world.emit("crashed", what=self.kind, id=self.id, into=other.name)
+                    self.take_damage(speed * HULL_PER_SPEED, other, cause="collision")
+                    other.take_damage(speed * HULL_PER_SPEED, self, cause="collision")
+                dist = glm.distance(self.position, other.position)
             if dist < SEPARATION:
                 if dist > 1e-6:
                     away = (self.position - other.position) / dist
@@ -283,13 +316,13 @@ class Ship(GameObject):
                                            self.turn_rate * dt)
 
     # -- damage ------------------------------------------------------------------------
-    def take_damage(self, amount: float, source=None) -> None:
-        """Lose hull points; explode at 0."""
+    def take_damage(self, amount: float, source=None, cause: str = "shot") -> None:
+        """Lose hull points; explode at 0 (``cause`` says how, in the killed event)."""
         if not self.alive:
             return
         self.hull -= amount
         if self.hull <= 0.0:
-            self.destroy(source, cause="shot")
+            self.destroy(source, cause=cause)
 
     def destroy(self, source=None, cause="shot") -> None:
         """Explode, tell the world, and credit the avatar that shot it."""
