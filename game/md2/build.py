@@ -1,7 +1,10 @@
 """Making MD2 data from float geometry: quantised frames and strip/fan glcmds.
 
 The inputs are in the file's conventions (Quake units, triangles clockwise seen from
-outside); ``game.md2.model`` documents how the engine reads them back.
+outside); ``game.md2.model`` documents how the engine reads them back. Each frame
+vertex stores the index of the nearest of Quake's 162 normals
+(:mod:`game.md2.normals`) to its area-weighted vertex normal in that frame, so
+other MD2 tools, which shade by the table, light the model as the engine does.
 """
 
 from __future__ import annotations
@@ -11,20 +14,26 @@ from collections import defaultdict
 import numpy as np
 
 from game.md2.format import FRAME_NAME, Frame, GlCmd, Md2
+from game.md2.model import CCW, vertex_normals
+from game.md2.normals import nearest_index
 
 
-def quantise_frame(name: str, positions: np.ndarray) -> Frame:
-    """One frame from (N, 3) float positions: per-frame scale and translate over 0..255."""
+def quantise_frame(name: str, positions: np.ndarray, normals: np.ndarray | None = None
+                   ) -> Frame:
+    """One frame from (N, 3) float positions: per-frame scale and translate over 0..255.
+
+    ``normals`` (N, 3) are stored as indices into Quake's table (none: all straight up).
+    """
     pos = np.asarray(positions, np.float64)
     lo, hi = pos.min(axis=0), pos.max(axis=0)
     scale = np.where(hi > lo, (hi - lo) / 255.0, 1.0)
     verts = np.clip(np.rint((pos - lo) / scale), 0, 255).astype(np.uint8)
     if len(name.encode("latin-1")) >= FRAME_NAME:
         raise ValueError(f"frame name {name!r} is longer than {FRAME_NAME - 1} bytes")
-    # The standard 162-entry normal table is not part of this project; the engine
-    # computes normals from the geometry, so every vertex gets index 0.
+    if normals is None:
+        normals = np.tile((0.0, 0.0, 1.0), (len(pos), 1))
     return Frame(name, scale.astype(np.float32), lo.astype(np.float32), verts,
-                 np.zeros(len(pos), np.uint8))
+                 nearest_index(normals))
 
 
 def build_md2(
@@ -39,9 +48,12 @@ def build_md2(
     tri_xyz = np.asarray(tri_xyz, np.int16)
     tri_st = np.asarray(tri_st, np.int16)
     st = np.asarray(st, np.int16)
+    positions = np.stack([np.asarray(p, np.float64) for _, p in frames])
+    # the file's triangles are clockwise from outside; vertex_normals wants them CCW
+    normals = vertex_normals(positions, tri_xyz[:, CCW].astype(np.intp))
     md2 = Md2(
         int(skin_size[0]), int(skin_size[1]), list(skins), st, tri_xyz, tri_st,
-        [quantise_frame(n, p) for n, p in frames],
+        [quantise_frame(n, p, nn) for (n, p), nn in zip(frames, normals, strict=True)],
     )
     md2.glcmds = make_glcmds(md2)
     return md2
