@@ -24,10 +24,15 @@ GLOW_SIZE = 64  # texels, the billboard sprite
 
 # -- PNG ------------------------------------------------------------------------------
 def png_bytes(rgba: np.ndarray) -> bytes:
-    """Encode an (h, w, 3 or 4) uint8 array, row 0 at the top, as PNG bytes."""
+    """Encode an (h, w), (h, w, 1), (h, w, 3) or (h, w, 4) uint8 array as PNG bytes.
+
+    Row 0 is the image's top; one channel is a grey image (a height map).
+    """
     rgba = np.ascontiguousarray(rgba, dtype=np.uint8)
+    if rgba.ndim == 2:
+        rgba = rgba[:, :, None]
     h, w, c = rgba.shape
-    color_type = {3: 2, 4: 6}[c]
+    color_type = {1: 0, 3: 2, 4: 6}[c]
     raw = np.zeros((h, 1 + w * c), dtype=np.uint8)  # filter byte 0 (none) per row
     raw[:, 1:] = rgba.reshape(h, w * c)
 

@@ -7,9 +7,11 @@ bullets read a continuous surface; ``normal(x, y)`` is the gradient's normal.
 
 The object itself is what ``renderer.terrain(field)`` takes (game/core/draw.py):
 ``heights``, ``origin``, ``cell``, ``normals()``, ``texture``, ``texture_repeat``.
-A PNG height map is read with the pure-Python decoder in ``heightmap.py``; its
-path is relative to the level file, row 0 of the image is the north (+Y) edge,
-black is ``base`` and white ``base + png_height``.
+A PNG height map is read with the pure-Python decoder in ``heightmap.py``; the
+asset resolver (:mod:`game.core.assets`) finds it in the level's folder, then in
+``assets/`` (a bare name in ``assets/heightmaps``); row 0 of the image is the north
+(+Y) edge, black is ``base`` and white ``base + png_height``; ``size`` is the side of
+the square it covers.
 """
 
 from __future__ import annotations
