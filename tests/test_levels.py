@@ -1,6 +1,7 @@
 """Level validation: the broken-file corpus, limits, safety, validate/new-level/docs CLIs."""
 
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -410,3 +411,22 @@ def test_a_level_saved_with_a_utf8_bom_loads_like_one_without(tmp_path):
     path = tmp_path / "bom.toml"
     path.write_bytes(b"\xef\xbb\xbf" + LEVEL1.read_bytes())
     assert load_level(path).header == load_level(LEVEL1).header
+
+
+def test_validate_says_when_level_next_names_no_level_beside_it(tmp_path):
+    from game.commands.validate import next_issue
+
+    shutil.copy(ROOT / "levels" / "troll" / "level3.toml", tmp_path / "level3.toml")
+    text = (ROOT / "levels" / "troll" / "level2.toml").read_text()
+    line = text.splitlines().index('next = "level3"') + 1
+    (tmp_path / "two.toml").write_text(text.replace('next = "level3"', 'next = "levl3"'))
+    bad = cli("validate", tmp_path / "two.toml")
+    assert bad.returncode == 2 and bad.stderr.splitlines() == [
+        f"error: {tmp_path}/two.toml: level.next: no level 'levl3' in this folder "
+        f"(looked for levl3.toml) (did you mean 'level3'?) (line {line})"]
+    (tmp_path / "two.toml").write_text(text)  # names level3.toml, which is there
+    assert cli("validate", tmp_path / "two.toml").returncode == 0
+    assert next_issue(load_level(ROOT / "levels" / "troll" / "level1.toml")) is None
+    # play still opens a level whose next is missing: only validate refuses it
+    (tmp_path / "two.toml").write_text(text.replace('next = "level3"', 'next = "gone"'))
+    assert load_level(tmp_path / "two.toml").header.next == "gone"

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 
 def add_parser(sub) -> None:
@@ -12,7 +13,8 @@ def add_parser(sub) -> None:
         help="check level files; print each problem with file, line and field",
         description="Check each level file against the schema (docs/levels.md) and print "
         "every problem as FILE: FIELD: what was expected (line N). Also builds each valid level "
-        "once, to catch problems between objects. Exit 2 if any file is invalid, else 0.",
+        "once, to catch problems between objects, and checks that level.next names a level "
+        "file in the same folder. Exit 2 if any file is invalid, else 0.",
     )
     p.add_argument("paths", nargs="+", metavar="PATH",
                    help="level files (TOML) or shipped level names")
@@ -32,6 +34,9 @@ def run(args: argparse.Namespace) -> int:
                 level.build()
             except UserError as exc:
                 issues = [str(exc)]
+            chained = next_issue(level)
+            if chained is not None:
+                issues = [*issues, chained]
         for issue in issues:
             print(f"error: {issue}", file=sys.stderr)
         if issues:
@@ -39,3 +44,29 @@ def run(args: argparse.Namespace) -> int:
         elif not args.quiet:
             print(f"{path}: ok")
     return 2 if bad else 0
+
+
+def next_issue(level):
+    """The problem with ``level.next`` (an Issue), or None when it names a level file.
+
+    ``play`` opens ``<next>.toml`` from the level's own folder after a win (N), so that
+    file must exist; the message names the line of the key and the levels there are.
+    """
+    from game.core.level import Issue
+    from game.core.levelmsg import key_lines, line_of, suggest
+
+    name = level.header.next
+    if name is None:
+        return None
+    folder = Path(level.path).parent
+    if (folder / f"{name}.toml").is_file():
+        return None
+    try:
+        line = line_of(key_lines(Path(level.path).read_text(encoding="utf-8-sig")),
+                       ("level", "next"))
+    except (OSError, UnicodeDecodeError):
+        line = None
+    others = sorted(p.stem for p in folder.glob("*.toml") if p.name != Path(level.path).name)
+    return Issue(str(level.path), line, "level.next",
+                 f"no level {name!r} in this folder (looked for {name}.toml)"
+                 f"{suggest(name, others)}")
