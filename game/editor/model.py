@@ -396,7 +396,9 @@ class EditorModel:
             xs += [x - r, x + r]
             ys += [y - r, y + r]
             for field in self.path_fields(i):
-                for px, py in self.path_points(i, field, 16):
-                    xs.append(px)
+                path = self.path_of(i, field)
+                keys = [k.position[:2] for k in path.keys] if path is not None else []
+                for px, py in self.path_points(i, field, 16) + keys:  # a bezier's keys are
+                    xs.append(px)  # off its curve, and must stay in view to be dragged
                     ys.append(py)
         return min(xs), min(ys), max(xs), max(ys)
