@@ -169,18 +169,27 @@ def spec_of(params: BaseModel) -> EmitterSpec:
     return EmitterSpec(**{k: getattr(params, k) for k in keys})
 
 
-def cone(rng: np.random.Generator, axis: np.ndarray, spread_rad: np.ndarray) -> np.ndarray:
-    """(n, 3) unit directions at the given angles from ``axis``, all round it."""
-    n = len(spread_rad)
-    axis = axis / np.linalg.norm(axis)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(axis[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    u = np.cross(axis, helper)
-    u /= np.linalg.norm(u)
-    v = np.cross(axis, u)
-    phi = rng.random(n) * 2.0 * math.pi
-    s, c = np.sin(spread_rad), np.cos(spread_rad)
-    return (c[:, None] * axis + s[:, None] * (np.cos(phi)[:, None] * u
-                                              + np.sin(phi)[:, None] * v))
+# one particle is one row of Emitter.rows: these columns
+COLUMNS = {"pos": slice(0, 3), "vel": slice(3, 6), "age": 6, "life": 7, "size0": 8,
+           "size1": 9, "col0": slice(10, 14), "col1": slice(14, 18), "drag": 18, "grav": 19}
+WIDTH = 20
+# the Rand parameters drawn per particle, in the order of one block of uniform draws
+DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
+
+
+def basis(axis: glm.vec3) -> tuple[glm.vec3, glm.vec3, glm.vec3]:
+    """(axis, u, v): the unit axis and two unit vectors square to it and each other."""
+    a = glm.normalize(axis)
+    helper = glm.vec3(1.0, 0.0, 0.0) if abs(a.x) < 0.9 else glm.vec3(0.0, 1.0, 0.0)
+    u = glm.normalize(glm.cross(a, helper))
+    return a, u, glm.cross(a, u)
+
+
+def cone(axis: glm.vec3, spread_rad: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """(n, 3) unit directions at angles ``spread_rad`` from ``axis``, turned ``phi`` round it."""
+    a, u, v = (np.array(tuple(w)) for w in basis(axis))
+    s, c = np.sin(spread_rad)[:, None], np.cos(spread_rad)[:, None]
+    return c * a + s * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v)
 
 
 class Emitter(GameObject):
@@ -193,7 +202,6 @@ class Emitter(GameObject):
     kind = "emitter"
     transparent = True
     Params = EmitterParams
-    FIELDS = ("pos", "vel", "age", "life", "size0", "size1", "col0", "col1", "drag", "grav")
 
     def __init__(self, spec: EmitterSpec, position=(0, 0, 0), host=None, offset=(0, 0, 0),
                  name=None):
@@ -206,17 +214,20 @@ class Emitter(GameObject):
         self.elapsed = 0.0  # s since it started
         self.carry = 0.0  # particles owed to the next step
         self.pending_burst = int(spec.burst)
-        self.pos = np.zeros((0, 3))
-        self.vel = np.zeros((0, 3))
-        self.age = np.zeros(0)
-        self.life = np.zeros(0)
-        self.size0 = np.zeros(0)
-        self.size1 = np.zeros(0)
-        self.col0 = np.zeros((0, 4))
-        self.col1 = np.zeros((0, 4))
-        self.drag = np.zeros(0)
-        self.grav = np.zeros(0)
+        self.rows = np.zeros((0, WIDTH))  # one row per live particle (COLUMNS)
+        rands = [getattr(spec, k) for k in DRAWN]
+        self._mean = np.array([r.mean for r in rands] + list(spec.color_start.mean)
+                              + list(spec.color_end.mean))
+        self._var = np.array([r.variance for r in rands] + list(spec.color_start.variance)
+                             + list(spec.color_end.variance))
         self.follow_host()
+
+    def __getattr__(self, name):
+        """``pos``, ``vel``, ``age``, ... : views of the particles' columns."""
+        rows = self.__dict__.get("rows")
+        if name in COLUMNS and rows is not None:
+            return rows[:, COLUMNS[name]]
+        raise AttributeError(name)
 
     @classmethod
     def from_params(cls, p: EmitterParams, world):
@@ -236,7 +247,7 @@ class Emitter(GameObject):
     @property
     def count(self) -> int:
         """Live particles."""
-        return len(self.age)
+        return len(self.rows)
 
     # -- where it is -------------------------------------------------------------------
     def follow_host(self) -> None:
@@ -259,14 +270,16 @@ class Emitter(GameObject):
     # -- the step ----------------------------------------------------------------------
     def animate(self, dt):
         """Move every particle, drop the dead, emit this step's new ones."""
-        if self.count:
-            self.vel += (-self.grav[:, None] * Z - self.drag[:, None] * self.vel) * dt
-            self.pos += self.vel * dt
-            self.age += dt
-            live = self.age <= self.life
+        if len(self.rows):
+            rows = self.rows
+            vel = rows[:, 3:6]
+            vel *= (1.0 - rows[:, 18:19] * dt)  # drag
+            vel[:, 2] -= rows[:, 19] * dt  # gravity
+            rows[:, 0:3] += vel * dt
+            rows[:, 6] += dt
+            live = rows[:, 6] <= rows[:, 7]
             if not live.all():
-                for name in self.FIELDS:
-                    setattr(self, name, getattr(self, name)[live])
+                self.rows = rows[live]
         if self.host is not None and not self.host.alive:
             self.emitting = False
         self.follow_host()
@@ -277,7 +290,9 @@ class Emitter(GameObject):
         if self.emitting:
             rng = self.world.np_rng
             throttle = float(getattr(self.host, "throttle", 1.0)) if self.host else 1.0
-            self.carry += max(0.0, float(self.spec.rate.draw(rng, 1)[0])) * dt * throttle
+            rate = self.spec.rate
+            self.carry += max(0.0, rate.mean + rate.variance * (2.0 * rng.random() - 1.0)) \
+                * dt * throttle
             n = int(self.carry) + self.pending_burst
             self.carry -= int(self.carry)
             self.pending_burst = 0
@@ -288,29 +303,33 @@ class Emitter(GameObject):
             self.kill()
 
     def emit(self, n: int, rng: np.random.Generator) -> None:
-        """Add n particles at the emitter, drawn from its Rand parameters."""
+        """Add n particles at the emitter, drawn from its Rand parameters.
+
+        One block of uniform draws: a column per Rand value (the seed's
+        mean + variance * (2 u - 1)) and one for the turn round the cone's axis.
+        """
         s = self.spec
-        where = np.array(tuple(self.position), np.float64)
-        pos = np.tile(where, (n, 1))
+        u = rng.random((n, len(self._mean) + 1))
+        vals = self._mean + self._var * (2.0 * u[:, :-1] - 1.0)
+        life, size0, size1, drag, grav, speed, spread = (vals[:, k] for k in range(7))
+        new = np.empty((n, WIDTH))
+        new[:, 0:3] = tuple(self.position)
         if s.radius > 0:
             ball = rng.normal(size=(n, 3))
             ball *= (s.radius * rng.random(n) ** (1 / 3) / np.linalg.norm(ball, axis=1))[:, None]
-            pos += ball
-        spread = np.radians(np.abs(s.spread_deg.draw(rng, n)))
-        dirs = cone(rng, np.array(tuple(self.axis), np.float64), spread)
-        vel = dirs * s.speed.draw(rng, n)[:, None]
+            new[:, 0:3] += ball
+        dirs = cone(self.axis, np.radians(np.abs(spread)), u[:, -1] * (2.0 * math.pi))
+        new[:, 3:6] = dirs * speed[:, None]
         if s.inherit:
-            vel += s.inherit * np.array(tuple(self.velocity), np.float64)
-        new = {
-            "pos": pos, "vel": vel, "age": np.zeros(n),
-            "life": np.maximum(s.lifetime.draw(rng, n), 1e-3),
-            "size0": np.maximum(s.size_start.draw(rng, n), 0.0),
-            "size1": np.maximum(s.size_end.draw(rng, n), 0.0),
-            "col0": s.color_start.draw(rng, n), "col1": s.color_end.draw(rng, n),
-            "drag": np.maximum(s.drag.draw(rng, n), 0.0), "grav": s.gravity.draw(rng, n),
-        }
-        for name in self.FIELDS:
-            setattr(self, name, np.concatenate([getattr(self, name), new[name]]))
+            new[:, 3:6] += s.inherit * np.array(tuple(self.velocity))
+        new[:, 6] = 0.0
+        new[:, 7] = np.maximum(life, 1e-3)
+        new[:, 8] = np.maximum(size0, 0.0)
+        new[:, 9] = np.maximum(size1, 0.0)
+        new[:, 10:18] = np.clip(vals[:, 7:15], 0.0, 1.0)
+        new[:, 18] = np.maximum(drag, 0.0)
+        new[:, 19] = grav
+        self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
 
     # -- drawing -----------------------------------------------------------------------
     def look(self, alpha: float = 1.0, dt: float = 0.0):
@@ -335,6 +354,5 @@ class Emitter(GameObject):
     def state(self):
         s = super().state()
         s.update(emitting=self.emitting, elapsed=self.elapsed, carry=self.carry,
-                 burst=self.pending_burst, host=self.host,
-                 **{name: getattr(self, name) for name in self.FIELDS})
+                 burst=self.pending_burst, host=self.host, particles=self.rows)
         return s
