@@ -18,8 +18,9 @@ What the renderer reads from the world each frame (games set these in their setu
   when None, :func:`default_view` frames every object.
 * ``world.lights()``: ``world.settings.lights`` plus objects' ``light()`` (suns).
 * ``world.settings``: a :class:`RenderSettings` (background, ambient light, sky, fog).
-* ``GameSpec.hud(world, renderer)`` draws the game's overlay with ``hud_text`` and
-  ``hud_marker``; ``GameSpec.sounds`` maps event kinds to sounds.
+* ``GameSpec.hud(world, renderer)`` draws the game's overlay with ``hud_text``,
+  ``hud_marker``, ``hud_rect``, ``hud_lines`` and ``hud_hurt``; ``GameSpec.sounds``
+  maps event kinds to sounds.
 
 Texture names resolve to ``assets/textures/<name>.png``, meshes to
 ``assets/meshes/<name>.obj``, sounds to ``assets/sounds/<name>.wav``.
@@ -29,6 +30,7 @@ in [-1, 1] (y up positive) and buttons as keys ``pad 0``, ``pad 1``, ...
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -122,6 +124,8 @@ class Renderer(Protocol):
 
     alpha: float
     eye: glm.vec3
+    size: tuple[int, int]  # pixels, the window the HUD draws into
+    hud_info: Mapping  # from the play loop to the game's HUD (see RecordingRenderer)
 
     # -- the matrix stack ----------------------------------------------------------
     def push(self) -> None:
@@ -217,8 +221,25 @@ class Renderer(Protocol):
     def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
         """Text in the 2D overlay."""
 
-    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
-        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
+    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0), style="bracket") -> None:
+        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen.
+
+        ``style`` "reticle" (a ring with ticks), "lead" (a diamond), "hit" (a diagonal
+        cross) or "dot" draws that shape instead, and nothing when the point is off screen.
+        """
+
+    def hud_rect(self, x, y, w, h, color=(0.0, 0.0, 0.0, 0.6), filled=True, width=2.0):
+        """A rectangle in pixels, filled or outlined (``width`` pixels)."""
+
+    def hud_lines(self, points, color=(1.0, 1.0, 1.0, 1.0), width=2.0, loop=False):
+        """A polyline through pixel points."""
+
+    def hud_hurt(self, source_position, strength: float) -> None:
+        """The hurt flash: red edges at ``strength`` (0-1) and a wedge at the edge toward
+        ``source_position`` (a world position; None: no wedge)."""
+
+    def hud_text_size(self, text: str, size: int = 18) -> tuple[int, int]:
+        """(width, height) in pixels a HUD line takes."""
 
 
 class RecordingRenderer:
@@ -345,9 +366,29 @@ class RecordingRenderer:
         """Text in the 2D overlay."""
         self._rec("hud_text", x, y, text, tuple(color), size)
 
-    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
-        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
-        self._rec("hud_marker", glm.vec3(world_position), tuple(color))
+    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0), style="bracket") -> None:
+        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen.
+
+        ``style`` "reticle", "lead", "hit" or "dot" draws that shape instead.
+        """
+        self._rec("hud_marker", glm.vec3(world_position), tuple(color), style)
+
+    def hud_rect(self, x, y, w, h, color=(0.0, 0.0, 0.0, 0.6), filled=True, width=2.0):
+        """A rectangle in pixels."""
+        self._rec("hud_rect", x, y, w, h, tuple(color), filled)
+
+    def hud_lines(self, points, color=(1.0, 1.0, 1.0, 1.0), width=2.0, loop=False):
+        """A polyline in pixels."""
+        self._rec("hud_lines", [tuple(p) for p in points], tuple(color))
+
+    def hud_hurt(self, source_position, strength: float) -> None:
+        """The hurt flash at ``strength`` (0-1), with a wedge toward ``source_position``."""
+        pos = glm.vec3(source_position) if source_position is not None else None
+        self._rec("hud_hurt", pos, strength)
+
+    def hud_text_size(self, text: str, size: int = 18) -> tuple[int, int]:
+        """(width, height) of a HUD line: an estimate, as there is no font here."""
+        return int(len(text) * size * 0.5) + 1, int(size * 0.75)
 
     def names(self) -> list[str]:
         """The recorded call names, in order."""

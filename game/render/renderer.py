@@ -362,9 +362,32 @@ class GLRenderer(ShapeMixin):
         """Text in the 2D overlay."""
         self.hud.queue(("text", int(x), int(y), str(text), as4(color), int(size)))
 
-    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0)) -> None:
-        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen."""
-        self.hud.queue(("marker", self.project(world_position), as4(color)))
+    def hud_marker(self, world_position, color=(1.0, 0.3, 0.2, 1.0), style="bracket") -> None:
+        """Mark a world position: a bracket on screen, an arrow at the edge if off-screen.
+
+        ``style`` "reticle", "lead", "hit" or "dot" draws that shape instead, and
+        nothing when the point is off screen.
+        """
+        self.hud.queue(("marker", self.project(world_position), as4(color), style))
+
+    def hud_rect(self, x, y, w, h, color=(0.0, 0.0, 0.0, 0.6), filled=True, width=2.0):
+        """A rectangle in pixels (menus' panels and highlights)."""
+        self.hud.queue(("rect", float(x), float(y), float(w), float(h), as4(color),
+                        bool(filled), float(width)))
+
+    def hud_lines(self, points, color=(1.0, 1.0, 1.0, 1.0), width=2.0, loop=False):
+        """A polyline in pixels."""
+        self.hud.queue(("lines", [(float(x), float(y)) for x, y in points], as4(color),
+                        float(width), bool(loop)))
+
+    def hud_hurt(self, source_position, strength: float) -> None:
+        """The hurt flash: red edges at ``strength`` (0-1), a wedge toward the source."""
+        projected = self.project(source_position) if source_position is not None else None
+        self.hud.queue(("hurt", projected, float(strength)))
+
+    def hud_text_size(self, text: str, size: int = 18) -> tuple[int, int]:
+        """(width, height) in pixels of a HUD line."""
+        return self.hud.text_size(text, size)
 
     def project(self, world_position):
         """(x, y, on_screen): pixel position from the top-left, or the edge direction.
