@@ -11,7 +11,10 @@ the level with ``keys = { action = ["key", ...] }``):
   (:mod:`game.space.lock`, by the world's ray query).
 
 A gamepad adds: axis ``move_x`` yaws, ``move_y`` thrusts (+) or brakes (-),
-``look_y`` pitches; button ``pad 0`` fires.
+``look_y`` pitches; button ``pad 0`` fires. The mouse (when the player's options
+let it steer) gives ``mouse_x``/``mouse_y``, one step's motion with 1.0 meaning a
+full step's turn at ``yaw_rate_deg``/``pitch_rate_deg`` (more is capped there),
+and ``mouse 1`` fires.
 
 Flight is arcade-like on top of the seed's Euler step: a linear drag makes the
 thrust's terminal speed ``max_speed``, and a lateral grip bleeds off velocity
@@ -48,7 +51,7 @@ DEFAULT_KEYS = {
     "right": ["right", "d"],
     "climb": ["e", "page up"],
     "dive": ["q", "page down"],
-    "fire": ["space", "pad 0"],
+    "fire": ["space", "pad 0", "mouse 1"],
     "lock": ["t"],
 }
 GRIP = 2.5  # 1/s; how fast sideways velocity decays
@@ -60,6 +63,9 @@ CAM_UP = 3.5  # units above it, along the ship's own up
 CAM_AHEAD = 20.0  # units ahead: the point the camera looks at
 PLAYER_BULLET_COLOR = (0.5, 0.9, 1.0)
 IDLE_THROTTLE = 0.15  # the engine's burn (0..1) with no thrust held
+# rad; the play loop scales mouse motion so that a mouse axis of 1.0 is this much (one
+# step of the default 90 deg/s yaw): the mouse steers like a full stick, capped there
+MOUSE_TURN = math.radians(90.0) / 60.0
 
 
 class AvatarParams(ObjectParams):
@@ -124,6 +130,8 @@ class Avatar(GameObject):
         self.score = 0
         self.throttle = IDLE_THROTTLE  # 0..1, how hard the engine burns (its exhaust reads it)
         self.lock = TargetLock()
+        # the last hurt, for the HUD's flash and direction cue (not simulation state)
+        self.hurt_tick, self.hurt_from = -1, None
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
@@ -144,8 +152,10 @@ class Avatar(GameObject):
         self.lock.update(self)
         if inp.hit(*self.keys["lock"]):
             self.lock.cycle(self)
-        turn = _clamp(self._held("left") - self._held("right") - inp.axis("move_x"))
-        pitch = _clamp(self._held("climb") - self._held("dive") + inp.axis("look_y"))
+        turn = _clamp(self._held("left") - self._held("right") - inp.axis("move_x")
+                      - inp.axis("mouse_x"))
+        pitch = _clamp(self._held("climb") - self._held("dive") + inp.axis("look_y")
+                       - inp.axis("mouse_y"))
         q = self.orientation * glm.angleAxis(turn * self.yaw_rate * dt, Z)
         q = q * glm.angleAxis(-pitch * self.pitch_rate * dt, Y)  # -Y rotation lifts the nose
         self.orientation = glm.normalize(self._righted(q, dt))
@@ -200,6 +210,8 @@ class Avatar(GameObject):
         if not self.alive:
             return
         self.health = max(0.0, self.health - amount)
+        if source is not None:
+            self.hurt_tick, self.hurt_from = self.world.tick, glm.vec3(source.position)
         if self.health <= 0.0:
             self.kill()
             self.world.join(Explosion(self.position, self.world.np_rng, self.velocity * 0.3))

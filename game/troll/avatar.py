@@ -1,9 +1,13 @@
 """``avatar``: the player on foot: walks, turns, strafes, throws stones, has health.
 
-Keys (pygame names): ``w``/``up`` forward, ``s``/``down`` back, ``left``/``right``
-turn, ``a``/``d`` strafe, ``r``/``f`` look up/down, ``space`` (or gamepad ``pad 0``)
-throws. Gamepad axes: ``move_y`` forward, ``move_x`` strafe, ``look_x`` turn,
-``look_y`` look up/down. The avatar walks on the
+Keys (pygame names, per action in ``DEFAULT_KEYS``): ``w``/``up`` forward,
+``s``/``down`` back, ``left``/``right`` turn, ``a``/``d`` strafe, ``r``/``f`` look
+up/down, ``space`` (or gamepad ``pad 0``, mouse ``mouse 1``) throws. Gamepad axes:
+``move_y`` forward, ``move_x`` strafe, ``look_x`` turn, ``look_y`` look up/down.
+Mouse look: ``mouse_x``/``mouse_y`` are one step's mouse motion, 1.0 meaning
+``MOUSE_TURN`` radians of turn (right) or look (down) in that step; the play loop
+sets them for one step and back to 0, so a recording replays them exactly. The
+avatar walks on the
 terrain with its hips at height + leg length; the eye is ``eye_height`` above the
 ground. A throw leaves from the eye along the view, pitched up by
 ``throw_pitch_deg`` more, at ``throw_speed`` plus the avatar's own velocity, and then
@@ -13,6 +17,7 @@ needs ``cooldown`` seconds; ``ammo`` limits the throws.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Literal
 
 from pydantic import Field
@@ -26,6 +31,27 @@ from game.troll.terrain import ground_height, ground_of
 
 Z = glm.vec3(0.0, 0.0, 1.0)
 MAX_PITCH = math.radians(60.0)  # rad, how far the view tilts up or down
+MOUSE_TURN = 0.25  # rad of turn or look in one step that a mouse axis of 1.0 means
+DEFAULT_KEYS = {  # action -> key names; the play loop maps the player's bindings onto these
+    "forward": ["w", "up"],
+    "back": ["s", "down"],
+    "strafe_left": ["a"],
+    "strafe_right": ["d"],
+    "turn_left": ["left"],
+    "turn_right": ["right"],
+    "look_up": ["r"],
+    "look_down": ["f"],
+    "throw": ["space", "pad 0", "mouse 1"],
+}
+
+
+@dataclass
+class Flight:
+    """A predicted throw: points a step apart, where it ends, the troll it would hit."""
+
+    points: list
+    end: glm.vec3 | None  # None: still in the air after the predicted time
+    troll: object | None
 
 
 class AvatarParams(ObjectParams):
@@ -69,6 +95,8 @@ class Avatar(GameObject):
         self.turn = 0.0  # rad/s this step
         self.pitch = self.prev_pitch = 0.0  # rad, view elevation
         self.look = 0.0  # rad/s this step
+        # the last hurt, for the HUD's flash and direction cue (not simulation state)
+        self.hurt_tick, self.hurt_from = -1, None
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
@@ -86,10 +114,15 @@ class Avatar(GameObject):
         return self.health <= 0.0
 
     def take_damage(self, amount: float, source=None) -> None:
-        """Lose health; at zero the avatar is dead (and the level is lost)."""
+        """Lose health; at zero the avatar is dead (and the level is lost).
+
+        ``source`` (the troll that struck) is remembered with the tick for the HUD.
+        """
         if self.dead:
             return
         self.health = max(0.0, self.health - amount)
+        self.hurt_tick = self.world.tick
+        self.hurt_from = glm.vec3(source.position) if source is not None else None
         if self.dead:
             self.world.emit("killed", what="avatar", id=self.id)
 
@@ -103,16 +136,20 @@ class Avatar(GameObject):
         if self.dead:
             self.velocity, self.turn, self.look = glm.vec3(0.0), 0.0, 0.0
             return
-        fwd = float(inp.down("w", "up")) - float(inp.down("s", "down")) + inp.axis("move_y")
-        side = float(inp.down("a")) - float(inp.down("d")) - inp.axis("move_x")
-        turn = float(inp.down("left")) - float(inp.down("right")) - inp.axis("look_x")
-        look = float(inp.down("r")) - float(inp.down("f")) + inp.axis("look_y")
+        k = DEFAULT_KEYS
+        fwd = float(inp.down(*k["forward"])) - float(inp.down(*k["back"])) + inp.axis("move_y")
+        side = (float(inp.down(*k["strafe_left"])) - float(inp.down(*k["strafe_right"]))
+                - inp.axis("move_x"))
+        turn = (float(inp.down(*k["turn_left"])) - float(inp.down(*k["turn_right"]))
+                - inp.axis("look_x"))
+        look = float(inp.down(*k["look_up"])) - float(inp.down(*k["look_down"])) + inp.axis("look_y")
         fwd, side, turn, look = (max(-1.0, min(1.0, v)) for v in (fwd, side, turn, look))
-        self.turn = turn * math.radians(self.p.turn_rate_deg)
-        self.look = look * math.radians(self.p.look_rate_deg)
+        # the mouse is a turn per step, not a rate: it adds its angle over this one step
+        self.turn = turn * math.radians(self.p.turn_rate_deg) - inp.axis("mouse_x") * MOUSE_TURN / dt
+        self.look = look * math.radians(self.p.look_rate_deg) - inp.axis("mouse_y") * MOUSE_TURN / dt
         left = glm.vec3(-math.sin(self.yaw), math.cos(self.yaw), 0.0)
         self.velocity = self.heading * (fwd * self.p.speed) + left * (side * self.p.strafe_speed)
-        if inp.down("space", "pad 0") and self.reload <= 0.0 and self.ammo > 0:
+        if inp.down(*k["throw"]) and self.reload <= 0.0 and self.ammo > 0:
             self.throw()
 
     def interact(self, other):
@@ -134,15 +171,34 @@ class Avatar(GameObject):
 
     def predict_landing(self, max_time: float = 4.0) -> glm.vec3 | None:
         """Where a stone thrown now meets the ground, stepped as the stone will be (HUD aim)."""
+        return self.predict_flight(max_time).end
+
+    def predict_flight(self, max_time: float = 4.0) -> Flight:
+        """The whole flight of a stone thrown now, stepped as the stone will be (HUD aim).
+
+        Each step's segment is a ray query into the world (``world.intersect``), so
+        the flight ends at the first troll (or other solid object) in the way; the
+        ground ends it where the stone would land. Trolls are taken where they stand.
+        """
         position, velocity = self.launch()
         accel = glm.vec3(0.0, 0.0, -self.p.gravity)
         dt = self.world.dt
+        points = [glm.vec3(position)]
+        ignore = [self, *self.world.objects_of("bullet")]
         for _ in range(int(max_time / dt)):
             velocity = velocity + accel * dt
-            position = position + velocity * dt
+            step = velocity * dt
+            obj, t = self.world.intersect(position, step, 1.0, ignore)
+            if obj is not None and obj.kind == "troll":
+                end = position + step * t
+                points.append(end)
+                return Flight(points, end, obj)
+            position = position + step
             if position.z < ground_height(self.world, position.x, position.y):
-                return position
-        return None
+                points.append(glm.vec3(position))
+                return Flight(points, glm.vec3(position), None)
+            points.append(glm.vec3(position))
+        return Flight(points, None, None)
 
     def throw(self) -> Bullet:
         """Join a stone leaving the eye along the view, pitched up."""
