@@ -152,22 +152,26 @@ def test_output_into_a_closed_pipe_stops_quietly():
 
 def test_the_result_screen_is_centred_and_fits_a_narrow_window(tmp_path):
     from game.core.draw import RecordingRenderer
-    from tests.render_util import close_player, open_player
+    from tests.render_util import close_player, frames, open_player
 
     level = tmp_path / "l.toml"
-    level.write_text(SPACE1.read_text())  # level1 names a next level: the longest hint
+    level.write_text(SPACE1.read_text())  # level1 names a next level: the longest menu
     for w in (960, 300):
         p = open_player(level, tmp_path)
         try:
             p.renderer.resize((w, 600))
-            p.world.outcome = "won"
+            p.world.rules = lambda world: "won"
+            frames(p, 120)
+            assert p.menu.title == "You won"
             p.say("level.toml: objects[1].radius: expected a number > 0, got -3 (line 12)")
             rec = RecordingRenderer()
             p.overlay(rec)
-            for x, _, text, _, size in (c[1] for c in rec.calls if c[0] == "hud_text"):
+            texts = [c[1] for c in rec.calls if c[0] == "hud_text"]
+            assert {"You won", "Next level", "Restart"} <= {t[2] for t in texts}
+            for x, _, text, _, size in texts:
                 tw = p.text_width(text, size)
                 assert x >= 0 and x + tw <= w, (w, text)
-                if text == "You won" or text.startswith("N for"):
+                if text in ("You won", "Next level"):
                     assert abs(x + tw / 2 - w / 2) <= 2, (w, text)
         finally:
             close_player(p)

@@ -40,6 +40,14 @@ def test_play_steps_by_the_clock_records_inputs_that_replay_identically(player, 
     assert player.world.tick == 14
     live_hash = state_hash(player.world)
     frames(player, 1, [key(pygame.KEYDOWN, "escape")])
+    assert player.menu.title == "Paused" and player.running
+    frames(player, 30)
+    assert player.world.tick == 14  # menus never reach the step
+    player.menu.command("up")  # wraps to the last item: Quit game, then Yes
+    player.menu.command("enter")
+    assert player.menu.title == "Quit retro3d?" and player.running  # quitting asks first
+    player.menu.command("down")
+    frames(player, 1, [key(pygame.KEYDOWN, "return")])
     assert not player.running
     player.close()
     script = InputScript.load(tmp_path / "rec.jsonl")
@@ -81,21 +89,34 @@ def test_f5_reload_keeps_the_level_on_error_and_takes_the_fixed_file(player, tmp
     assert player.world is not old and player.world.find("sun").radius == 9.0
 
 
+def end_level(player, outcome):
+    """Force ``outcome`` and let the end play on until the result menu opens."""
+    from game.ui.player import END_SECONDS
+
+    player.world.rules = lambda world: outcome
+    frames(player, 1)
+    assert player.ended_at is not None and player.menu is None  # the end plays on a moment
+    frames(player, int(END_SECONDS * 60) + 2)
+    return player.menu
+
+
 def test_r_restarts_only_after_the_end_and_the_result_screen_says_so(player):
     frames(player, 2, [key(pygame.KEYDOWN, "r")])
     assert player.world.tick == 2  # running: R is just a key for the game
-    player.world.outcome = "lost"
+    menu = end_level(player, "lost")
+    tick = player.world.tick
+    frames(player, 5)
+    assert player.world.tick == tick  # the result menu pauses the world
+    assert menu.title == "Game over"
+    assert [i.text() for i in menu.items] == ["Restart", "Quit to title"]
+    assert any(line.startswith("Score 0") for line in menu.text_lines())
     rec = RecordingRenderer()
+    rec.size = (96, 64)
     player.overlay(rec)
-    texts = [c[1][2] for c in rec.calls if c[0] == "hud_text"]
-    assert "Game over" in texts and "R to restart, Esc to quit" in texts
-    player.world.outcome = "won"
-    rec = RecordingRenderer()
-    player.overlay(rec)
-    assert "You won" in [c[1][2] for c in rec.calls]
+    assert "Game over" in [c[1][2] for c in rec.calls if c[0] == "hud_text"]
     frames(player, 1, [key(pygame.KEYDOWN, "r")])
     assert player.world.outcome == "running" and player.world.tick == 0  # a fresh world
-
+    assert player.menu is None
 
 def test_gamepad_axes_and_buttons_become_named_inputs(player):
     pg = pygame
@@ -119,11 +140,13 @@ class Boom(GameObject):
 def test_events_named_in_the_game_sounds_play_and_missing_files_are_silent(
     player, tmp_path, monkeypatch
 ):
-    import game.commands.play as play
+    import game.ui.player as play
+    from game.ui.audio import Audio
+    from game.ui.settings import Settings
 
     monkeypatch.setattr(play, "world_sounds", lambda world: {"boom": "bang"})
     played = []
-    monkeypatch.setattr(player.sounds, "play", played.append)
+    monkeypatch.setattr(player.audio, "play", played.append)
     player.world.join(Boom())
     frames(player, 2)
     assert played == ["bang", "bang"]
@@ -135,21 +158,23 @@ def test_events_named_in_the_game_sounds_play_and_missing_files_are_silent(
         w.setsampwidth(2)
         w.setframerate(22050)
         w.writeframes(b"\x00\x10" * 2205)
-    sounds = play.Sounds(Assets(tmp_path))
+    sounds = Audio(Assets(tmp_path), Settings())
     assert sounds.assets.find("bang", "sounds") == tmp_path / "bang.wav"
     assert sounds.play("bang") is sounds.ok
     assert sounds.play("nothing") is False
     assert sounds.play("shot") is sounds.ok  # the shared assets/sounds/shot.wav
+    sounds.set_volumes(Settings(mute=True))
+    assert sounds.play("bang") is False  # muted: nothing plays
 
 
-def test_no_arguments_runs_play_on_the_first_space_level(monkeypatch):
+def test_no_arguments_runs_play_on_the_title_screen(monkeypatch):
     import game.commands.play as play
     from game.cli import main
 
     seen = []
     monkeypatch.setattr(play, "run", lambda args: seen.append(args) or 0)
     assert main([]) == 0
-    assert Path(seen[0].level) == LEVEL and seen[0].record is None
+    assert seen[0].level is None and seen[0].record is None  # None: the title screen
 
 
 def test_a_window_resize_resets_the_viewport_and_keeps_the_picture_aspect(player):
@@ -163,18 +188,16 @@ def test_a_window_resize_resets_the_viewport_and_keeps_the_picture_aspect(player
 def test_n_after_a_win_opens_the_next_level_and_a_missing_one_is_only_a_message(player):
     frames(player, 1, [key(pygame.KEYDOWN, "n")])
     assert player.level.path.name == "level.toml"  # running: N is just a key
-    player.world.outcome = "won"
+    menu = end_level(player, "won")
+    assert menu.title == "You won" and menu.items[0].text() == "Next level"
     frames(player, 1, [key(pygame.KEYDOWN, "n")])
     assert player.level.path.name == "level.toml"  # level2.toml is not in tmp_path
     assert "level2.toml" in player.message
     shutil.copy(LEVEL.parent / "level2.toml", player.level.path.parent / "level2.toml")
-    player.world.outcome = "won"
-    rec = RecordingRenderer()
-    player.overlay(rec)
-    assert any("N for the next level" in c[1][2] for c in rec.calls if c[0] == "hud_text")
-    frames(player, 1, [key(pygame.KEYDOWN, "n")])
+    frames(player, 1, [key(pygame.KEYDOWN, "return")])  # Enter on "Next level"
     assert player.level.path.name == "level2.toml"
     assert player.world.outcome == "running" and player.world.tick == 0
+    assert pygame.display.get_caption()[0] == "retro3d - Crossfire"  # the title follows
 
 
 def test_play_is_the_default_for_options_and_level_files_but_not_for_typos(monkeypatch, capsys):
@@ -185,7 +208,7 @@ def test_play_is_the_default_for_options_and_level_files_but_not_for_typos(monke
     monkeypatch.setattr(play, "run", lambda args: seen.append(args) or 0)
     troll = ROOT / "levels" / "troll" / "level1.toml"
     assert main(["--record", "r.jsonl"]) == 0
-    assert Path(seen[-1].level) == LEVEL and seen[-1].record == "r.jsonl"
+    assert seen[-1].level is None and seen[-1].record == "r.jsonl"
     assert main([str(troll), "--seed", "3"]) == 0
     assert Path(seen[-1].level) == troll and seen[-1].seed == 3
     with pytest.raises(SystemExit) as exc:

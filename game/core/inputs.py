@@ -199,6 +199,19 @@ class InputScript:
         return max(self.changes, default=-1)
 
 
+def recording_ticks(script: InputScript) -> int:
+    """How many steps a recording covers.
+
+    A file from ``play --record`` ends with an empty change at the tick the session
+    stopped (that many steps ran); any other file covers its last change's step too.
+    """
+    last = script.last_tick
+    if last < 0:
+        return 0
+    down, up, axes = script.changes[last]
+    return last if not (down or up or axes) else last + 1
+
+
 class InputRecorder:
     """Writes the changes of a live session as an input file (``play --record``)."""
 
@@ -220,11 +233,19 @@ class InputRecorder:
         if len(entry) > 1:
             self.lines.append(json.dumps(entry))
 
-    def save(self, path: str | os.PathLike) -> None:
-        """Write the file atomically (temporary file, fsync, rename)."""
+    def save(self, path: str | os.PathLike, end_tick: int | None = None) -> None:
+        """Write the file atomically (temporary file, fsync, rename).
+
+        ``end_tick`` (the steps the session ran) ends the file with an empty change
+        at that tick, so a replay knows how long the recording is (see
+        :func:`recording_ticks`).
+        """
         from game.core.files import atomic_write_text
 
-        atomic_write_text(path, "\n".join(self.lines) + "\n")
+        lines = list(self.lines)
+        if end_tick is not None:
+            lines.append(json.dumps({"tick": int(end_tick)}))
+        atomic_write_text(path, "\n".join(lines) + "\n")
 
 
 class LiveInput:

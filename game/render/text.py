@@ -27,6 +27,13 @@ def font(size: int) -> pygame.font.Font:
     return pygame.font.Font(None, max(1, int(size)))
 
 
+def _check_init() -> None:
+    """After pygame.font.quit() the cached fonts are dead: start the caches afresh."""
+    if not pygame.font.get_init():
+        font.cache_clear()
+        _glyph.cache_clear()
+
+
 @lru_cache(maxsize=2048)
 def _glyph(ch: str, size: int) -> pygame.Surface:
     return font(size * SUPERSAMPLE).render(ch, True, WHITE)
@@ -34,6 +41,7 @@ def _glyph(ch: str, size: int) -> pygame.Surface:
 
 def _advances(text: str, size: int) -> list[int]:
     """Each glyph's advance in supersampled pixels (0 for a glyph the font lacks)."""
+    _check_init()
     metrics = font(size * SUPERSAMPLE).metrics(text) or []
     return [m[4] if m is not None else 0 for m in metrics]
 
@@ -56,7 +64,15 @@ def text_size(text: str, size: int) -> tuple[int, int]:
 
 def render(text: str, size: int) -> pygame.Surface:
     """White anti-aliased text on transparent pixels (32-bit with alpha)."""
-    text = text or " "
+    try:
+        return _render(text or " ", size)
+    except pygame.error:  # pygame.quit() since: the cached fonts are gone with the library
+        font.cache_clear()
+        _glyph.cache_clear()
+        return _render(text or " ", size)
+
+
+def _render(text: str, size: int) -> pygame.Surface:
     w, h = text_size(text, size)
     canvas = pygame.Surface((w * SUPERSAMPLE, h * SUPERSAMPLE), pygame.SRCALPHA, 32)
     pen = 0

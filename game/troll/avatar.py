@@ -142,13 +142,16 @@ class Avatar(GameObject):
                 - inp.axis("move_x"))
         turn = (float(inp.down(*k["turn_left"])) - float(inp.down(*k["turn_right"]))
                 - inp.axis("look_x"))
-        look = float(inp.down(*k["look_up"])) - float(inp.down(*k["look_down"])) + inp.axis("look_y")
+        look = (float(inp.down(*k["look_up"])) - float(inp.down(*k["look_down"]))
+                + inp.axis("look_y"))
         fwd, side, turn, look = (max(-1.0, min(1.0, v)) for v in (fwd, side, turn, look))
         # the mouse is a turn per step, not a rate: it adds its angle over this one step
-        self.turn = turn * math.radians(self.p.turn_rate_deg) - inp.axis("mouse_x") * MOUSE_TURN / dt
-        self.look = look * math.radians(self.p.look_rate_deg) - inp.axis("mouse_y") * MOUSE_TURN / dt
+        mouse = MOUSE_TURN / dt  # rad/s that turns a mouse axis of 1 within this step
+        self.turn = turn * math.radians(self.p.turn_rate_deg) - inp.axis("mouse_x") * mouse
+        self.look = look * math.radians(self.p.look_rate_deg) - inp.axis("mouse_y") * mouse
         left = glm.vec3(-math.sin(self.yaw), math.cos(self.yaw), 0.0)
-        self.velocity = self.heading * (fwd * self.p.speed) + left * (side * self.p.strafe_speed)
+        self.velocity = (self.heading * (fwd * self.p.speed)
+                         + left * (side * self.p.strafe_speed))
         if inp.down(*k["throw"]) and self.reload <= 0.0 and self.ammo > 0:
             self.throw()
 

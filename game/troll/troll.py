@@ -76,6 +76,12 @@ def load_model(assets: Assets, name: str, where: str) -> Md2Model:
     return _MODELS[key]
 
 
+def forget_models(paths) -> None:
+    """Drop the cached models of these files (changed on disk: a reload reads them again)."""
+    for path in paths:
+        _MODELS.pop(Path(path), None)
+
+
 class TrollParams(ObjectParams):
     """Level keys of a troll."""
 

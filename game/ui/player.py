@@ -1,0 +1,609 @@
+"""The window's loop: screens, a level's run, the options applied live.
+
+Per frame: the game clock follows the time source only while the level runs (not
+in a menu, not in the "ready" moment, not while the window is unfocused); pygame
+events go to the open menu, or become inputs through the player's bindings
+(:mod:`game.ui.bindings`) and mouse motion; the due steps run; this frame's events
+play their sounds; one draw with the HUD, the menus over it.
+
+Keys besides the game's and the menus': F3 FPS, F11 or Alt+Enter fullscreen, F12
+screenshot, F5 reloads the level when its file or an asset changed on disk (always
+with ``--dev``), R restarts and N opens the next level once a level has ended. A
+restart or reload starts a new recording: ``--record`` saves the last run's inputs,
+replayable from tick 0.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from game.ui import screens
+from game.ui.bindings import Binder, rebind
+from game.ui.progress import LEVELS, Progress, format_time, level_score
+from game.ui.settings import Store, default_keys
+
+MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
+READY_SECONDS = 1.5  # s, the "ready" moment before a level's first step
+END_SECONDS = 1.5  # s the end of a level plays on before its result menu opens
+DEAD_ZONE = 0.15  # gamepad stick values below this count as centred
+MAX_FPS = 240  # frames per second cap, so a fast machine does not spin
+MIN_TEXT = 12  # pixels, the smallest font a HUD line is shrunk to
+MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD lines
+MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
+
+
+class GameTime:
+    """A time source that runs only while told to, at a speed (replays: x0.5, x2)."""
+
+    def __init__(self, source):
+        self.source = source
+        self.last = source()
+        self.now = 0.0  # s of game time
+        self.running = False
+        self.speed = 1.0
+
+    def update(self) -> None:
+        t = self.source()
+        if self.running:
+            self.now += max(0.0, t - self.last) * self.speed
+        self.last = t
+
+    def __call__(self) -> float:
+        return self.now
+
+
+class MouseInput:
+    """The input source of a level: LiveInput, plus mouse motion as one-step axes.
+
+    Motion gathered between steps is handed to the next step as ``mouse_x``/``mouse_y``
+    (capped at 1, the rest carried to the following steps) and set back to 0 the step
+    after, so each movement turns the view once and a recording replays it.
+    """
+
+    def __init__(self, live):
+        self.live = live
+        self.pending = [0.0, 0.0]
+        self.sent = False
+
+    def add(self, dx: float, dy: float) -> None:
+        self.pending[0] += dx
+        self.pending[1] += dy
+
+    def snapshot(self, tick: int):
+        if self.pending[0] or self.pending[1]:
+            x, y = (max(-1.0, min(1.0, v)) for v in self.pending)
+            self.pending = [self.pending[0] - x, self.pending[1] - y]
+            if abs(self.pending[0]) < 1e-4 and abs(self.pending[1]) < 1e-4:
+                self.pending = [0.0, 0.0]
+            self.live.set_axes({"mouse_x": x, "mouse_y": y})
+            self.sent = True
+        elif self.sent:
+            self.live.set_axes({"mouse_x": 0.0, "mouse_y": 0.0})
+            self.sent = False
+        return self.live.snapshot(tick)
+
+
+class Player:
+    """One play session: the window, the screens, the level; ``frame()`` is one frame.
+
+    ``level_path`` None opens the title screen; ``replay`` names a recording to watch
+    (``game.ui.replay``). ``store`` and ``progress`` default to the user folders'
+    files (``RETRO3D_CONFIG_DIR``/``RETRO3D_DATA_DIR`` override them).
+    """
+
+    def __init__(self, level_path=None, seed=None, record=None, size=(960, 540),
+                 fullscreen=False, time_source=None, screenshots="screenshots",
+                 max_fps=MAX_FPS, replay=None, exit_at_end=False, dev=False, store=None,
+                 progress=None, ready_seconds=READY_SECONDS, out=None):
+        import pygame
+
+        from game.render.context import Context
+        from game.render.renderer import GLRenderer
+        from game.ui.audio import Audio
+
+        self.pygame = pygame
+        self.seed = seed
+        self.record_path = record
+        self.time_source = time_source or clock_source()
+        self.screenshots = Path(screenshots)
+        self.max_fps = max_fps
+        self.dev = dev
+        self.ready_seconds = ready_seconds
+        self.out = out or sys.stdout
+        self.store = store or Store.load()
+        self.progress = progress or Progress.load()
+        settings = self.store.settings
+        self.ctx = Context(size, title="retro3d", fullscreen=fullscreen or settings.fullscreen)
+        self.renderer = GLRenderer(self.ctx.size)
+        self.renderer.show_fps = settings.show_fps
+        self.audio = Audio(None, settings)
+        self.sounds = self.audio  # the name the effects went by
+        self.pace = pygame.time.Clock()
+        self.joysticks: dict = {}
+        pygame.joystick.init()
+        for i in range(pygame.joystick.get_count()):
+            self._add_joystick(i)
+        self.message, self.message_until = "", 0.0
+        self.running = True
+        self.frames = 0
+        self.menus: list = []  # the open menus, the top one last
+        self.stick: dict = {}  # menu stick state (see menu.command_of)
+        self.capturing = None  # (group, action) waiting for a key in the controls menu
+        self.options_note = ""
+        self.options_dirty = False
+        self.focused = True
+        self.ready_until = 0.0
+        self.ended_at = None  # the time the level's outcome was decided
+        self.carried = 0  # score of the earlier levels of this chain
+        self.chain_scores: list[tuple[str, int]] = []
+        self.world = None
+        self.recorder = None
+        self.replay = None
+        if replay is not None:
+            from game.ui.replay import Replay
+
+            self.replay = Replay(self, replay, level_path, exit_at_end)
+        elif level_path is not None:
+            from game.core.level import load_level
+
+            self.begin(load_level(level_path))
+        else:
+            self.title_game = "space"
+            self.open_title()
+
+    # -- screens -------------------------------------------------------------------
+    @property
+    def menu(self):
+        return self.menus[-1] if self.menus else None
+
+    def push(self, menu) -> None:
+        self.release_keys()
+        self.menus.append(menu)
+        self.grab_mouse()
+
+    def pop(self) -> None:
+        if self.menus:
+            self.menus.pop()
+        self.grab_mouse()
+
+    def open_title(self) -> None:
+        """The title screen over the first level of the chosen game (not running)."""
+        self.title_levels = screens.game_levels(LEVELS, self.title_game)
+        if self.title_levels:
+            self.show(self.title_levels[0])
+        self.level = None  # a backdrop only: no run, no game HUD
+        self.menus = [screens.title(self)]
+        self.audio.music(self.title_game)
+        self.grab_mouse()
+
+    def cycle_game(self, step: int) -> None:
+        names = list(screens.GAMES)
+        self.title_game = names[(names.index(self.title_game) + step) % len(names)]
+        self.open_title()
+
+    def to_title(self) -> None:
+        self.title_game = self.world.game if self.world is not None else "space"
+        self.carried, self.chain_scores = 0, []
+        self.open_title()
+        self.set_caption("retro3d")
+
+    def resume(self) -> None:
+        self.menus = []
+        self.grab_mouse()
+
+    def quit(self) -> None:
+        self.running = False
+
+    def level_title(self) -> str:
+        return self.level.header.name or self.level.path.stem if self.level else ""
+
+    # -- levels --------------------------------------------------------------------
+    def show(self, level) -> None:
+        """Build ``level``'s world for drawing; the previous world's GL names are freed."""
+        world = level.build(self.seed)  # may raise UserError: the old level stays
+        self.renderer.release_level()
+        self.renderer.use_assets(world.assets)
+        self.audio.use(world.assets)
+        self.level, self.world = level, world
+
+    def start(self, level) -> None:
+        """A fresh run of ``level``: a new world, recording and input, the ready moment."""
+        from game.core.clock import FixedClock
+        from game.core.inputs import InputRecorder, LiveInput
+
+        self.show(level)
+        world = self.world
+        self.recorder = (InputRecorder(round(1 / world.dt), world.seed)
+                         if self.record_path else None)
+        self.live = LiveInput(self.recorder)
+        self.input = MouseInput(self.live)
+        self.game_time = GameTime(self.time_source)
+        self.clock = FixedClock(self.game_time)
+        self.trolls_at_start = len(world.objects_of("troll"))
+        self.ended_at = None
+        self.binder = self.make_binder()
+        self.watched = watched_files(level, world.assets)
+        self.ready_until = self.time_source() + self.ready_seconds
+        self.menus = []
+        self.set_caption(f"retro3d - {self.level_title() or 'play'}")
+        self.audio.music(world.game)
+        self.grab_mouse()
+
+    def begin(self, level) -> None:
+        """Start a level from the title: a new chain, score from 0."""
+        self.carried, self.chain_scores = 0, []
+        self.start(level)
+
+    def restart(self) -> None:
+        self.start(self.level)
+
+    def reload(self) -> None:
+        """F5: read the level (and changed assets) again; on an error keep playing."""
+        from game.core.errors import UserError
+        from game.core.level import load_level
+
+        changed = [p for p, t in self.watched.items() if mtime(p) != t]
+        if not changed and not self.dev:
+            self.say("F5: nothing changed on disk (--dev reloads always)")
+            return
+        forget_models(changed)
+        try:
+            self.start(load_level(self.level.path))
+            self.say(f"reloaded {self.level.path.name}")
+        except UserError as exc:
+            self.say(str(exc))
+
+    def next_level(self) -> None:
+        """After a win: the level named by ``next`` in [level], from the same folder."""
+        from game.core.errors import UserError
+        from game.core.level import load_level
+
+        try:
+            level = load_level(self.level.path.parent / f"{self.level.header.next}.toml")
+        except UserError as exc:
+            self.say(str(exc))
+            return
+        self.carried = self.total_score()
+        self.chain_scores.append((self.level_title(), self.score()))
+        self.start(level)
+        self.say(self.level_title())
+
+    def score(self) -> int:
+        """This level's score so far."""
+        return level_score(self.world, getattr(self, "trolls_at_start", 0))
+
+    def total_score(self) -> int:
+        return self.carried + self.score()
+
+    def set_caption(self, text: str) -> None:
+        self.pygame.display.set_caption(text)
+
+    def say(self, text: str) -> None:
+        self.message, self.message_until = text, self.time_source() + MESSAGE_SECONDS
+
+    def screenshot(self) -> Path | None:
+        """F12: save the frame; a folder that cannot be written is a message, not a crash."""
+        from game.core.errors import UserError
+
+        level = self.level or (self.replay.level if self.replay else None)
+        stem = level.path.stem if level is not None else "title"
+        base = f"{stem}-{self.world.tick if self.world else 0:06d}"
+        path, n = self.screenshots / f"{base}.png", 1
+        try:
+            self.screenshots.mkdir(parents=True, exist_ok=True)
+            while path.exists():
+                n += 1
+                path = self.screenshots / f"{base}-{n}.png"
+            self.renderer.screenshot(path)
+        except OSError as exc:
+            self.say(f"{self.screenshots}: cannot save a screenshot ({exc.strerror})")
+            return None
+        except UserError as exc:
+            self.say(str(exc))
+            return None
+        self.say(f"saved {path}")
+        return path
+
+    # -- the state of a run --------------------------------------------------------
+    def playing(self) -> bool:
+        """A level is on screen with no menu over it (it may be in its ready moment)."""
+        return self.level is not None and not self.menus and self.replay is None
+
+    def simulating(self) -> bool:
+        """Whether game time runs now: playing, past the ready moment, focused."""
+        if self.replay is not None:
+            return self.replay.running()
+        return (self.playing() and self.focused
+                and self.time_source() >= self.ready_until)
+
+    def end_of_level(self) -> None:
+        """The outcome was just decided: save the bests, then (later) the result menu."""
+        world = self.world
+        won = world.outcome == "won"
+        score = self.score()
+        beaten = self.progress.record(self.level.path, score, world.time if won else None)
+        problem = self.progress.save()
+        if problem:
+            self.say(problem)
+        self.ended_at = self.time_source()
+        self.end_lines = self.result_lines(won, score, beaten)
+
+    def result_lines(self, won: bool, score: int, beaten: list[str]) -> list[str]:
+        best = self.progress.best(self.level.path)
+        lines = [self.level_title(), f"Score {score}   best {best.get('best_score', score)}"]
+        if won:
+            lines.append(f"Time {format_time(self.world.time)}   best "
+                         f"{format_time(best.get('best_time', self.world.time))}")
+        if self.carried:
+            lines.append(f"Total score {self.carried + score}")
+        if beaten:
+            lines.append("New best " + " and ".join(beaten) + "!")
+        return lines
+
+    def open_result(self) -> None:
+        won = self.world.outcome == "won"
+        if won and not self.level.header.next:
+            lines = [f"{screens.GAMES.get(self.world.game, '')} complete",
+                     f"Total score {self.total_score()}"]
+            for name, s in [*self.chain_scores, (self.level_title(), self.score())]:
+                lines.append(f"{name}: {s}")
+            self.push(screens.ending(self, lines))
+        else:
+            self.push(screens.result(self, won, self.end_lines))
+
+    # -- options -------------------------------------------------------------------
+    def set_option(self, name: str, value) -> None:
+        setattr(self.store.settings, name, value)
+        self.options_dirty = True
+        self.apply_options()
+
+    def apply_options(self) -> None:
+        s = self.store.settings
+        self.audio.set_volumes(s)
+        self.renderer.show_fps = s.show_fps
+        if s.fullscreen != self.is_fullscreen():
+            self.set_fullscreen(s.fullscreen)
+        if self.world is not None and self.replay is None and self.level is not None:
+            self.binder = self.make_binder()
+
+    def reset_options(self) -> None:
+        from game.ui.settings import Settings
+
+        self.store.settings = Settings()
+        self.options_dirty = True
+        self.apply_options()
+
+    def leave_options(self) -> None:
+        """Back from the options: save them if anything changed (the only write)."""
+        if self.options_dirty:
+            problem = self.store.save()
+            self.options_note = problem or f"Saved in {self.store.path}"
+            self.options_dirty = bool(problem)
+        self.pop()
+
+    def capture(self, group: str, action: str) -> None:
+        self.capturing = (group, action)
+
+    def captured(self, name: str | None) -> None:
+        """The key pressed while capturing (None: cancelled)."""
+        group, action = self.capturing
+        self.capturing = None
+        if name is None:
+            return
+        keys = self.store.settings.keys[group]
+        keys[action] = rebind(keys[action], name)
+        self.options_dirty = True
+        self.apply_options()
+
+    def make_binder(self) -> Binder:
+        game = self.world.game
+        avatars = self.world.objects_of("avatar")
+        avatar_keys = getattr(avatars[0], "keys", None) if avatars else None
+        defaults = default_keys().get(game, {})
+        bound = self.store.settings.keys.get(game, defaults)
+        return Binder(avatar_keys or defaults, bound)
+
+    def is_fullscreen(self) -> bool:
+        return bool(self.ctx.flags & self.pygame.FULLSCREEN)
+
+    def set_fullscreen(self, on: bool) -> None:
+        """F11, Alt+Enter or the option: the window keeps its GL context."""
+        if on != self.is_fullscreen():
+            try:
+                self.pygame.display.toggle_fullscreen()
+            except self.pygame.error as exc:
+                self.say(f"fullscreen: not available here ({exc})")
+                return
+            self.ctx.flags ^= self.pygame.FULLSCREEN
+            surface = self.pygame.display.get_surface()
+            if surface is not None:
+                self.renderer.resize(self.ctx.resize(surface.get_size()))
+        if self.store.settings.fullscreen != on:
+            self.store.settings.fullscreen = on
+            self.options_dirty = True
+
+    # -- mouse and keys ------------------------------------------------------------
+    def mouse_look(self) -> bool:
+        """Whether the mouse steers now: while playing, in the troll game always, in
+        the space game when the option says so."""
+        if not self.playing() or self.world is None:
+            return False
+        return self.world.game == "troll" or self.store.settings.space_mouse
+
+    def grab_mouse(self) -> None:
+        """Relative mouse mode (hidden and grabbed) while it steers; free in menus."""
+        pg = self.pygame
+        on = self.mouse_look() and self.focused
+        try:
+            pg.mouse.set_visible(not on)
+            pg.event.set_grab(on)
+        except pg.error:
+            pass
+
+    def release_keys(self) -> None:
+        """Let go of every held key and stick (a menu opens): nothing stays pressed."""
+        live = getattr(self, "live", None)
+        if live is None:
+            return
+        for key in sorted(live.tracker.held):
+            live.key_up(key)
+        live.set_axes({k: 0.0 for k in live.tracker.axes if live.tracker.axes[k]})
+        self.input.pending = [0.0, 0.0]
+
+    def game_key(self, name: str, down: bool) -> None:
+        for key in self.binder.keys_for(name):
+            (self.live.key_down if down else self.live.key_up)(key)
+
+    def _add_joystick(self, index: int) -> None:
+        try:
+            js = self.pygame.joystick.Joystick(index)
+            js.init()
+            self.joysticks[js.get_instance_id()] = js
+        except self.pygame.error:
+            pass
+
+    # -- events --------------------------------------------------------------------
+    def handle(self, event) -> None:
+        from game.ui import events
+
+        events.handle(self, event)
+
+    # -- the loop ------------------------------------------------------------------
+    def frame(self) -> None:
+        for event in self.pygame.event.get():
+            self.handle(event)
+            if not self.running:
+                return
+        if self.replay is None and self.level is not None:
+            # after the events: a menu opened by this frame's Esc already holds the clock
+            self.game_time.running = self.simulating()
+            self.game_time.update()
+        if self.replay is not None:
+            self.replay.frame()
+            if not self.running:
+                return
+        elif self.level is not None:
+            self.step_level()
+        self.draw()
+        self.frames += 1
+        if self.max_fps:
+            self.pace.tick(self.max_fps)
+
+    def step_level(self) -> None:
+        world = self.world
+        before = world.tick
+        steps, self.alpha = self.clock.advance()
+        for _ in range(steps):
+            world.step(self.input.snapshot(world.tick))
+        self.play_sounds(before)
+        if world.outcome != "running" and self.ended_at is None:
+            self.end_of_level()
+        if (self.ended_at is not None and not self.menus
+                and self.time_source() >= self.ended_at + END_SECONDS):
+            self.open_result()
+
+    def play_sounds(self, since_tick: int) -> None:
+        from game.ui.events import sound_for
+
+        table = world_sounds(self.world)
+        for event in self.world.events_since(since_tick):
+            name = sound_for(event, table)
+            if name:
+                self.audio.play(name)
+
+    def draw(self) -> None:
+        alpha = getattr(self, "alpha", 1.0) if self.level is not None else 1.0
+        if self.world is None:
+            self.renderer.hud_text(20, 20, "no levels found", (1, 1, 1, 1), 24)
+            self.renderer.hud.draw()
+        elif self.level is None and self.replay is None:  # the title: no game HUD
+            self.overlay(self.renderer)  # queued now, drawn at the end of the frame
+            self.renderer.draw_frame(self.world, alpha, hud=False)
+        else:
+            self.renderer.hud_info = {"score_before": self.carried, "overlay": True}
+            self.renderer.draw_frame(self.world, alpha, overlay=self.overlay)
+        self.ctx.swap()
+
+    def text_width(self, text: str, size: int) -> int:
+        """Pixel width of a HUD line, as the HUD draws it."""
+        return self.renderer.hud_text_size(text, size)[0]
+
+    def overlay(self, renderer) -> None:
+        """The play loop's own HUD: ready, messages, replay state, the open menu."""
+        from game.ui.events import draw_overlay
+
+        draw_overlay(self, renderer)
+
+    def run(self, max_frames: int | None = None) -> int:
+        try:
+            while self.running and (max_frames is None or self.frames < max_frames):
+                self.frame()
+        finally:
+            self.close()
+        return 0
+
+    def close(self) -> None:
+        """Save the recording (a failure is one UserError line) and close the window."""
+        from game.core.errors import UserError
+
+        try:
+            if self.recorder is not None and self.record_path:
+                try:
+                    self.recorder.save(self.record_path, end_tick=self.world.tick)
+                except OSError as exc:
+                    raise UserError(f"--record: cannot write {self.record_path} "
+                                    f"({exc.strerror})") from None
+        finally:
+            self.audio.music(None)
+            self.renderer.close()
+            self.ctx.close()
+
+
+def clock_source():
+    """The wall clock play runs by (tests replace it or pass ``time_source``)."""
+    import time
+
+    return time.perf_counter
+
+
+def fit_text(text: str, size: int, width: int, measure) -> int:
+    """The font size, at most ``size`` and at least ``MIN_TEXT``, at which ``text`` fits.
+
+    ``measure(text, size)`` is the text's width in pixels in the HUD's font.
+    """
+    while size > MIN_TEXT and measure(text, size) > width:
+        size -= 1
+    return size
+
+
+def world_sounds(world) -> dict[str, str]:
+    spec = world.spec
+    return dict(spec.sounds) if spec is not None else {}
+
+
+def mtime(path: Path) -> float | None:
+    try:
+        return path.stat().st_mtime_ns
+    except OSError:
+        return None
+
+
+def watched_files(level, assets) -> dict[Path, float | None]:
+    """The level file and the asset files a reload would read again, with their mtimes:
+    the textures, meshes and models of every folder the level's assets resolve in."""
+    paths = [level.path]
+    for _, folder in assets.roots:
+        for sub in ("", "textures", "meshes", "models"):
+            d = folder / sub
+            if d.is_dir():
+                paths += [p for p in d.iterdir()
+                          if p.is_file() and p.suffix in (".png", ".obj", ".md2")]
+    return {p: mtime(p) for p in paths}
+
+
+def forget_models(paths) -> None:
+    """Drop cached MD2 models whose files changed, so the next build reads them anew."""
+    from game.troll.troll import forget_models as forget
+
+    forget([p for p in paths if p.suffix == ".md2"])

@@ -1,0 +1,120 @@
+"""Watching a recording in the window: ``play LEVEL --replay FILE``.
+
+The recording's inputs drive the level from tick 0, with the seed it was played
+with, as ``simulate --inputs FILE`` does, step for step. Keys: Space or P pauses,
+``[``/``-`` halves the speed and ``]``/``=`` doubles it (x0.25 to x4), R starts it
+over, Esc or Q quits. The replay stops at the recording's end
+(:func:`game.core.inputs.recording_ticks`); with ``--exit-at-end`` the window closes
+there and the same JSON summary as ``simulate LEVEL --ticks N --inputs FILE``
+is printed (the same state hash: the replay never steps past the end, and speed
+and pause only change how fast the steps come).
+"""
+
+from __future__ import annotations
+
+import json
+
+SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
+BAR_COLOR = (0.7, 0.9, 1.0, 1.0)
+
+
+class Replay:
+    """The replay state of a Player: the script, the clock, speed and pause."""
+
+    def __init__(self, p, path, level_path, exit_at_end=False):
+        from game.core.inputs import InputScript, recording_ticks
+        from game.core.level import load_level
+
+        self.p = p
+        self.path = path
+        self.level_arg = str(level_path)
+        self.exit_at_end = exit_at_end
+        self.script_path = path
+        InputScript.load(path)  # a bad file is one error line before the window shows
+        level = load_level(level_path)
+        self.level = level
+        self.end = recording_ticks(InputScript.load(path))
+        self.speed_index = SPEEDS.index(1.0)
+        self.paused = False
+        self.finished = False
+        self.start()
+
+    def start(self) -> None:
+        """From tick 0 again."""
+        from game.core.clock import FixedClock
+        from game.core.inputs import InputScript
+        from game.ui.player import GameTime
+
+        self.script = InputScript.load(self.path)
+        seed = self.p.seed if self.p.seed is not None else self.script.seed
+        self.p.seed_used = seed
+        world = self.level.build(seed)
+        p = self.p
+        p.renderer.release_level()
+        p.renderer.use_assets(world.assets)
+        p.audio.use(world.assets)
+        p.level, p.world = None, world  # no level run: the player's own keys stay off
+        self.game_time = GameTime(p.time_source)
+        self.clock = FixedClock(self.game_time)
+        self.finished = self.end == 0
+        p.set_caption(f"retro3d - replay of {self.level.header.name or self.level.path.stem}")
+        p.audio.music(world.game)
+
+    @property
+    def speed(self) -> float:
+        return SPEEDS[self.speed_index]
+
+    def running(self) -> bool:
+        return not self.paused and not self.finished
+
+    def key(self, name: str) -> None:
+        if name in ("space", "p"):
+            self.paused = not self.paused
+        elif name in ("[", "-", "kp -"):
+            self.speed_index = max(0, self.speed_index - 1)
+        elif name in ("]", "=", "+", "kp +"):
+            self.speed_index = min(len(SPEEDS) - 1, self.speed_index + 1)
+        elif name == "r":
+            self.start()
+        elif name in ("escape", "q"):
+            self.p.quit()
+
+    def frame(self) -> None:
+        """Run the due steps, never past the recording's end."""
+        world = self.p.world
+        self.game_time.speed = self.speed
+        self.game_time.running = self.running()
+        self.game_time.update()
+        before = world.tick
+        steps, self.p.alpha = self.clock.advance()
+        for _ in range(steps):
+            if world.tick >= self.end:
+                break
+            world.step(self.script.snapshot(world.tick))
+        self.p.play_sounds(before)
+        if world.tick >= self.end and not self.finished:
+            self.finished = True
+            self.p.alpha = 1.0 - 1e-9
+            if self.exit_at_end:
+                self.print_summary()
+                self.p.quit()
+
+    def summary(self) -> dict:
+        from game.sim import summary
+
+        return summary(self.p.world, self.level_arg, self.end)
+
+    def print_summary(self) -> None:
+        print(json.dumps(self.summary(), sort_keys=False), file=self.p.out, flush=True)
+
+    def overlay(self, renderer) -> None:
+        w, h = self.p.renderer.size
+        world = self.p.world
+        state = "ended" if self.finished else "paused" if self.paused else f"x{self.speed:g}"
+        text = (f"REPLAY  {state}   {world.tick * world.dt:.1f} s of "
+                f"{self.end * world.dt:.1f} s")
+        renderer.hud_text(16, h - 56, text, BAR_COLOR, 20)
+        renderer.hud_text(16, h - 32, "Space pause   [ ] speed   R restart   Esc quit",
+                          (0.8, 0.8, 0.8, 1.0), 16)
+        frac = min(1.0, world.tick / self.end) if self.end else 1.0
+        renderer.hud_rect(16, h - 10, (w - 32) * frac, 4, BAR_COLOR)

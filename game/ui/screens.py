@@ -1,0 +1,181 @@
+"""The menus of ``play``: title, pause, options, controls, confirm, result and ending.
+
+Each function builds a :class:`game.ui.menu.Menu` whose items call back into the
+:class:`game.ui.player.Player` (``p``); the player keeps a stack of open menus and
+the simulation waits while any is open.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from game.ui.menu import Item, Menu
+from game.ui.progress import format_time
+
+GAMES = {"space": "Space shooter", "troll": "Troll hunt"}
+ACTION_NAMES = {  # action -> what the controls menu calls it
+    "thrust": "Thrust", "brake": "Brake", "left": "Turn left", "right": "Turn right",
+    "climb": "Climb", "dive": "Dive", "fire": "Fire",
+    "forward": "Walk forward", "back": "Walk back", "strafe_left": "Strafe left",
+    "strafe_right": "Strafe right", "turn_left": "Turn left", "turn_right": "Turn right",
+    "look_up": "Look up", "look_down": "Look down", "throw": "Throw a stone",
+    "pause": "Pause",
+}
+VOLUME_STEP = 0.1  # of full volume per Left/Right
+SENSITIVITY_STEPS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0)
+
+
+def on_off(value: bool) -> str:
+    return "on" if value else "off"
+
+
+def game_levels(levels_root: Path, game: str) -> list:
+    """The levels of ``game`` in play order: each chain of ``next`` from its first level,
+    then whatever no chain reached, by file name. Unreadable files are left out."""
+    from game.core.errors import UserError
+    from game.core.level import load_level
+
+    loaded = {}
+    for path in sorted((levels_root / game).glob("*.toml")):
+        try:
+            loaded[path.stem] = load_level(path)
+        except UserError:
+            continue
+    targets = {lv.header.next for lv in loaded.values() if lv.header.next}
+    chains = []
+    for stem, level in loaded.items():
+        if stem in targets:
+            continue
+        chain: list = []
+        while level is not None and level not in chain:
+            chain.append(level)
+            level = loaded.get(level.header.next) if level.header.next else None
+        chains.append(chain)
+    chains.sort(key=lambda c: -len(c))  # the game's campaign first, one-offs after
+    order = [lv for chain in chains for lv in chain]
+    order += [lv for lv in loaded.values() if lv not in order]
+    return order
+
+
+# -- title -----------------------------------------------------------------------------
+def title(p) -> Menu:
+    """Game choice, its levels with their best results, options, quit."""
+    def game_label():
+        return f"Game:  < {GAMES.get(p.title_game, p.title_game)} >"
+
+    items = [Item(game_label, on_left=lambda: p.cycle_game(-1),
+                  on_right=lambda: p.cycle_game(1))]
+    for level in p.title_levels:
+        items.append(Item(_level_label(p, level), on_enter=lambda lv=level: p.begin(lv)))
+    if not p.title_levels:
+        items.append(Item("(no levels found)", enabled=False))
+    items += [Item("Options", on_enter=lambda: p.push(options(p))),
+              Item("Quit", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit)))]
+    menu = Menu("RETRO3D", items, on_back=lambda: p.push(confirm(p, "Quit retro3d?", p.quit)),
+                lines=["Arrows or mouse to choose, Enter to start"])
+    menu.selected = min(1, len(items) - 1)
+    return menu
+
+
+def _level_label(p, level) -> str:
+    best = p.progress.best(level.path)
+    name = level.header.name or level.path.stem
+    score = f"best {best['best_score']}" if "best_score" in best else "not played"
+    time = f"  {format_time(best['best_time'])}" if "best_time" in best else ""
+    return f"{name}   {score}{time}"
+
+
+# -- in a level ------------------------------------------------------------------------
+def pause(p) -> Menu:
+    return Menu("Paused", [
+        Item("Resume", on_enter=p.resume),
+        Item("Restart", on_enter=p.restart),
+        Item("Options", on_enter=lambda: p.push(options(p))),
+        Item("Quit to title", on_enter=lambda: p.push(
+            confirm(p, "Leave this level?", p.to_title, "The run is lost."))),
+        Item("Quit game", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit))),
+    ], on_back=p.resume, lines=[p.level_title()])
+
+
+def result(p, won: bool, lines: list[str]) -> Menu:
+    items = []
+    if won and p.level.header.next:
+        items.append(Item("Next level", on_enter=p.next_level))
+    items += [Item("Restart", on_enter=p.restart), Item("Quit to title", on_enter=p.to_title)]
+    return Menu("You won" if won else "Game over", items, on_back=None, lines=lines)
+
+
+def ending(p, lines: list[str]) -> Menu:
+    return Menu("The end", [Item("Back to title", on_enter=p.to_title),
+                            Item("Play again", on_enter=p.restart)], lines=lines)
+
+
+def confirm(p, question: str, yes, detail: str = "") -> Menu:
+    return Menu(question, [Item("No", on_enter=p.pop), Item("Yes", on_enter=yes)],
+                on_back=p.pop, lines=[detail] if detail else [])
+
+
+# -- options ---------------------------------------------------------------------------
+def options(p) -> Menu:
+    s = p.store.settings
+
+    def volume(name):
+        def label():
+            return f"{name.capitalize()} volume:  < {round(getattr(s, name + '_volume') * 100)}% >"
+
+        def step(d):
+            value = round(getattr(s, name + "_volume") + d * VOLUME_STEP, 2)
+            p.set_option(f"{name}_volume", min(1.0, max(0.0, value)))
+        return Item(label, on_left=lambda: step(-1), on_right=lambda: step(1))
+
+    def toggle(field, text):
+        return Item(lambda: f"{text}:  < {on_off(getattr(s, field))} >",
+                    on_enter=lambda: p.set_option(field, not getattr(s, field)),
+                    on_left=lambda: p.set_option(field, not getattr(s, field)),
+                    on_right=lambda: p.set_option(field, not getattr(s, field)))
+
+    def sensitivity(d):
+        steps = SENSITIVITY_STEPS
+        i = min(range(len(steps)), key=lambda k: abs(steps[k] - s.mouse_sensitivity))
+        p.set_option("mouse_sensitivity", steps[max(0, min(len(steps) - 1, i + d))])
+
+    items = [volume("master"), volume("music"), volume("effects"), toggle("mute", "Mute"),
+             Item(lambda: f"Mouse sensitivity:  < {s.mouse_sensitivity:g} >",
+                  on_left=lambda: sensitivity(-1), on_right=lambda: sensitivity(1)),
+             toggle("invert_y", "Invert Y"), toggle("space_mouse", "Mouse steers the ship"),
+             toggle("fullscreen", "Fullscreen (F11)"), toggle("show_fps", "Show FPS (F3)"),
+             Item("Controls: space shooter", on_enter=lambda: p.push(controls(p, "space"))),
+             Item("Controls: troll hunt", on_enter=lambda: p.push(controls(p, "troll"))),
+             Item("Reset to defaults", on_enter=p.reset_options),
+             Item("Save and back", on_enter=p.leave_options)]
+
+    def lines():
+        out = [p.options_note] if p.options_note else []
+        return out or [f"Saved in {s_path(p)}"]
+    return Menu("Options", items, on_back=p.leave_options, lines=lines)
+
+
+def s_path(p) -> str:
+    return str(p.store.path)
+
+
+def controls(p, game: str) -> Menu:
+    keys = p.store.settings.keys
+
+    def item(group, action):
+        def label():
+            names = ", ".join(keys[group][action]) or "(none)"
+            return f"{ACTION_NAMES.get(action, action)}:  {names}"
+        return Item(label, on_enter=lambda: p.capture(group, action))
+
+    items = [item(game, a) for a in keys[game]] + [item("menu", a) for a in keys["menu"]]
+    items.append(Item("Back", on_enter=p.pop))
+
+    def lines():
+        if p.capturing is not None:
+            group, action = p.capturing
+            return [f"Press a key or button for {ACTION_NAMES.get(action, action)} "
+                    "(Esc cancels)"]
+        return ["Enter, then press the new key; a key replaces the keyboard keys,",
+                "a pad button the pad buttons"]
+    return Menu(f"Controls: {GAMES[game]}", items, on_back=p.pop, lines=lines)
