@@ -79,6 +79,8 @@ INTERFACE = {n for n in dir(RecordingRenderer) if not n.startswith("_")} - {"nam
 
 @pytest.mark.parametrize("path", ALL, ids=lambda p: p.stem)
 def test_every_object_draws_only_through_the_drawing_interface(path):
+    from game.space.hud import occluded
+
     level = load_level(path)
     world = level.build()
     script = InputScript.load(WIN) if path.stem == "level1" else None
@@ -92,7 +94,10 @@ def test_every_object_draws_only_through_the_drawing_interface(path):
         assert set(names) <= INTERFACE
         assert names.count("push") == names.count("pop")
         kinds_drawn.update(o.kind for o in world.objects)
-        assert names.count("hud_marker") == len(world.objects_of("ship"))
+        brackets = [c for c in r.calls if c[0] == "hud_marker" and c[1][2] == "bracket"]
+        visible = [s for s in world.objects_of("ship")
+                   if not occluded(r.eye, s.lerp_position(0.5), world.objects_of("planet"))]
+        assert len(brackets) == len(visible)  # one per enemy not hidden behind a planet
     assert {"avatar", "ship", "planet", "bullet"} <= kinds_drawn
     if path.stem == "level1":
         assert "explosion" in kinds_drawn
@@ -113,6 +118,6 @@ def test_sounds_are_named_for_events_the_game_emits():
     spec = load_level(LEVELS / "level1.toml").spec
     world = load_level(LEVELS / "level1.toml").build()
     run(world, 2000, InputScript.load(WIN), stop_on_end=True)
-    assert set(spec.sounds) <= set(world.event_counts)
+    assert {k.split(":")[0] for k in spec.sounds} <= set(world.event_counts)
     for name in spec.sounds.values():
         assert (ROOT / "assets" / "sounds" / f"{name}.wav").is_file()

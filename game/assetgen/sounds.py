@@ -1,7 +1,9 @@
 """Sound effects for the space shooter, synthesized with numpy, written as WAV.
 
-``shot``: a falling square-ish chirp; ``hit``: a short metallic ping with noise;
-``explosion``: low-passed noise with a rumbling decay. 16-bit mono PCM at
+``shot`` (the player's guns): a bright falling square-ish chirp; ``enemy_shot``: a
+lower, buzzing sawtooth zap, so the ear tells incoming fire from one's own; ``hit``:
+a short metallic ping with noise; ``explosion``: low-passed noise with a rumbling
+decay. The music loops are made by :mod:`game.assetgen.music`. 16-bit mono PCM at
 ``RATE`` Hz, written with the standard ``wave`` module. Deterministic: the noise
 comes from a generator seeded per sound, and nothing reads the clock.
 """
@@ -43,6 +45,15 @@ def shot() -> np.ndarray:
     return tone * np.exp(-t * 18.0)
 
 
+def enemy_shot() -> np.ndarray:
+    """A buzzing sawtooth zap falling 520 -> 140 Hz over 0.24 s, with a fast wobble."""
+    t = _time(0.24)
+    freq = 520.0 * (140.0 / 520.0) ** (t / t[-1]) * (1.0 + 0.08 * np.sin(2 * np.pi * 38.0 * t))
+    phase = np.cumsum(freq) / RATE  # cycles
+    saw = 2.0 * (phase - np.floor(phase + 0.5))
+    return _lowpass(saw, 0.35) * np.minimum(t / 0.004, 1.0) * np.exp(-t * 11.0)
+
+
 def hit() -> np.ndarray:
     """A short metallic ping with a burst of noise, 0.22 s."""
     rng = np.random.default_rng(2)
@@ -62,7 +73,7 @@ def explosion() -> np.ndarray:
     return (noise * 4.0 + rumble) * env
 
 
-SOUNDS = {"shot": shot, "hit": hit, "explosion": explosion}
+SOUNDS = {"shot": shot, "enemy_shot": enemy_shot, "hit": hit, "explosion": explosion}
 
 
 def wav_bytes(samples: np.ndarray) -> bytes:

@@ -1,4 +1,4 @@
-"""``assets``: regenerate every generated asset (textures, meshes, models, sounds)."""
+"""``assets``: regenerate every generated asset (textures, meshes, models, sounds, music)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from game.core.paths import ASSETS_DIR
 ASSETS = ASSETS_DIR
 
 # The explicit list of generator modules under game.assetgen, run in this order.
-GENERATORS = ["textures", "meshes", "sounds", "troll", "heightmaps"]
+GENERATORS = ["textures", "meshes", "sounds", "music", "troll", "heightmaps"]
 
 
 def generate_all(assets_dir: Path, only: list[str] | None = None) -> list[Path]:

@@ -33,6 +33,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Protocol
+from types import MappingProxyType
 
 from pyglm import glm
 
@@ -243,7 +244,15 @@ class Renderer(Protocol):
 
 
 class RecordingRenderer:
-    """A renderer that records calls as ``(name, args)`` tuples; no GL needed."""
+    """A renderer that records calls as ``(name, args)`` tuples; no GL needed.
+
+    ``size`` is the window in pixels the HUD draws into; ``hud_info`` is what the
+    play loop tells a game's HUD (``score_before``: the score of the earlier levels
+    of a chain; ``overlay``: the play loop shows the result itself). Both read-only.
+    """
+
+    size = (960, 540)
+    hud_info: Mapping = MappingProxyType({})
 
     def __init__(self, alpha: float = 1.0, eye=(0.0, 0.0, 0.0)):
         self.alpha = alpha  # interpolation alpha of this frame, in [0, 1)

@@ -72,6 +72,7 @@ class GLRenderer(ShapeMixin):
         self.smoke = BillboardBatch("alpha")  # particles(blend="alpha"): drawn first
         self._mesh_tex: dict[str, str | None] = {}
         self.show_fps = False
+        self.hud_info: dict = {}  # from the play loop to the game's HUD (see RecordingRenderer)
         self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
         self.draw_ms = 0.0  # time spent in the last draw_frame, ms
         self._last_frame = None

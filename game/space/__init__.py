@@ -20,6 +20,7 @@ from game.core.spec import GameSpec
 from game.space.avatar import Avatar
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
+from game.space.hud import hud
 from game.space.planet import Planet, PlanetParams
 from game.space.ship import Ship
 
@@ -46,7 +47,8 @@ class SpaceSettings(Model):
 
 KINDS = {cls.kind: cls for cls in (Planet, Avatar, Ship, Bullet, Explosion, LevelCamera, Figure,
                                     Emitter)}
-SOUNDS = {"fired": "shot", "hit": "hit", "killed": "explosion"}  # event kind -> sound
+# event kind (or "kind:by", tried first) -> sound: the enemies' guns sound unlike the player's
+SOUNDS = {"fired": "shot", "fired:ship": "enemy_shot", "hit": "hit", "killed": "explosion"}
 
 
 class SpaceRules:
@@ -109,36 +111,6 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
             Light(glm.vec3(lp.direction), lp.color, directional=True) for lp in settings.lights
         ],
     )
-
-
-HUD_COLOR = (0.7, 1.0, 0.8, 1.0)
-LOW_HEALTH_COLOR = (1.0, 0.35, 0.25, 1.0)
-MARKER_COLOR = (1.0, 0.3, 0.2, 1.0)
-LOCK_COLOR = (1.0, 0.9, 0.2, 1.0)  # the locked ship's marker and its line
-
-
-def hud(world, renderer) -> None:
-    """Score, health, enemies left, a marker per enemy, and the result when it ends."""
-    rules = world.rules if isinstance(world.rules, SpaceRules) else None
-    avatar = rules.avatar if rules else None
-    ships = world.objects_of("ship")
-    if avatar is not None:
-        low = avatar.health < 0.3 * avatar.max_health
-        renderer.hud_text(16, 12, f"SCORE {avatar.score}", HUD_COLOR, 22)
-        renderer.hud_text(16, 40, f"HEALTH {avatar.health:.0f}",
-                          LOW_HEALTH_COLOR if low else HUD_COLOR, 22)
-    renderer.hud_text(16, 68, f"ENEMIES {len(ships)}", HUD_COLOR, 22)
-    locked = avatar.lock.target if avatar is not None else None
-    for ship in ships:
-        renderer.hud_marker(ship.lerp_position(renderer.alpha),
-                            LOCK_COLOR if ship is locked else MARKER_COLOR)
-    if locked is not None and avatar.alive:
-        dist = glm.distance(locked.position, avatar.position)
-        renderer.hud_text(16, 124, f"LOCK {locked.name or 'ship'} {dist:.0f}", LOCK_COLOR, 22)
-    if world.outcome != "running":  # the play loop draws the big result screen
-        text = "ALL ENEMIES DESTROYED" if world.outcome == "won" else "SHIP LOST"
-        renderer.hud_text(16, 96, text, HUD_COLOR if world.outcome == "won" else
-                          LOW_HEALTH_COLOR, 22)
 
 
 SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,

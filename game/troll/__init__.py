@@ -18,6 +18,7 @@ from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import GameSpec
 from game.troll.avatar import Avatar
 from game.troll.bullet import Bullet
+from game.troll.hud import HELP, HELP_SECONDS, hud  # noqa: F401  (HELP: the game's key help)
 from game.troll.terrain import Terrain, ground_height
 from game.troll.troll import Troll
 
@@ -54,8 +55,6 @@ class TrollSettings(Model):
     sun: SunParams = Field(default_factory=SunParams)
 
 
-HELP = "W/S walk  A/D strafe  arrows turn  R/F look up/down  Space throw"
-HELP_SECONDS = 8.0  # s the key help stays on screen at the start
 KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, LevelCamera, Figure,
                                     Emitter)}
 
@@ -106,30 +105,6 @@ def setup(world, settings: TrollSettings, by_name: dict) -> None:
         lights=[Light(glm.vec3(settings.sun.direction), settings.sun.color, directional=True)],
         fog=Fog(fog.color, fog.start, fog.end) if fog is not None else None,
     )
-
-
-def hud(world, renderer) -> None:
-    """Health, stones and trolls left; the outcome in large letters."""
-    avatars = world.objects_of("avatar")
-    trolls = [t for t in world.objects_of("troll") if t.state_name != "dying"]
-    if avatars:
-        a = avatars[0]
-        colour = (1.0, 0.3, 0.25, 1.0) if a.health < 30 else (1.0, 1.0, 1.0, 1.0)
-        renderer.hud_text(16, 14, f"Health {a.health:.0f}", colour)
-        renderer.hud_text(16, 38, f"Stones {a.ammo}" + ("" if a.reload <= 0 else " ..."))
-        landing = a.predict_landing() if not a.dead and a.ammo > 0 else None
-        if landing is not None:  # where a stone thrown now comes down: the aim
-            renderer.hud_marker(landing, (1.0, 1.0, 0.4, 1.0))
-    renderer.hud_text(16, 62, f"Trolls {len(trolls)}")
-    for t in trolls:
-        if t.state_name in ("chase", "attack"):
-            renderer.hud_marker(t.hit_center(), (1.0, 0.3, 0.2, 1.0))
-    if world.time < HELP_SECONDS:
-        renderer.hud_text(16, 86, HELP, (1.0, 1.0, 0.8, 1.0), 16)
-    if world.outcome == "won":
-        renderer.hud_text(16, 120, "All trolls are dead: you win!", (0.4, 1.0, 0.4, 1.0), 36)
-    elif world.outcome == "lost":
-        renderer.hud_text(16, 120, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0), 36)
 
 
 SPEC = GameSpec(

@@ -117,6 +117,10 @@ def menu_event(p, event) -> None:
         elif event.button == 3:
             menu.command("back")
         return
+    if menu.title == "Paused" and event.type in (pg.KEYDOWN, pg.JOYBUTTONDOWN):
+        if event_name(pg, event) in p.store.settings.keys["menu"]["pause"]:
+            p.resume()  # the pause key again (P, Start) resumes
+            return
     if event.type == pg.KEYDOWN and p.level is not None and p.ended_at is not None:
         name = pg.key.name(event.key)
         if name == "r":

@@ -43,10 +43,13 @@ class GameTime:
         self.running = False
         self.speed = 1.0
 
-    def update(self) -> None:
+    def update(self, running: bool) -> None:
+        """Move on to the source's present; the time since the last update counts only
+        when the game ran at both ends of it (a pause or a resume this frame: not)."""
         t = self.source()
-        if self.running:
+        if self.running and running:
             self.now += max(0.0, t - self.last) * self.speed
+        self.running = running
         self.last = t
 
     def __call__(self) -> float:
@@ -181,6 +184,7 @@ class Player:
         names = list(screens.GAMES)
         self.title_game = names[(names.index(self.title_game) + step) % len(names)]
         self.open_title()
+        self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
         self.title_game = self.world.game if self.world is not None else "space"
@@ -220,7 +224,8 @@ class Player:
         self.input = MouseInput(self.live)
         self.game_time = GameTime(self.time_source)
         self.clock = FixedClock(self.game_time)
-        self.trolls_at_start = len(world.objects_of("troll"))
+        self.menus = []
+        self.game_time.running = self.simulating()  # a run with no ready moment runs at once
         self.ended_at = None
         self.binder = self.make_binder()
         self.watched = watched_files(level, world.assets)
@@ -271,7 +276,7 @@ class Player:
 
     def score(self) -> int:
         """This level's score so far."""
-        return level_score(self.world, getattr(self, "trolls_at_start", 0))
+        return level_score(self.world)
 
     def total_score(self) -> int:
         return self.carried + self.score()
@@ -477,8 +482,7 @@ class Player:
                 return
         if self.replay is None and self.level is not None:
             # after the events: a menu opened by this frame's Esc already holds the clock
-            self.game_time.running = self.simulating()
-            self.game_time.update()
+            self.game_time.update(self.simulating())
         if self.replay is not None:
             self.replay.frame()
             if not self.running:

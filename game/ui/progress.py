@@ -22,7 +22,6 @@ from game.ui.paths import data_dir
 
 FILE_NAME = "progress.json"
 LEVELS = Path(__file__).resolve().parents[2] / "levels"
-TROLL_POINTS = 100  # score per troll killed
 
 
 def level_key(path) -> str:
@@ -33,11 +32,12 @@ def level_key(path) -> str:
         return str(path)
 
 
-def level_score(world, trolls_at_start: int = 0) -> int:
+def level_score(world) -> int:
     """The score of this level so far (read-only: the world is not touched)."""
     if world.game == "troll":
-        left = sum(1 for t in world.objects_of("troll") if t.hittable)
-        return max(0, trolls_at_start - left) * TROLL_POINTS
+        from game.troll.hud import score
+
+        return score(world)
     avatars = world.objects_of("avatar")
     if avatars:
         return int(avatars[0].score)

@@ -57,6 +57,7 @@ class Replay:
         self.game_time = GameTime(p.time_source)
         self.clock = FixedClock(self.game_time)
         self.finished = self.end == 0
+        self.game_time.running = self.running()
         p.set_caption(f"retro3d - replay of {self.level.header.name or self.level.path.stem}")
         p.audio.music(world.game)
 
@@ -83,8 +84,7 @@ class Replay:
         """Run the due steps, never past the recording's end."""
         world = self.p.world
         self.game_time.speed = self.speed
-        self.game_time.running = self.running()
-        self.game_time.update()
+        self.game_time.update(self.running())
         before = world.tick
         steps, self.p.alpha = self.clock.advance()
         for _ in range(steps):

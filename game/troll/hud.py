@@ -1,0 +1,92 @@
+"""The troll hunt's HUD: health, stones, trolls, the throw's whole flight, feedback.
+
+* The throw arc: dots along the path a stone thrown now would take
+  (:meth:`game.troll.avatar.Avatar.predict_flight`, stepped as the stone is and
+  ray-queried against the world each step), ending in a ring where it lands, or in
+  a green bracket on the troll it would hit.
+* "HIT" or "miss" under the aim when a stone lands; a red flash with a wedge toward
+  the troll that struck, and the health in red below ``LOW_HEALTH``.
+* Trolls that chase or attack are bracketed (edge arrows when behind you).
+
+Reads the world only: nothing here changes the simulation.
+"""
+
+from __future__ import annotations
+
+HELP = "W/S walk  A/D strafe  mouse or arrows look  Space or click throw  Esc pause"
+HELP_SECONDS = 8.0  # s the key help stays on screen at the start
+TEXT = (1.0, 1.0, 1.0, 1.0)
+LOW = (1.0, 0.3, 0.25, 1.0)
+ARC = (1.0, 1.0, 0.4, 0.85)
+WOULD_HIT = (0.4, 1.0, 0.4, 1.0)
+DANGER = (1.0, 0.3, 0.2, 1.0)
+LOW_HEALTH = 0.4  # of full health, below which it shows red
+ARC_EVERY = 3  # steps of the flight between two dots of the arc
+CUE_TICKS = 40  # steps the hit/miss cue stays
+HURT_TICKS = 30  # steps the hurt flash fades over
+POINTS = 100  # score per troll killed
+
+
+def hud(world, renderer) -> None:
+    """Health, stones, trolls, score; the throw arc; hit, miss and hurt cues."""
+    info = getattr(renderer, "hud_info", {}) or {}
+    avatars = world.objects_of("avatar")
+    trolls = [t for t in world.objects_of("troll") if t.hittable]
+    running = world.outcome == "running"
+    if avatars:
+        a = avatars[0]
+        low = a.health < LOW_HEALTH * a.p.health
+        renderer.hud_text(16, 14, f"Health {a.health:.0f}", LOW if low else TEXT)
+        renderer.hud_text(16, 38, f"Stones {a.ammo}" + ("" if a.reload <= 0 else " ..."))
+        if running and not a.dead and a.ammo > 0:
+            throw_arc(a, renderer)
+        if a.hurt_tick >= 0 and world.tick - a.hurt_tick < HURT_TICKS and not a.dead:
+            renderer.hud_hurt(a.hurt_from, 1.0 - (world.tick - a.hurt_tick) / HURT_TICKS)
+    renderer.hud_text(16, 62, f"Trolls {len(trolls)}")
+    renderer.hud_text(16, 86, f"Score {info.get('score_before', 0) + score(world)}")
+    for t in trolls:
+        if t.state_name in ("chase", "attack"):
+            renderer.hud_marker(t.hit_center(), DANGER)
+    cue(world, renderer)
+    if world.time < HELP_SECONDS and running:
+        renderer.hud_text(16, 110, HELP, (1.0, 1.0, 0.8, 1.0), 16)
+    if not info.get("overlay"):  # the play loop's result menu says it otherwise
+        if world.outcome == "won":
+            renderer.hud_text(16, 140, "All trolls are dead: you win!", (0.4, 1.0, 0.4, 1.0), 36)
+        elif world.outcome == "lost":
+            renderer.hud_text(16, 140, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0),
+                              36)
+
+
+def score(world) -> int:
+    """``POINTS`` per troll killed (every "killed" event but the avatar's own)."""
+    kills = world.event_counts.get("killed", 0)
+    avatars = world.objects_of("avatar")
+    if avatars and avatars[0].dead:
+        kills -= 1
+    return max(0, kills) * POINTS
+
+
+def throw_arc(avatar, renderer) -> None:
+    """Dots along the predicted flight; a ring where it lands or a bracket on its troll."""
+    flight = avatar.predict_flight()
+    for point in flight.points[ARC_EVERY::ARC_EVERY]:
+        renderer.hud_marker(point, ARC, "dot")
+    if flight.troll is not None:
+        renderer.hud_marker(flight.troll.hit_center(), WOULD_HIT)
+        renderer.hud_marker(flight.end, WOULD_HIT, "hit")
+    elif flight.end is not None:
+        renderer.hud_marker(flight.end, ARC, "reticle")
+
+
+def cue(world, renderer) -> None:
+    """HIT or miss for the last stone that came down, fading."""
+    for event in reversed(world.events_since(world.tick - CUE_TICKS)):
+        if event.kind != "hit" or event.data.get("target") not in ("troll", "ground"):
+            continue
+        fade = 1.0 - (world.tick - event.tick) / CUE_TICKS
+        hit = event.data["target"] == "troll"
+        text, color = ("HIT", (0.4, 1.0, 0.4, fade)) if hit else ("miss", (1.0, 1.0, 1.0, fade))
+        w, h = getattr(renderer, "size", (960, 540))
+        renderer.hud_text(w // 2 + 24, h // 2 + 16, text, color, 26 if hit else 20)
+        return

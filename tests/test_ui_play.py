@@ -1,0 +1,361 @@
+"""The play window's screens, driven by posted events and a fake clock (offscreen)."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+from pathlib import Path
+
+import pygame
+import pytest
+
+from tests.render_util import TICK, FakeTime, close_player, frames, key, open_player
+
+ROOT = Path(__file__).resolve().parents[1]
+SPACE = ROOT / "levels" / "space"
+TROLL1 = ROOT / "levels" / "troll" / "level1.toml"
+
+
+def open_title(tmp_path, **kw):
+    from game.ui.player import Player
+    from game.ui.progress import Progress
+    from game.ui.settings import Store
+
+    clock = FakeTime()
+    p = Player(None, size=(320, 240), time_source=clock, max_fps=0,
+               store=Store.load(tmp_path / "settings.toml"),
+               progress=Progress.load(tmp_path / "progress.json"), **kw)
+    p.fake_time = clock
+    return p
+
+
+def ev(kind, **data):
+    return pygame.event.Event(kind, **data)
+
+
+@pytest.fixture
+def title(tmp_path):
+    p = open_title(tmp_path)
+    yield p
+    close_player(p)
+
+
+def texts(menu):
+    return [i.text() for i in menu.items]
+
+
+def test_the_title_lists_each_games_levels_with_their_best_and_starts_one(title, tmp_path):
+    assert title.menu.title == "RETRO3D" and title.level is None
+    labels = texts(title.menu)
+    assert labels[0].startswith("Game:") and "Space shooter" in labels[0]
+    assert labels[1] == "First light   not played"  # the campaign's first level first
+    frames(title, 1, [key(pygame.KEYDOWN, "up"), key(pygame.KEYDOWN, "right")])
+    assert "Troll hunt" in texts(title.menu)[0]
+    assert any(t.startswith("The clearing") or "not played" in t for t in texts(title.menu)[1:])
+    frames(title, 1, [key(pygame.KEYDOWN, "left")])  # back to space
+    title.progress.record(SPACE / "level1.toml", 700, 65.0)
+    title.cycle_game(0)  # the title rebuilt: the best shows
+    assert texts(title.menu)[1] == "First light   best 700  1:05.0"
+    frames(title, 1, [key(pygame.KEYDOWN, "down"), key(pygame.KEYDOWN, "return")])
+    assert title.level.path == SPACE / "level1.toml" and title.menu is None
+
+
+def test_the_ready_moment_holds_the_first_step_then_the_level_runs(tmp_path):
+    p = open_player(SPACE / "level1.toml", tmp_path, ready=1.0)
+    try:
+        frames(p, 50, [key(pygame.KEYDOWN, "up")])
+        assert p.world.tick == 0  # the simulation waits while READY shows
+        frames(p, 20)
+        assert 5 <= p.world.tick <= 11 and p.world.input.down("up")
+    finally:
+        close_player(p)
+
+
+def test_mouse_hovers_and_clicks_menu_items(title):
+    frames(title, 1)  # drawn once: the items have rectangles
+    menu = title.menu
+    x, y, w, h = menu.rects[-2]  # Options
+    frames(title, 1, [ev(pygame.MOUSEMOTION, pos=(x + w / 2, y + h / 2), rel=(0, 0),
+                         buttons=(0, 0, 0))])
+    assert menu.selected == len(menu.items) - 2
+    frames(title, 1, [ev(pygame.MOUSEBUTTONDOWN, pos=(x + w / 2, y + h / 2), button=1)])
+    assert title.menu.title == "Options"
+
+
+def test_a_gamepad_drives_the_menus_and_start_pauses(title):
+    frames(title, 1, [ev(pygame.JOYHATMOTION, instance_id=0, hat=0, value=(0, -1))])
+    assert title.menu.selected == 2  # down from the first level
+    frames(title, 1, [ev(pygame.JOYAXISMOTION, instance_id=0, axis=1, value=-0.9),
+                      ev(pygame.JOYAXISMOTION, instance_id=0, axis=1, value=-0.95)])
+    assert title.menu.selected == 1  # a held stick is one step, not one per event
+    title.ready_seconds = 0.0
+    frames(title, 1, [ev(pygame.JOYBUTTONDOWN, instance_id=0, button=0)])
+    assert title.level is not None and title.menu is None
+    frames(title, 3)
+    tick = title.world.tick
+    frames(title, 1, [ev(pygame.JOYBUTTONDOWN, instance_id=0, button=7)])  # Start
+    assert title.menu.title == "Paused"
+    frames(title, 10)
+    assert title.world.tick == tick
+    frames(title, 1, [ev(pygame.JOYBUTTONDOWN, instance_id=0, button=0)])  # Resume
+    frames(title, 3)
+    assert title.menu is None and title.world.tick == tick + 3  # from the frame after
+
+
+def test_losing_the_window_focus_pauses_the_level(tmp_path):
+    p = open_player(SPACE / "level1.toml", tmp_path)
+    try:
+        frames(p, 3)
+        frames(p, 5, [ev(pygame.WINDOWFOCUSLOST, window=None)])
+        assert p.world.tick == 3 and p.menu.title == "Paused"
+        frames(p, 1, [ev(pygame.WINDOWFOCUSGAINED, window=None), key(pygame.KEYDOWN, "p")])
+        frames(p, 2)
+        assert p.menu is None and p.world.tick == 5  # P pauses and P resumes
+    finally:
+        close_player(p)
+
+
+def test_keys_held_when_a_menu_opens_are_let_go(tmp_path):
+    p = open_player(SPACE / "level1.toml", tmp_path)
+    try:
+        frames(p, 2, [key(pygame.KEYDOWN, "up")])
+        assert p.world.input.down("up")
+        frames(p, 1, [key(pygame.KEYDOWN, "escape")])
+        frames(p, 1, [key(pygame.KEYUP, "up"), key(pygame.KEYDOWN, "escape")])  # resume
+        frames(p, 1)
+        assert not p.world.input.down("up")  # released in the menu, not stuck on
+    finally:
+        close_player(p)
+
+
+def test_options_change_live_and_are_saved_on_leaving(title, tmp_path):
+    frames(title, 1)
+    title.menu.selected = len(title.menu.items) - 2
+    frames(title, 1, [key(pygame.KEYDOWN, "return")])  # Options
+    assert title.menu.title == "Options"
+    frames(title, 1, [key(pygame.KEYDOWN, "left")])  # master volume 80% -> 70%
+    assert title.store.settings.master_volume == pytest.approx(0.7)
+    assert title.audio.effects_volume == pytest.approx(0.7 * 0.8)
+    assert not (tmp_path / "settings.toml").exists()  # nothing written before leaving
+    frames(title, 1, [key(pygame.KEYDOWN, "f3")])
+    assert title.renderer.show_fps and title.store.settings.show_fps
+    frames(title, 1, [key(pygame.KEYDOWN, "escape")])  # back: saves
+    assert title.menu.title == "RETRO3D"
+    text = (tmp_path / "settings.toml").read_text()
+    assert "master_volume = 0.7" in text and "show_fps = true" in text
+
+
+def test_a_key_is_rebound_by_pressing_it_and_the_game_follows(title, tmp_path):
+    from game.ui import screens
+
+    title.push(screens.options(title))
+    title.push(screens.controls(title, "troll"))
+    menu = title.menu
+    menu.selected = [i.text().startswith("Throw") for i in menu.items].index(True)
+    frames(title, 1, [key(pygame.KEYDOWN, "return")])
+    assert title.capturing == ("troll", "throw")
+    assert "Press a key" in menu.text_lines()[0]
+    frames(title, 1, [key(pygame.KEYDOWN, "t")])
+    assert title.capturing is None
+    assert title.store.settings.keys["troll"]["throw"] == ["t", "pad 0"]
+    frames(title, 1, [key(pygame.KEYDOWN, "escape"), key(pygame.KEYDOWN, "escape")])
+    assert "throw = [\"t\", \"pad 0\"]" in (tmp_path / "settings.toml").read_text()
+    from game.core.level import load_level
+
+    title.ready_seconds = 0.0
+    title.begin(load_level(TROLL1))
+    frames(title, 2, [key(pygame.KEYDOWN, "t")])
+    assert title.world.input.down("space")  # the avatar sees its own throw key
+    assert title.world.event_counts["fired"] == 1
+    frames(title, 2, [key(pygame.KEYUP, "t"), key(pygame.KEYDOWN, "space")])
+    assert title.world.event_counts["fired"] == 1  # space is no longer bound
+
+
+def test_mouse_look_turns_the_troll_hunter_and_replays_identically(tmp_path):
+    from game.core.inputs import InputScript, recording_ticks
+    from game.core.statehash import state_hash
+    from game.sim import run
+
+    p = open_player(TROLL1, tmp_path, "level1.toml")
+    try:
+        avatar = p.world.objects_of("avatar")[0]
+        yaw0 = avatar.yaw
+        assert pygame.event.get_grab() or os.environ.get("SDL_VIDEODRIVER") == "offscreen"
+        frames(p, 1, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(40, -20), buttons=(0, 0, 0))])
+        frames(p, 3)
+        turned = avatar.yaw - yaw0
+        rad = 40 * p.store.settings.mouse_rad_per_pixel()
+        assert turned == pytest.approx(-rad, abs=1e-3)  # right is clockwise, once
+        assert avatar.pitch == pytest.approx(20 * p.store.settings.mouse_rad_per_pixel(),
+                                             abs=1e-3)
+        p.store.settings.invert_y = True
+        frames(p, 1, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(0, -20), buttons=(0, 0, 0))])
+        frames(p, 2)
+        assert avatar.pitch == pytest.approx(0.0, abs=1e-3)  # inverted: up looks down
+        frames(p, 1, [key(pygame.KEYDOWN, "escape")])
+        assert not pygame.event.get_grab()  # released in the menu
+        live = state_hash(p.world)
+        ticks = p.world.tick
+        p.running = False
+        p.close()
+        script = InputScript.load(tmp_path / "rec.jsonl")
+        assert recording_ticks(script) == ticks
+        replay = run(p.level.build(script.seed), ticks, script)
+        assert state_hash(replay) == live
+    finally:
+        close_player(p)
+
+
+def test_a_replay_with_exit_at_end_prints_what_simulate_prints(tmp_path, monkeypatch):
+    """`play --replay FILE --exit-at-end` under the offscreen driver == `simulate --inputs`."""
+    import game.ui.player as player_mod
+    from game.cli import main
+
+    p = open_player(SPACE / "level1.toml", tmp_path, "level1.toml")
+    frames(p, 20, [key(pygame.KEYDOWN, "up"), key(pygame.KEYDOWN, "space")])
+    frames(p, 25, [key(pygame.KEYUP, "space"), key(pygame.KEYDOWN, "left")])
+    ticks = p.world.tick
+    p.close()
+    rec = tmp_path / "rec.jsonl"
+    level = str(tmp_path / "level1.toml")
+
+    fake = FakeTime()
+
+    def ticking():  # each call moves the clock a frame on: the replay runs as fast as it draws
+        fake.now += TICK
+        return fake.now
+
+    monkeypatch.setattr(player_mod, "clock_source", lambda: ticking)
+    out = io.StringIO()
+    monkeypatch.setattr("sys.stdout", out)
+    assert main(["play", level, "--replay", str(rec), "--exit-at-end", "--size", "64x48"]) == 0
+    watched = json.loads(out.getvalue().strip().splitlines()[-1])
+    out.truncate(0)
+    out.seek(0)
+    assert main(["simulate", level, "--ticks", str(ticks), "--inputs", str(rec)]) == 0
+    simulated = json.loads(out.getvalue())
+    assert watched == simulated and watched["ticks"] == ticks
+    assert watched["events"].get("fired", 0) >= 2
+
+
+def test_replay_keys_pause_and_change_speed(tmp_path):
+    from game.ui.player import Player
+    from game.ui.progress import Progress
+    from game.ui.settings import Store
+
+    rec = tmp_path / "r.jsonl"
+    rec.write_text('{"format": "retro3d-inputs", "version": 1}\n{"tick": 0, "down": ["up"]}\n'
+                   '{"tick": 600}\n')
+    clock = FakeTime()
+    p = Player(SPACE / "level1.toml", size=(64, 48), time_source=clock, max_fps=0,
+               replay=rec, store=Store.load(tmp_path / "s.toml"),
+               progress=Progress.load(tmp_path / "p.json"))
+    p.fake_time = clock
+    try:
+        frames(p, 10)
+        assert p.world.tick == 10
+        frames(p, 10, [key(pygame.KEYDOWN, "space")])
+        assert p.world.tick == 10  # paused
+        frames(p, 10, [key(pygame.KEYDOWN, "space"), key(pygame.KEYDOWN, "]")])
+        assert p.world.tick == 28  # x2, from the frame after the resume
+        frames(p, 10, [key(pygame.KEYDOWN, "["), key(pygame.KEYDOWN, "[")])
+        assert p.world.tick == 33  # x0.5
+        frames(p, 1, [key(pygame.KEYDOWN, "]")] * 4)  # up to x4, the fastest
+        frames(p, 200)
+        assert p.world.tick == 600 and p.replay.finished  # never past the end
+        frames(p, 1, [key(pygame.KEYDOWN, "escape")])
+        assert not p.running
+    finally:
+        close_player(p)
+
+
+def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_path):
+    from game.core.draw import RecordingRenderer
+
+    for name in ("level2.toml", "level3.toml"):
+        shutil.copy(SPACE / name, tmp_path / name)
+    p = open_player(SPACE / "level1.toml", tmp_path, "level1.toml")
+    try:
+        p.world.objects_of("avatar")[0].score = 300
+        p.world.rules = lambda world: "won"
+        frames(p, 100)
+        assert p.menu.title == "You won"
+        assert p.progress.best(tmp_path / "level1.toml")["best_score"] == 300
+        assert json.loads((tmp_path / "progress.json").read_text())  # saved at once
+        p.menu.command("enter")  # Next level
+        assert p.level.path.name == "level2.toml" and p.carried == 300
+        rec = RecordingRenderer()
+        frames(p, 1)
+        rec.hud_info = dict(p.renderer.hud_info)  # what the play loop handed the HUD
+        from game.registry import games
+
+        games()["space"].hud(p.world, rec)
+        assert any(c[1][2] == "SCORE 300" for c in rec.calls if c[0] == "hud_text")
+        p.world.objects_of("avatar")[0].score = 50
+        p.world.rules = lambda world: "won"
+        frames(p, 100)
+        p.menu.command("enter")
+        assert p.level.path.name == "level3.toml" and p.carried == 350
+        p.world.rules = lambda world: "won"
+        frames(p, 100)
+        assert p.menu.title == "The end"
+        lines = p.menu.text_lines()
+        assert "Total score 350" in lines and len([x for x in lines if ": " in x]) == 3
+        p.menu.command("enter")  # back to the title
+        assert p.menu.title == "RETRO3D" and p.carried == 0
+    finally:
+        close_player(p)
+
+
+def test_f5_reloads_only_when_a_file_changed_unless_dev(tmp_path):
+    p = open_player(SPACE / "level1.toml", tmp_path)
+    try:
+        frames(p, 3)
+        world = p.world
+        frames(p, 1, [key(pygame.KEYDOWN, "f5")])
+        assert p.world is world and "nothing changed" in p.message  # no silent restart
+        level = tmp_path / "level.toml"
+        level.write_text(level.read_text().replace("radius = 12.0", "radius = 9.0"))
+        os.utime(level, ns=(1, 1))  # a different mtime even on a coarse clock
+        frames(p, 1, [key(pygame.KEYDOWN, "f5")])
+        assert p.world is not world and p.world.find("sun").radius == 9.0
+        p.dev = True
+        world = p.world
+        frames(p, 1, [key(pygame.KEYDOWN, "f5")])
+        assert p.world is not world  # --dev: always
+    finally:
+        close_player(p)
+
+
+def test_quitting_from_the_title_and_closing_the_window_ask_first(title):
+    frames(title, 1, [ev(pygame.QUIT)])
+    assert title.running and title.menu.title == "Quit retro3d?"
+    assert texts(title.menu) == ["No", "Yes"]
+    frames(title, 1, [key(pygame.KEYDOWN, "return")])  # No is the default
+    assert title.running and title.menu.title == "RETRO3D"
+    frames(title, 1, [key(pygame.KEYDOWN, "escape")])
+    frames(title, 1, [key(pygame.KEYDOWN, "down"), key(pygame.KEYDOWN, "return")])
+    assert not title.running
+
+
+def test_music_follows_the_game_and_shots_sound_by_who_fired(tmp_path):
+    from game.core.world import Event
+    from game.space import SOUNDS
+    from game.ui.events import sound_for
+
+    assert sound_for(Event(0, "fired", {"by": "ship"}), SOUNDS) == "enemy_shot"
+    assert sound_for(Event(0, "fired", {"by": "avatar"}), SOUNDS) == "shot"
+    p = open_player(TROLL1, tmp_path, "level1.toml")
+    try:
+        if p.audio.ok:  # the dummy audio driver still runs the mixer
+            assert p.audio.track == "troll" and pygame.mixer.music.get_busy()
+            assert pygame.mixer.music.get_volume() == pytest.approx(
+                p.store.settings.volume("music"), abs=0.01)
+            p.set_option("mute", True)
+            assert pygame.mixer.music.get_volume() == 0.0
+        else:
+            assert p.audio.music("troll") is False
+    finally:
+        close_player(p)
