@@ -71,7 +71,8 @@ class FakeTime:
 TICK = 1 / 60  # s, one simulation step
 
 
-def open_player(level_src, tmp_path, name: str = "level.toml", ready: float = 0.0):
+def open_player(level_src, tmp_path, name: str = "level.toml", ready: float = 0.0,
+                size=(96, 64)):
     """The real play loop on a copy of ``level_src``, offscreen, with a fake clock.
 
     ``ready`` is the ready moment in seconds (none by default, so step counts are
@@ -86,7 +87,7 @@ def open_player(level_src, tmp_path, name: str = "level.toml", ready: float = 0.
     level = tmp_path / name
     shutil.copy(level_src, level)
     clock = FakeTime()
-    p = Player(level, record=tmp_path / "rec.jsonl", size=(96, 64), time_source=clock,
+    p = Player(level, record=tmp_path / "rec.jsonl", size=size, time_source=clock,
                screenshots=tmp_path / "shots", max_fps=0, ready_seconds=ready,
                store=Store.load(tmp_path / "settings.toml"),
                progress=Progress.load(tmp_path / "progress.json"))

@@ -1,11 +1,12 @@
-"""HUD text as pygame surfaces, laid out with fractional advances (no kerning gaps).
+"""HUD text as pygame surfaces, drawn large and scaled down (no 'HE ALTH' gaps).
 
 Why not ``Font.render`` at the wanted size: SDL_ttf hints each glyph and rounds its
-advance to a whole pixel, and at HUD sizes (16-24 px) those roundings add up into
-visible gaps ("HE ALTH", "resta rt"). Here every glyph is drawn at ``SUPERSAMPLE``
-times the size, placed at its advance measured at that size (a quarter-pixel
-precision at the final size), and the line is scaled down smoothly. Needs
-``pygame.font`` only, no display, so tests measure exactly what the HUD shows.
+advance (and kerning) to whole pixels, and at HUD sizes (16-24 px) those roundings
+add up into visible gaps ("HE ALTH", "resta rt"). Here the line is laid out and
+drawn at ``SUPERSAMPLE`` times the size, where a rounding is a quarter of a final
+pixel, and scaled down smoothly: glyphs land within a fraction of a pixel of where
+the font's advances and kerning put them. Needs ``pygame.font`` only, no display, so
+tests measure exactly what the HUD shows.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from functools import lru_cache
 
 import pygame
 
-SUPERSAMPLE = 4  # glyphs are drawn this many times larger, then scaled down
+SUPERSAMPLE = 4  # lines are drawn this many times larger, then scaled down
 WHITE = (255, 255, 255)
 
 
@@ -27,57 +28,27 @@ def font(size: int) -> pygame.font.Font:
     return pygame.font.Font(None, max(1, int(size)))
 
 
-def _check_init() -> None:
-    """After pygame.font.quit() the cached fonts are dead: start the caches afresh."""
-    if not pygame.font.get_init():
+def _big(size: int) -> pygame.font.Font:
+    if not pygame.font.get_init():  # quit since: the cached fonts died with the library
         font.cache_clear()
-        _glyph.cache_clear()
-
-
-@lru_cache(maxsize=2048)
-def _glyph(ch: str, size: int) -> pygame.Surface:
-    return font(size * SUPERSAMPLE).render(ch, True, WHITE)
-
-
-def _advances(text: str, size: int) -> list[int]:
-    """Each glyph's advance in supersampled pixels (0 for a glyph the font lacks)."""
-    _check_init()
-    metrics = font(size * SUPERSAMPLE).metrics(text) or []
-    return [m[4] if m is not None else 0 for m in metrics]
-
-
-def layout(text: str, size: int) -> list[float]:
-    """The pen x of each glyph at the final size, in pixels from the line's start."""
-    xs, pen = [], 0
-    for adv in _advances(text, size):
-        xs.append(pen / SUPERSAMPLE)
-        pen += adv
-    return xs
+    return font(size * SUPERSAMPLE)
 
 
 def text_size(text: str, size: int) -> tuple[int, int]:
     """(width, height) in pixels of the surface :func:`render` makes."""
-    pen = sum(_advances(text or " ", size))
-    height = font(size * SUPERSAMPLE).get_height()
-    return math.ceil(pen / SUPERSAMPLE) + 1, math.ceil(height / SUPERSAMPLE)
+    w, h = _big(size).size(text or " ")
+    return math.ceil(w / SUPERSAMPLE), math.ceil(h / SUPERSAMPLE)
 
 
 def render(text: str, size: int) -> pygame.Surface:
     """White anti-aliased text on transparent pixels (32-bit with alpha)."""
+    text = text or " "
     try:
-        return _render(text or " ", size)
-    except pygame.error:  # pygame.quit() since: the cached fonts are gone with the library
+        big = _big(size).render(text, True, WHITE)
+    except pygame.error:  # pygame.quit() and init() since: fonts from before are dead
         font.cache_clear()
-        _glyph.cache_clear()
-        return _render(text or " ", size)
-
-
-def _render(text: str, size: int) -> pygame.Surface:
+        big = _big(size).render(text, True, WHITE)
     w, h = text_size(text, size)
     canvas = pygame.Surface((w * SUPERSAMPLE, h * SUPERSAMPLE), pygame.SRCALPHA, 32)
-    pen = 0
-    for ch, adv in zip(text, _advances(text, size), strict=True):
-        if not ch.isspace():
-            canvas.blit(_glyph(ch, size), (pen, 0))
-        pen += adv
+    canvas.blit(big, (0, 0))
     return pygame.transform.smoothscale(canvas, (w, h))

@@ -111,6 +111,10 @@ def hud(world, renderer) -> None:
     planets = world.objects_of("planet")
     eye = getattr(renderer, "eye", glm.vec3(0.0))
     target = None
+    if avatar is not None and avatar.hurt_tick >= 0 and avatar.alive:
+        age = world.tick - avatar.hurt_tick  # first, so the text stays on top of it
+        if age < HURT_TICKS:
+            renderer.hud_hurt(avatar.hurt_from, 1.0 - age / HURT_TICKS)
     if avatar is not None:
         low = avatar.health < LOW_HEALTH * avatar.max_health
         score = info.get("score_before", 0) + avatar.score
@@ -140,10 +144,6 @@ def hud(world, renderer) -> None:
         if hits:
             age = world.tick - hits[-1].tick
             renderer.hud_marker(reticle, (*HIT_COLOR[:3], 1.0 - age / HIT_TICKS), "hit")
-    if avatar is not None and avatar.hurt_tick >= 0:
-        age = world.tick - avatar.hurt_tick
-        if age < HURT_TICKS and avatar.alive:
-            renderer.hud_hurt(avatar.hurt_from, 1.0 - age / HURT_TICKS)
     if world.outcome != "running" and not info.get("overlay"):
         # the play loop's result menu says it otherwise; ``render`` shows this line
         text = "ALL ENEMIES DESTROYED" if world.outcome == "won" else "SHIP LOST"

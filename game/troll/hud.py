@@ -33,6 +33,10 @@ def hud(world, renderer) -> None:
     avatars = world.objects_of("avatar")
     trolls = [t for t in world.objects_of("troll") if t.hittable]
     running = world.outcome == "running"
+    if avatars and avatars[0].hurt_tick >= 0 and not avatars[0].dead:
+        age = world.tick - avatars[0].hurt_tick  # first, so the text stays on top of it
+        if age < HURT_TICKS:
+            renderer.hud_hurt(avatars[0].hurt_from, 1.0 - age / HURT_TICKS)
     if avatars:
         a = avatars[0]
         low = a.health < LOW_HEALTH * a.p.health
@@ -40,8 +44,6 @@ def hud(world, renderer) -> None:
         renderer.hud_text(16, 38, f"Stones {a.ammo}" + ("" if a.reload <= 0 else " ..."))
         if running and not a.dead and a.ammo > 0:
             throw_arc(a, renderer)
-        if a.hurt_tick >= 0 and world.tick - a.hurt_tick < HURT_TICKS and not a.dead:
-            renderer.hud_hurt(a.hurt_from, 1.0 - (world.tick - a.hurt_tick) / HURT_TICKS)
     renderer.hud_text(16, 62, f"Trolls {len(trolls)}")
     renderer.hud_text(16, 86, f"Score {info.get('score_before', 0) + score(world)}")
     for t in trolls:

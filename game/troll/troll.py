@@ -2,8 +2,8 @@
 
 States (data in ``STATES``, in :mod:`game.troll.ai`): dont_care (stands), escape (runs
 away), chase (runs at the avatar), attack (swings; the avatar is damaged on the attack
-clip's hit frame) and dying (plays death, lies for ``corpse_time``, then leaves the
-world). Transitions (data in ``TRANSITIONS``) compare three measures with the
+clip's hit frame) and dying (plays death, sinks into the ground over ``corpse_time``,
+then leaves the world). Transitions (data in ``TRANSITIONS``) compare three measures with the
 thresholds of ``AIParams``, which a level overrides per troll
 (``ai = {notice_dist = 12}``):
 
@@ -51,6 +51,7 @@ Z = glm.vec3(0.0, 0.0, 1.0)
 PATROL_CATCH_UP = 1.0  # s; off its path a patrolling troll closes the gap over about this
 WALKING = 0.05  # m/s; a patrol slower than this stands (stand clip, heading kept)
 REACH_PAD = 0.1  # m; a troll attacks from at least this far beyond touching its target
+SINK_DEPTH = 1.6  # m (at size 1) a corpse sinks into the ground before it leaves
 
 
 # move name -> how it is made from the model's clips (the hit frame comes from Params)
@@ -309,12 +310,21 @@ class Troll(GameObject):
         d = math.atan2(math.sin(self.yaw - self.prev_yaw), math.cos(self.yaw - self.prev_yaw))
         frame_a, frame_b, t = self.anim.blend()
         renderer.push()
-        renderer.translate(self.lerp_position(a))
+        renderer.translate(self.lerp_position(a) - Z * self.sink())
         renderer.rotate(self.prev_yaw + d * a, Z)
         if self.p.size != 1.0:
             renderer.scale(self.p.size)
         renderer.md2(self.model, frame_a, frame_b, t, self.p.skin)
         renderer.pop()
+
+    def sink(self) -> float:
+        """How far a corpse has sunk into the ground, m: from 0 when it comes to lie
+        (the death clip done) to ``SINK_DEPTH`` (times size) when it leaves the world,
+        so a dead troll goes down and out of sight instead of vanishing."""
+        if self.state_name != "dying" or self.corpse_timer < 0.0 or self.p.corpse_time <= 0:
+            return 0.0
+        gone = 1.0 - max(0.0, self.corpse_timer) / self.p.corpse_time
+        return SINK_DEPTH * self.p.size * gone * gone  # slow at first, as if settling
 
     def state(self):
         s = super().state()
