@@ -91,8 +91,8 @@ def test_a_display_nobody_answers_on_is_one_line_naming_it():
 
 
 def test_sound_without_a_card_is_one_line_of_ours_or_nothing():
-    code = ("from game.commands.play import Sounds\n"
-            "s = Sounds()\nprint('ok' if s.ok else 'silent')\n")
+    code = ("from game.ui.audio import Audio\n"
+            "s = Audio()\nprint('ok' if s.ok else 'silent')\n")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           env=stripped_env(SDL_AUDIODRIVER="alsa"), cwd=ROOT, timeout=60)
     lines = proc.stderr.strip().splitlines()

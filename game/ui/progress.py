@@ -18,10 +18,11 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from game.core.paths import LEVELS_DIR
 from game.ui.paths import data_dir
 
 FILE_NAME = "progress.json"
-LEVELS = Path(__file__).resolve().parents[2] / "levels"
+LEVELS = LEVELS_DIR
 
 
 def level_key(path) -> str:
