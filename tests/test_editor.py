@@ -300,7 +300,7 @@ def test_the_app_adds_drags_edits_undoes_and_saves(app):
 
     model, cam = app.model, app.camera
     original = model.text()
-    planet = model.kinds().index("planet")
+    planet = app.palette().index("planet")
     app.handle(event("MOUSEBUTTONDOWN", pos=app.palette_rect(planet).center, button=1))
     assert app.mode == "add" and app.adding == "planet"
     target = cam.world_to_screen(20.0, 30.0)

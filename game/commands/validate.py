@@ -13,8 +13,9 @@ def add_parser(sub) -> None:
         help="check level files; print each problem with file, line and field",
         description="Check each level file against the schema (docs/levels.md) and print "
         "every problem as FILE: FIELD: what was expected (line N). Also builds each valid level "
-        "once, to catch problems between objects, and checks that level.next names a level "
-        "file in the same folder. Exit 2 if any file is invalid, else 0.",
+        "once, to catch problems between objects, checks that level.next names a level "
+        "file in the same folder, and warns (exit code unchanged) where a path asks an "
+        "object for more than its top speed. Exit 2 if any file is invalid, else 0.",
     )
     p.add_argument("paths", nargs="+", metavar="PATH",
                    help="level files (TOML) or shipped level names")
@@ -23,6 +24,7 @@ def add_parser(sub) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from game.core.advice import level_warnings
     from game.core.errors import UserError
     from game.core.level import check_file
 
@@ -39,6 +41,9 @@ def run(args: argparse.Namespace) -> int:
                 issues = [*issues, chained]
         for issue in issues:
             print(f"error: {issue}", file=sys.stderr)
+        if level is not None and not issues:  # valid: what it would do that it may not mean
+            for warning in level_warnings(level):
+                print(f"warning: {warning}", file=sys.stderr)
         if issues:
             bad += 1
         elif not args.quiet:

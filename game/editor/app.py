@@ -9,14 +9,21 @@ cursor, so what is picked is exactly what is drawn.
 
 Keys: Ctrl+Z undo, Ctrl+Y (or Ctrl+Shift+Z) redo, Ctrl+S save, Delete remove the
 selection (or a path key under the cursor in PATH mode), P path mode, F fit the
-view, wheel zoom, right or middle drag pan, Esc cancel, Ctrl+Q quit.
+view, G grid snapping (placing, moving and path keys land on the grid drawn), F5
+play-test (the level as edited, saved or not, opens in a game window; the editor
+waits and carries on when it closes), wheel zoom, right or middle drag pan, Esc
+cancel, Ctrl+Q quit.
+
+The palette offers the kinds a level places; the bullets and explosions the games
+spawn while playing are left out. Object labels are placed beside their objects
+where they overlap no other label (right, left, above, below), else left out.
 """
 
 from __future__ import annotations
 
-import math
 import os
-import zlib
+import sys
+import tempfile
 from pathlib import Path
 
 import pygame
@@ -24,27 +31,18 @@ import pygame
 from game.core.errors import UserError
 from game.editor.camera import Camera2D
 from game.editor.model import EditorModel
+from game.editor.tools import grid_step, run_game, snap
+from game.editor.view import (
+    INSPECTOR_W,
+    KEY_SIZE,
+    PALETTE_W,
+    ROW_H,
+    SPAWNED_KINDS,
+    STATUS_H,
+    EditorView,
+)
 
 SIZE = (1200, 760)  # pixels, the window
-PALETTE_W = 150  # pixels, the kinds column on the left
-INSPECTOR_W = 300  # pixels, the parameters column on the right
-STATUS_H = 24  # pixels, the bottom line
-ROW_H = 22  # pixels, one palette or inspector row
-KEY_SIZE = 5  # pixels, half the side of a path key's square
-BG = (18, 20, 28)
-PANEL = (34, 37, 48)
-TEXT = (220, 222, 230)
-DIM = (140, 144, 160)
-SELECT = (255, 220, 60)
-PATH = (90, 200, 255)
-HULL = (110, 120, 150)  # a bezier path's control polygon
-ERROR = (255, 110, 100)
-
-
-def kind_color(kind: str) -> tuple[int, int, int]:
-    """A stable, bright colour per kind."""
-    h = zlib.crc32(kind.encode())
-    return 80 + h % 160, 80 + (h >> 8) % 160, 80 + (h >> 16) % 160
 
 
 def encode_id(n: int) -> tuple[int, int, int]:
@@ -56,7 +54,7 @@ def decode_id(color) -> int:
     return (color[0] << 16) | (color[1] << 8) | color[2]
 
 
-class EditorApp:
+class EditorApp(EditorView):
     """The editor's front end; ``handle(event)`` and ``draw()`` work on any surface."""
 
     def __init__(self, model: EditorModel, surface: pygame.Surface):
@@ -78,6 +76,8 @@ class EditorApp:
         self.running = True
         self.mouse = (0, 0)
         self._param_rows: list[tuple[pygame.Rect, str]] = []
+        self.snapping = False
+        self.run_game = run_game  # how F5 starts the game (tests replace it)
 
     # -- helpers -----------------------------------------------------------------
     def say(self, text: str, error: bool = False) -> None:
@@ -94,6 +94,36 @@ class EditorApp:
 
     def palette_rect(self, i: int) -> pygame.Rect:
         return pygame.Rect(8, 36 + i * (ROW_H + 4), PALETTE_W - 16, ROW_H)
+
+    def palette(self) -> list[str]:
+        """The kinds a level author places (the games spawn bullets and explosions)."""
+        return [k for k in self.model.kinds() if k not in SPAWNED_KINDS]
+
+    def to_world(self, pos) -> tuple[float, float]:
+        """A screen position in world units, on the grid when snapping is on."""
+        wx, wy = self.camera.screen_to_world(*pos)
+        if self.snapping:
+            step = grid_step(self.camera.scale)
+            wx, wy = snap(wx, step), snap(wy, step)
+        return wx, wy
+
+    def play_test(self) -> None:
+        """F5: the level as it stands now, in a game window; back here when it closes."""
+        fd, name = tempfile.mkstemp(prefix=".playtest-", suffix=".toml",
+                                    dir=self.model.path.parent)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(self.model.text())  # next to the level: its relative assets resolve
+            self.say(f"play-testing {self.model.path.name}: close the game window to return")
+            self.draw()
+            code = self.run_game([sys.executable, "-m", "game", "play", name])
+            self.say(f"back from play-testing {self.model.path.name}" if code == 0 else
+                     f"the play-test ended with exit code {code}", error=code != 0)
+        finally:
+            try:
+                os.unlink(name)
+            except OSError:
+                pass
 
     def items(self) -> list:
         """Pickable items in drawing order: ("object", i) then ("key", i, field, k)."""
@@ -172,7 +202,7 @@ class EditorApp:
         # to whatever the click selected instead
         self.editing = None
         if pos[0] < PALETTE_W:
-            for i, kind in enumerate(self.model.kinds()):
+            for i, kind in enumerate(self.palette()):
                 if self.palette_rect(i).collidepoint(pos):
                     self.mode, self.adding = "add", kind
                     self.say(f"click in the view to place a {kind}")
@@ -180,7 +210,7 @@ class EditorApp:
         if not self.camera.contains(*pos):
             self.click_inspector(pos)
             return
-        wx, wy = self.camera.screen_to_world(*pos)
+        wx, wy = self.to_world(pos)
         if button in (2, 3):
             hit = self.pick(pos)
             if button == 3 and hit and hit[0] == "key":
@@ -209,7 +239,8 @@ class EditorApp:
             if self.model.movable(i):
                 x, y, _ = self.model.footprint(i)
                 self.model.begin_gesture()
-                self.drag = ("move", x - wx, y - wy)
+                # snapping moves the object itself onto the grid, not its offset from the mouse
+                self.drag = ("move", 0.0, 0.0) if self.snapping else ("move", x - wx, y - wy)
         else:
             self.model.select(None)
             self.drag = ("pan",)
@@ -218,7 +249,7 @@ class EditorApp:
         self.mouse = pos
         if not self.drag:
             return
-        wx, wy = self.camera.screen_to_world(*pos)
+        wx, wy = self.to_world(pos)
         if self.drag[0] == "pan":
             self.camera.pan(*rel)
         elif self.drag[0] == "move":
@@ -268,7 +299,9 @@ class EditorApp:
             self.say("redone" if self.model.redo() else "nothing to redo")
         elif ctrl and key == pygame.K_s:
             if self.attempt(self.model.save):
-                self.say(f"saved {self.model.path}")
+                warnings = self.warnings()
+                self.say(f"saved {self.model.path}" + (f"; warning: {warnings[0]}"
+                                                       if warnings else ""))
         elif ctrl and key == pygame.K_q:
             self.request_quit()
         elif key in (pygame.K_DELETE, pygame.K_BACKSPACE):
@@ -281,6 +314,12 @@ class EditorApp:
             self.toggle_path_mode()
         elif key == pygame.K_f:
             self.camera.fit(*self.model.bounds())
+        elif key == pygame.K_g:
+            self.snapping = not self.snapping
+            self.say(f"grid snapping {'on' if self.snapping else 'off'}"
+                     + (f" ({grid_step(self.camera.scale):g} units)" if self.snapping else ""))
+        elif key == pygame.K_F5:
+            self.play_test()
         elif key == pygame.K_ESCAPE:
             self.mode, self.adding, self.path_field = "pick", None, None
             self.model.select(None)
@@ -296,140 +335,14 @@ class EditorApp:
         self.mode, self.path_field = "path", fields[0]
         self.say(f"PATH: click to add keys to {fields[0]}, drag keys, right-click deletes")
 
-    # -- drawing -----------------------------------------------------------------
-    def text(self, text, pos, color=TEXT) -> None:
-        self.surface.blit(self.font.render(text, True, color), pos)
+    def warnings(self) -> list[str]:
+        """What ``validate`` would warn about in the level as edited."""
+        from game.core.advice import path_warnings
 
-    def draw(self) -> None:
-        s, cam = self.surface, self.camera
-        s.fill(BG)
-        s.set_clip(pygame.Rect(cam.viewport))
-        self.draw_grid()
+        out = []
         for i in range(len(self.model.level.objects)):
-            self.draw_object(i)
-        for i in range(len(self.model.level.objects)):
-            for field in self.model.path_fields(i):
-                self.draw_path(i, field)
-        s.set_clip(None)
-        self.draw_palette()
-        self.draw_inspector()
-        self.draw_status()
-
-    def draw_grid(self) -> None:
-        cam = self.camera
-        xmin, ymin, xmax, ymax = cam.window
-        step = 10 ** math.ceil(math.log10(40 / cam.scale))  # units; lines >= 40 px apart
-        vx, vy, w, h = cam.viewport
-        for k in range(math.floor(xmin / step), math.ceil(xmax / step) + 1):
-            sx, _ = cam.world_to_screen(k * step, 0)
-            color = (70, 70, 90) if k == 0 else (38, 41, 54)
-            pygame.draw.line(self.surface, color, (sx, vy), (sx, vy + h))
-        for k in range(math.floor(ymin / step), math.ceil(ymax / step) + 1):
-            _, sy = cam.world_to_screen(0, k * step)
-            color = (70, 70, 90) if k == 0 else (38, 41, 54)
-            pygame.draw.line(self.surface, color, (vx, sy), (vx + w, sy))
-        self.text(f"grid {step:g} units", (vx + 6, vy + h - 20), DIM)
-
-    def draw_object(self, i: int) -> None:
-        p = self.model.params(i)
-        x, y, r = self.model.footprint(i)
-        sx, sy = self.camera.world_to_screen(x, y)
-        radius = max(4, r * self.camera.scale)
-        color = kind_color(p.kind)
-        tint = getattr(p, "color", None)  # the object's own colour, where its kind has one
-        if isinstance(tint, tuple) and len(tint) == 3 and all(0 <= c <= 1 for c in tint):
-            color = tuple(int(60 + 195 * c) for c in tint)
-        pygame.draw.circle(self.surface, tuple(c // 3 for c in color), (sx, sy), radius)
-        pygame.draw.circle(self.surface, color, (sx, sy), radius, 2)
-        if i == self.model.selection:
-            pygame.draw.circle(self.surface, SELECT, (sx, sy), radius + 4, 2)
-        self.text(p.name or p.kind, (sx + radius + 3, sy - 8), TEXT)
-
-    def draw_path(self, i: int, field: str) -> None:
-        points = self.model.path_points(i, field)
-        if len(points) < 2:
-            return
-        screen = [self.camera.world_to_screen(x, y) for x, y in points]
-        selected = i == self.model.selection
-        hull = [self.camera.world_to_screen(x, y) for x, y in self.model.control_polygon(i, field)]
-        if len(hull) >= 2:  # a bezier's keys pull the curve from off it: show what pulls
-            pygame.draw.lines(self.surface, HULL if selected else (50, 60, 80), False, hull, 1)
-        pygame.draw.lines(self.surface, PATH if selected else (60, 110, 140), False, screen, 2)
-        path = self.model.path_of(i, field)
-        if selected:
-            self.text(path.curve, (screen[0][0] + 7, screen[0][1] - 16), DIM)
-        for k, key in enumerate(path.keys):
-            sx, sy = self.camera.world_to_screen(*key.position[:2])
-            rect = pygame.Rect(0, 0, 2 * KEY_SIZE, 2 * KEY_SIZE)
-            rect.center = (int(sx), int(sy))
-            pygame.draw.rect(self.surface, SELECT if selected else PATH, rect, 0 if k else 2)
-            if selected:
-                self.text(f"{key.time:g}s", (sx + 7, sy + 2), DIM)
-
-    def draw_palette(self) -> None:
-        pygame.draw.rect(self.surface, PANEL, (0, 0, PALETTE_W, self.surface.get_height()))
-        self.text(f"{self.model.level.header.game}: add", (10, 12), DIM)
-        for i, kind in enumerate(self.model.kinds()):
-            rect = self.palette_rect(i)
-            active = self.mode == "add" and self.adding == kind
-            pygame.draw.rect(self.surface, SELECT if active else kind_color(kind), rect, 2)
-            self.text(kind, (rect.x + 8, rect.y + 4))
-
-    def draw_inspector(self) -> None:
-        w, h = self.surface.get_size()
-        x0 = w - INSPECTOR_W
-        pygame.draw.rect(self.surface, PANEL, (x0, 0, INSPECTOR_W, h))
-        self._param_rows = []
-        i = self.model.selection
-        y = 12
-        if i is None:
-            self.text("nothing selected", (x0 + 10, y), DIM)
-        else:
-            p = self.model.params(i)
-            self.text(f"objects[{i}]  {p.kind}  {p.name or ''}", (x0 + 10, y), SELECT)
-            y += ROW_H + 6
-            for key, value in self.model.param_rows(i):
-                rect = pygame.Rect(x0 + 6, y - 2, INSPECTOR_W - 12, ROW_H)
-                self._param_rows.append((rect, key))
-                if self.editing and self.editing[0] == key:
-                    pygame.draw.rect(self.surface, SELECT, rect, 1)
-                    if self.edit_fresh:  # selected: the first key typed replaces it
-                        label = f"{key}  "
-                        lx = x0 + 10 + self.font.size(label)[0]
-                        sel = pygame.Rect(lx - 1, y - 1, self.font.size(self.editing[1])[0] + 2,
-                                          ROW_H - 4)
-                        pygame.draw.rect(self.surface, (70, 80, 120), sel)
-                    self.text(f"{key}  {self.editing[1]}_", (x0 + 10, y), SELECT)
-                else:
-                    shown = value if len(value) < 28 else value[:25] + "..."
-                    self.text(f"{key}  {shown}", (x0 + 10, y), DIM if value == "none" else TEXT)
-                y += ROW_H
-            for field in self.model.path_fields(i):
-                path = self.model.path_of(i, field)
-                n = len(path.keys) if path else 0
-                self.text(f"{field}: {n} keys (P: edit)", (x0 + 10, y), PATH)
-                y += ROW_H
-        help_lines = [
-            "click: select / drag: move",
-            "click a key above to edit it",
-            "palette, then click: add",
-            "P: path mode, right-click key: delete",
-            "wheel: zoom  right-drag: pan  F: fit",
-            "Del: delete  Ctrl+Z/Y: undo/redo",
-            "Ctrl+S: save  Ctrl+Q: quit",
-        ]
-        for k, line in enumerate(help_lines):
-            self.text(line, (x0 + 10, h - STATUS_H - 10 - (len(help_lines) - k) * 18), DIM)
-
-    def draw_status(self) -> None:
-        w, h = self.surface.get_size()
-        pygame.draw.rect(self.surface, (10, 11, 16), (0, h - STATUS_H, w, STATUS_H))
-        flag = " *" if self.model.dirty else ""
-        mode = self.mode.upper() + (f" {self.adding}" if self.adding else "")
-        self.text(f"{mode}{flag}", (8, h - STATUS_H + 4), SELECT)
-        color = ERROR if self.message_is_error else TEXT
-        message = self.message if len(self.message) < 150 else self.message[:147] + "..."
-        self.text(message, (110, h - STATUS_H + 4), color)
+            out += path_warnings(i, self.model.params(i))
+        return out
 
     # -- the loop ----------------------------------------------------------------
     def run(self, clock_fps: int = 60) -> None:
