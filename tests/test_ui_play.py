@@ -359,3 +359,55 @@ def test_music_follows_the_game_and_shots_sound_by_who_fired(tmp_path):
             assert p.audio.music("troll") is False
     finally:
         close_player(p)
+
+
+def test_f11_and_alt_enter_toggle_fullscreen_and_the_option_follows(tmp_path, monkeypatch):
+    p = open_player(SPACE / "level1.toml", tmp_path)
+    try:
+        toggles = []
+        monkeypatch.setattr(pygame.display, "toggle_fullscreen", lambda: toggles.append(1))
+        frames(p, 1, [key(pygame.KEYDOWN, "f11")])
+        assert p.is_fullscreen() and p.store.settings.fullscreen and len(toggles) == 1
+        frames(p, 1, [pygame.event.Event(pygame.KEYDOWN, key=pygame.K_RETURN,
+                                         mod=pygame.KMOD_LALT)])
+        assert not p.is_fullscreen() and not p.store.settings.fullscreen and len(toggles) == 2
+        frames(p, 1, [key(pygame.KEYDOWN, "return")])  # Enter alone is the game's
+        assert len(toggles) == 2
+        monkeypatch.setattr(pygame.display, "toggle_fullscreen",
+                            lambda: (_ for _ in ()).throw(pygame.error("no")))
+        frames(p, 1, [key(pygame.KEYDOWN, "f11")])
+        assert not p.is_fullscreen() and "fullscreen" in p.message  # one line, no crash
+    finally:
+        close_player(p)
+
+
+def test_a_pad_button_is_rebound_by_pressing_it(title):
+    from game.ui import screens
+
+    title.push(screens.controls(title, "space"))
+    title.menu.selected = [i.text().startswith("Fire") for i in title.menu.items].index(True)
+    frames(title, 1, [key(pygame.KEYDOWN, "return")])
+    frames(title, 1, [ev(pygame.JOYBUTTONDOWN, instance_id=0, button=3)])
+    assert title.store.settings.keys["space"]["fire"] == ["pad 3", "space", "mouse 1"]
+
+
+def test_the_mouse_steers_the_ship_only_when_the_option_says_so(tmp_path):
+    p = open_player(SPACE / "level1.toml", tmp_path)
+    try:
+        avatar = p.world.objects_of("avatar")[0]
+        nose0 = avatar.nose()
+        frames(p, 1, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(-15, 0), buttons=(0, 0, 0))])
+        assert p.world.input.axis("mouse_x") == -1.0  # a full step of turn; the rest waits
+        frames(p, 1)
+        assert -1.0 < p.world.input.axis("mouse_x") < 0.0  # the remainder, the next step
+        frames(p, 1)
+        assert p.world.input.axis("mouse_x") == 0.0  # then nothing more
+        turned = nose0.x * avatar.nose().y - nose0.y * avatar.nose().x
+        assert turned > 0.01  # yawed left (counter-clockwise seen from above)
+        p.set_option("space_mouse", False)
+        n = len(p.recorder.lines)
+        frames(p, 3, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(-60, 0), buttons=(0, 0, 0))])
+        assert p.world.input.axis("mouse_x") == 0.0
+        assert not any("mouse_x" in line for line in p.recorder.lines[n:])  # nothing recorded
+    finally:
+        close_player(p)
