@@ -303,7 +303,14 @@ def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_
         assert p.menu.title == "The end"
         lines = p.menu.text_lines()
         assert "Total score 350" in lines and len([x for x in lines if ": " in x]) == 3
-        p.menu.command("enter")  # back to the title
+        p.menu.command("down")
+        p.menu.command("enter")  # play again: the chain from its start, score from 0
+        assert p.level.path.name == "level1.toml" and p.carried == 0 and p.menu is None
+        p.world.rules = lambda world: "won"
+        frames(p, 100)
+        p.menu.command("down")
+        p.menu.command("down")
+        p.menu.command("enter")  # quit to title
         assert p.menu.title == "RETRO3D" and p.carried == 0
     finally:
         close_player(p)
@@ -409,5 +416,47 @@ def test_the_mouse_steers_the_ship_only_when_the_option_says_so(tmp_path):
         frames(p, 3, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(-60, 0), buttons=(0, 0, 0))])
         assert p.world.input.axis("mouse_x") == 0.0
         assert not any("mouse_x" in line for line in p.recorder.lines[n:])  # nothing recorded
+    finally:
+        close_player(p)
+
+
+def test_f5_reads_a_changed_texture_again(tmp_path):
+    """Only a texture changed (not the level file): F5 reloads and the new image shows."""
+    import numpy as np
+
+    folder = tmp_path / "textures"
+    folder.mkdir()
+
+    def paint(rgb):
+        surf = pygame.Surface((8, 8))
+        surf.fill(rgb)
+        pygame.image.save(surf, str(folder / "sun.png"))
+
+    paint((255, 0, 0))
+    src = tmp_path / "src.toml"
+    text = (SPACE / "level1.toml").read_text()
+    assert 'texture = "sun"' in text
+    src.write_text(text.replace('texture = "sun"', 'texture = "textures/sun.png"'))
+    p = open_player(src, tmp_path, size=(160, 90))
+    try:
+        p.ctx.swap = lambda: None  # read what was drawn
+        frames(p, 1)
+
+        def sun_colour():
+            img = p.renderer.read_pixels().astype(float)
+            x, y, on = p.renderer.project(p.world.find("sun").position)
+            assert on
+            return img[int(y) - 2:int(y) + 3, int(x) - 2:int(x) + 3].reshape(-1, 3).mean(axis=0)
+
+        red = sun_colour()
+        assert red[0] > 2 * red[2]
+        paint((0, 0, 255))
+        os.utime(folder / "sun.png", ns=(5, 5))
+        frames(p, 1, [key(pygame.KEYDOWN, "f5")])
+        assert "reloaded" in p.message
+        frames(p, 1)
+        blue = sun_colour()
+        assert blue[2] > 2 * blue[0]
+        assert np.abs(blue - red).max() > 50
     finally:
         close_player(p)

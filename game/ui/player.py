@@ -238,7 +238,12 @@ class Player:
     def begin(self, level) -> None:
         """Start a level from the title: a new chain, score from 0."""
         self.carried, self.chain_scores = 0, []
+        self.chain_start = level
         self.start(level)
+
+    def play_again(self) -> None:
+        """From the ending: the chain again from the level it was started at."""
+        self.begin(self.chain_start)
 
     def restart(self) -> None:
         self.start(self.level)

@@ -107,7 +107,7 @@ def result(p, won: bool, lines: list[str]) -> Menu:
 
 def ending(p, lines: list[str]) -> Menu:
     return Menu("The end", [Item("Back to title", on_enter=p.to_title),
-                            Item("Play again", on_enter=p.restart)], lines=lines)
+                            Item("Play again", on_enter=p.play_again)], lines=lines)
 
 
 def confirm(p, question: str, yes, detail: str = "") -> Menu:
