@@ -5,10 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from game.core.draw import Fog, SkySphere
 from game.render.haze import haze_alpha
 from tests.render_util import offscreen_renderer, scene
 
-FOG = {"color": (0.55, 0.58, 0.62), "start": 20.0, "end": 110.0}
+FOG = Fog((0.55, 0.58, 0.62), 20.0, 110.0)
 
 
 @pytest.fixture(scope="module")
@@ -17,7 +18,7 @@ def r():
 
 
 def sky_frame(r, fog):
-    settings = {"sky_sphere": {"texture": "sky", "radius": 90.0}}
+    settings = {"sky_sphere": SkySphere("sky", 90.0)}
     if fog:
         settings["fog"] = fog
     world = scene(eye=(0, 0, 1.7), target=(10, 0, 3.5), **settings)
@@ -33,7 +34,7 @@ def test_haze_is_full_at_the_horizon_and_thin_overhead():
 
 def test_the_sky_fades_into_the_fog_colour_toward_the_horizon(r):
     clear, misty = sky_frame(r, None), sky_frame(r, FOG)
-    fog = np.array(FOG["color"])
+    fog = np.array(FOG.color)
 
     def distance(img, rows):
         return np.abs(img[rows].reshape(-1, 3) - fog).mean()

@@ -125,7 +125,7 @@ def test_its_own_test_needs_a_golden_then_passes(project):
 
 def test_it_plays_space_lifts_the_balloon(project, tmp_path, monkeypatch):
     from game.api import registered
-    from game.commands.play import Player
+    from game.ui.player import Player
     from tests.render_util import FakeTime, frames, key
 
     monkeypatch.syspath_prepend(str(project))
@@ -134,7 +134,7 @@ def test_it_plays_space_lifts_the_balloon(project, tmp_path, monkeypatch):
     with registered(balloon_game.SPEC):
         clock = FakeTime()
         p = Player(project / "levels" / "first.toml", size=(96, 64), time_source=clock,
-                   screenshots=tmp_path, max_fps=0)
+                   screenshots=tmp_path, max_fps=0, ready_seconds=0.0)
         p.fake_time = clock
         try:
             balloon = p.world.find("player")
@@ -143,6 +143,8 @@ def test_it_plays_space_lifts_the_balloon(project, tmp_path, monkeypatch):
             frames(p, 1, [key(pygame.KEYUP, "space")])
             assert not balloon.burning
             frames(p, 1, [key(pygame.KEYDOWN, "escape")])
+            assert p.menu.title == "Paused"  # a plugin game gets the menus too
+            p.quit()
             assert not p.running
         finally:
             p.close()

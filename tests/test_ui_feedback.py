@@ -82,7 +82,7 @@ def test_enemy_brackets_hide_behind_a_planet():
     avatar = world.objects_of("avatar")[0]
     sun = world.find("sun")
     ship = world.objects_of("ship")[0]
-    eye = glm.vec3(avatar.camera(1.0).eye)
+    eye = glm.vec3(avatar.view(1.0).eye)
     ship.position = ship.prev_position = sun.position + glm.normalize(sun.position - eye) * (
         sun.radius + 20.0)  # straight behind the sun
     rec = RecordingRenderer(eye=eye)
@@ -104,14 +104,14 @@ def test_a_hit_flashes_a_cross_and_damage_a_red_wedge_toward_its_source():
     ship = world.objects_of("ship")[0]
     world.emit("hit", target="ship", id=ship.id, by="avatar")
     avatar.take_damage(5.0, ship)
-    rec = RecordingRenderer(eye=avatar.camera(1.0).eye)
+    rec = RecordingRenderer(eye=avatar.view(1.0).eye)
     hud(world, rec)
     assert calls(rec, "hud_marker", "hit")
     (source, strength), = calls(rec, "hud_hurt")
     assert source == ship.position and strength == pytest.approx(1.0)
     for _ in range(40):
         world.step(InputState())
-    rec = RecordingRenderer(eye=avatar.camera(1.0).eye)
+    rec = RecordingRenderer(eye=avatar.view(1.0).eye)
     hud(world, rec)
     assert not calls(rec, "hud_hurt") and not calls(rec, "hud_marker", "hit")  # faded
 
@@ -166,7 +166,7 @@ def test_a_troll_strike_flashes_from_the_trolls_side():
     from game.troll.hud import hud
 
     world, avatar, troll = troll_world()
-    avatar.damage(10.0, troll)
+    avatar.take_damage(10.0, troll)
     rec = RecordingRenderer()
     hud(world, rec)
     (source, strength), = calls(rec, "hud_hurt")

@@ -15,6 +15,16 @@ from game.core.paths import LEVELS_DIR
 DEFAULT_LEVEL = LEVELS_DIR / "space" / "level1.toml"
 
 
+def __getattr__(name: str):
+    """``Player`` stays importable from here (plugins' play tests use it) without
+    loading the window's modules for every other command."""
+    if name == "Player":
+        from game.ui.player import Player
+
+        return Player
+    raise AttributeError(name)
+
+
 def add_parser(sub) -> None:
     p = sub.add_parser(
         "play",

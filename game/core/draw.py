@@ -32,8 +32,8 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Protocol
 from types import MappingProxyType
+from typing import Protocol
 
 from pyglm import glm
 

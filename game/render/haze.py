@@ -30,9 +30,12 @@ def haze_alpha(elevation_deg: float, start: float, end: float) -> float:
 
 
 def draw_haze(eye, radius: float, fog) -> None:
-    """The haze dome, centred on ``eye``, inside a sky of ``radius``; depth writes off."""
-    r, g, b = (float(c) for c in tuple(fog.get("color", (0.5, 0.5, 0.5)))[:3])
-    start, end = float(fog.get("start", 10.0)), float(fog.get("end", 100.0))
+    """The haze dome, centred on ``eye``, inside a sky of ``radius``; depth writes off.
+
+    ``fog`` is a :class:`game.core.draw.Fog`.
+    """
+    r, g, b = (float(c) for c in tuple(fog.color)[:3])
+    start, end = float(fog.start), float(fog.end)
     GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
     GL.glDisable(GL.GL_LIGHTING)
     GL.glDisable(GL.GL_TEXTURE_2D)

@@ -470,10 +470,10 @@ class GLRenderer(ShapeMixin):
             self.sphere(radius, sky.texture, inside=True)
             GL.glPopMatrix()
             GL.glPopAttrib()
-            if settings.get("fog"):  # a fogged level: the sky thins into the fog, too
+            if settings.fog is not None:  # a fogged level: the sky thins into the fog, too
                 from game.render.haze import draw_haze
 
-                draw_haze(self.eye, radius, settings["fog"])
+                draw_haze(self.eye, radius, settings.fog)
 
     def set_fog(self, fog: Fog | None) -> None:
         if fog is None:

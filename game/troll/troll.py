@@ -29,6 +29,7 @@ walks to where the path is by then (:mod:`game.common.follow`, catch-up at most
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 from pydantic import Field
 from pyglm import glm

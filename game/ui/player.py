@@ -181,7 +181,9 @@ class Player:
         self.grab_mouse()
 
     def cycle_game(self, step: int) -> None:
-        names = list(screens.GAMES)
+        names = screens.title_games(LEVELS)
+        if self.title_game not in names:
+            names.append(self.title_game)
         self.title_game = names[(names.index(self.title_game) + step) % len(names)]
         self.open_title()
         self.menu.selected = 0  # stay on the game line, to cycle on
@@ -354,7 +356,7 @@ class Player:
     def open_result(self) -> None:
         won = self.world.outcome == "won"
         if won and not self.level.header.next:
-            lines = [f"{screens.GAMES.get(self.world.game, '')} complete",
+            lines = [f"{screens.game_title(self.world.game)} complete",
                      f"Total score {self.total_score()}"]
             for name, s in [*self.chain_scores, (self.level_title(), self.score())]:
                 lines.append(f"{name}: {s}")

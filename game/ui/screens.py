@@ -12,7 +12,7 @@ from pathlib import Path
 from game.ui.menu import Item, Menu
 from game.ui.progress import format_time
 
-GAMES = {"space": "Space shooter", "troll": "Troll hunt"}
+GAMES = {"space": "Space shooter", "troll": "Troll hunt"}  # display names; others: their own
 ACTION_NAMES = {  # action -> what the controls menu calls it
     "thrust": "Thrust", "brake": "Brake", "left": "Turn left", "right": "Turn right",
     "climb": "Climb", "dive": "Dive", "fire": "Fire",
@@ -27,6 +27,18 @@ SENSITIVITY_STEPS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0)
 
 def on_off(value: bool) -> str:
     return "on" if value else "off"
+
+
+def title_games(levels_root: Path) -> list[str]:
+    """The installed games that ship levels (a folder of them under ``levels/``)."""
+    from game.core.registry import games
+
+    names = [n for n in games() if (levels_root / n).is_dir()]
+    return sorted(names, key=lambda n: (n not in GAMES, n)) or ["space"]
+
+
+def game_title(name: str) -> str:
+    return GAMES.get(name, name.replace("_", " ").capitalize())
 
 
 def game_levels(levels_root: Path, game: str) -> list:
@@ -61,7 +73,7 @@ def game_levels(levels_root: Path, game: str) -> list:
 def title(p) -> Menu:
     """Game choice, its levels with their best results, options, quit."""
     def game_label():
-        return f"Game:  < {GAMES.get(p.title_game, p.title_game)} >"
+        return f"Game:  < {game_title(p.title_game)} >"
 
     items = [Item(game_label, on_left=lambda: p.cycle_game(-1),
                   on_right=lambda: p.cycle_game(1))]
@@ -178,4 +190,4 @@ def controls(p, game: str) -> Menu:
                     "(Esc cancels)"]
         return ["Enter, then press the new key; a key replaces the keyboard keys,",
                 "a pad button the pad buttons"]
-    return Menu(f"Controls: {GAMES[game]}", items, on_back=p.pop, lines=lines)
+    return Menu(f"Controls: {game_title(game)}", items, on_back=p.pop, lines=lines)

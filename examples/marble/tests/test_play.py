@@ -29,7 +29,8 @@ def player(tmp_path):
     shutil.copy(LEVELS / "level1.toml", tmp_path / "level1.toml")
     clock = FakeTime()
     p = Player(tmp_path / "level1.toml", record=tmp_path / "rec.jsonl", size=(160, 96),
-               time_source=clock, screenshots=tmp_path / "shots", max_fps=0)
+               time_source=clock, screenshots=tmp_path / "shots", max_fps=0,
+               ready_seconds=0.0)  # no "ready" moment: every frame is a step
     p.clock_for_test = clock
     yield p
     if p.ctx.surface is not None and pygame.display.get_init():
@@ -56,7 +57,8 @@ def test_arrow_keys_roll_the_marble_and_the_recording_replays(player, tmp_path, 
     assert marble.position.y > start + 0.3 and marble.tilt.y == 0.0
     ticks, where = player.world.tick, tuple(marble.position)
     frames(player, 1, key(pygame.KEYDOWN, "escape"))
-    assert not player.running
+    assert player.menu.title == "Paused" and player.world.tick == ticks  # Esc pauses
+    player.quit()
     player.close()
     replay = retro3d.run(player.level.path, ticks, inputs=tmp_path / "rec.jsonl")
     assert tuple(replay.find("player").position) == where
