@@ -50,6 +50,9 @@ def handle(p, event) -> None:
     if t == pg.VIDEORESIZE:
         p.renderer.resize(p.ctx.resize(event.size))
         return
+    if t == getattr(pg, "WINDOWSIZECHANGED", -3):  # also after a fullscreen switch
+        p.follow_window()
+        return
     if t in (getattr(pg, "WINDOWFOCUSLOST", -1), getattr(pg, "WINDOWFOCUSGAINED", -2)):
         p.focused = t != getattr(pg, "WINDOWFOCUSLOST", -1)
         if not p.focused and p.playing() and p.ended_at is None:

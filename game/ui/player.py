@@ -428,12 +428,19 @@ class Player:
                 self.say(f"fullscreen: not available here ({exc})")
                 return
             self.ctx.flags ^= self.pygame.FULLSCREEN
-            surface = self.pygame.display.get_surface()
-            if surface is not None:
-                self.renderer.resize(self.ctx.resize(surface.get_size()))
+            self.follow_window()
         if self.store.settings.fullscreen != on:
             self.store.settings.fullscreen = on
             self.options_dirty = True
+
+    def follow_window(self) -> None:
+        """Draw at the window's real size (a fullscreen switch or a size change)."""
+        try:
+            size = self.pygame.display.get_window_size()
+        except self.pygame.error:
+            return
+        if size[0] > 0 and size[1] > 0 and tuple(size) != tuple(self.renderer.size):
+            self.renderer.resize(self.ctx.resize(size))
 
     # -- mouse and keys ------------------------------------------------------------
     def mouse_look(self) -> bool:
