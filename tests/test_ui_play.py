@@ -460,3 +460,22 @@ def test_f5_reads_a_changed_texture_again(tmp_path):
         assert np.abs(blue - red).max() > 50
     finally:
         close_player(p)
+
+
+def test_closing_the_window_of_a_replay_just_closes_it(tmp_path):
+    from game.ui.player import Player
+    from game.ui.progress import Progress
+    from game.ui.settings import Store
+
+    rec = tmp_path / "r.jsonl"
+    rec.write_text('{"format": "retro3d-inputs", "version": 1}\n{"tick": 60}\n')
+    clock = FakeTime()
+    p = Player(SPACE / "level1.toml", size=(64, 48), time_source=clock, max_fps=0,
+               replay=rec, store=Store.load(tmp_path / "s.toml"),
+               progress=Progress.load(tmp_path / "p.json"))
+    p.fake_time = clock
+    try:
+        frames(p, 1, [ev(pygame.QUIT)])
+        assert not p.running and p.menu is None
+    finally:
+        close_player(p)

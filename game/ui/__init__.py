@@ -1,10 +1,14 @@
 """The player's side of ``play``: menus, options, progress, sound, replays.
 
-* ``game.ui.player``: :class:`Player`, the window's loop and its screens;
-* ``game.ui.menu``: menus as data (items, selection) and how they are drawn;
+* ``game.ui.player``: :class:`~game.ui.player.Player`, the window's loop and its level runs;
+* ``game.ui.events``: what each pygame event does, and the loop's own HUD lines;
+* ``game.ui.menu``: menus as data (items, selection), drawn with the HUD;
+* ``game.ui.screens``: the title, pause, options, controls, result and ending menus;
+* ``game.ui.options``: options applied live (fullscreen, volumes, bindings, the mouse);
 * ``game.ui.settings``: the options file in the user config folder;
 * ``game.ui.progress``: best scores and times in the user data folder;
 * ``game.ui.bindings``: physical keys -> the game's action keys (rebinding);
+* ``game.ui.clocks``: game time that stops in menus, mouse motion as one-step input;
 * ``game.ui.audio``: effects and music with the options' volumes;
 * ``game.ui.replay``: watching a recording in the window.
 

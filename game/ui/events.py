@@ -40,7 +40,8 @@ def handle(p, event) -> None:
     t = event.type
     if t == pg.QUIT:
         # closing the window asks first, as every way of quitting does; a second close quits
-        if p.menu is not None and p.menu.title == "Quit retro3d?":
+        # (a replay has nothing to lose: it just closes)
+        if p.replay is not None or (p.menu is not None and p.menu.title == "Quit retro3d?"):
             p.quit()
         else:
             from game.ui import screens

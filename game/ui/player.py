@@ -19,9 +19,10 @@ import sys
 from pathlib import Path
 
 from game.ui import screens
-from game.ui.bindings import Binder, rebind
+from game.ui.clocks import GameTime, MouseInput
+from game.ui.options import PlayerOptions
 from game.ui.progress import LEVELS, Progress, format_time, level_score
-from game.ui.settings import Store, default_keys
+from game.ui.settings import Store
 
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
 READY_SECONDS = 1.5  # s, the "ready" moment before a level's first step
@@ -33,61 +34,7 @@ MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD li
 MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
 
 
-class GameTime:
-    """A time source that runs only while told to, at a speed (replays: x0.5, x2)."""
-
-    def __init__(self, source):
-        self.source = source
-        self.last = source()
-        self.now = 0.0  # s of game time
-        self.running = False
-        self.speed = 1.0
-
-    def update(self, running: bool) -> None:
-        """Move on to the source's present; the time since the last update counts only
-        when the game ran at both ends of it (a pause or a resume this frame: not)."""
-        t = self.source()
-        if self.running and running:
-            self.now += max(0.0, t - self.last) * self.speed
-        self.running = running
-        self.last = t
-
-    def __call__(self) -> float:
-        return self.now
-
-
-class MouseInput:
-    """The input source of a level: LiveInput, plus mouse motion as one-step axes.
-
-    Motion gathered between steps is handed to the next step as ``mouse_x``/``mouse_y``
-    (capped at 1, the rest carried to the following steps) and set back to 0 the step
-    after, so each movement turns the view once and a recording replays it.
-    """
-
-    def __init__(self, live):
-        self.live = live
-        self.pending = [0.0, 0.0]
-        self.sent = False
-
-    def add(self, dx: float, dy: float) -> None:
-        self.pending[0] += dx
-        self.pending[1] += dy
-
-    def snapshot(self, tick: int):
-        if self.pending[0] or self.pending[1]:
-            x, y = (max(-1.0, min(1.0, v)) for v in self.pending)
-            self.pending = [self.pending[0] - x, self.pending[1] - y]
-            if abs(self.pending[0]) < 1e-4 and abs(self.pending[1]) < 1e-4:
-                self.pending = [0.0, 0.0]
-            self.live.set_axes({"mouse_x": x, "mouse_y": y})
-            self.sent = True
-        elif self.sent:
-            self.live.set_axes({"mouse_x": 0.0, "mouse_y": 0.0})
-            self.sent = False
-        return self.live.snapshot(tick)
-
-
-class Player:
+class Player(PlayerOptions):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
     ``level_path`` None opens the title screen; ``replay`` names a recording to watch
@@ -363,102 +310,6 @@ class Player:
             self.push(screens.ending(self, lines))
         else:
             self.push(screens.result(self, won, self.end_lines))
-
-    # -- options -------------------------------------------------------------------
-    def set_option(self, name: str, value) -> None:
-        setattr(self.store.settings, name, value)
-        self.options_dirty = True
-        self.apply_options()
-
-    def apply_options(self) -> None:
-        s = self.store.settings
-        self.audio.set_volumes(s)
-        self.renderer.show_fps = s.show_fps
-        if s.fullscreen != self.is_fullscreen():
-            self.set_fullscreen(s.fullscreen)
-        if self.world is not None and self.replay is None and self.level is not None:
-            self.binder = self.make_binder()
-
-    def reset_options(self) -> None:
-        from game.ui.settings import Settings
-
-        self.store.settings = Settings()
-        self.options_dirty = True
-        self.apply_options()
-
-    def leave_options(self) -> None:
-        """Back from the options: save them if anything changed (the only write)."""
-        if self.options_dirty:
-            problem = self.store.save()
-            self.options_note = problem or f"Saved in {self.store.path}"
-            self.options_dirty = bool(problem)
-        self.pop()
-
-    def capture(self, group: str, action: str) -> None:
-        self.capturing = (group, action)
-
-    def captured(self, name: str | None) -> None:
-        """The key pressed while capturing (None: cancelled)."""
-        group, action = self.capturing
-        self.capturing = None
-        if name is None:
-            return
-        keys = self.store.settings.keys[group]
-        keys[action] = rebind(keys[action], name)
-        self.options_dirty = True
-        self.apply_options()
-
-    def make_binder(self) -> Binder:
-        game = self.world.game
-        avatars = self.world.objects_of("avatar")
-        avatar_keys = getattr(avatars[0], "keys", None) if avatars else None
-        defaults = default_keys().get(game, {})
-        bound = self.store.settings.keys.get(game, defaults)
-        return Binder(avatar_keys or defaults, bound)
-
-    def is_fullscreen(self) -> bool:
-        return bool(self.ctx.flags & self.pygame.FULLSCREEN)
-
-    def set_fullscreen(self, on: bool) -> None:
-        """F11, Alt+Enter or the option: the window keeps its GL context."""
-        if on != self.is_fullscreen():
-            try:
-                self.pygame.display.toggle_fullscreen()
-            except self.pygame.error as exc:
-                self.say(f"fullscreen: not available here ({exc})")
-                return
-            self.ctx.flags ^= self.pygame.FULLSCREEN
-            self.follow_window()
-        if self.store.settings.fullscreen != on:
-            self.store.settings.fullscreen = on
-            self.options_dirty = True
-
-    def follow_window(self) -> None:
-        """Draw at the window's real size (a fullscreen switch or a size change)."""
-        try:
-            size = self.pygame.display.get_window_size()
-        except self.pygame.error:
-            return
-        if size[0] > 0 and size[1] > 0 and tuple(size) != tuple(self.renderer.size):
-            self.renderer.resize(self.ctx.resize(size))
-
-    # -- mouse and keys ------------------------------------------------------------
-    def mouse_look(self) -> bool:
-        """Whether the mouse steers now: while playing, in the troll game always, in
-        the space game when the option says so."""
-        if not self.playing() or self.world is None:
-            return False
-        return self.world.game == "troll" or self.store.settings.space_mouse
-
-    def grab_mouse(self) -> None:
-        """Relative mouse mode (hidden and grabbed) while it steers; free in menus."""
-        pg = self.pygame
-        on = self.mouse_look() and self.focused
-        try:
-            pg.mouse.set_visible(not on)
-            pg.event.set_grab(on)
-        except pg.error:
-            pass
 
     def release_keys(self) -> None:
         """Let go of every held key and stick (a menu opens): nothing stays pressed."""

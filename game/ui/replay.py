@@ -43,7 +43,7 @@ class Replay:
         """From tick 0 again."""
         from game.core.clock import FixedClock
         from game.core.inputs import InputScript
-        from game.ui.player import GameTime
+        from game.ui.clocks import GameTime
 
         self.script = InputScript.load(self.path)
         seed = self.p.seed if self.p.seed is not None else self.script.seed
