@@ -479,3 +479,16 @@ def test_closing_the_window_of_a_replay_just_closes_it(tmp_path):
         assert not p.running and p.menu is None
     finally:
         close_player(p)
+
+
+def test_replay_options_refuse_bad_use_in_one_line(tmp_path, capsys):
+    from game.cli import main
+
+    assert main(["play", "--exit-at-end"]) == 2
+    assert main(["play", "--replay", str(tmp_path / "none.jsonl")]) == 2
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text('{"format": "something else"}\n')
+    assert main(["play", "space/level1", "--replay", str(bad)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 3 and all(line.startswith("error: ") for line in err)
+    assert "--exit-at-end" in err[0] and "none.jsonl" in err[1] and "format" in err[2]
