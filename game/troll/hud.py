@@ -69,9 +69,24 @@ def score(world) -> int:
     return max(0, kills) * POINTS
 
 
+_flights: dict = {}  # id(avatar) -> (avatar, tick, Flight)
+
+
 def throw_arc(avatar, renderer) -> None:
-    """Dots along the predicted flight; a ring where it lands or a bracket on its troll."""
-    flight = avatar.predict_flight()
+    """Dots along the predicted flight; a ring where it lands or a bracket on its troll.
+
+    The prediction (up to a few hundred ray queries) is made once per step, not per
+    drawn frame: nothing it depends on changes between steps.
+    """
+    key = (avatar.world.tick, avatar.yaw, avatar.pitch, tuple(avatar.position),
+           tuple(avatar.velocity))
+    cached = _flights.get(id(avatar))
+    if cached is not None and cached[0] is avatar and cached[1] == key:
+        flight = cached[2]
+    else:
+        flight = avatar.predict_flight()
+        _flights.clear()  # one avatar plays at a time: keep only its latest
+        _flights[id(avatar)] = (avatar, key, flight)
     for point in flight.points[ARC_EVERY::ARC_EVERY]:
         renderer.hud_marker(point, ARC, "dot")
     if flight.troll is not None:
