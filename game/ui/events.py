@@ -143,7 +143,9 @@ def game_event(p, event) -> None:
     t = event.type
     if t in (pg.KEYDOWN, pg.JOYBUTTONDOWN, pg.MOUSEBUTTONDOWN):
         name = event_name(pg, event)
-        if name in p.store.settings.keys["menu"]["pause"]:
+        # Esc always pauses (it cannot be bound: it cancels a rebinding), whatever the
+        # pause binding became, so there is always a way into the menus
+        if name == "escape" or name in p.store.settings.keys["menu"]["pause"]:
             from game.ui import screens
 
             p.push(screens.pause(p))
