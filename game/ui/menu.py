@@ -32,7 +32,7 @@ KEYS = {
     "return": "enter", "enter": "enter", "space": "enter",
     "escape": "back", "backspace": "back",
 }
-PAD_BUTTONS = {0: "enter", 1: "back", 7: "back"}
+PAD_BUTTONS = {0: "enter", 1: "back", 7: "enter"}  # 7: Start (in the pause menu it resumes)
 
 
 @dataclass
