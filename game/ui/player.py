@@ -174,12 +174,11 @@ class Player(PlayerOptions):
         self.game_time = GameTime(self.time_source)
         self.clock = FixedClock(self.game_time)
         self.menus = []
-        self.game_time.running = self.simulating()  # a run with no ready moment runs at once
         self.ended_at = None
+        self.ready_until = self.time_source() + self.ready_seconds
+        self.game_time.running = self.simulating()  # a run with no ready moment runs at once
         self.binder = self.make_binder()
         self.watched = watched_files(level, world.assets)
-        self.ready_until = self.time_source() + self.ready_seconds
-        self.menus = []
         self.set_caption(f"retro3d - {self.level_title() or 'play'}")
         self.audio.music(world.game)
         self.grab_mouse()
