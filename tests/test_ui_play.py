@@ -173,16 +173,20 @@ def test_a_key_is_rebound_by_pressing_it_and_the_game_follows(title, tmp_path):
     assert title.world.event_counts["fired"] == 1  # space is no longer bound
 
 
-def test_mouse_look_turns_the_troll_hunter_and_replays_identically(tmp_path):
+def test_mouse_look_turns_the_troll_hunter_and_replays_identically(tmp_path, monkeypatch):
     from game.core.inputs import InputScript, recording_ticks
     from game.core.statehash import state_hash
     from game.sim import run
 
+    grabs = []  # the offscreen driver has no pointer to grab: watch what play asks for
+    monkeypatch.setattr(pygame.event, "set_grab", grabs.append)
+    monkeypatch.setattr(pygame.mouse, "set_visible", lambda visible: grabs.append(
+        ("visible", visible)))
     p = open_player(TROLL1, tmp_path, "level1.toml")
     try:
         avatar = p.world.objects_of("avatar")[0]
         yaw0 = avatar.yaw
-        assert pygame.event.get_grab() or os.environ.get("SDL_VIDEODRIVER") == "offscreen"
+        assert grabs[-2:] == [("visible", False), True]  # playing: hidden and grabbed
         frames(p, 1, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(40, -20), buttons=(0, 0, 0))])
         frames(p, 3)
         turned = avatar.yaw - yaw0
@@ -195,7 +199,7 @@ def test_mouse_look_turns_the_troll_hunter_and_replays_identically(tmp_path):
         frames(p, 2)
         assert avatar.pitch == pytest.approx(0.0, abs=1e-3)  # inverted: up looks down
         frames(p, 1, [key(pygame.KEYDOWN, "escape")])
-        assert not pygame.event.get_grab()  # released in the menu
+        assert grabs[-2:] == [("visible", True), False]  # released in the menu
         live = state_hash(p.world)
         ticks = p.world.tick
         p.running = False
