@@ -106,7 +106,7 @@ name = "dart"
 max_speed = 16.0
 [objects.path]
 keys = [{ position = [0, 40, 0], time = 0 }, { position = [45, 40, 0], time = 1 },
-        { position = [45, 60, 0], time = 3 }]
+        { position = [45, 60, 0], time = 8 }]
 """
 
 
@@ -117,12 +117,18 @@ def test_validate_warns_when_a_path_asks_more_than_a_kinds_top_speed(tmp_path):
     path = tmp_path / "fast.toml"
     path.write_text(FAST)
     warnings = level_warnings(load_level(path))
-    assert len(warnings) == 1  # 45 units in 1 s; the second leg (20 in 2 s) is fine
-    assert "objects[3].path.keys[1]" in warnings[0] and "max_speed 16" in warnings[0]
+    # 45 units in 1 s; the curve keeps some of that speed into the next stretch, too
+    assert 1 <= len(warnings) <= 2 and all("max_speed 16" in w for w in warnings)
+    assert "objects[3].path.keys[1]" in warnings[0]
+    speed = float(warnings[0].split("moves ")[1].split(" units/s")[0])
+    assert 45 <= speed <= 80  # at least the chord's 45 units/s, as the curve runs
     assert str(path) in warnings[0]
+    slow = tmp_path / "slow.toml"
+    slow.write_text(FAST.replace("time = 1 }", "time = 4 }"))  # 45 units in 4 s: 11 units/s
+    assert level_warnings(load_level(slow)) == []
     proc = subprocess.run([sys.executable, "-m", "game", "validate", str(path)],
                           capture_output=True, text=True, cwd=ROOT, timeout=60)
     assert proc.returncode == 0  # a warning, not an error
-    assert proc.stderr.startswith("warning: ") and "45 units in 1 s" in proc.stderr
-    for shipped in sorted((ROOT / "levels").glob("*/*.toml")):
-        assert level_warnings(load_level(shipped)) == [], shipped
+    assert proc.stderr.startswith("warning: ") and "fall behind its path" in proc.stderr
+    for shipped in sorted((ROOT / "levels").glob("*/*.toml")):  # a Bezier's control points
+        assert level_warnings(load_level(shipped)) == [], shipped  # (flyby) are no stretches

@@ -77,8 +77,8 @@ def test_a_lock_is_lost_when_its_ship_dies_and_drawn_in_the_hud():
     hud(w, rec)
     texts = [c[1][2] for c in rec.calls if c[0] == "hud_text"]
     assert any(t.startswith("LOCK ahead") for t in texts)
-    marks = [c[1][1] for c in rec.calls if c[0] == "hud_marker"]
-    assert marks == [(1.0, 0.9, 0.2, 1.0)]
+    marks = [c[1][1] for c in rec.calls if c[0] == "hud_marker" and c[1][2] == "bracket"]
+    assert marks == [(1.0, 0.9, 0.2, 1.0)]  # (the reticle and lead diamond come besides)
     target.destroy()
     w.step()
     w.step()

@@ -1,53 +1,68 @@
 """Advice on a valid level: things that load but will not do what the author meant.
 
 Warnings, not errors: ``validate`` prints them as ``warning: FILE: FIELD: ...`` and
-still exits 0, and the editor shows them. Today one check:
+still exits 0, and the editor shows them on save. Today one check:
 
-* path keys that ask for more than the kind's top speed: between two keys the
-  object would have to cover the chord (a lower bound of the curve's length) faster
-  than it can move, so it falls behind its path. The top speed is the kind's
-  ``max_speed`` (ships) or ``run_speed`` (trolls) key; kinds with neither (cameras)
-  move along their paths at any speed and are not checked.
+* a path that asks for more than the kind's top speed: the curve the object is meant
+  to follow (:func:`game.core.spline.make_curve`, whatever its kind: through the keys,
+  or a Bezier through its control points) is sampled, and where its speed exceeds the
+  top speed the object falls behind its path. The top speed is the kind's
+  ``max_speed`` (ships) or ``run_speed`` (trolls, who walk the path's x, y) key; kinds
+  with neither (cameras) move along their paths at any speed and are not checked.
 """
 
 from __future__ import annotations
 
 import math
 
-from game.core.spline import PathParams
+from game.core.spline import PathParams, make_curve
 
 SPEED_KEYS = ("max_speed", "run_speed")  # the level key that bounds a kind's speed
 SLACK = 1.05  # a path may ask this much over the top speed before a warning
+SAMPLES = 16  # speed samples per stretch between two keys (64 over a Bezier curve)
 
 
-def top_speed(params) -> float | None:
+def top_speed(params) -> tuple[str, float] | None:
+    """(key, units/s) that bounds how fast objects of this kind move, or None."""
     for key in SPEED_KEYS:
         value = getattr(params, key, None)
         if isinstance(value, int | float) and not isinstance(value, bool):
-            return float(value)
+            return key, float(value)
     return None
+
+
+def _speed(curve, t: float, planar: bool) -> float:
+    v = curve.velocity(t)
+    return math.hypot(v.x, v.y) if planar else math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z)
 
 
 def path_warnings(index: int, params) -> list[str]:
     """The too-fast stretches of every path of one object (``objects[index]``)."""
-    top = top_speed(params)
-    if top is None or top <= 0:
+    bound = top_speed(params)
+    if bound is None or bound[1] <= 0:
         return []
-    key = next(k for k in SPEED_KEYS if getattr(params, k, None) is not None)
+    key, top = bound
+    planar = params.kind == "troll"  # a troll walks the keys' x, y on the ground
     out = []
     for field, value in params:
         if not isinstance(value, PathParams):
             continue
-        planar = params.kind == "troll"  # a troll walks the keys' x, y on the ground
-        for k, (a, b) in enumerate(zip(value.keys, value.keys[1:], strict=False)):
-            dt = b.time - a.time
-            pa, pb = a.position, b.position
-            dist = math.dist(pa[:2], pb[:2]) if planar else math.dist(pa, pb)
-            if dt <= 0 or dist / dt <= top * SLACK:
+        curve = make_curve(value)
+        keys = value.keys
+        if value.curve == "bezier":  # control points: one stretch, first to last time
+            stretches = [(None, curve.start, curve.end, 4 * SAMPLES)]
+        else:
+            stretches = [(k + 1, a.time, b.time, SAMPLES)
+                         for k, (a, b) in enumerate(zip(keys, keys[1:], strict=False))]
+        for k, t0, t1, n in stretches:
+            times = [t0 + (t1 - t0) * (i + 0.5) / n for i in range(n)]
+            speed, when = max((_speed(curve, t, planar), t) for t in times)
+            if speed <= top * SLACK:
                 continue
-            out.append(f"objects[{index}].{field}.keys[{k + 1}]: {dist:.3g} units in "
-                       f"{dt:g} s is {dist / dt:.3g} units/s, over the {params.kind}'s "
-                       f"{key} {top:g}; it will fall behind its path")
+            where = f"{field}.keys[{k}]" if k is not None else field
+            out.append(f"objects[{index}].{where}: the path moves {speed:.3g} units/s at "
+                       f"{when:.3g} s, over the {params.kind}'s {key} {top:g}; it will "
+                       "fall behind its path")
     return out
 
 

@@ -5,8 +5,8 @@
   plus the ship's own velocity, so that point is exactly where they go.
 * The lead diamond on the targeted enemy is where a shot meets it if the enemy
   keeps its velocity: put the reticle on the diamond and fire. The targeted enemy
-  is the avatar's lock (``avatar.target``) when it has one, else the enemy nearest
-  the nose within ``AIM_CONE_DEG``.
+  is the avatar's lock (T, ``avatar.lock.target``) when it has one, else the enemy
+  nearest the nose within ``AIM_CONE_DEG``; the lock's name and distance show too.
 * Enemy brackets are hidden while a planet (or sun) stands between the eye and the
   enemy; off screen they become edge arrows.
 * A hit cross flashes on the reticle when the player's shot lands; a red flash with
@@ -26,7 +26,7 @@ from game.core.physics import ray_sphere
 HUD_COLOR = (0.7, 1.0, 0.8, 1.0)
 LOW_HEALTH_COLOR = (1.0, 0.35, 0.25, 1.0)
 MARKER_COLOR = (1.0, 0.3, 0.2, 1.0)
-TARGET_COLOR = (1.0, 0.85, 0.2, 1.0)
+TARGET_COLOR = (1.0, 0.9, 0.2, 1.0)  # the locked (or aimed-at) ship: its bracket, lead and line
 RETICLE_COLOR = (0.6, 1.0, 0.9, 0.9)
 HIT_COLOR = (1.0, 1.0, 1.0, 1.0)
 AIM_TIME = 0.5  # s of bullet flight at which the reticle sits with no target
@@ -52,8 +52,8 @@ def intercept_time(rel_pos, rel_vel, speed: float) -> float | None:
 
 
 def targeted(avatar, ships):
-    """The avatar's lock if it has a live one, else the enemy nearest the nose."""
-    lock = getattr(avatar, "target", None)
+    """The avatar's lock (T) if it has a live one, else the enemy nearest the nose."""
+    lock = getattr(getattr(avatar, "lock", None), "target", None)
     if lock is not None and getattr(lock, "alive", False):
         return lock
     nose = avatar.nose()
@@ -129,6 +129,10 @@ def hud(world, renderer) -> None:
         if occluded(eye, pos, planets):
             continue  # behind a planet: no bracket showing through it
         renderer.hud_marker(pos, TARGET_COLOR if ship is target else MARKER_COLOR)
+    locked = getattr(getattr(avatar, "lock", None), "target", None)
+    if locked is not None and avatar.alive:
+        dist = glm.distance(locked.position, avatar.position)
+        renderer.hud_text(16, 124, f"LOCK {locked.name or 'ship'} {dist:.0f}", TARGET_COLOR, 22)
     if target is not None:
         reticle, lead = aim(avatar, target, alpha)
         if lead is not None and not occluded(eye, lead, planets):

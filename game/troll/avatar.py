@@ -179,20 +179,22 @@ class Avatar(GameObject):
     def predict_flight(self, max_time: float = 4.0) -> Flight:
         """The whole flight of a stone thrown now, stepped as the stone will be (HUD aim).
 
-        Each step's segment is a ray query into the world (``world.intersect``), so
-        the flight ends at the first troll (or other solid object) in the way; the
-        ground ends it where the stone would land. Trolls are taken where they stand.
+        Each step's segment is a ray query into the world restricted to trolls
+        (:func:`game.troll.troll.troll_on_ray`: no smoke, villager or stone stands in
+        the way), so the flight ends at the first live troll it meets; the ground ends
+        it where the stone would land. Trolls are taken where they stand.
         """
+        from game.troll.troll import troll_on_ray
+
         position, velocity = self.launch()
         accel = glm.vec3(0.0, 0.0, -self.p.gravity)
         dt = self.world.dt
         points = [glm.vec3(position)]
-        ignore = [self, *self.world.objects_of("bullet")]
         for _ in range(int(max_time / dt)):
             velocity = velocity + accel * dt
             step = velocity * dt
-            obj, t = self.world.intersect(position, step, 1.0, ignore)
-            if obj is not None and obj.kind == "troll":
+            obj, t = troll_on_ray(self.world, position, step, 1.0)
+            if obj is not None:
                 end = position + step * t
                 points.append(end)
                 return Flight(points, end, obj)

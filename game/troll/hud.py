@@ -31,7 +31,7 @@ def hud(world, renderer) -> None:
     """Health, stones, trolls, score; the throw arc; hit, miss and hurt cues."""
     info = getattr(renderer, "hud_info", {}) or {}
     avatars = world.objects_of("avatar")
-    trolls = [t for t in world.objects_of("troll") if t.hittable]
+    trolls = [t for t in world.objects_of("troll") if t.vulnerable()]
     running = world.outcome == "running"
     if avatars and avatars[0].hurt_tick >= 0 and not avatars[0].dead:
         age = world.tick - avatars[0].hurt_tick  # first, so the text stays on top of it
