@@ -162,13 +162,8 @@ def options(p) -> Menu:
              Item("Save and back", on_enter=p.leave_options)]
 
     def lines():
-        out = [p.options_note] if p.options_note else []
-        return out or [f"Saved in {s_path(p)}"]
+        return [p.options_note or f"Saved in {p.store.path}"]
     return Menu("Options", items, on_back=p.leave_options, lines=lines)
-
-
-def s_path(p) -> str:
-    return str(p.store.path)
 
 
 def controls(p, game: str) -> Menu:
