@@ -183,14 +183,15 @@ def test_a_kind_that_is_not_text_is_an_issue_not_a_traceback(value, shown):
 
 def test_a_million_objects_and_a_huge_file_are_refused_quickly(tmp_path):
     many = tmp_path / "many.toml"
-    many.write_text("objects = [" + '{kind="planet"},' * 10_001 + ']\n[level]\ngame = "space"\n')
+    many.write_text("objects = [\n" + '{kind="planet"},\n' * 10_001
+                    + ']\n[level]\ngame = "space"\n')
     _, issues = check_file(many)
     want = f"{many}: objects: 10001 objects, a level may have at most 10000 (line 1)"
     assert str(issues[0]) == want
     huge = tmp_path / "huge.toml"
     huge.write_text('[level]\ngame = "space"\n' + "objects = [" + '{kind="planet"},' * 1_000_000)
     _, issues = check_file(huge)
-    assert str(issues[0]) == f"{huge}: {huge.stat().st_size} bytes, a level file may have 4194304"
+    assert str(issues[0]) == f"{huge}: {huge.stat().st_size} bytes, a level file may have 2097152"
 
 
 def test_devices_folders_and_missing_files_are_one_line_errors(tmp_path):

@@ -53,6 +53,7 @@ from game.core.levelmsg import (
     key_lines,
     line_of,
     range_words,
+    scan_keys,
     show,
     suggest,
 )
@@ -60,10 +61,15 @@ from game.core.paths import level_path
 from game.core.schema import Model, Name
 from game.core.world import World
 
-MAX_FILE_BYTES = 4 * 1024 * 1024  # bytes; a level is text written by a person
+MAX_FILE_BYTES = 2 * 1024 * 1024  # bytes; a level is text (10,000 objects fit)
 MAX_OBJECTS = 10_000  # objects a level may place
 MAX_ISSUES = 50  # problems reported per file; more are summarised
 MAX_DEPTH = 16  # arrays and tables inside each other; a level needs about 5
+MAX_LINE_CHARS = 10_000  # characters in one line; inline tables and keys are one line
+MAX_KEY_PREFIXES = 100_000  # dotted-key prefixes in a file (a.b.c = 1 has 2)
+MAX_TABLE_KEYS = 1000  # keys in one table; the largest schema table has about 25
+MAX_ARRAY_ITEMS = MAX_OBJECTS  # items in one array; [[objects]] is the longest
+MAX_INT_DIGITS = 4300  # digits in an integer literal (Python's own conversion limit)
 TOP_LEVEL = ("level", "settings", "objects")
 
 
@@ -86,7 +92,8 @@ class Issue:
     message: str
 
     def __str__(self) -> str:
-        line = f" (line {self.line})" if self.line and "line" not in self.message else ""
+        told = re.search(r"\bline \d", self.message)  # tomllib's "(at line 3, column 1)"
+        line = f" (line {self.line})" if self.line and not told else ""
         where = f"{self.path}: {self.loc}" if self.loc else str(self.path)
         return f"{where}: {self.message}{line}"
 
@@ -171,24 +178,37 @@ class _Checker:
         try:
             return model.model_validate_json(_strict_json(data), strict=True)
         except ValidationError as exc:
-            for err in exc.errors():
+            for err in exc.errors(include_url=False, include_context=True):
+                if len(self.issues) > MAX_ISSUES:  # explaining costs; the rest are counted
+                    self.issues.append(Issue(self.path, None, "", f"stopped after {MAX_ISSUES} "
+                                             "problems; fix these first"))
+                    break
                 self.add(prefix + tuple(err["loc"]), explain(err, model))
             return None
 
 
-def _depth(value, limit: int = 64) -> int:
-    """How deeply arrays and tables nest (counting stops past ``limit``)."""
-    stack, deepest = [(value, 0)], 0
+def _shape(value) -> tuple[int, tuple[str, int, tuple] | None]:
+    """(how deeply arrays and tables nest, the first oversized table or array or None).
+
+    The walk stops past MAX_DEPTH; an oversized one is ("table" or "array", size,
+    where). Checked before pydantic sees the data, whose errors for a table of
+    300,000 unknown keys would take gigabytes.
+    """
+    stack, deepest = [(value, 0, ())], 0
     while stack:
-        item, d = stack.pop()
+        item, d, loc = stack.pop()
         deepest = max(deepest, d)
-        if d > limit:
+        if d > MAX_DEPTH:
             break
         if isinstance(item, dict):
-            stack.extend((v, d + 1) for v in item.values())
+            if len(item) > MAX_TABLE_KEYS:
+                return deepest, ("table", len(item), loc)
+            stack.extend((v, d + 1, loc + (k,)) for k, v in item.items())
         elif isinstance(item, list):
-            stack.extend((v, d + 1) for v in item)
-    return deepest
+            if len(item) > MAX_ARRAY_ITEMS:
+                return deepest, ("array", len(item), loc)
+            stack.extend((v, d + 1, loc + (i,)) for i, v in enumerate(item))
+    return deepest, None
 
 
 def _syntax_line(exc: tomllib.TOMLDecodeError, text: str) -> tuple[int | None, str]:
@@ -201,20 +221,52 @@ def _syntax_line(exc: tomllib.TOMLDecodeError, text: str) -> tuple[int | None, s
     return None, msg
 
 
+def _prescan(c: _Checker, text: str) -> bool:
+    """Bounds the TOML parser cannot keep itself: True (and an issue) if one is passed."""
+    scan = scan_keys(text, MAX_LINE_CHARS, MAX_DEPTH, MAX_KEY_PREFIXES)
+    if scan.long_line:
+        chars, line = scan.long_line
+        c.add((), f"a line of {chars} characters, at most {MAX_LINE_CHARS}", line)
+    elif scan.deep_key:
+        parts, line = scan.deep_key
+        c.add((), f"a dotted key of {parts} parts or more, at most {MAX_DEPTH}", line)
+    elif scan.prefixes_line:
+        c.add((), f"over {MAX_KEY_PREFIXES} parts of dotted keys in all, too many for a "
+              "level", scan.prefixes_line)
+    return bool(c.issues)
+
+
 def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     """Validate level text: (the level, []) or (None, every issue found)."""
     c = _Checker(text, path)
+    if _prescan(c, text):
+        return None, c.issues
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         line, msg = _syntax_line(exc, text)
         c.add((), f"invalid TOML: {msg}", line)
         return None, c.issues
+    except ValueError:  # an integer literal too long for int() (tomllib lets it through)
+        m = re.search(rf"[0-9_]{{{MAX_INT_DIGITS + 1},}}", text)
+        line = text.count("\n", 0, m.start()) + 1 if m else None
+        c.add((), f"an integer of more than {MAX_INT_DIGITS} digits", line)
+        return None, c.issues
     except RecursionError:
         c.add((), f"arrays or tables nested deeper than {MAX_DEPTH} levels")
         return None, c.issues
-    if _depth(data) > MAX_DEPTH:
+    depth, oversized = _shape(data)
+    if depth > MAX_DEPTH:
         c.add((), f"arrays or tables nested deeper than {MAX_DEPTH} levels")
+        return None, c.issues
+    if oversized:
+        what, size, loc = oversized
+        most = MAX_TABLE_KEYS if what == "table" else MAX_ARRAY_ITEMS
+        unit = "keys" if what == "table" else "items"
+        if loc == ("objects",):
+            c.add(loc, f"{size} objects, a level may have at most {MAX_OBJECTS}")
+        else:
+            c.add(loc, f"a {what} of {size} {unit}, at most {most}")
         return None, c.issues
     for key in data:
         if key not in TOP_LEVEL:
@@ -275,6 +327,8 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
             ref = getattr(params, key)
             if ref is not None and ref not in names:
                 c.add(("objects", i, key), f"no object is named {ref!r}{suggest(ref, names)}")
+    if not c.issues:
+        _check_chains(c, objects, names)
     if c.issues:
         return None, _cap(c.issues)
     _check_values(c, Assets(Path(path).parent, spec.assets), settings, objects)
@@ -283,6 +337,45 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
     if c.issues:
         return None, _cap(c.issues)
     return Level(Path(path), header, spec, settings, objects), []
+
+
+def _chain_keys(params) -> tuple:
+    return getattr(params, "chains", lambda: ())() if params is not None else ()
+
+
+def _check_chains(c: _Checker, objects: list, names: dict[str, int]) -> None:
+    """Hierarchies by reference (``parent``): no loops, at most MAX_CHAIN_DEPTH deep.
+
+    Linear in the number of objects: each object's depth is found once, walking up
+    until an object whose depth is known (iteratively, so any length is safe).
+    """
+    limit = schema.MAX_CHAIN_DEPTH
+    for key in sorted({k for p in objects for k in _chain_keys(p)}):
+        up: dict[int, int] = {}  # object -> the object its key names, when that has the key
+        for i, p in enumerate(objects):
+            ref = getattr(p, key, None) if key in _chain_keys(p) else None
+            if ref is not None and key in _chain_keys(objects[names[ref]]):
+                up[i] = names[ref]
+        depth: dict[int, int] = {}  # object -> ancestors above it; -1 once reported
+        for start in up:
+            path, on_path, j = [], set(), start
+            while j in up and j not in depth and j not in on_path:
+                on_path.add(j)
+                path.append(j)
+                j = up[j]
+            if j in on_path:  # walked into its own path: a loop
+                loop = path[path.index(j):] + [j]
+                shown = " -> ".join(objects[q].name or f"objects[{q}]" for q in loop)
+                c.add(("objects", loop[0], key), f"{key} chain loops ({shown})")
+                base = -1
+            else:
+                base = depth.get(j, 0)
+            for q in reversed(path):
+                base = base + 1 if base >= 0 else -1
+                depth[q] = base
+                if base == limit + 1:  # the first too deep on this branch, once
+                    c.add(("objects", q, key), f"{limit + 1} {key}s above this object; "
+                          f"a {key} chain may be at most {limit} deep")
 
 
 def _cap(issues: list[Issue]) -> list[Issue]:

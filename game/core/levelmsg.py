@@ -8,19 +8,80 @@
 from __future__ import annotations
 
 import difflib
+import json
 import re
+import tomllib
+from dataclasses import dataclass
 
 from game.core import schema
 
-_BARE = r"[A-Za-z0-9_\-]+|\"[^\"]*\"|'[^']*'"
-_KEY_RE = re.compile(rf"^\s*((?:{_BARE})(?:\s*\.\s*(?:{_BARE}))*)\s*=")
-_AOT_RE = re.compile(rf"^\s*\[\[\s*((?:{_BARE})(?:\s*\.\s*(?:{_BARE}))*)\s*\]\]")
-_TABLE_RE = re.compile(rf"^\s*\[\s*((?:{_BARE})(?:\s*\.\s*(?:{_BARE}))*)\s*\]")
+_BASIC = r'"(?:[^"\\\n]|\\.)*"'  # a basic string key, escapes included
+_BARE = rf"[A-Za-z0-9_\-]+|{_BASIC}|'[^'\n]*'"
+_CHAIN = rf"(?:{_BARE})(?:[ \t]*\.[ \t]*(?:{_BARE}))*"
+_KEY_RE = re.compile(rf"^\s*({_CHAIN})\s*=")
+_AOT_RE = re.compile(rf"^\s*\[\[\s*({_CHAIN})\s*\]\]")
+_TABLE_RE = re.compile(rf"^\s*\[\s*({_CHAIN})\s*\]")
 _PART_RE = re.compile(_BARE)
+# Wherever TOML lets a key start (line start, a table header, an inline table), the
+# pre-scan looks for a dotted key; inside strings it may find one too (harmless: a
+# longer-than-allowed "key" in text is only counted, and no text field is that long).
+_ANY_KEY_RE = re.compile(
+    rf"(?:^[ \t]*\[\[?[ \t]*({_CHAIN})[ \t]*\])|(?:(?:^|[{{,])[ \t]*({_CHAIN})[ \t]*=)",
+    re.MULTILINE,
+)
+
+
+def _part(text: str) -> str:
+    """One key part as TOML reads it: quotes removed, escapes decoded."""
+    if text.startswith('"'):
+        try:
+            return tomllib.loads(f"k = {text}")["k"]
+        except (tomllib.TOMLDecodeError, ValueError):
+            return text[1:-1]
+    return text.strip("'")
 
 
 def _parts(dotted: str) -> list[str]:
-    return [p.strip("\"'") for p in _PART_RE.findall(dotted)]
+    return [_part(p) for p in _PART_RE.findall(dotted)]
+
+
+@dataclass
+class KeyScan:
+    """What :func:`scan_keys` found: the first place each bound is passed, by line."""
+
+    long_line: tuple[int, int] | None = None  # (characters, line) of the first long line
+    deep_key: tuple[int, int] | None = None  # (parts, line) of the first too-long key
+    prefixes_line: int | None = None  # where all dotted keys' prefixes passed the limit
+
+
+def scan_keys(text: str, max_chars: int, max_parts: int, max_prefixes: int) -> KeyScan:
+    """Measure the text before a TOML parser sees it, in one linear pass.
+
+    tomllib keeps a record for every prefix of every dotted key (``a.b.c = 1``
+    costs ``a`` and ``a.b``), and building them for one key of 20,000 parts takes
+    gigabytes; so the parts of each key, and all prefixes together, are counted here
+    first, with the length of the longest line (TOML ends lines at \\n only).
+    """
+    scan = KeyScan()
+    lines = text.split("\n")
+    if max(map(len, lines)) > max_chars:
+        n = next(i for i, line in enumerate(lines, 1) if len(line) > max_chars)
+        scan.long_line = (len(lines[n - 1]), n)
+        return scan
+    prefixes = 0
+    for m in _ANY_KEY_RE.finditer(text):
+        chain = m.group(1) or m.group(2)
+        if "." not in chain:
+            continue
+        parts = len(_PART_RE.findall(chain))
+        prefixes += parts - 1
+        if parts > max_parts:
+            scan.deep_key = (parts, text.count("\n", 0, m.start()) + 1)
+            return scan
+        if prefixes > max_prefixes:
+            scan.prefixes_line = text.count("\n", 0, m.start()) + 1
+            return scan
+    return scan
 
 
 def key_lines(text: str) -> dict[tuple, int]:
@@ -82,11 +143,24 @@ def line_of(lines: dict[tuple, int], loc: tuple) -> int | None:
     return None
 
 
+_BARE_KEY = re.compile(r"^[A-Za-z0-9_\-]+$")
+
+
 def dotted(loc) -> str:
-    """("objects", 2, "position", 0) -> "objects[2].position[0]"."""
+    """("objects", 2, "position", 0) -> "objects[2].position[0]".
+
+    A key that is not bare is written quoted, as TOML would (``settings."a b"``), with
+    control characters escaped (``"\\u001b[2J"``), so no key can split or colour a line.
+    """
     out = ""
     for part in loc:
-        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+        if isinstance(part, int):
+            out += f"[{part}]"
+            continue
+        text = str(part)
+        if not _BARE_KEY.match(text):
+            text = json.dumps(text)
+        out += f".{text}" if out else text
     return out
 
 

@@ -36,6 +36,7 @@ MAX_COUNT = 100_000  # things one Count field may ask for
 MAX_TOTAL_COUNT = 1_000_000  # things all Count fields of a level may ask for together
 MAX_GRID = 4097  # cells; a side of a height field or grid (4097^2 floats = 64 MB)
 MAX_SECONDS = 1e5  # seconds; about a day
+MAX_CHAIN_DEPTH = 32  # objects; a hierarchy by reference (a moon's parent's parent...)
 
 
 class Marker:

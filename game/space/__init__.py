@@ -67,26 +67,14 @@ class SpaceRules:
 
 
 def check(objects: list, report) -> None:
-    """Validation: every planet's parent is a planet and no parent chain loops."""
+    """Validation: every planet's parent is a planet (the level checker has refused
+    parent loops and chains deeper than MAX_CHAIN_DEPTH already, in linear time)."""
     by_name = {p.name: p for p in objects if p is not None and p.name}
-    looped: set[str] = set()  # a loop is reported once, at its first planet in the file
     for i, p in enumerate(objects):
-        if not isinstance(p, PlanetParams) or not p.parent or p.name in looped:
-            continue
-        chain, cur = [p.name], by_name[p.parent]
-        while True:
-            if not isinstance(cur, PlanetParams):
-                report(("objects", i, "parent"), f"{cur.name!r} is not a planet")
-                break
-            if cur.name in chain:
-                report(("objects", i, "parent"),
-                       f"parent chain loops ({' -> '.join(chain + [cur.name])})")
-                looped.update(chain)
-                break
-            chain.append(cur.name)
-            if not cur.parent:
-                break
-            cur = by_name[cur.parent]
+        if isinstance(p, PlanetParams) and p.parent:
+            parent = by_name[p.parent]
+            if not isinstance(parent, PlanetParams):
+                report(("objects", i, "parent"), f"{parent.name!r} is not a planet")
     check_cameras(objects, report)
 
 

@@ -56,6 +56,10 @@ class PlanetParams(ObjectParams):
         """Keys that name other objects."""
         return ("parent",)
 
+    def chains(self):
+        """Reference keys that form a hierarchy: no loops, at most MAX_CHAIN_DEPTH deep."""
+        return ("parent",)
+
 
 class Planet(GameObject):
     """A sphere on a (possibly nested) circular orbit."""
@@ -119,13 +123,27 @@ class Planet(GameObject):
         """(orbit angle, spin angle) in radians at time t seconds."""
         return self.phase + _turns(t, self.orbit_period), _turns(t, self.spin_period)
 
+    def lineage(self) -> list[Planet]:
+        """This planet and the planets it orbits, outermost (the root) first.
+
+        A loop is refused when the level is checked, and the depth is at most
+        ``MAX_CHAIN_DEPTH``; the walk is a loop, not a recursion, whatever the depth.
+        """
+        chain, p = [], self
+        while isinstance(p, Planet):
+            chain.append(p)
+            p = p.parent
+        chain.reverse()
+        return chain
+
     def position_at(self, t: float) -> glm.vec3:
         """World-space centre at time t, through the whole parent chain."""
-        rev, _ = self.angles_at(t)
-        centre = (
-            self.parent.position_at(t) if isinstance(self.parent, Planet) else self.base_position
-        )
-        return centre + glm.vec3(math.cos(rev), math.sin(rev), 0.0) * self.distance
+        chain = self.lineage()
+        centre = chain[0].base_position
+        for p in chain:  # the root's centre plus each orbit's offset, root first
+            rev, _ = p.angles_at(t)
+            centre = centre + glm.vec3(math.cos(rev), math.sin(rev), 0.0) * p.distance
+        return centre
 
     def update_pose(self, t: float) -> None:
         """Set angles, position and velocity for time t."""
@@ -154,14 +172,13 @@ class Planet(GameObject):
 
     # -- drawing -------------------------------------------------------------------
     def _apply_orbit(self, renderer, t: float) -> None:
-        rev, _ = self.angles_at(t)
-        if isinstance(self.parent, Planet):
-            self.parent._apply_orbit(renderer, t)
-        else:
-            renderer.translate(self.base_position)
-        renderer.rotate(rev, Z)
-        renderer.translate((self.distance, 0.0, 0.0))
-        renderer.rotate(-rev, Z)  # keep the spin axis and texture seam fixed in space
+        chain = self.lineage()
+        renderer.translate(chain[0].base_position)
+        for p in chain:  # the seed's nesting, root first, on one matrix stack level
+            rev, _ = p.angles_at(t)
+            renderer.rotate(rev, Z)
+            renderer.translate((p.distance, 0.0, 0.0))
+            renderer.rotate(-rev, Z)  # keep the spin axis and texture seam fixed in space
 
     def draw(self, renderer):
         """Matrix-stack hierarchy, then the spinning textured sphere."""
