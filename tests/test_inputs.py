@@ -128,3 +128,112 @@ def test_a_bad_seed_in_the_header_is_a_user_error(seed):
     text = '{"format": "retro3d-inputs", "version": 1, "seed": ' + seed + "}\n"
     with pytest.raises(UserError, match="rec.jsonl:1: seed"):
         InputScript.parse(text, "rec.jsonl")
+
+
+# -- limits and strictness (issue 12: each a shrunk reproducer) ---------------------------
+@pytest.mark.parametrize("header, field", [
+    ('{"format": "retro3d-inputs", "version": true}', "version"),  # True == 1 in Python
+    ('{"format": "retro3d-inputs", "version": 1.0}', "version"),
+    ('{"format": "retro3d-inputs", "version": 1, "tick_rate": 60.0}', "tick_rate"),
+    ('{"format": "retro3d-inputs", "version": 1, "tick_rate": true}', "tick_rate"),
+])
+def test_header_numbers_must_be_json_integers(header, field):
+    with pytest.raises(UserError, match=f"rec.jsonl:1: {field}: expected"):
+        InputScript.parse(header + "\n", "rec.jsonl")
+
+
+def test_a_tick_must_be_an_integer_not_a_float_or_a_flag():
+    for tick in ("1.0", "true"):
+        with pytest.raises(UserError, match="rec.jsonl:2: tick"):
+            InputScript.parse(HEADER + '{"tick": ' + tick + "}\n", "rec.jsonl")
+
+
+def test_a_utf8_bom_is_accepted_as_in_level_files(tmp_path):
+    path = tmp_path / "rec.jsonl"
+    path.write_bytes(b"\xef\xbb\xbf" + (HEADER + '{"tick": 1, "down": ["up"]}\n').encode())
+    script = InputScript.load(path)
+    assert [script.snapshot(t).down("up") for t in range(2)] == [False, True]
+    assert InputScript.parse("\ufeff" + HEADER).last_tick == -1
+
+
+@pytest.mark.parametrize("separator", ["\u2028", "\x85", "\x0c", "\x1e"])
+def test_only_newline_ends_a_line(tmp_path, separator):
+    # split at the separator these would be two good lines; as one line it is not JSON
+    text = HEADER + '{"tick": 1, "down": ["up"]}' + separator + '{"tick": 2}\n'
+    with pytest.raises(UserError, match=r"rec\.jsonl:2: not JSON"):
+        InputScript.parse(text, "rec.jsonl")
+    path = tmp_path / "rec.jsonl"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(UserError, match=r"rec\.jsonl:2: not JSON"):
+        InputScript.load(path)
+
+
+def test_a_huge_line_is_refused_after_reading_one_line_length(tmp_path):
+    import tracemalloc
+
+    from game.core.inputs import MAX_LINE_BYTES
+
+    path = tmp_path / "rec.jsonl"
+    path.write_text(HEADER + '{"tick": 1, "down": ["' + "a" * 8_000_000 + '"]}\n')
+    tracemalloc.start()
+    try:
+        with pytest.raises(UserError, match=f"rec.jsonl:2: line longer than {MAX_LINE_BYTES}"):
+            InputScript.load(path)
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert peak < 1024 * 1024  # bytes; the whole 8 MB line is never read (100 MB took 2 GB)
+
+
+def test_a_file_over_the_size_limit_is_refused_before_reading(tmp_path):
+    from game.core.inputs import MAX_FILE_BYTES
+
+    path = tmp_path / "rec.jsonl"
+    with open(path, "wb") as f:
+        f.write(HEADER.encode())
+        f.truncate(MAX_FILE_BYTES + 1)  # sparse: costs no disk
+    with pytest.raises(UserError, match=f"{MAX_FILE_BYTES + 1} bytes, an input file may"):
+        InputScript.load(path)
+
+
+def test_distinct_key_names_and_lines_are_bounded(monkeypatch):
+    from game.core import inputs
+
+    many = HEADER + "".join(f'{{"tick": {i}, "down": ["k{i}"]}}\n' for i in range(300))
+    with pytest.raises(UserError, match=r"rec.jsonl:258: over 256 different key and axis"):
+        InputScript.parse(many, "rec.jsonl")
+    monkeypatch.setattr(inputs, "MAX_LINES", 10)
+    lines = HEADER + "".join(f'{{"tick": {i}}}\n' for i in range(20))
+    with pytest.raises(UserError, match=r"rec.jsonl:11: over 10 lines"):
+        InputScript.parse(lines, "rec.jsonl")
+
+
+def test_key_names_with_control_characters_are_refused_and_never_echoed():
+    for bad in ('"\\u001b[2J"', '""', '"' + "x" * 33 + '"', "3"):
+        with pytest.raises(UserError, match="down: expected key names") as err:
+            InputScript.parse(HEADER + '{"tick": 1, "down": [' + bad + "]}\n", "rec.jsonl")
+        assert "\x1b" not in str(err.value)
+    with pytest.raises(UserError, match=r'"\\u001b\[2J": unknown key') as err:
+        InputScript.parse(HEADER + '{"tick": 1, "\\u001b[2J": 1}\n', "rec.jsonl")
+    assert "\x1b" not in str(err.value)
+
+
+def test_the_recorder_stops_at_the_line_limit_with_one_warning(tmp_path, monkeypatch, capsys):
+    from game.core import errors, inputs
+
+    monkeypatch.setattr(inputs, "MAX_LINES", 5)
+    monkeypatch.setattr(errors, "_WARNED", set())
+    rec = InputRecorder(60)
+    for tick in range(10):
+        rec.record(tick, down=["up"] if tick % 2 == 0 else (), up=["up"] if tick % 2 else ())
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "recording stopped at tick 4" in err
+    rec.save(tmp_path / "rec.jsonl")
+    assert InputScript.load(tmp_path / "rec.jsonl").last_tick == 3  # the file reads back
+
+
+def test_lines_of_one_tick_merge_and_axes_hold():
+    s = InputScript.parse(HEADER + '{"tick": 2, "down": ["a"]}\n{"tick": 2, "down": ["b"], '
+                          '"axes": {"move_x": 0.5}}\n')
+    state = [s.snapshot(t) for t in range(4)][2]
+    assert state.held == {"a", "b"} and state.axis("move_x") == 0.5

@@ -119,3 +119,29 @@ def test_floats_in_arrays_and_table_headers_are_not_counted_as_deep_keys():
         f'color = [0.5, 0.5, 0.5]\n' for i in range(200)
     )
     assert issues_of(text) == []
+
+
+def test_control_characters_from_key_names_are_escaped_and_lines_stay_whole():
+    text = HEAD + '[settings]\n"\\u001b[2J\\u001b[31mHELLO" = 1\n"a\\nb" = 2\n'
+    got = issues_of(text)
+    assert [g.split(" (expected")[0] for g in got] == [
+        't.toml: settings."\\u001b[2J\\u001b[31mHELLO": unknown key \'\\x1b[2J\\x1b[31mHELLO\'',
+        't.toml: settings."a\\nb": unknown key \'a\\nb\'',
+    ]
+    assert got[0].endswith("(line 4)") and got[1].endswith("(line 5)")
+    assert all(s.isprintable() for s in got)
+
+
+def test_quoted_keys_get_their_own_line_not_the_tables():
+    text = HEAD + '[settings]\nskybox = "starfield"\n"sky box" = 1\n\'lit\' = 2\n'
+    got = issues_of(text)
+    assert got[0].startswith('t.toml: settings."sky box": unknown key') and got[0].endswith(
+        "(line 5)")
+    assert got[1].startswith("t.toml: settings.lit: unknown key") and got[1].endswith("(line 6)")
+
+
+def test_every_user_error_escapes_what_it_echoes():
+    from game.core.errors import UserError
+
+    err = UserError("level.toml: clip 'run\t' \x1b[31m\u2028\x85 ok é")
+    assert str(err) == "level.toml: clip 'run\\t' \\x1b[31m\\u2028\\x85 ok é"

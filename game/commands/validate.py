@@ -25,7 +25,7 @@ def add_parser(sub) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from game.core.advice import level_warnings
-    from game.core.errors import UserError
+    from game.core.errors import UserError, escape_controls
     from game.core.level import check_file
 
     bad = 0
@@ -43,11 +43,11 @@ def run(args: argparse.Namespace) -> int:
             print(f"error: {issue}", file=sys.stderr)
         if level is not None and not issues:  # valid: what it would do that it may not mean
             for warning in level_warnings(level):
-                print(f"warning: {warning}", file=sys.stderr)
+                print(f"warning: {escape_controls(str(warning))}", file=sys.stderr)
         if issues:
             bad += 1
         elif not args.quiet:
-            print(f"{path}: ok")
+            print(escape_controls(f"{path}: ok"))
     return 2 if bad else 0
 
 

@@ -1,4 +1,25 @@
-"""User-facing errors: one clear line, exit code 2, never a traceback."""
+"""User-facing errors and warnings: one clear line, exit code 2, never a traceback.
+
+Messages echo what files hold (key names, clip names, asset names), so every message
+passes through :func:`escape_controls` before it reaches a terminal: an ESC from a
+level cannot clear or recolour the screen and a newline cannot split the line.
+"""
+
+from __future__ import annotations
+
+import sys
+
+
+def escape_controls(text: str) -> str:
+    """``text`` with every non-printable character written as an escape (``\\x1b``).
+
+    Printable text (letters of any script, spaces) is kept; control characters,
+    line and paragraph separators (U+2028, U+0085), bidirectional overrides and the
+    like become ``\\x1b``, ``\\n``, ``\\u2028``, as Python's ``repr`` writes them.
+    """
+    if text.isprintable():
+        return text
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 class UserError(Exception):
@@ -11,4 +32,20 @@ class UserError(Exception):
     exit_code = 2
 
     def __init__(self, message: str):
-        super().__init__(message.replace("\n", " "))
+        super().__init__(escape_controls(str(message)))
+
+
+_WARNED: set[str] = set()
+
+
+def warn(message: str) -> None:
+    """Print ``warning: message`` as one line on stderr, once per message per process.
+
+    For problems that have a safe fallback (a missing skin drawn with a default one):
+    the game goes on and the user learns why it looks as it does.
+    """
+    line = escape_controls(str(message))
+    if line in _WARNED:
+        return
+    _WARNED.add(line)
+    print(f"warning: {line}", file=sys.stderr)

@@ -25,8 +25,11 @@ must not decrease. Blank lines and lines starting with ``#`` are ignored.
 
 from __future__ import annotations
 
+import codecs
+import itertools
 import json
 import os
+import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,7 +39,13 @@ from game.core.errors import UserError
 
 FORMAT = "retro3d-inputs"
 VERSION = 1
-MAX_FILE_BYTES = 256 * 1024 * 1024  # bytes; a change every tick of a 10^6-tick run fits
+MAX_FILE_BYTES = 16 * 1024 * 1024  # bytes; 250,000 changes of 60 bytes and more
+MAX_LINE_BYTES = 4096  # bytes in one line (UTF-8); a change is a line
+MAX_LINES = 250_000  # lines; a change every tick for 69 minutes, every 2 s for 5 days
+MAX_NAMES = 256  # different key and axis names in one file (pygame has about 230 keys)
+MAX_NAME_CHARS = 32  # characters in one key or axis name ("left shift", "move_x")
+_LINE_KEYS = frozenset(("tick", "down", "up", "axes"))
+JSON_SPACE = " \t\r\n"  # what JSON calls whitespace: form feed and U+2028 are not
 AXIS_DECIMALS = 4  # decimal places an axis keeps, live and in the file alike
 
 
@@ -62,6 +71,72 @@ class InputState:
         return float(self.axes.get(name, 0.0))
 
 
+def _file_lines(f, name: str):
+    """(number, text) of each line of a binary file, split at \\n only, bounded."""
+    total = 0
+    for n in itertools.count(1):
+        raw = f.readline(MAX_LINE_BYTES + 2)  # + "\r\n"
+        if not raw:
+            return
+        total += len(raw)
+        if total > MAX_FILE_BYTES:  # the file grew while it was read
+            raise UserError(f"{name}: over {MAX_FILE_BYTES} bytes, too large for an input file")
+        if n == 1 and raw.startswith(codecs.BOM_UTF8):  # Notepad's BOM is not text
+            raw = raw[len(codecs.BOM_UTF8):]
+        body = raw.rstrip(b"\n").rstrip(b"\r")
+        if len(body) > MAX_LINE_BYTES:
+            raise UserError(f"{name}:{n}: line longer than {MAX_LINE_BYTES} bytes")
+        try:
+            yield n, body.decode("utf-8")
+        except UnicodeDecodeError:
+            raise UserError(f"{name}:{n}: not UTF-8 text") from None
+
+
+def _text_lines(text: str, name: str):
+    """(number, line) of text already read, with the limits of :func:`_file_lines`."""
+    text = text.removeprefix("\ufeff")
+    if len(text) > MAX_FILE_BYTES:
+        raise UserError(f"{name}: over {MAX_FILE_BYTES} bytes, too large for an input file")
+    for n, line in enumerate(text.split("\n"), 1):  # JSON lines end at \n, nothing else
+        if len(line.encode("utf-8", "surrogatepass")) > MAX_LINE_BYTES + 1:
+            raise UserError(f"{name}:{n}: line longer than {MAX_LINE_BYTES} bytes")
+        yield n, line
+
+
+def _json_object(name: str, n: int, line: str) -> dict:
+    try:
+        obj = json.loads(line)
+    except json.JSONDecodeError as exc:
+        raise UserError(f"{name}:{n}: not JSON ({exc.msg})") from None
+    except RecursionError:
+        raise UserError(f"{name}:{n}: JSON nested too deeply") from None
+    except ValueError:  # an integer of more than 4300 digits
+        raise UserError(f"{name}:{n}: a number too long to read") from None
+    if not isinstance(obj, dict):
+        raise UserError(f"{name}:{n}: expected a JSON object")
+    return obj
+
+
+def _whole(value) -> bool:
+    """True for a JSON integer: not true/false (a bool is an int) and not 1.0."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _good_name(key) -> bool:
+    return isinstance(key, str) and 0 < len(key) <= MAX_NAME_CHARS and key.isprintable()
+
+
+def _shown(value) -> str:
+    """A value from the file, short, quoted unless plain, control characters escaped."""
+    if isinstance(value, str) and re.fullmatch(r"[A-Za-z0-9_]{1,40}", value):
+        return value
+    if isinstance(value, str | int | float | bool) or value is None:
+        text = json.dumps(value)
+    else:
+        text = f"a JSON {type(value).__name__}"
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
 class InputTracker:
     """Turns key changes into per-tick snapshots; the shared core of play and replay."""
 
@@ -81,8 +156,9 @@ class InputTracker:
             if key in self.held:
                 self.held.discard(key)
                 self._released.add(key)
-        if axes:
-            self.axes.update({k: float(v) for k, v in axes.items()})
+        if axes:  # a mapping, or (name, value) pairs as an input file's changes hold them
+            items = axes.items() if isinstance(axes, Mapping) else axes
+            self.axes.update((k, float(v)) for k, v in items)
 
     def snapshot(self) -> InputState:
         """The state for one tick; pressed/released are cleared after it."""
@@ -100,88 +176,108 @@ class InputTracker:
 class InputScript:
     """Snapshots for successive ticks, read from an input file (or built in tests)."""
 
-    def __init__(self, changes: dict[int, tuple[list[str], list[str], dict]] | None = None):
+    def __init__(self, changes: dict[int, tuple] | None = None):
+        """``changes``: tick -> (keys down, keys up, axes as a dict or (name, value) pairs)."""
         self.changes = changes or {}
         self.tracker = InputTracker()
         self.seed: int | None = None  # the seed the recording was played with, if known
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> InputScript:
-        """Read an input file; a bad one raises UserError naming the file and line."""
+        """Read an input file; a bad one raises UserError naming the file and line.
+
+        The file is read a line at a time, each line at most ``MAX_LINE_BYTES``, so no
+        file (a 100 MB line, /dev/zero) is ever held whole in memory.
+        """
         path = Path(path)
         try:
             if path.exists() and not path.is_dir() and not path.is_file():
                 # a device or a pipe: /dev/zero would be read until memory runs out
                 raise UserError(f"{path}: not a regular file (a device or a pipe?)")
+            size = path.stat().st_size
+            if size > MAX_FILE_BYTES:
+                raise UserError(f"{path}: {size} bytes, an input file may have {MAX_FILE_BYTES}")
             with open(path, "rb") as f:
-                raw = f.read(MAX_FILE_BYTES + 1)
-            if len(raw) > MAX_FILE_BYTES:
-                raise UserError(f"{path}: over {MAX_FILE_BYTES} bytes, too large for an input file")
-            text = raw.decode("utf-8")
+                return cls._parse_lines(_file_lines(f, str(path)), str(path))
         except FileNotFoundError:
             raise UserError(f"{path}: input file not found") from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise UserError(f"{path}: cannot read input file ({exc})") from None
-        return cls.parse(text, str(path))
+        except IsADirectoryError:
+            raise UserError(f"{path}: is a folder, not an input file") from None
+        except OSError as exc:
+            raise UserError(f"{path}: cannot read input file ({exc.strerror or exc})") from None
 
     @classmethod
     def parse(cls, text: str, name: str = "<inputs>") -> InputScript:
         """Parse the JSON-lines format described in this module's docstring."""
-        lines = [(n, ln.strip()) for n, ln in enumerate(text.splitlines(), 1)]
-        lines = [(n, ln) for n, ln in lines if ln and not ln.startswith("#")]
-        if not lines:
+        return cls._parse_lines(_text_lines(text, name), name)
+
+    @classmethod
+    def _parse_lines(cls, lines: Iterable[tuple[int, str]], name: str) -> InputScript:
+        """Parse numbered lines; every limit of the format is enforced here."""
+        lines = ((n, ln.strip(JSON_SPACE)) for n, ln in lines)
+        lines = ((n, ln) for n, ln in lines if ln and not ln.startswith("#"))
+        first = next(lines, None)
+        if first is None:
             raise UserError(f"{name}: empty input file (expected a header line)")
-
-        def load_line(n, ln):
-            try:
-                obj = json.loads(ln)
-            except json.JSONDecodeError as exc:
-                raise UserError(f"{name}:{n}: not JSON ({exc.msg})") from None
-            except RecursionError:
-                raise UserError(f"{name}:{n}: JSON nested too deeply") from None
-            if not isinstance(obj, dict):
-                raise UserError(f"{name}:{n}: expected a JSON object")
-            return obj
-
-        header = load_line(*lines[0])
+        at = f"{name}:{first[0]}"
+        header = _json_object(name, *first)
         if header.get("format") != FORMAT:
-            raise UserError(f"{name}:{lines[0][0]}: format: expected {FORMAT!r}")
-        if header.get("version") != VERSION:
-            raise UserError(f"{name}:{lines[0][0]}: version: expected {VERSION}")
+            raise UserError(f"{at}: format: expected {FORMAT!r}")
+        if not _whole(header.get("version")) or header["version"] != VERSION:
+            raise UserError(f"{at}: version: expected the integer {VERSION}")
         rate = header.get("tick_rate", TICK_RATE)  # optional; ticks only mean this rate
-        if rate != TICK_RATE or isinstance(rate, bool):
-            raise UserError(f"{name}:{lines[0][0]}: tick_rate: expected {TICK_RATE}, got {rate!r}")
+        if not _whole(rate) or rate != TICK_RATE:
+            raise UserError(f"{at}: tick_rate: expected {TICK_RATE}, got {_shown(rate)}")
         seed = header.get("seed")
-        if seed is not None and (
-            not isinstance(seed, int) or isinstance(seed, bool) or not 0 <= seed < 2**63
-        ):
-            raise UserError(f"{name}:{lines[0][0]}: seed: expected a whole number >= 0")
-        changes: dict[int, tuple[list[str], list[str], dict]] = {}
-        last = -1
-        for n, ln in lines[1:]:
-            obj = load_line(n, ln)
-            unknown = set(obj) - {"tick", "down", "up", "axes"}
-            if unknown:
-                raise UserError(f"{name}:{n}: {sorted(unknown)[0]}: unknown key")
+        if seed is not None and not (_whole(seed) and 0 <= seed < 2**63):
+            raise UserError(f"{at}: seed: expected a whole number >= 0")
+        # tick -> (down, up, axes as (name, value) pairs); names interned and axes as a
+        # tuple rather than a dict, so MAX_LINES changes stay within some 100 MB
+        changes: dict[int, tuple[list, list, tuple]] = {}
+        names: dict[str, str] = {}  # every key and axis name, interned: a file has few
+
+        def name_of(key, n: int, what: str) -> str:
+            if type(key) is str and key in names:
+                return names[key]
+            if not _good_name(key):
+                raise UserError(f"{name}:{n}: {what}: expected key names (text of 1 to "
+                                f"{MAX_NAME_CHARS} printable characters)")
+            if len(names) >= MAX_NAMES:
+                raise UserError(f"{name}:{n}: over {MAX_NAMES} different key and axis "
+                                "names, too many for an input file")
+            names[key] = key
+            return key
+
+        last, count = -1, 1
+        for n, ln in lines:
+            count += 1
+            if count > MAX_LINES:
+                raise UserError(f"{name}:{n}: over {MAX_LINES} lines, too many for an input file")
+            obj = _json_object(name, n, ln)
+            if not obj.keys() <= _LINE_KEYS:
+                unknown = sorted(set(obj) - _LINE_KEYS)[0]
+                raise UserError(f"{name}:{n}: {_shown(unknown)}: unknown key")
             tick = obj.get("tick")
-            if not isinstance(tick, int) or isinstance(tick, bool) or tick < 0:
+            if not _whole(tick) or tick < 0:
                 raise UserError(f"{name}:{n}: tick: expected a whole number >= 0")
             if tick < last:
                 raise UserError(f"{name}:{n}: tick: {tick} comes after tick {last}")
             last = tick
-            down, up, axes = obj.get("down", []), obj.get("up", []), obj.get("axes", {})
-            for key, val in (("down", down), ("up", up)):
-                if not isinstance(val, list) or not all(isinstance(k, str) for k in val):
+            change = []
+            for key in ("down", "up"):
+                val = obj.get(key, ())
+                if not isinstance(val, list | tuple):
                     raise UserError(f"{name}:{n}: {key}: expected a list of key names")
+                change.append([name_of(k, n, key) for k in val])
+            axes = obj.get("axes", {})
             if not isinstance(axes, dict) or not all(
-                isinstance(v, int | float) and not isinstance(v, bool) and -1 <= v <= 1
-                for v in axes.values()
+                type(v) in (int, float) and -1 <= v <= 1 for v in axes.values()
             ):
                 raise UserError(f"{name}:{n}: axes: expected names mapped to numbers in [-1, 1]")
-            d, u, a = changes.setdefault(tick, ([], [], {}))
-            d.extend(down)
-            u.extend(up)
-            a.update(axes)
+            change.append(tuple((name_of(k, n, "axes"), v) for k, v in axes.items()))
+            if tick in changes:  # lines of one tick are consecutive: merge them
+                change = [a + b for a, b in zip(changes[tick], change, strict=True)]
+            changes[tick] = tuple(change)
         script = cls(changes)
         script.seed = seed
         return script
@@ -220,6 +316,7 @@ class InputRecorder:
         if seed is not None:
             header["seed"] = int(seed)
         self.lines = [json.dumps(header)]
+        self.full = False  # True once MAX_LINES are recorded: later changes are dropped
 
     def record(self, tick: int, down=(), up=(), axes=None) -> None:
         """Note the changes that apply from step ``tick`` on."""
@@ -231,6 +328,14 @@ class InputRecorder:
         if axes:
             entry["axes"] = {k: round(float(v), AXIS_DECIMALS) for k, v in sorted(axes.items())}
         if len(entry) > 1:
+            if len(self.lines) >= MAX_LINES:  # a longer file could not be read back
+                if not self.full:
+                    from game.core.errors import warn
+
+                    warn(f"input recording stopped at tick {tick}: an input file holds at "
+                         f"most {MAX_LINES} lines")
+                self.full = True
+                return
             self.lines.append(json.dumps(entry))
 
     def save(self, path: str | os.PathLike, end_tick: int | None = None) -> None:

@@ -46,7 +46,7 @@ from pydantic import Field, ValidationError
 from game.core import registry, schema
 from game.core.assetref import check_asset
 from game.core.assets import Assets
-from game.core.errors import UserError
+from game.core.errors import UserError, escape_controls
 from game.core.levelmsg import (
     dotted,
     explain,
@@ -95,7 +95,7 @@ class Issue:
         told = re.search(r"\bline \d", self.message)  # tomllib's "(at line 3, column 1)"
         line = f" (line {self.line})" if self.line and not told else ""
         where = f"{self.path}: {self.loc}" if self.loc else str(self.path)
-        return f"{where}: {self.message}{line}"
+        return escape_controls(f"{where}: {self.message}{line}")
 
 
 class Level:
