@@ -24,7 +24,7 @@ import numpy as np
 from pyglm import glm
 
 DECIMALS = 6  # decimal places kept of every float
-CHUNK = 65_536  # array elements rounded and written at a time while hashing
+CHUNK = 16_384  # array elements rounded and written at a time while hashing
 
 
 def _round(x: float):
