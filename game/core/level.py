@@ -120,12 +120,14 @@ class Level:
 
     __hash__ = None
 
-    def build(self, seed: int | None = None) -> World:
+    def build(self, seed: int | None = None, setup: bool = True) -> World:
         """A fresh world with every object joined and the game's rules installed.
 
         ``world.level_objects[i]`` is the object made from ``objects[i]`` (the editor
         uses it). A kind that rejects its params raises UserError; nothing is shared
         with an earlier world, so a failed build leaves no half-loaded state behind.
+        ``setup=False`` leaves out the game's setup (links, rules, the cast check): the
+        editor draws a level that does not build yet from its objects alone.
         """
         seed = self.header.seed if seed is None else seed
         world = World(seed=seed, game=self.header.game)
@@ -144,6 +146,8 @@ class Level:
             world.level_objects.append(obj)
             if params.name:
                 by_name[params.name] = obj
+        if not setup:
+            return world
         try:
             self.spec.setup(world, self.settings, by_name)
         except (ValueError, ArithmeticError) as exc:

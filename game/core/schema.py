@@ -150,8 +150,26 @@ def flat_metadata(items) -> list:
     return out
 
 
+_UNWRAPPED: dict = {}  # (annotation, metadata) -> unwrap's answer; the schema is fixed
+
+
 def unwrap(annotation, metadata=()) -> tuple[object, list, bool]:
-    """Strip ``Annotated`` and ``X | None``: (inner type, all metadata, optional)."""
+    """Strip ``Annotated`` and ``X | None``: (inner type, all metadata, optional).
+
+    Remembered per annotation: the level checker asks once per value, and a level
+    of 10,000 objects has half a million values.
+    """
+    try:
+        key = (annotation, tuple(metadata))
+        found = _UNWRAPPED.get(key)
+    except TypeError:  # unhashable metadata: work it out each time
+        return _unwrap(annotation, metadata)
+    if found is None:
+        found = _UNWRAPPED[key] = _unwrap(annotation, metadata)
+    return found[0], list(found[1]), found[2]
+
+
+def _unwrap(annotation, metadata) -> tuple[object, list, bool]:
     meta = flat_metadata(metadata)
     optional = False
     while True:

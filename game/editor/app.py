@@ -70,8 +70,8 @@ class EditorApp(EditorView):
         self.path_field: str | None = None
         self.editing: tuple[str, str] | None = None  # (key, text typed so far)
         self.edit_fresh = False  # the old value is shown selected: typing replaces it
-        self.message = f"{model.path}: {len(model.level.objects)} objects"
-        self.message_is_error = False
+        self.message = model.problem or f"{model.path}: {len(model.level.objects)} objects"
+        self.message_is_error = model.problem is not None  # e.g. a troll level to finish
         self.quit_requested = False
         self.running = True
         self.mouse = (0, 0)

@@ -13,11 +13,13 @@ one undo step.
 
 from __future__ import annotations
 
+import functools
 import math
 import tomllib
 from pathlib import Path
 
 import tomlkit
+from pyglm import glm
 
 from game.core import schema
 from game.core.errors import UserError
@@ -44,6 +46,21 @@ def value_from_text(text: str):
         raise UserError(f"{text!r}: not a TOML value (numbers 3.5, text \"in quotes\")") from None
 
 
+@functools.cache
+def _fields_of_type(model: type, wanted) -> tuple[str, ...]:
+    return tuple(name for name, info in model.model_fields.items()
+                 if schema.unwrap(info.annotation, info.metadata)[0] is wanted)
+
+
+class _Footprint:
+    """Where an object stands by its params alone, when even its kind cannot build it."""
+
+    def __init__(self, params):
+        pos = tuple(getattr(params, "position", None) or (0.0, 0.0, 0.0))
+        self.position = glm.vec3(*pos[:3], *(0.0,) * (3 - len(pos[:3])))
+        self.radius = float(getattr(params, "radius", PICK_MIN_RADIUS))
+
+
 class EditorModel:
     """One level being edited: its document, validated level, selection and history."""
 
@@ -54,17 +71,48 @@ class EditorModel:
             if issue:
                 raise UserError(str(issue))
         self.level: Level = parse_level(text, self.path)  # refuse an invalid level at once
-        self.doc = tomlkit.parse(text)
+        self._doc = None  # parsed on first use: a screenshot never needs it
+        self._text = text  # the document's text, kept with every change
         self.saved_text = text
         self.undo_stack: list[tuple[str, int | None]] = []
         self.redo_stack: list[tuple[str, int | None]] = []
         self.selection: int | None = None
         self._gesture: tuple[str, int | None] | None = None
-        self._world_cache: tuple[str, list] | None = None
+        # (text, objects as built, why the level does not build or None)
+        self._world_cache: tuple[str, list, str | None] | None = None
 
     # -- text, history -----------------------------------------------------------
+    @property
+    def doc(self) -> tomlkit.TOMLDocument:
+        """The level as a tomlkit document (comments and layout kept)."""
+        if self._doc is None:
+            self._doc = tomlkit.parse(self._text)
+        return self._doc
+
     def text(self) -> str:
-        return tomlkit.dumps(self.doc)
+        """The level's text now (dumped once per change, not per call: 10,000 objects
+        take a second to dump)."""
+        return self._text
+
+    def _build(self, level: Level) -> tuple[list, str | None]:
+        """(objects at time 0, why the level does not build or None).
+
+        A level that validates but does not build (a troll level with no avatar yet)
+        is drawn from its objects without the game's setup, so it can be repaired.
+        """
+        try:
+            return level.build().level_objects, None
+        except UserError as exc:
+            problem = str(exc)
+        try:
+            return level.build(setup=False).level_objects, problem
+        except UserError:
+            return [_Footprint(p) for p in level.objects], problem
+
+    @property
+    def problem(self) -> str | None:
+        """Why the level as it stands does not build (None when it does)."""
+        return self._built()[2]
 
     @property
     def dirty(self) -> bool:
@@ -82,15 +130,17 @@ class EditorModel:
         if after == before:
             return
         level = parse_level(after, self.path)
-        built = level.build().level_objects  # problems between objects count too
+        built, problem = self._build(level)  # problems between objects count too
+        if problem and not self.problem:  # a level that builds is never broken by an edit
+            raise UserError(problem)
         if check is not None:
             check(built)
         if self._gesture is None:
             self.undo_stack.append((before, self.selection))
             del self.undo_stack[:-MAX_UNDO]
         self.redo_stack.clear()
-        self.doc, self.level = doc, level
-        self._world_cache = (after, built)  # the drawing needs this very build
+        self._doc, self.level, self._text = doc, level, after
+        self._world_cache = (after, built, problem)  # the drawing needs this very build
 
     def begin_gesture(self) -> None:
         """Start a drag: the moves until :meth:`end_gesture` are one undo step."""
@@ -103,8 +153,9 @@ class EditorModel:
             del self.undo_stack[:-MAX_UNDO]
 
     def _restore(self, text: str, selection) -> None:
-        self.doc = tomlkit.parse(text)
+        self._doc = None
         self.level = parse_level(text, self.path)
+        self._text = text
         count = len(self.level.objects)
         self.selection = selection if selection is not None and selection < count else None
 
@@ -151,12 +202,15 @@ class EditorModel:
     def params(self, index: int):
         return self.level.objects[index]
 
+    def _built(self) -> tuple[str, list, str | None]:
+        text = self._text
+        if self._world_cache is None or self._world_cache[0] is not text:
+            self._world_cache = (text, *self._build(self.level))
+        return self._world_cache
+
     def world_objects(self) -> list:
         """The objects as built at time 0, in file order (for positions and radii)."""
-        text = self.text()
-        if self._world_cache is None or self._world_cache[0] != text:
-            self._world_cache = (text, self.level.build().level_objects)
-        return self._world_cache[1]
+        return self._built()[1]
 
     def footprint(self, index: int) -> tuple[float, float, float]:
         """(x, y, radius) of an object seen from above, world units."""
@@ -175,13 +229,7 @@ class EditorModel:
 
     def fields_of_type(self, index: int, wanted) -> list[str]:
         """Keys of the object's Params whose type is ``wanted`` (optional or not)."""
-        model = type(self.params(index))
-        out = []
-        for name, info in model.model_fields.items():
-            tp = schema.unwrap(info.annotation, info.metadata)[0]
-            if tp is wanted:
-                out.append(name)
-        return out
+        return list(_fields_of_type(type(self.params(index)), wanted))
 
     def movable(self, index: int) -> bool:
         return "position" in type(self.params(index)).model_fields
