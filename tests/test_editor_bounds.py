@@ -54,3 +54,12 @@ def test_a_troll_level_with_no_objects_can_be_repaired_in_the_editor(tmp_path):
     load_level(path).build()
     model.undo()
     assert "needs one avatar" in model.problem  # undo goes back to the unfinished level
+
+
+@pytest.mark.parametrize("typed", ["9" * 5000, "[" * 900 + "]" * 900, "1\nx = 2", "1" * 2000])
+def test_a_typed_value_is_one_bounded_toml_value_or_a_one_line_error(typed):
+    from game.editor.model import value_from_text
+
+    with pytest.raises(UserError) as err:
+        value_from_text(typed)
+    assert "\n" not in str(err.value) and len(str(err.value)) < 120

@@ -40,10 +40,14 @@ def _round(x: float) -> float:
 
 def value_from_text(text: str):
     """A TOML value typed by the user (``3.5``, ``[1, 2, 3]``, ``"sun"``); never eval."""
+    text = text.strip()
+    shown = repr(text) if len(text) <= 40 else repr(text[:37]) + "..."
+    if "\n" in text or len(text) > 1000:  # one value on one line; "1\nx = 2" is not one
+        raise UserError(f"{shown}: expected one value on one line")
     try:
-        return tomllib.loads(f"v = {text.strip()}")["v"]
-    except tomllib.TOMLDecodeError:
-        raise UserError(f"{text!r}: not a TOML value (numbers 3.5, text \"in quotes\")") from None
+        return tomllib.loads(f"v = {text}")["v"]
+    except (tomllib.TOMLDecodeError, ValueError, RecursionError):  # ValueError: 5000 digits
+        raise UserError(f"{shown}: not a TOML value (numbers 3.5, text \"in quotes\")") from None
 
 
 @functools.cache
