@@ -240,8 +240,12 @@ def _prescan(c: _Checker, text: str) -> bool:
     return bool(c.issues)
 
 
-def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
-    """Validate level text: (the level, []) or (None, every issue found)."""
+def check_text(text: str, path, deep: bool = False) -> tuple[Level | None, list[Issue]]:
+    """Validate level text: (the level, []) or (None, every issue found).
+
+    ``deep`` also decodes every image, mesh and model the level names, as the game
+    will (``validate`` does; a load checks their headers only).
+    """
     c = _Checker(text, path)
     if _prescan(c, text):
         return None, c.issues
@@ -335,7 +339,7 @@ def check_text(text: str, path) -> tuple[Level | None, list[Issue]]:
         _check_chains(c, objects, names)
     if c.issues:
         return None, _cap(c.issues)
-    _check_values(c, Assets(Path(path).parent, spec.assets), settings, objects)
+    _check_values(c, Assets(Path(path).parent, spec.assets), settings, objects, deep)
     if not c.issues and spec.check is not None:  # the game's rules between sound objects
         spec.check(objects, lambda loc, message: c.add(tuple(loc), message))
     if c.issues:
@@ -390,7 +394,7 @@ def _cap(issues: list[Issue]) -> list[Issue]:
     return issues
 
 
-def _check_values(c: _Checker, assets: Assets, settings, objects) -> None:
+def _check_values(c: _Checker, assets: Assets, settings, objects, deep: bool) -> None:
     """Generic checks over every validated value: assets, counts, finite numbers."""
     total, first_count = 0, None
     seen: dict[tuple, str | None] = {}  # (ref, category) -> problem; objects share textures
@@ -410,7 +414,7 @@ def _check_values(c: _Checker, assets: Assets, settings, objects) -> None:
             elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
                 key = (value, schema.asset_category(meta))
                 if key not in seen:
-                    seen[key] = check_asset(value, assets, key[1])
+                    seen[key] = check_asset(value, assets, key[1], deep)
                 problem = seen[key]
                 if problem:
                     c.add(loc, problem)
@@ -453,8 +457,9 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         return None, Issue(p, line, "", "not a text file (invalid UTF-8)")
 
 
-def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
-    """Read and validate a level file: (level, []) or (None, issues).
+def check_file(path: str | os.PathLike, deep: bool = False) -> tuple[Level | None, list[Issue]]:
+    """Read and validate a level file: (level, []) or (None, issues); ``deep``: see
+    :func:`check_text`.
 
     ``path`` may also name a shipped level (``space/level1``; ``python -m game levels``).
     """
@@ -462,7 +467,7 @@ def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
     text, issue = read_level_text(path)
     if issue:
         return None, [issue]
-    return check_text(text, path)
+    return check_text(text, path, deep)
 
 
 def _raise(issues: list[Issue]):

@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from game.core import assetcheck
 from game.core.errors import UserError
 
 IDENT = b"IDP2"
@@ -224,6 +225,18 @@ def _parse_glcmds(data: bytes, ofs: int, count: int, nxyz: int, fail) -> list[Gl
 
 
 # -- writing ----------------------------------------------------------------------------
+def check_md2_file(path: Path) -> str | None:
+    """What is wrong with an MD2 file (our reader's message without the path), or None."""
+    try:
+        read_md2(path)
+    except UserError as exc:
+        return str(exc).removeprefix(f"{path}: ")
+    return None
+
+
+assetcheck.DECODERS["model"] = check_md2_file  # validate decodes models with this reader
+
+
 def write_md2(md2: Md2, path: str | os.PathLike) -> None:
     """Write atomically (temporary file, fsync, rename)."""
     from game.core.files import atomic_write_bytes

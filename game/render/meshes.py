@@ -60,12 +60,18 @@ def load_obj(path: Path):
         raise UserError(f"{path}: OBJ file holds no triangle mesh")
     uv = getattr(mesh.visual, "uv", None)
     uv = None if uv is None or len(uv) != len(mesh.vertices) else np.asarray(uv, np.float32)
-    return (
-        np.asarray(mesh.vertices, np.float32),
-        np.asarray(mesh.vertex_normals, np.float32),
-        uv,
-        np.asarray(mesh.faces, np.uint32),
-    )
+    vertices, faces = np.asarray(mesh.vertices, np.float32), np.asarray(mesh.faces, np.intp)
+    if not np.isfinite(vertices).all():
+        raise UserError(f"{path}: OBJ vertex coordinates must be finite numbers")
+    with open(path, "rb") as f:
+        has_normals = b"\nvn " in b"\n" + f.read()
+    if has_normals:  # the file's own normals
+        normals = np.asarray(mesh.vertex_normals, np.float32)
+    else:  # trimesh would need scipy here, print a traceback and then loop in Python
+        from game.md2.model import vertex_normals
+
+        normals = vertex_normals(vertices[None], faces)[0]
+    return vertices, normals, uv, faces.astype(np.uint32)
 
 
 def draw_arrays_indexed(vertices, normals, uvs, faces) -> None:

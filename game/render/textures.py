@@ -50,8 +50,11 @@ def upload(pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
 
 def load_pixels(path: Path) -> np.ndarray:
     """Read a PNG into an (h, w, 4) uint8 array, bottom row first; UserError if bad."""
+    from game.quiet import c_stderr_captured
+
     try:
-        img = pygame.image.load(str(path))
+        with c_stderr_captured():  # libpng and libjpeg print warnings of their own
+            img = pygame.image.load(str(path))
     except FileNotFoundError:
         raise UserError(f"{path}: texture file not found") from None
     except (pygame.error, OSError, ValueError) as exc:
