@@ -293,7 +293,7 @@ def generate_docs() -> str:
         'must have the right type (`"5"` is text, not a number; `5.5` is not an integer) '
         "and every number has a range, shown below.",
         "* Errors read `FILE: FIELD: what was expected (line N)`, e.g. "
-        "`level.toml: objects[1].radius: expected a number > 0 and <= 1000000, got -3 "
+        "`level.toml: objects[1].radius: expected a number >= 0.001 and <= 1000000, got -3 "
         "(line 12)`.",
         "* Asset references (textures, meshes, MD2 models, height maps, sounds) are a name "
         "(`sun`) or a relative path of plain parts (`textures/sun.png`, `my_sky.png`), "

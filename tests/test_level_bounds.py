@@ -145,3 +145,73 @@ def test_every_user_error_escapes_what_it_echoes():
 
     err = UserError("level.toml: clip 'run\t' \x1b[31m\u2028\x85 ok é")
     assert str(err) == "level.toml: clip 'run\\t' \\x1b[31m\\u2028\\x85 ok é"
+
+
+def _lowest(meta, tp):
+    b = schema.bounds(meta)
+    if "ge" in b:
+        return tp(b["ge"])
+    if "gt" in b:
+        return math.nextafter(b["gt"], math.inf) if tp is float else int(b["gt"]) + 1
+    return None
+
+
+def _finite(value) -> bool:
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, dict):
+        return all(map(_finite, value.values()))
+    if isinstance(value, list):
+        return all(map(_finite, value))
+    return True
+
+
+def test_every_number_at_its_lowest_allowed_value_keeps_the_state_finite():
+    """mass = 5e-324 or a hill radius of 5e-324 once put inf and NaN into the state."""
+    import warnings
+    from pathlib import Path
+
+    import numpy as np
+    import tomlkit
+
+    from game.core.errors import UserError
+    from game.core.level import parse_level
+    from game.core.statehash import world_state
+    from game.sim import run
+
+    root = Path(__file__).resolve().parents[1] / "levels"
+    tried = 0
+    for path in (root / "space" / "level1.toml", root / "troll" / "level1.toml"):
+        text = path.read_text()
+        level = parse_level(text, path)
+        kinds = {}
+        for i, p in enumerate(level.objects):
+            kinds.setdefault(p.kind, i)
+        for i in kinds.values():
+            for loc, value, meta in schema.walk(level.objects[i]):
+                if isinstance(value, bool) or not isinstance(value, int | float):
+                    continue
+                low = _lowest(meta, type(value))
+                doc = tomlkit.parse(text)
+                node = doc["objects"][i]
+                try:
+                    for part in loc[:-1]:
+                        node = node[part]
+                    if len(loc) > 1:  # nested: only tables the file writes
+                        node[loc[-1]]
+                except (KeyError, IndexError, TypeError):
+                    continue
+                node[loc[-1]] = low
+                if loc[:1] == ("hills",):  # the hill's centre on a grid point: d = 0
+                    node["x"], node["y"] = 0.0, 0.0
+                try:
+                    world = parse_level(tomlkit.dumps(doc), path).build()
+                except UserError:
+                    continue  # refused with a message: fine
+                with warnings.catch_warnings(), np.errstate(all="raise"):
+                    warnings.simplefilter("error")
+                    run(world, 30)
+                tried += 1
+                state = world_state(world)["objects"]
+                assert _finite(state), (path.name, level.objects[i].kind, loc, low)
+    assert tried > 60

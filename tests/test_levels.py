@@ -78,8 +78,8 @@ EXPECTED = {
     "(line 8)",
     "particles_huge.toml": 'particles_huge.toml: objects[0].count: expected an integer >= 1 and '
     '<= 5000, got 1000000000 (line 6)',
-    "radius_negative.toml": 'radius_negative.toml: objects[0].radius: expected a number > 0 '
-    'and <= 1000000, got -1.0 (line 8)',
+    "radius_negative.toml": 'radius_negative.toml: objects[0].radius: expected a number >= '
+    '0.001 and <= 1000000, got -1.0 (line 8)',
     "seed_float.toml": 'seed_float.toml: level.seed: expected an integer, got 1.5 (line 3)',
     "seed_negative.toml": 'seed_negative.toml: level.seed: expected an integer >= 0 and <= '
     '9223372036854775807, got -1 (line 3)',
@@ -152,7 +152,7 @@ def test_validate_reports_every_problem_not_just_the_first():
     assert level is None
     assert [str(i) for i in issues] == [
         "x.toml: objects[0].radus: unknown key 'radus' (did you mean 'radius'?) (line 6)",
-        "x.toml: objects[1].radius: expected a number > 0 and <= 1000000, got -2.0 (line 10)",
+        "x.toml: objects[1].radius: expected a number >= 0.001 and <= 1000000, got -2.0 (line 10)",
         "x.toml: objects[1].color[2]: expected a number, got 'red' (line 11)",
     ]
     with pytest.raises(UserError, match=r"^x.toml: .*\(line 6\) \(and 2 more; run: python -m"):

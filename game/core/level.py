@@ -20,7 +20,7 @@ Loading validates everything before building anything, so a bad file never gives
 half-loaded level: it raises :class:`~game.core.errors.UserError` with one line
 naming the file, the field, its line and what was expected::
 
-    level.toml: objects[1].radius: expected a number > 0 and <= 1000000, got -3 (line 12)
+    level.toml: objects[1].radius: expected a number >= 0.001 and <= 1000000, got -3 (line 12)
  :func:`check_file`
 returns every problem instead (``python -m game validate``).
 

@@ -6,7 +6,8 @@ them and ``python -m game docs`` writes ``docs/levels.md`` from them.
 
 Kinds use the typed aliases below rather than bare ``float``/``int``/``str``:
 
-* ``Finite``/``Coord`` (any coordinate), ``Positive``, ``NonNegative``, ``Unit``
+* ``Finite``/``Coord`` (any coordinate), ``Positive`` (at least ``MIN_POSITIVE``, so a
+  mass of 5e-324 cannot divide a force into infinity), ``NonNegative``, ``Unit``
   (0..1), ``Degrees``, ``Seconds``, ``Vec3``, ``Direction`` (not zero), ``Color``;
 * ``Count`` for how many things an object makes (particles, debris, enemies): each
   is at most ``MAX_COUNT`` and the level's total at most ``MAX_TOTAL_COUNT``, so a
@@ -32,6 +33,7 @@ from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 from pydantic.fields import FieldInfo
 
 LIMIT = 1e6  # units; no coordinate or distance in a level may exceed this
+MIN_POSITIVE = 1e-3  # units (m, s, t); the least a size, mass or time may be: 1/x stays finite
 MAX_COUNT = 100_000  # things one Count field may ask for
 MAX_TOTAL_COUNT = 1_000_000  # things all Count fields of a level may ask for together
 MAX_GRID = 4097  # cells; a side of a height field or grid (4097^2 floats = 64 MB)
@@ -90,7 +92,7 @@ def check_asset_ref(ref: str) -> str:
 
 Finite = Annotated[float, Field(allow_inf_nan=False, ge=-LIMIT, le=LIMIT)]
 Coord = Finite
-Positive = Annotated[float, Field(allow_inf_nan=False, gt=0, le=LIMIT)]
+Positive = Annotated[float, Field(allow_inf_nan=False, ge=MIN_POSITIVE, le=LIMIT)]
 NonNegative = Annotated[float, Field(allow_inf_nan=False, ge=0, le=LIMIT)]
 Unit = Annotated[float, Field(allow_inf_nan=False, ge=0, le=1)]
 Signed = Annotated[float, Field(allow_inf_nan=False, ge=-1, le=1)]
