@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 
@@ -26,8 +27,11 @@ def run(args: argparse.Namespace) -> int:
     from game.leveldoc import template
 
     path = Path(args.path)
-    if path.exists() and not args.force:
-        raise UserError(f"{path}: already exists (use --force to overwrite)")
+    if os.path.lexists(path):
+        if not args.force:
+            raise UserError(f"{path}: already exists (use --force to overwrite)")
+        if not path.is_file():  # --force replaces a level, never a device, pipe or folder
+            raise UserError(f"{path}: not a regular file; --force replaces only a regular file")
     if not path.parent.is_dir():
         raise UserError(f"{path}: folder {path.parent} does not exist")
     text = template(args.game)
