@@ -148,7 +148,8 @@ def test_the_inspector_rows_show_every_plain_key_as_toml(level1):
 def test_refused_edits_change_nothing_and_say_why(level1):
     model = EditorModel(level1)
     text = model.text()
-    with pytest.raises(UserError, match=r"objects\[0\]\.radius: expected a number >= 0.001 .*line 13"):
+    with pytest.raises(UserError,
+                       match=r"objects\[0\]\.radius: expected a number >= 0.001 .*line 13"):
         model.set_param_text(0, "radius", "-1")
     with pytest.raises(UserError, match="did you mean 'radius'"):
         model.set_param(0, "raduis", 3.0)
