@@ -187,7 +187,9 @@ class _Checker:
                     self.issues.append(Issue(self.path, None, "", f"stopped after {MAX_ISSUES} "
                                              "problems; fix these first"))
                     break
-                self.add(prefix + tuple(err["loc"]), explain(err, model))
+                loc = tuple(err["loc"])
+                loc = loc[:-1] if loc[-1:] == ("[key]",) else loc  # a table's key itself
+                self.add(prefix + loc, explain(err, model))
             return None
 
 

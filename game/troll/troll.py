@@ -29,7 +29,9 @@ walks to where the path is by then (:mod:`game.common.follow`, catch-up at most
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
+from typing import Literal
 
 from pydantic import Field
 from pyglm import glm
@@ -38,12 +40,13 @@ from game.common.effects import SMOKE
 from game.common.emitter import Emitter
 from game.common.follow import PathTracker
 from game.core.assets import Assets
-from game.core.errors import UserError
+from game.core.errors import UserError, warn
 from game.core.gameobject import GameObject
 from game.core.physics import ray_sphere
-from game.core.schema import Degrees, Finite, ModelRef, ObjectParams, Positive, TextureRef
+from game.core.schema import Degrees, Finite, ModelRef, Name, ObjectParams, Positive, TextureRef
 from game.core.spline import PathParams
 from game.md2 import Animator, Md2Model, Move
+from game.md2.clips import find_clip
 from game.troll.ai import STATES, TRANSITIONS, AIParams, angle_between, next_state
 from game.troll.terrain import ground_height, ground_of
 
@@ -63,6 +66,9 @@ MOVES = {
     "pain": {"clip": "pain", "loop": False, "on_end": "pain_done"},
     "death": {"clip": "death", "loop": False, "on_end": "death_done"},
 }
+MoveName = Literal["stand", "run", "attack", "pain", "death"]
+DEFAULT_SKIN = "troll_skin"  # drawn when a model's own skin is not found
+_PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.\-]*$")  # a texture name a resolver can find
 _MODELS: dict[tuple, Md2Model] = {}  # loaded once per file version, shared by every troll
 
 
@@ -84,6 +90,51 @@ def forget_models(paths) -> None:
         _MODELS.pop(Path(path), None)
 
 
+def move_clips(p: TrollParams, model: Md2Model, where: str, level: str) -> dict[str, str]:
+    """Move -> the model's clip that plays it.
+
+    A level's ``clips`` table first (an unknown clip there is an error naming the
+    model's clips); then the move's name or a Quake 2 spelling of it (``attak``,
+    ``death1``...: :data:`game.md2.clips.QUAKE2_NAMES`); failing those, the stand clip,
+    with one warning line per level and model (``level`` starts it; ``where``, naming
+    the troll, starts errors). A model without stand stands in its first clip.
+    """
+    names = ", ".join(list(model.clips)[:12]) + (", ..." if len(model.clips) > 12 else "")
+    out, missing = {}, []
+    for move in MOVES:
+        if move in p.clips:
+            if p.clips[move] not in model.clips:
+                raise UserError(f"{where}: clips.{move}: model {p.model!r} has no clip "
+                                f"{p.clips[move]!r} (its clips: {names})")
+            out[move] = p.clips[move]
+        else:
+            out[move] = find_clip(model.clips, move)
+            if out[move] is None:
+                missing.append(move)
+    stand = out["stand"] or next(iter(model.clips))
+    for move in missing:
+        out[move] = stand
+    if missing:
+        warn(f"{level}: model {p.model!r} has no clip for {', '.join(missing)} (its clips: "
+             f"{names}); {'they play' if len(missing) > 1 else 'it plays'} {stand!r}; "
+             f"choose one with clips = {{{missing[0]} = \"...\"}}")
+    return out
+
+
+def skin_of(p: TrollParams, model: Md2Model, level: str, assets: Assets) -> str:
+    """The skin texture: the level's, else the model's own if the resolver finds it,
+    else ``DEFAULT_SKIN`` with one warning line (a real Quake 2 model names skins
+    like ``models/monsters/.../skin.pcx`` that are not there)."""
+    if p.skin:
+        return p.skin
+    name = model.skin
+    if name and _PLAIN.match(name) and assets.find(name, "textures") is not None:
+        return name
+    warn(f"{level}: model {p.model!r} names the skin {name!r}, which is not among the "
+         f"textures; it is drawn with {DEFAULT_SKIN!r} (set skin = \"...\")")
+    return DEFAULT_SKIN
+
+
 class TrollParams(ObjectParams):
     """Level keys of a troll."""
 
@@ -103,6 +154,9 @@ class TrollParams(ObjectParams):
     hit_frame: int = Field(5, ge=0, le=511, description="Frame of the attack clip that hits.")
     corpse_time: float = Field(1.5, ge=0, le=60, description="Lies dead this long, s.")
     ai: AIParams = Field(default_factory=AIParams)
+    clips: dict[MoveName, Name] = Field(
+        default_factory=dict, description="Which clip of the model plays a move, e.g. "
+        '{attack = "attak"}; a move not given plays its own name or a Quake 2 spelling.')
     path: PathParams | None = Field(
         None, description="Patrol path walked in dont_care (the keys' x, y; the ground "
         "gives z); the troll starts on it, position unused.")
@@ -117,7 +171,8 @@ class Troll(GameObject):
     hittable = True
     team = "trolls"
 
-    def __init__(self, p: TrollParams, model: Md2Model, where: str = "troll"):
+    def __init__(self, p: TrollParams, model: Md2Model, where: str = "troll", level: str = "",
+                 assets: Assets | None = None):
         super().__init__(position=(*p.position, 0.0), radius=p.radius * p.size, name=p.name)
         self.p, self.ai, self.model = p, p.ai, model
         self.yaw = self.prev_yaw = math.radians(p.yaw_deg)
@@ -129,16 +184,19 @@ class Troll(GameObject):
         self.swing = 0  # 1 when an attack swing has just ended
         self.corpse_timer = -1.0  # s left lying dead; -1 while the death still plays
         self.moves = {}
-        for key, spec in MOVES.items():
-            spec = dict(spec)
-            clip = spec.pop("clip")
-            if clip not in model.clips:
-                raise UserError(f"{where}: model {p.model!r} has no clip {clip!r}")
+        level = level or where
+        for key, clip in move_clips(p, model, where, level).items():
+            spec = {k: v for k, v in MOVES[key].items() if k != "clip"}
             if key == "attack":
-                if p.hit_frame >= model.clips[clip][1] - model.clips[clip][0] + 1:
+                length = model.clips[clip][1] - model.clips[clip][0] + 1
+                hit = p.hit_frame
+                if hit >= length and "hit_frame" not in p.model_fields_set:
+                    hit = length - 1  # the default frame 5 of a shorter swing: its last
+                if hit >= length:
                     raise UserError(f"{where}: hit_frame: beyond the attack clip")
-                spec["events"] = {p.hit_frame: "hit_frame"}
+                spec["events"] = {hit: "hit_frame"}
             self.moves[key] = Move.from_clip(model.clips, clip, name=key, **spec)
+        self.skin = skin_of(p, model, level, assets or Assets())
         self.anim = Animator(self, self.moves["stand"])
         self.patrol: PathTracker | None = None
         self._reach_ai: AIParams | None = None  # self.ai with attack_dist raised to contact
@@ -151,8 +209,9 @@ class Troll(GameObject):
 
     @classmethod
     def from_params(cls, p: TrollParams, world):
-        where = f"{world.level_path or '<level>'}: troll {p.name or ''}".rstrip()
-        troll = cls(p, load_model(world.assets, p.model, where), where)
+        level = str(world.level_path or "<level>")
+        where = f"{level}: troll {p.name or ''}".rstrip()
+        troll = cls(p, load_model(world.assets, p.model, where), where, level, world.assets)
         if p.path is not None:
             troll.follow(p.path, world.time)
         troll.settle(world)
@@ -315,7 +374,7 @@ class Troll(GameObject):
         renderer.rotate(self.prev_yaw + d * a, Z)
         if self.p.size != 1.0:
             renderer.scale(self.p.size)
-        renderer.md2(self.model, frame_a, frame_b, t, self.p.skin)
+        renderer.md2(self.model, frame_a, frame_b, t, self.skin)
         renderer.pop()
 
     def sink(self) -> float:
