@@ -215,3 +215,23 @@ def test_every_number_at_its_lowest_allowed_value_keeps_the_state_finite():
                 state = world_state(world)["objects"]
                 assert _finite(state), (path.name, level.objects[i].kind, loc, low)
     assert tried > 60
+
+
+def test_the_limits_table_lists_every_limit_of_the_readers():
+    """A new MAX_ constant in a module that reads files must show in docs/levels.md."""
+    import game.core.assetcheck
+    import game.core.inputs
+    import game.core.level
+    import game.md2.format
+    from game.limits import limit_rows
+
+    listed = {id(v) for _, rows in limit_rows() for _, v, _ in rows}
+    values = {v for _, rows in limit_rows() for _, v, _ in rows}
+    missing = []
+    for module in (game.core.level, game.core.inputs, game.core.assetcheck, schema,
+                   game.md2.format):
+        for name, value in vars(module).items():
+            if name.startswith(("MAX_", "MIN_")) and isinstance(value, int | float):
+                if id(value) not in listed and value not in values:
+                    missing.append(f"{module.__name__}.{name}")
+    assert missing == []

@@ -29,6 +29,7 @@ from game.core.paths import level_path
 from game.core.spline import PathParams, make_curve
 
 MAX_UNDO = 500  # edits kept for undo
+MAX_TYPED_CHARS = 1000  # characters of one value typed in the inspector
 DIGITS = 3  # decimals kept for coordinates the editor writes (mm in metres)
 PATH_SAMPLES = 96  # points drawn per path
 PICK_MIN_RADIUS = 0.5  # units; tiny objects can still be picked
@@ -42,7 +43,7 @@ def value_from_text(text: str):
     """A TOML value typed by the user (``3.5``, ``[1, 2, 3]``, ``"sun"``); never eval."""
     text = text.strip()
     shown = repr(text) if len(text) <= 40 else repr(text[:37]) + "..."
-    if "\n" in text or len(text) > 1000:  # one value on one line; "1\nx = 2" is not one
+    if "\n" in text or len(text) > MAX_TYPED_CHARS:  # one value, one line; not "1\nx = 2"
         raise UserError(f"{shown}: expected one value on one line")
     try:
         return tomllib.loads(f"v = {text}")["v"]

@@ -1,0 +1,96 @@
+"""Every bound on what the commands read, gathered from the modules that enforce them.
+
+Each row names the limit, its value (the constant itself, imported, so the table
+cannot drift from the code) and what passing it gives. ``python -m game docs`` puts
+the table in docs/levels.md. Anything past a limit is refused with one line naming
+the file (and the line or field where there is one), exit code 2.
+"""
+
+from __future__ import annotations
+
+
+def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
+    """(section, [(what, value, unit)]) for every limit, in reading order."""
+    from game import sim
+    from game.core import assetcheck, inputs, level, schema, spline
+    from game.editor import model as editor
+    from game.md2 import format as md2
+    from game.troll import heightmap, terrain
+
+    return [
+        ("Level files", [
+            ("file size", level.MAX_FILE_BYTES, "bytes"),
+            ("one line", level.MAX_LINE_CHARS, "characters"),
+            ("arrays and tables inside each other", level.MAX_DEPTH, "levels"),
+            ("parts of one dotted key (a.b.c = 1 has 3)", level.MAX_DEPTH, "parts"),
+            ("dotted-key prefixes in the whole file", level.MAX_KEY_PREFIXES, "prefixes"),
+            ("keys in one table", level.MAX_TABLE_KEYS, "keys"),
+            ("items in one array", level.MAX_ARRAY_ITEMS, "items"),
+            ("digits of an integer", level.MAX_INT_DIGITS, "digits"),
+            ("objects", level.MAX_OBJECTS, "objects"),
+            ("problems reported per file", level.MAX_ISSUES, "problems"),
+        ]),
+        ("Values in levels", [
+            ("any coordinate or distance", schema.LIMIT, "units"),
+            ("least size, mass or time of a positive key", schema.MIN_POSITIVE, "units"),
+            ("a time", schema.MAX_SECONDS, "seconds"),
+            ("one count key (particles, ...)", schema.MAX_COUNT, "things"),
+            ("all count keys of a level together", schema.MAX_TOTAL_COUNT, "things"),
+            ("a side of a grid or height field", schema.MAX_GRID, "cells"),
+            ("a chain of parents (moon -> planet -> sun)", schema.MAX_CHAIN_DEPTH, "parents"),
+            ("keys of one spline path", spline.MAX_KEYS, "keys"),
+            ("terrain side", terrain.MAX_SIZE, "m"),
+            ("terrain cells per side", terrain.MAX_CELLS, "cells"),
+            ("noise lattice per side, finest octave", terrain.MAX_LATTICE, "points"),
+        ]),
+        ("Assets a level names", [
+            ("one asset file", assetcheck.MAX_ASSET_BYTES, "bytes"),
+            ("an OBJ mesh", assetcheck.MAX_MESH_BYTES, "bytes"),
+            ("a PNG or JPEG image's side", assetcheck.MAX_IMAGE_SIDE, "pixels"),
+            ("a PNG or JPEG image in all", assetcheck.MAX_IMAGE_PIXELS, "pixels"),
+            ("a height-map PNG's side", heightmap.MAX_PNG_SIDE, "pixels"),
+            ("an MD2 file", md2.MAX_FILE_BYTES, "bytes"),
+            ("MD2 triangles", md2.MAX_TRIANGLES, "triangles"),
+            ("MD2 vertices per frame", md2.MAX_VERTS, "vertices"),
+            ("MD2 texture coordinates", md2.MAX_ST, "pairs"),
+            ("MD2 glcmds stream", md2.MAX_GLCMDS, "int32s"),
+            ("MD2 frame scale and translate", md2.MAX_COORD, "file units"),
+            ("MD2 frames", md2.MAX_FRAMES, "frames"),
+            ("MD2 skins", md2.MAX_SKINS, "skins"),
+            ("MD2 skin side", md2.MAX_SKIN_SIZE, "pixels"),
+        ]),
+        ("Input files (simulate --inputs, play --record)", [
+            ("file size", inputs.MAX_FILE_BYTES, "bytes"),
+            ("one line", inputs.MAX_LINE_BYTES, "bytes"),
+            ("lines (a recording stops here, with a warning)", inputs.MAX_LINES, "lines"),
+            ("different key and axis names", inputs.MAX_NAMES, "names"),
+            ("one key or axis name", inputs.MAX_NAME_CHARS, "characters"),
+        ]),
+        ("Commands", [
+            ("simulate --ticks", sim.MAX_TICKS, "ticks"),
+            ("a value typed in the editor", editor.MAX_TYPED_CHARS, "characters"),
+            ("editor undo steps", editor.MAX_UNDO, "edits"),
+        ]),
+    ]
+
+
+def number_text(value: int | float, unit: str) -> str:
+    """A limit as people read it: 2,097,152 bytes (2 MB), 0.001, 1,000,000."""
+    if isinstance(value, float) and not value.is_integer():
+        return f"{value:g}"
+    text = f"{int(value):,}"
+    if unit == "bytes" and value >= 1024 * 1024 and value % (1024 * 1024) == 0:
+        text += f" ({int(value) // (1024 * 1024)} MB)"
+    return text
+
+
+def limits_markdown() -> list[str]:
+    """The limits as Markdown: one table per section."""
+    out = []
+    for section, rows in limit_rows():
+        out += [f"### {section}", "", "| limit | bound | unit |", "| --- | ---: | --- |"]
+        for what, value, unit in rows:
+            sign = "≥" if "least" in what else "≤"
+            out.append(f"| {what} | {sign} {number_text(value, unit)} | {unit} |")
+        out.append("")
+    return out
