@@ -11,7 +11,6 @@ from pathlib import Path
 
 import pytest
 
-from game.core.errors import UserError
 from game.core.files import atomic_write_text
 from game.editor.model import EditorModel
 
@@ -81,7 +80,7 @@ def test_force_replaces_only_regular_files(tmp_path):
         assert proc.stderr.count("\n") == 1 and "not a regular file" in proc.stderr
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and folder.is_dir() and dangling.is_symlink()
     assert stat.S_ISCHR(os.stat("/dev/null").st_mode)
-    with pytest.raises(UserError, match="is a device, a pipe or a socket"):
+    with pytest.raises(OSError, match="is a device, a pipe or a socket"):
         atomic_write_text(fifo, "x")
     # a link to a regular file is written through, as the editor saves
     target = tmp_path / "target.toml"

@@ -31,7 +31,8 @@ def run(args: argparse.Namespace) -> int:
         if not args.force:
             raise UserError(f"{path}: already exists (use --force to overwrite)")
         if not path.is_file():  # --force replaces a level, never a device, pipe or folder
-            raise UserError(f"{path}: not a regular file; --force replaces only a regular file")
+            raise UserError(f"{path}: cannot write the level (not a regular file; --force "
+                            "replaces only a regular file)")
     if not path.parent.is_dir():
         raise UserError(f"{path}: folder {path.parent} does not exist")
     text = template(args.game)

@@ -7,8 +7,9 @@ target (atomic on POSIX) and fsyncs the folder. Besides:
   new file gets the usual ``0666 & ~umask``, not the temporary's 0600;
 * a path that is a symbolic link is written through: the link stays, the file it
   points to is replaced (so a level linked into a folder stays linked);
-* only a regular file is ever replaced: a device, a pipe or a folder is refused with
-  one line (UserError), never turned into a regular file;
+* only a regular file is ever replaced: a device, a pipe or a folder is refused (an
+  OSError whose ``strerror`` says so, for the caller's one line), never turned into
+  a regular file;
 * temporaries are named ``.NAME.PID.RANDOM.tmp``; one left by a save that was killed
   (its process is gone) is removed the next time the same file is saved.
 """
@@ -16,6 +17,7 @@ target (atomic on POSIX) and fsyncs the folder. Besides:
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import re
 import secrets
@@ -23,17 +25,14 @@ import stat
 import time
 from pathlib import Path
 
-from game.core.errors import UserError
-
 STALE_SECONDS = 600  # s; a temporary without a process id is left alone this long
 
 
 def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
     """Write ``data`` to ``path`` through a temporary file, fsync and rename.
 
-    The old file stays intact until the rename. OSError (no permission, disk full)
-    propagates, for the caller to name; a target that is not a regular file is a
-    UserError.
+    The old file stays intact until the rename. OSError (no permission, disk full, a
+    target that is not a regular file) propagates, for the caller to name.
     """
     target = Path(os.path.realpath(path))  # through links to the file they name
     try:
@@ -41,9 +40,10 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
     except FileNotFoundError:
         st = None
     if st is not None and not stat.S_ISREG(st.st_mode):
-        what = "a folder" if stat.S_ISDIR(st.st_mode) else "a device, a pipe or a socket"
-        link = f" (a link to {target})" if Path(path).is_symlink() else ""
-        raise UserError(f"{path}: is {what}{link}, not a regular file; it was not replaced")
+        if stat.S_ISDIR(st.st_mode):
+            raise IsADirectoryError(errno.EISDIR, "is a folder, not a regular file", str(path))
+        raise OSError(errno.EINVAL, "is a device, a pipe or a socket, not a regular file; "
+                      "it was not replaced", str(path))
     folder = target.parent
     _remove_stale_temporaries(target)
     tmp = folder / f".{target.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
