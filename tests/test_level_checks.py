@@ -15,10 +15,6 @@ SPACE = '[level]\ngame = "space"\n'
 @pytest.mark.parametrize("text, issue", [
     (TROLL + '[[objects]]\nkind = "avatar"\n',
      "objects[2]: a troll level needs one avatar, has 2 (line 7)"),
-    ('[level]\ngame = "troll"\n[[objects]]\nkind = "troll"\n',
-     "objects: a troll level needs one avatar, has 0 (line 3)"),
-    ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n',
-     "objects: a troll level needs at least one troll (line 3)"),
     (TROLL + '[[objects]]\nkind = "terrain"\n[[objects]]\nkind = "terrain"\n',
      "objects[3]: at most one terrain (line 9)"),
     (SPACE + '[[objects]]\nkind = "ship"\nname = "s"\n[[objects]]\nkind = "planet"\n'
@@ -39,6 +35,21 @@ def test_validate_the_editor_and_a_reload_give_one_message_with_its_line(tmp_pat
     with pytest.raises(UserError) as editor:
         EditorModel(path)
     assert str(editor.value) == f"{path}: {issue}"
+
+
+@pytest.mark.parametrize("text, issue", [
+    ('[level]\ngame = "troll"\n[[objects]]\nkind = "troll"\n',
+     "objects: a troll level needs one avatar, has 0 (line 3)"),
+    ('[level]\ngame = "troll"\n[[objects]]\nkind = "avatar"\n',
+     "objects: a troll level needs at least one troll (line 3)"),
+])
+def test_a_level_that_lacks_objects_fails_validate_and_opens_in_the_editor(tmp_path, text, issue):
+    """The editor is where the missing objects are added (issue 12: it refused them all)."""
+    path = tmp_path / "unfinished.toml"
+    path.write_text(text)
+    level, issues = check_text(text, path)
+    assert level is None and [str(i) for i in issues] == [f"{path}: {issue}"]
+    assert EditorModel(path).problem == f"{path}: {issue}"
 
 
 def test_a_sound_level_builds_with_what_its_checks_allowed():

@@ -154,7 +154,7 @@ def test_bad(retro3d):
     result = project.runpytest("tests")
     result.assert_outcomes(failed=1)
     result.stdout.fnmatch_lines(["*/levels/field.toml: objects[[]0].radius: expected a "
-                                 "number > 0*"])
+                                 "number >= 0.001*"])
     result.stdout.no_fnmatch_line("*During handling*")
     result.stdout.no_fnmatch_line("*Traceback*")
 

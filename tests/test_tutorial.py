@@ -90,7 +90,7 @@ def test_games_validate_simulate_and_render_take_the_new_game(project):
     broken = run(project, "validate", "levels/bad.toml")
     assert broken.returncode == 2
     said = broken.stdout + broken.stderr
-    assert "levels/bad.toml: objects[0].fuel: expected a number > 0" in said
+    assert "levels/bad.toml: objects[0].fuel: expected a number >= 0.001" in said
     assert "(line 13)" in said and "Traceback" not in said
 
     sim = run(project, "simulate", "levels/first.toml", "--ticks", 120)

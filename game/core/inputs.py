@@ -156,9 +156,8 @@ class InputTracker:
             if key in self.held:
                 self.held.discard(key)
                 self._released.add(key)
-        if axes:  # a mapping, or (name, value) pairs as an input file's changes hold them
-            items = axes.items() if isinstance(axes, Mapping) else axes
-            self.axes.update((k, float(v)) for k, v in items)
+        if axes:
+            self.axes.update({k: float(v) for k, v in axes.items()})
 
     def snapshot(self) -> InputState:
         """The state for one tick; pressed/released are cleared after it."""
@@ -177,7 +176,7 @@ class InputScript:
     """Snapshots for successive ticks, read from an input file (or built in tests)."""
 
     def __init__(self, changes: dict[int, tuple] | None = None):
-        """``changes``: tick -> (keys down, keys up, axes as a dict or (name, value) pairs)."""
+        """``changes``: tick -> (keys down, keys up, {axis: value})."""
         self.changes = changes or {}
         self.tracker = InputTracker()
         self.seed: int | None = None  # the seed the recording was played with, if known
@@ -231,9 +230,9 @@ class InputScript:
         seed = header.get("seed")
         if seed is not None and not (_whole(seed) and 0 <= seed < 2**63):
             raise UserError(f"{at}: seed: expected a whole number >= 0")
-        # tick -> (down, up, axes as (name, value) pairs); names interned and axes as a
-        # tuple rather than a dict, so MAX_LINES changes stay within some 100 MB
-        changes: dict[int, tuple[list, list, tuple]] = {}
+        # tick -> (keys down, keys up, axes); names interned, so MAX_LINES changes stay
+        # within some 150 MB
+        changes: dict[int, tuple[list, list, dict]] = {}
         names: dict[str, str] = {}  # every key and axis name, interned: a file has few
 
         def name_of(key, n: int, what: str) -> str:
@@ -274,9 +273,10 @@ class InputScript:
                 type(v) in (int, float) and -1 <= v <= 1 for v in axes.values()
             ):
                 raise UserError(f"{name}:{n}: axes: expected names mapped to numbers in [-1, 1]")
-            change.append(tuple((name_of(k, n, "axes"), v) for k, v in axes.items()))
+            change.append({name_of(k, n, "axes"): v for k, v in axes.items()})
             if tick in changes:  # lines of one tick are consecutive: merge them
-                change = [a + b for a, b in zip(changes[tick], change, strict=True)]
+                d, u, a = changes[tick]
+                change = [d + change[0], u + change[1], {**a, **change[2]}]
             changes[tick] = tuple(change)
         script = cls(changes)
         script.seed = seed

@@ -107,6 +107,7 @@ class Level:
         self.spec = spec  # game.core.spec.GameSpec
         self.settings = settings
         self.objects = objects  # validated Params, in file order
+        self.unmet: list[Issue] = []  # the game's rules it breaks, when checked apart
 
     def __eq__(self, other) -> bool:
         if not isinstance(other, Level):
@@ -242,11 +243,15 @@ def _prescan(c: _Checker, text: str) -> bool:
     return bool(c.issues)
 
 
-def check_text(text: str, path, deep: bool = False) -> tuple[Level | None, list[Issue]]:
+def check_text(text: str, path, deep: bool = False,
+               rules: bool = True) -> tuple[Level | None, list[Issue]]:
     """Validate level text: (the level, []) or (None, every issue found).
 
     ``deep`` also decodes every image, mesh and model the level names, as the game
-    will (``validate`` does; a load checks their headers only).
+    will (``validate`` does; a load checks their headers only). With ``rules=False``
+    the game's rules between objects (``GameSpec.check``: a troll level's one avatar)
+    do not fail the level; their issues are ``level.unmet`` (the editor opens an
+    unfinished level so it can be finished).
     """
     c = _Checker(text, path)
     if _prescan(c, text):
@@ -342,11 +347,19 @@ def check_text(text: str, path, deep: bool = False) -> tuple[Level | None, list[
     if c.issues:
         return None, _cap(c.issues)
     _check_values(c, Assets(Path(path).parent, spec.assets), settings, objects, deep)
+    unmet: list[Issue] = []
     if not c.issues and spec.check is not None:  # the game's rules between sound objects
-        spec.check(objects, lambda loc, message: c.add(tuple(loc), message))
+        rc = c
+        if not rules:  # reported apart, on the level
+            rc = _Checker(text, path)
+            rc.lines = c.lines
+        spec.check(objects, lambda loc, message: rc.add(tuple(loc), message))
+        unmet = rc.issues if not rules else []
     if c.issues:
         return None, _cap(c.issues)
-    return Level(Path(path), header, spec, settings, objects), []
+    level = Level(Path(path), header, spec, settings, objects)
+    level.unmet = _cap(unmet) if unmet else []
+    return level, []
 
 
 def _chain_keys(params) -> tuple:
@@ -478,9 +491,11 @@ def _raise(issues: list[Issue]):
     raise UserError(f"{issues[0]}{suffix}")
 
 
-def parse_level(text: str, path) -> Level:
-    """Validate level text; raise UserError naming ``path``, the line and the field."""
-    level, issues = check_text(text, path)
+def parse_level(text: str, path, rules: bool = True) -> Level:
+    """Validate level text; raise UserError naming ``path``, the line and the field.
+
+    ``rules``: see :func:`check_text`."""
+    level, issues = check_text(text, path, rules=rules)
     if issues:
         _raise(issues)
     return level

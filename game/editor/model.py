@@ -51,6 +51,19 @@ def value_from_text(text: str):
         raise UserError(f"{shown}: not a TOML value (numbers 3.5, text \"in quotes\")") from None
 
 
+def _editable(text: str, path) -> Level:
+    """The level, if it validates or only lacks objects the game's rules want.
+
+    A rule broken by the level as a whole (``objects: a troll level needs one avatar,
+    has 0``) is work to finish, and the editor is where it is done; a rule broken by
+    one object (two avatars, a camera looking at itself) is refused as validate does.
+    """
+    level = parse_level(text, path, rules=False)
+    if any(issue.loc != "objects" for issue in level.unmet):
+        parse_level(text, path)  # raises validate's own message
+    return level
+
+
 @functools.cache
 def _fields_of_type(model: type, wanted) -> tuple[str, ...]:
     return tuple(name for name, info in model.model_fields.items()
@@ -75,7 +88,8 @@ class EditorModel:
             text, issue = read_level_text(self.path)
             if issue:
                 raise UserError(str(issue))
-        self.level: Level = parse_level(text, self.path)  # refuse an invalid level at once
+        # refuse an invalid level at once; an unfinished one (no avatar yet) opens
+        self.level: Level = _editable(text, self.path)
         self._doc = None  # parsed on first use: a screenshot never needs it
         self._text = text  # the document's text, kept with every change
         self.saved_text = text
@@ -102,13 +116,17 @@ class EditorModel:
     def _build(self, level: Level) -> tuple[list, str | None]:
         """(objects at time 0, why the level does not build or None).
 
-        A level that validates but does not build (a troll level with no avatar yet)
-        is drawn from its objects without the game's setup, so it can be repaired.
+        A level that breaks the game's rules between objects (a troll level with no
+        avatar yet) or otherwise does not build is drawn from its objects without the
+        game's setup, so it can be finished.
         """
-        try:
-            return level.build().level_objects, None
-        except UserError as exc:
-            problem = str(exc)
+        if level.unmet:
+            problem = str(level.unmet[0])
+        else:
+            try:
+                return level.build().level_objects, None
+            except UserError as exc:
+                problem = str(exc)
         try:
             return level.build(setup=False).level_objects, problem
         except UserError:
@@ -134,7 +152,7 @@ class EditorModel:
         after = tomlkit.dumps(doc)
         if after == before:
             return
-        level = parse_level(after, self.path)
+        level = _editable(after, self.path)
         built, problem = self._build(level)  # problems between objects count too
         if problem and not self.problem:  # a level that builds is never broken by an edit
             raise UserError(problem)
@@ -159,7 +177,7 @@ class EditorModel:
 
     def _restore(self, text: str, selection) -> None:
         self._doc = None
-        self.level = parse_level(text, self.path)
+        self.level = _editable(text, self.path)
         self._text = text
         count = len(self.level.objects)
         self.selection = selection if selection is not None and selection < count else None
@@ -182,7 +200,9 @@ class EditorModel:
         """Write the level atomically (temp file, fsync, rename); comments kept."""
         path = Path(path) if path is not None else self.path
         text = self.text()
-        parse_level(text, path)  # never write a level that would not load
+        # never write a level that would not load, unless it came unfinished (edits can
+        # never make a finished level unfinished) and this saves the work on it so far
+        parse_level(text, path, rules=self.problem is None)
         try:
             atomic_write_text(path, text)
         except OSError as exc:  # the edits stay in memory; the user can fix and retry
