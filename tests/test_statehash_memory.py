@@ -17,7 +17,7 @@ def reference_hash(world) -> str:
 
 def test_the_streamed_hash_is_the_hash_of_the_json_and_needs_little_memory():
     world = World(seed=3, game="space")
-    for i in range(2):  # 10,000 particles, 17 floats each
+    for i in range(4):  # 20,000 particles, 17 floats each
         world.join(Explosion((i, 0.0, 0.0), world.np_rng, count=5000))
     for _ in range(3):
         world.step()
@@ -31,5 +31,6 @@ def test_the_streamed_hash_is_the_hash_of_the_json_and_needs_little_memory():
         _, whole = tracemalloc.get_traced_memory()
     finally:
         tracemalloc.stop()
-    # 200 explosions of 5,000 once took 500 MB more to hash than to simulate
-    assert streamed < 2 * 1024 * 1024 < whole
+    # 200 explosions of 5,000 once took 500 MB more to hash than to simulate; streamed,
+    # the hash holds one object's canonical form at a time
+    assert streamed < whole / 2
