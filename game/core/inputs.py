@@ -21,6 +21,13 @@ Each further line changes the key state at the start of simulation step ``tick``
 is the first step): keys in ``down`` become held and count as pressed in that step,
 keys in ``up`` are released, ``axes`` set axis values that hold until changed. Ticks
 must not decrease. Blank lines and lines starting with ``#`` are ignored.
+
+Only ``\\n`` ends a line (a form feed or U+2028 is a character of the line); a UTF-8
+BOM at the start is skipped; numbers that are integers in the format (``version``,
+``tick_rate``, ``tick``, ``seed``) must be JSON integers, not ``1.0`` or ``true``. A
+file is read a line at a time and bounded: ``MAX_FILE_BYTES``, ``MAX_LINE_BYTES`` per
+line, ``MAX_LINES`` lines, ``MAX_NAMES`` different key and axis names of at most
+``MAX_NAME_CHARS`` printable characters (the Limits table of docs/levels.md).
 """
 
 from __future__ import annotations

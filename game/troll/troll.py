@@ -128,11 +128,27 @@ def skin_of(p: TrollParams, model: Md2Model, level: str, assets: Assets) -> str:
     if p.skin:
         return p.skin
     name = model.skin
-    if name and _PLAIN.match(name) and assets.find(name, "textures") is not None:
+    if name and _PLAIN.match(name) and _find_texture(assets, name):
         return name
     warn(f"{level}: model {p.model!r} names the skin {name!r}, which is not among the "
          f"textures; it is drawn with {DEFAULT_SKIN!r} (set skin = \"...\")")
     return DEFAULT_SKIN
+
+
+_FOUND: dict[int, tuple[Assets, dict[str, bool]]] = {}  # id(assets) -> (assets, name -> found)
+
+
+def _find_texture(assets: Assets, name: str) -> bool:
+    """Whether the resolver finds the texture; asked once per level build, not per troll
+    (a lookup follows links: 10,000 trolls took seconds)."""
+    if id(assets) not in _FOUND:
+        if len(_FOUND) > 8:  # a build's Assets lives as long as its world; keep a few
+            _FOUND.clear()
+        _FOUND[id(assets)] = (assets, {})  # the Assets is kept, so its id is not reused
+    found = _FOUND[id(assets)][1]
+    if name not in found:
+        found[name] = assets.find(name, "textures") is not None
+    return found[name]
 
 
 class TrollParams(ObjectParams):
