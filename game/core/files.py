@@ -73,6 +73,23 @@ def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> None:
         pass
 
 
+def read_bounded(path: str | os.PathLike, max_bytes: int) -> bytes:
+    """A small file's bytes, never more than ``max_bytes`` read.
+
+    ValueError (with a short reason) for a device, a pipe or a folder (opening a pipe
+    would wait for a writer, reading /dev/zero would never end) or a larger file;
+    FileNotFoundError and other OSErrors propagate.
+    """
+    st = os.stat(path)
+    if not stat.S_ISREG(st.st_mode):
+        raise ValueError("not a regular file")
+    with open(path, "rb") as f:
+        data = f.read(max_bytes + 1)
+    if len(data) > max_bytes:
+        raise ValueError(f"over {max_bytes} bytes")
+    return data
+
+
 def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     """UTF-8 text version of :func:`atomic_write_bytes`."""
     atomic_write_bytes(path, text.encode("utf-8"))

@@ -22,6 +22,7 @@ from game.core.paths import LEVELS_DIR
 from game.ui.paths import data_dir
 
 FILE_NAME = "progress.json"
+MAX_BYTES = 4 * 1024 * 1024  # bytes; a best score per level is some 80
 LEVELS = LEVELS_DIR
 
 
@@ -58,8 +59,10 @@ class Progress:
     def load(cls, path: Path | None = None, warn=None) -> Progress:
         path = Path(path) if path is not None else data_dir() / FILE_NAME
         warn = warn or (lambda line: print(line, file=sys.stderr))
+        from game.core.files import read_bounded
+
         try:
-            data = json.loads(path.read_text(encoding="utf-8"))
+            data = json.loads(read_bounded(path, MAX_BYTES).decode("utf-8"))
             levels = data["levels"]
             if not isinstance(levels, dict):
                 raise ValueError("levels: expected an object")
@@ -72,7 +75,7 @@ class Progress:
             return cls(path, clean)
         except FileNotFoundError:
             return cls(path)
-        except (OSError, ValueError, KeyError, TypeError) as exc:
+        except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
             warn(f"warning: {path}: cannot read the best scores ({exc}); starting afresh")
             return cls(path)
 

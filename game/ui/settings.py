@@ -22,6 +22,7 @@ from pathlib import Path
 from game.ui.paths import config_dir
 
 FILE_NAME = "settings.toml"
+MAX_BYTES = 256 * 1024  # bytes; an options file the game writes is under 2 KB
 SENSITIVITY_RANGE = (0.1, 5.0)  # multiples of the default mouse speed
 MOUSE_RAD_PER_PIXEL = 0.0025  # rad of view turn per pixel of mouse motion at sensitivity 1
 MENU_KEYS = {"pause": ["escape", "p", "pad 7"]}  # pad 7: Start on XInput-style pads
@@ -87,10 +88,17 @@ class SettingsError(ValueError):
 
 def parse(text: str) -> Settings:
     """Options from TOML text; SettingsError on a bad file."""
+    from game.core.levelmsg import scan_keys
+
+    scan = scan_keys(text, 10_000, 8, 10_000)  # tomllib itself would take gigabytes
+    if scan.long_line or scan.deep_key or scan.prefixes_line:
+        raise SettingsError("a line or a dotted key too long for an options file")
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise SettingsError(f"not TOML ({exc})") from None
+    except (RecursionError, ValueError):  # [[[[... or an integer of 5,000 digits
+        raise SettingsError("not TOML (nested too deeply, or a number too long)") from None
     s = Settings()
     for f in fields(Settings):
         if f.name not in data or f.name == "keys":
@@ -137,11 +145,13 @@ class Store:
         """Read the file; missing means defaults, bad means defaults and one warning line."""
         path = Path(path) if path is not None else config_dir() / FILE_NAME
         warn = warn or (lambda line: print(line, file=sys.stderr))
+        from game.core.files import read_bounded
+
         try:
-            text = path.read_text(encoding="utf-8-sig")
+            text = read_bounded(path, MAX_BYTES).decode("utf-8-sig")
         except FileNotFoundError:
             return cls(Settings(), path)
-        except (OSError, UnicodeDecodeError) as exc:
+        except (OSError, ValueError) as exc:  # ValueError: too big, a pipe, not UTF-8
             problem = f"cannot read ({exc})"
         else:
             try:
