@@ -24,8 +24,11 @@ internal and may change. ``docs/api.md`` lists these names with their signatures
 from __future__ import annotations
 
 from game.common.camera import CameraParams, LevelCamera, take_view
+from game.common.emitter import Emitter, EmitterSpec, Rand
+from game.common.figure import Figure, FigureParams
 from game.common.follow import PathTracker
 from game.core.assets import Assets
+from game.core.bezier import de_casteljau
 from game.core.clock import DT, TICK_RATE
 from game.core.draw import (
     Fog,
@@ -87,7 +90,9 @@ __all__ = [
     "default_view",
     # physics and paths
     "euler_step", "swept_sphere", "ray_sphere", "rand",
-    "PathParams", "PathKey", "Spline", "PathFollower", "PathTracker",
+    "PathParams", "PathKey", "Spline", "PathFollower", "PathTracker", "de_casteljau",
+    # kinds any game may register as they are
+    "Figure", "FigureParams", "Emitter", "EmitterSpec", "Rand",
     # running levels
     "Level", "load_level", "parse_level", "check_file", "run", "state_hash", "InputState",
     "InputScript", "games", "registered", "Assets",

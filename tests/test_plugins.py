@@ -164,3 +164,24 @@ def test_registered_refuses_a_spec_that_would_not_register():
             registry.registered(plugin_games.TYPO):
         pass
     assert "typo" not in registry.games()
+
+
+def test_a_plugin_check_that_raises_is_one_line_naming_the_game(tmp_path, capsys):
+    import dataclasses
+
+    from game.cli import main
+    from game.core.registry import registered
+    from tests import plugin_games
+
+    def broken_check(objects, report):
+        raise KeyError("radius")
+
+    spec = dataclasses.replace(plugin_games.SPEC, check=broken_check)
+    level = tmp_path / "rocks.toml"
+    level.write_text('[level]\ngame = "rocks"\n\n[[objects]]\nkind = "rock"\n')
+    with registered(spec):
+        code = main(["validate", str(level)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1, err
+    assert "game 'rocks'" in err[0] and "check() failed" in err[0] and "KeyError" in err[0]
+    assert "level.game" in err[0]

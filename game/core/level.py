@@ -353,7 +353,11 @@ def check_text(text: str, path, deep: bool = False,
         if not rules:  # reported apart, on the level
             rc = _Checker(text, path)
             rc.lines = c.lines
-        spec.check(objects, lambda loc, message: rc.add(tuple(loc), message))
+        try:
+            spec.check(objects, lambda loc, message: rc.add(tuple(loc), message))
+        except Exception as exc:  # a plugin's bug is one line naming it, not a traceback
+            c.add(("level", "game"), f"game {spec.name!r}: its check() failed "
+                  f"({type(exc).__name__}: {exc}); the plugin that registers it is broken")
         unmet = rc.issues if not rules else []
     if c.issues:
         return None, _cap(c.issues)
