@@ -86,30 +86,6 @@ def test_render_bad_arguments_exit_2_with_one_line(args, fragment, tmp_path):
     assert len(proc.stderr.strip().splitlines()) == 1
 
 
-def test_bench_prints_its_figures(capsys):
-    import argparse
-
-    from game.commands.bench import run
-
-    args = argparse.Namespace(level=str(LEVEL), steps=5, frames=2, particles=50, size="64x48")
-    assert run(args) == 0
-    out = capsys.readouterr().out
-    for label in ("simulation step", "drawn frame", "particle frame", "billboard frame"):
-        line = next(ln for ln in out.splitlines() if ln.startswith(label))
-        assert float(line.split()[2]) > 0 and line.split()[3] == "ms"
-
-
-def test_bench_says_how_many_billboards_it_timed(capsys):
-    import argparse
-
-    from game.commands.bench import run
-
-    args = argparse.Namespace(level=str(LEVEL), steps=2, frames=1, particles=50, size="32x24")
-    assert run(args) == 0
-    line = next(ln for ln in capsys.readouterr().out.splitlines() if ln.startswith("billboard"))
-    assert "(50 billboard() calls" in line  # not the 2000 it would draw with more particles
-
-
 def test_asset_paths_resolve_in_the_level_folder_then_in_assets(tmp_path):
     import shutil
 

@@ -17,6 +17,8 @@ from game.quiet import c_stderr_captured
 
 DEFAULT_SIZE = (960, 540)  # pixels
 MAX_SIZE = 8192  # pixels per side
+# ``bench startup`` sets this to N: the process exits right after presenting N frames
+EXIT_AFTER_FRAMES = "RETRO3D_EXIT_AFTER_FRAMES"
 
 
 def parse_size(text: str) -> tuple[int, int]:
@@ -96,6 +98,9 @@ class Context:
             raise UserError(f"cannot create an OpenGL context ({exc})") from None
         pygame.display.set_caption(title)
         self.size = self.surface.get_size()
+        self.presented = 0  # frames swapped to the screen
+        value = os.environ.get(EXIT_AFTER_FRAMES, "")
+        self.exit_after = int(value) if value.isdigit() else 0
 
     def resize(self, size) -> tuple[int, int]:
         """Follow a window resize (a VIDEORESIZE event); returns the new size."""
@@ -104,6 +109,10 @@ class Context:
 
     def swap(self) -> None:
         pygame.display.flip()
+        self.presented += 1
+        if self.exit_after and self.presented >= self.exit_after:
+            sys.stdout.flush()
+            os._exit(0)  # the startup bench times up to here; nothing else is wanted
 
     def close(self) -> None:
         pygame.display.quit()

@@ -1,0 +1,160 @@
+"""``bench``: speed figures on the offscreen context (printed, never asserted in tests).
+
+``python -m game bench CASE|LEVEL ... [options] [--json]`` runs each named case (or
+level file) in turn and prints its figures: the median and the 10th-90th percentile
+spread over the timed frames or steps, after a warm-up, with the GPU's work finished
+(``glFinish``) inside every timed frame. ``--json`` prints one JSON object per case
+instead, one per line, whose ``median_ms`` is the headline figure (``median_s`` for
+``startup``). With no case, every case runs at the sizes of the targets (issue 13)
+that finish in about a minute, as a table. The cases (one module each):
+
+* ``scene`` (scene.py): spheres and billboards through the drawing interface;
+  ``--floor`` adds the same scene in raw GL and the ratio of the two;
+* ``sim`` (sim.py): N AI ships around an idle avatar, ms per step;
+* ``trolls`` (trolls.py): N MD2 trolls on troll level 1, ms per step plus frame;
+* ``particles`` (sim.py): the explosion update against a bare numpy kernel;
+* ``startup`` (startup.py): seconds to the first presented frame of ``play``;
+* a level file or shipped level name (level.py): ms per step and per drawn frame.
+
+The options apply to every case that has them (``--count`` to trolls and particles,
+``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+CASES = ("scene", "sim", "trolls", "particles", "startup")
+LIMIT = 10_000_000  # the largest count any option takes
+DEFAULTS = {  # per case, for the options given as None
+    "frames": 60,  # scene, trolls, levels
+    "sim_steps": 200,
+    "particle_steps": 100,
+    "level_steps": 600,
+    "troll_count": 50,
+    "particle_count": 100_000,
+}
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser(
+        "bench",
+        help="print speed figures of benchmark cases or levels (offscreen)",
+        description="Time benchmark cases (scene, sim, trolls, particles, startup) or level "
+        "files on the offscreen EGL context and print medians with their spread. No case: "
+        "all of them at the target sizes, as a table (about a minute).",
+    )
+    p.add_argument("targets", nargs="*", metavar="CASE|LEVEL",
+                   help=f"cases ({', '.join(CASES)}), level files (TOML) or shipped level "
+                   "names (space/level1)")
+    p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
+    p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
+    p.add_argument("--size", default="800x600", help="viewport WxH in pixels (default 800x600)")
+    p.add_argument("--frames", type=int, help="frames to time (scene, trolls, levels; 60)")
+    p.add_argument("--steps", type=int,
+                   help="steps to time (sim 200, particles 100, levels 600)")
+    p.add_argument("--spheres", type=int, default=20, help="scene: spheres (20)")
+    p.add_argument("--billboards", type=int, default=200, help="scene: billboards (200)")
+    p.add_argument("--particles", action="store_true",
+                   help="scene: the billboards as one particle array, not one object each")
+    p.add_argument("--floor", action="store_true",
+                   help="scene: also draw it in raw GL in this process, and the ratio")
+    p.add_argument("--shots", metavar="PREFIX",
+                   help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png")
+    p.add_argument("--ships", default="100",
+                   help="sim: AI ships (100); several, as 100,1000, alternate in one run")
+    p.add_argument("--count", type=int,
+                   help="trolls: trolls (50); particles: particles (100000)")
+    p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
+    p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
+    p.set_defaults(run=run)
+
+
+def check(args) -> None:
+    """Refuse out-of-range options with one line naming the option; parse --ships."""
+    from game.core.errors import UserError
+
+    if isinstance(args.ships, str):
+        try:  # "100" or "100,1000"
+            args.ships = [int(part) for part in args.ships.split(",")]
+        except ValueError:
+            raise UserError(f"--ships: expected N or N,M,... such as 100,1000, got "
+                            f"{args.ships!r}") from None
+
+    for name, low in (("frames", 1), ("steps", 1), ("spheres", 0), ("billboards", 0),
+                      ("ships", 0), ("count", 1), ("runs", 1)):
+        value = getattr(args, name)
+        for v in value if isinstance(value, list) else [value]:
+            if v is not None and not low <= v <= LIMIT:
+                raise UserError(f"--{name}: expected {low} to {LIMIT}, got {v}")
+    from game.core.paths import packaged_level
+
+    for target in args.targets:
+        if target not in CASES and not target.endswith(".toml") and not packaged_level(target):
+            raise UserError(f"bench: unknown case {target!r}; expected one of "
+                            f"{', '.join(CASES)}, a level file (.toml) or a shipped level "
+                            "name (space/level1)")
+
+
+def run_one(target: str, args, profile) -> list[dict]:
+    """The figures of one case or level: a dict (what --json prints) per size."""
+    from game.render.context import parse_size
+
+    size = parse_size(args.size)
+    frames = args.frames or DEFAULTS["frames"]
+    if target == "scene":
+        from game.commands.bench.scene import run_scene
+
+        return [run_scene(args.spheres, args.billboards, args.particles, size, frames,
+                         args.floor, profile, args.shots)]
+    if target == "sim":
+        from game.commands.bench.sim import run_sims
+
+        return run_sims(args.ships, args.steps or DEFAULTS["sim_steps"], profile)
+    if target == "trolls":
+        from game.commands.bench.trolls import run_trolls
+
+        return [run_trolls(args.count or DEFAULTS["troll_count"], frames, size, profile)]
+    if target == "particles":
+        from game.commands.bench.sim import run_particles
+
+        return [run_particles(args.count or DEFAULTS["particle_count"],
+                              args.steps or DEFAULTS["particle_steps"], profile)]
+    if target == "startup":
+        from game.commands.bench.startup import run_startup
+        from game.commands.play import DEFAULT_LEVEL
+
+        return [run_startup(args.level or str(DEFAULT_LEVEL), args.size, args.runs)]
+    from game.commands.bench.level import run_level
+
+    return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]
+
+
+def run(args: argparse.Namespace) -> int:
+    from game.commands.bench.report import describe, print_table
+    from game.commands.bench.suite import run_suite
+    from game.commands.bench.timing import Profile
+    from game.render import use_offscreen
+
+    check(args)
+    use_offscreen()
+    profile = Profile(args.profile)
+    if not args.targets:
+        results = run_suite(args, profile, None if args.json else print_table)
+    else:
+        results = []
+        for target in args.targets:
+            for result in run_one(target, args, profile):
+                results.append(result)
+                if args.json:
+                    print(json.dumps(result), flush=True)
+                else:
+                    print("\n".join(describe(result)), flush=True)
+    if args.json and not args.targets:
+        for result in results:
+            print(json.dumps(result))
+    profile.save()
+    sys.stdout.flush()
+    return 0
