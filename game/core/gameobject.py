@@ -18,6 +18,7 @@ rams, planets and clubs all call. A projectile lists :data:`HITTABLE` in
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from pyglm import glm
@@ -47,6 +48,7 @@ class GameObject:
 
     kind: ClassVar[str] = "object"
     interacts_with: ClassVar[tuple[str, ...]] = ()
+    planar_reach: ClassVar[bool] = False  # reach() is measured in the x-y plane
     transparent: ClassVar[bool] = False
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
@@ -92,6 +94,21 @@ class GameObject:
         Called right after this object's ``control`` in the same step: add forces
         (gravity, avoidance), test collisions, aim at targets.
         """
+
+    def reach(self, kind: str) -> float:
+        """How far this object's ``interact`` reaches objects of ``kind``, in units.
+
+        A promise for the world's broad phase (``game.core.broadphase``): interact
+        with an object of that kind does nothing while the centres are farther apart
+        than ``reach + other.radius + |other.velocity| * dt`` (plus how far the other's
+        ``hit_center`` lies from its centre). The default, ``math.inf``, visits them
+        all. With ``planar_reach = True`` on the kind the distance is measured in the
+        x-y plane only (walkers: the ground's height differs under them).
+
+        The broad phase follows objects that ``control`` (its own object only) and
+        ``interact`` (both) move, so bounces and pushes keep the results exact.
+        """
+        return math.inf
 
     def animate(self, dt: float) -> None:
         """Move: integrate acceleration and velocity, advance angles and keyframes."""

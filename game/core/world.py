@@ -11,6 +11,7 @@ import numpy as np
 from pyglm import glm
 
 from game.core.assets import Assets
+from game.core.broadphase import MIN_OBJECTS, BroadPhase, ray_candidates
 from game.core.clock import DT
 from game.core.draw import RenderSettings
 from game.core.gameobject import HITTABLE, GameObject
@@ -67,6 +68,9 @@ class World:
         self.viewer = None  # what the renderer looks through: has view(alpha) -> View
         self.settings = RenderSettings()  # how the world looks: sky, fog, lights, ...
         self.assets = Assets()  # where asset names resolve: level folder, game, shared
+        # Prune interactions and ray queries with game.core.broadphase; False visits
+        # all pairs (same results and state hash, only slower: tests compare both).
+        self.broad_phase = True
 
     @property
     def time(self) -> float:
@@ -141,14 +145,17 @@ class World:
         try:
             for obj in self.objects:
                 obj.save_previous()
-            for obj in self.objects:
-                if not obj.alive:
-                    continue
-                obj.control(dt)
-                for kind in self.partners(obj):
-                    for other in self._by_kind.get(kind, ()):
-                        if other is not obj and other.alive and obj.alive:
-                            obj.interact(other)
+            if self.broad_phase:
+                self._control_pruned(dt)
+            else:
+                for obj in self.objects:
+                    if not obj.alive:
+                        continue
+                    obj.control(dt)
+                    for kind in self.partners(obj):
+                        for other in self._by_kind.get(kind, ()):
+                            if other is not obj and other.alive and obj.alive:
+                                obj.interact(other)
             self._reap()
             for obj in self.objects:
                 obj.animate(dt)
@@ -165,6 +172,43 @@ class World:
         if self.rules is not None and self.outcome == "running":
             self.outcome = self.rules(self)
 
+    def _control_pruned(self, dt: float) -> None:
+        """The control phase through the broad phase: the all-pairs loop's visits, in
+        its order, minus the pairs the broad phase proves idle (game.core.broadphase)."""
+        bp = BroadPhase(self)
+        objects, by_kind = self.objects, self._by_kind
+        for i, obj in enumerate(objects):
+            if not obj.alive:
+                continue
+            obj.control(dt)
+            bp.moved(obj)  # control may move its own object
+            bp.refresh(objects, i)
+            picks, tracked = bp.picks_for(obj), bp.tracked
+            mine = obj.kind in tracked
+            for kind in self.partners(obj):
+                everyone = by_kind.get(kind, ())
+                chosen = picks.get(kind)
+                if chosen is None:  # every object of the kind
+                    theirs = kind in tracked
+                    for other in everyone:
+                        if other is not obj and other.alive and obj.alive:
+                            obj.interact(other)
+                            if mine:
+                                bp.moved(obj)
+                            if theirs:
+                                bp.moved(other)
+                    continue
+                for j in chosen:
+                    other = everyone[j]
+                    if other is not obj and other.alive and obj.alive:
+                        obj.interact(other)
+                        if bp.moved(obj) | bp.moved(other):  # lists stale: the rest in full
+                            for other in everyone[j + 1:]:
+                                if other is not obj and other.alive and obj.alive:
+                                    obj.interact(other)
+                            picks = {}  # and this querier's other kinds in full too
+                            break
+
     # -- queries -------------------------------------------------------------------
     def intersect(self, origin, direction, max_t: float = math.inf, ignore=(), kinds=None):
         """Nearest object hit by the ray origin + t*direction, t in [0, max_t].
@@ -177,7 +221,10 @@ class World:
         direction = glm.vec3(direction)
         best, best_t = None, max_t
         wanted = None if kinds is None else frozenset(kinds)
-        for obj in self.objects:
+        objs = self.objects
+        if self.broad_phase and len(objs) >= MIN_OBJECTS:
+            objs = ray_candidates(objs, origin, direction, max_t, GameObject.intersect)
+        for obj in objs:
             if not obj.alive or obj in ignore or (wanted is not None and obj.kind not in wanted):
                 continue
             t = obj.intersect(origin, direction)

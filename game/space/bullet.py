@@ -94,6 +94,10 @@ class Bullet(GameObject):
         if self.age >= self.lifetime:
             self.kill()
 
+    def reach(self, kind):
+        """The sweep of one step: the radius plus the distance flown in it."""
+        return self.radius + glm.length(self.velocity) * self.world.dt
+
     def interact(self, other):
         """Sweep against one target; remember it if it is the nearest hit so far."""
         if other is self.owner or (self.owner is not None and not self.owner.hostile_to(other)):

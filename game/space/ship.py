@@ -275,6 +275,15 @@ class Ship(GameObject):
         if glm.length(desired) > 1e-6:
             self.desired = glm.normalize(desired)
 
+    def reach(self, kind):
+        """Wingmen closer than SEPARATION push apart and touching ones bounce, the avatar
+        is rammed on touching; planets push from any distance."""
+        if kind == "ship":
+            return max(SEPARATION, self.radius)
+        if kind == "avatar":
+            return self.radius
+        return math.inf
+
     def interact(self, other):
         """Planets push; ships and planets bounce and damage; ramming the avatar destroys."""
         dist = glm.distance(self.position, other.position)

@@ -280,6 +280,12 @@ class Troll(GameObject):
             self.velocity = walk if speed > WALKING else glm.vec3(0.0)
         self.orientation = glm.angleAxis(self.yaw, Z)
 
+    planar_reach = True  # interact measures the distance on the ground (x, y)
+
+    def reach(self, kind):
+        """Trolls push apart only when their circles on the ground overlap."""
+        return self.radius if kind == "troll" else math.inf
+
     def interact(self, other):
         """Trolls don't walk into each other: an overlap is pushed apart within one step."""
         if not (self.vulnerable() and other.vulnerable()):
