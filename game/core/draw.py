@@ -211,6 +211,66 @@ class Renderer(Protocol):
     def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
         """A polyline (paths, debug), unlit."""
 
+    # -- open geometry: triangles and quads from numpy arrays ------------------------
+    def triangles(self, vertices, normals=None, texcoords=None, colors=None, texture=None,
+                  color=(1.0, 1.0, 1.0, 1.0), indices=None, static: bool = False) -> None:
+        """Triangles from numpy arrays, in the current model space.
+
+        ``vertices`` (N, 3) floats, units: each three in a row are one triangle, front
+        side counter-clockwise (back faces are culled); or ``indices`` (M, 3) ints pick
+        the corners. ``normals`` (N, 3) unit vectors light the triangles; without them
+        they are drawn unlit. ``texcoords`` (N, 2): where each corner samples
+        ``texture``, 0 to 1 across the image once (t = 0 is its bottom row).
+        ``colors`` (N, 3) or (N, 4) in [0, 1]: a colour per corner (times the texture;
+        when lit, the ambient and diffuse colour); without them ``color`` is used for
+        all. Alpha only matters in the transparent pass (see ``blend``).
+        ``static``: the arrays never change; the first call compiles them into a
+        display list, kept by the identity of the arrays passed (hold on to them and
+        pass the same ones every frame), and later calls only replay it.
+        """
+
+    def quads(self, vertices, normals=None, texcoords=None, colors=None, texture=None,
+              color=(1.0, 1.0, 1.0, 1.0), indices=None, static: bool = False) -> None:
+        """Quads from numpy arrays: as ``triangles``, four corners each (indices (M, 4)).
+
+        The four corners of a quad should lie in one plane and make a convex shape.
+        """
+
+    # -- style: what push saves and pop restores; each frame starts from the defaults --
+    def material(self, specular=(0.25, 0.25, 0.25), shininess: float = 24.0,
+                 emission=(0.0, 0.0, 0.0)) -> None:
+        """The surface of the lit things drawn after it (mesh, sphere, box, md2, triangles).
+
+        ``specular`` (r, g, b) in [0, 1]: colour of the highlight (0: dull);
+        ``shininess``: the Phong exponent, 0 to 128 (larger: a smaller, sharper
+        highlight); ``emission`` (r, g, b) in [0, 1]: light the surface gives off by
+        itself, lit or not (a sphere's own ``emission`` adds to it). The ambient and
+        diffuse colour stay each primitive's ``color``. Terrain keeps a dull surface.
+        """
+
+    def blend(self, mode: str = "add") -> None:
+        """How the transparent pass mixes what follows into the picture.
+
+        ``"add"`` (the default): colour times alpha is added, a glow; the order of
+        drawing does not matter. ``"alpha"``: colour times alpha over what is behind
+        times (1 - alpha), smoke or glass; the world draws transparent objects back to
+        front, and alpha billboards and particles are sorted back to front too (each
+        texture's, drawn before the additive ones). Billboards and particles take the
+        mode in the opaque pass as well; other primitives blend only in the
+        transparent pass.
+        """
+
+    def texture_filter(self, texture: str, mode: str = "nearest") -> None:
+        """How ``texture`` is sampled from now on, until the level is unloaded.
+
+        ``"nearest"``: the nearest texel, no mip-maps: sharp square texels, the pixel
+        look; ``"linear"``: blends the four nearest texels; ``"mipmap"`` (every
+        texture's default): linear between mip-map levels, smooth at any distance.
+        """
+
+    def line_width(self, pixels: float) -> None:
+        """Width of the ``lines`` drawn after it, in pixels (1 by default)."""
+
     # -- passes --------------------------------------------------------------------
     def begin_transparent(self) -> None:
         """Start the blended pass: depth writes off, additive blending."""
@@ -360,6 +420,35 @@ class RecordingRenderer:
     def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
         """A polyline (paths, debug), unlit."""
         self._rec("lines", len(points), tuple(color), loop)
+
+    # -- open geometry (see the Renderer protocol for the arrays and their units) ----
+    def triangles(self, vertices, normals=None, texcoords=None, colors=None, texture=None,
+                  color=(1.0, 1.0, 1.0, 1.0), indices=None, static: bool = False) -> None:
+        """Triangles from numpy arrays, in the current model space."""
+        self._rec("triangles", len(vertices), texture, static)
+
+    def quads(self, vertices, normals=None, texcoords=None, colors=None, texture=None,
+              color=(1.0, 1.0, 1.0, 1.0), indices=None, static: bool = False) -> None:
+        """Quads from numpy arrays, in the current model space."""
+        self._rec("quads", len(vertices), texture, static)
+
+    # -- style ---------------------------------------------------------------------
+    def material(self, specular=(0.25, 0.25, 0.25), shininess: float = 24.0,
+                 emission=(0.0, 0.0, 0.0)) -> None:
+        """The surface of the lit things drawn after it: highlight and glow."""
+        self._rec("material", tuple(specular), float(shininess), tuple(emission))
+
+    def blend(self, mode: str = "add") -> None:
+        """How the transparent pass mixes what follows: "add" or "alpha"."""
+        self._rec("blend", mode)
+
+    def texture_filter(self, texture: str, mode: str = "nearest") -> None:
+        """How ``texture`` is sampled from now on: "nearest", "linear" or "mipmap"."""
+        self._rec("texture_filter", texture, mode)
+
+    def line_width(self, pixels: float) -> None:
+        """Width of the lines drawn after it, in pixels."""
+        self._rec("line_width", float(pixels))
 
     # -- passes --------------------------------------------------------------------
     def begin_transparent(self) -> None:

@@ -40,6 +40,8 @@ class GameObject:
     * ``kind``: the key this class has in level files and in the registry.
     * ``interacts_with``: kinds whose objects this one's ``interact`` is called with.
     * ``transparent``: drawn in the blended pass, after all opaque objects.
+    * ``depth_sorted``: a transparent object that must be drawn back to front (alpha
+      blending); False for additive glows, whose order changes nothing.
     * ``Params``: a pydantic model of the level-file keys (see ``game.core.level``).
     * ``hittable``: projectiles (kinds that list :data:`HITTABLE`) test against it.
     * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
@@ -50,6 +52,7 @@ class GameObject:
     interacts_with: ClassVar[tuple[str, ...]] = ()
     planar_reach: ClassVar[bool] = False  # reach() is measured in the x-y plane
     transparent: ClassVar[bool] = False
+    depth_sorted: ClassVar[bool] = True
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
     team: ClassVar[str | None] = None

@@ -252,7 +252,12 @@ class World:
 
     # -- drawing -------------------------------------------------------------------
     def draw(self, renderer) -> None:
-        """Draw opaque objects in order, then transparent ones back to front."""
+        """Draw opaque objects in order, then transparent ones back to front.
+
+        When every transparent object is of a kind with ``depth_sorted = False``
+        (additive glows: their sum does not depend on the order) they keep the world's
+        order and the sort is skipped.
+        """
         eye = glm.vec3(getattr(renderer, "eye", (0.0, 0.0, 0.0)))
         transparent = []
         for obj in self.objects:
@@ -260,7 +265,8 @@ class World:
                 transparent.append(obj)
             else:
                 obj.draw(renderer)
-        transparent.sort(key=lambda o: -glm.distance2(o.position, eye))
+        if any(o.depth_sorted for o in transparent):
+            transparent.sort(key=lambda o: -glm.distance2(o.position, eye))
         renderer.begin_transparent()
         for obj in transparent:
             obj.draw(renderer)

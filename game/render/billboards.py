@@ -2,97 +2,148 @@
 
 Each quad faces the eye as the seed builds it: w = eye - p, r = w x up, u = r x w,
 both scaled to the size (the half-width); corners p -r -u, p +r -u, p +r +u, p -r +u.
-Drawn additively (GL_SRC_ALPHA, GL_ONE) with depth writes off, unlit; a batch made
-with ``blend="alpha"`` draws over what is behind (GL_ONE_MINUS_SRC_ALPHA) instead,
-each texture's quads sorted back to front (smoke and dust, which must darken).
+Drawn unlit with depth writes off: additively (GL_SRC_ALPHA, GL_ONE) by default, or
+alpha-blended (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) when queued under
+``blend("alpha")``; alpha groups are drawn first, each sorted back to front, then the
+additive ones, whose order does not change the sum.
 """
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from OpenGL import GL
+
+from game.render.glstate import BLEND_FUNCS
 
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
 ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down
 CORNERS_UV = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], np.float32)
 
 
-def billboard_quads(eye, pos, sizes, colors):
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of (N, 3) arrays (np.cross is several times slower)."""
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
+
+
+def _unit_times(v: np.ndarray, sizes: np.ndarray) -> np.ndarray:
+    length = np.sqrt(np.einsum("ij,ij->i", v, v))
+    v *= (sizes / np.maximum(length, 1e-12))[:, None]
+    return v
+
+
+def billboard_quads(eye, pos, sizes, colors, uv_cache: dict | None = None):
     """Vertices (4N, 3), texcoords (4N, 2) and colours (4N, 4) of camera-facing quads."""
     eye = np.asarray(eye, np.float32)
+    pos = np.asarray(pos, np.float32)
+    sizes = np.asarray(sizes, np.float32)
+    n = len(pos)
     w = eye - pos
-    r = np.cross(w, UP)
-    rl = np.linalg.norm(r, axis=1, keepdims=True)
-    bad = rl[:, 0] < 1e-6 * (np.linalg.norm(w, axis=1) + 1e-12)
+    r = np.empty_like(w)  # w x (0, 0, 1)
+    r[:, 0], r[:, 1], r[:, 2] = w[:, 1], -w[:, 0], 0.0
+    rl = np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2)
+    bad = rl < 1e-6 * (np.sqrt(np.einsum("ij,ij->i", w, w)) + 1e-12)
     if bad.any():  # looking along the up axis: any perpendicular will do
         r[bad] = np.cross(w[bad], ALT_UP)
-        rl[bad] = np.linalg.norm(r[bad], axis=1, keepdims=True)
-    r = r / np.maximum(rl, 1e-12) * sizes[:, None]
-    u = np.cross(r, w)
-    u = u / np.maximum(np.linalg.norm(u, axis=1, keepdims=True), 1e-12) * sizes[:, None]
-    verts = np.stack([pos - r - u, pos + r - u, pos + r + u, pos - r + u], axis=1)
-    tex = np.tile(CORNERS_UV, (len(pos), 1))
-    cols = np.repeat(colors, 4, axis=0)
-    return verts.reshape(-1, 3).astype(np.float32), tex, cols.astype(np.float32)
+    r = _unit_times(r, sizes)
+    u = _unit_times(_cross(r, w), sizes)
+    verts = np.empty((n, 4, 3), np.float32)
+    np.subtract(pos, r, out=verts[:, 0])
+    verts[:, 0] -= u
+    np.add(pos, r, out=verts[:, 1])
+    verts[:, 1] -= u
+    np.add(pos, r, out=verts[:, 2])
+    verts[:, 2] += u
+    np.subtract(pos, r, out=verts[:, 3])
+    verts[:, 3] += u
+    tex = uv_cache.get(n) if uv_cache is not None else None
+    if tex is None:
+        tex = np.tile(CORNERS_UV, (n, 1))
+        if uv_cache is not None:
+            uv_cache.clear()  # keep one: the count rarely changes between frames
+            uv_cache[n] = tex
+    cols = np.repeat(np.asarray(colors, np.float32), 4, axis=0)
+    return verts.reshape(-1, 3), tex, cols
 
 
 class BillboardBatch:
-    """The billboards and particles queued this frame, grouped by texture."""
+    """The billboards and particles queued this frame, grouped by texture and blend mode."""
 
-    def __init__(self, blend: str = "add"):
-        self.blend = blend  # "add" or "alpha"
-        self._single: dict[str, list] = {}  # texture -> [(x, y, z, size, r, g, b, a)]
-        self._arrays: dict[str, list] = {}  # texture -> [(pos, sizes, colors)]
+    def __init__(self):
+        self._single: dict[tuple, tuple] = {}  # (texture, blend) -> (positions, sizes, colours)
+        self._arrays: dict[tuple, list] = {}  # (texture, blend) -> [(pos, sizes, colors)]
+        self._uv: dict[int, np.ndarray] = {}
 
-    def add(self, texture: str, position, size: float, color) -> None:
-        """Queue one billboard at a world position."""
-        self._single.setdefault(texture, []).append((*position, float(size), *color))
+    def add(self, texture: str, position, size: float, color, blend: str = "add") -> None:
+        """Queue one billboard at a world position; ``color`` is an (r, g, b, a) tuple."""
+        group = self._single.get((texture, blend))
+        if group is None:
+            group = self._single[(texture, blend)] = ([], [], [])
+        group[0].append(position)
+        group[1].append(size)
+        group[2].append(color)
 
-    def add_many(self, texture: str, positions, sizes, colors) -> None:
+    def add_many(self, texture: str, positions, sizes, colors, blend: str = "add") -> None:
         """Queue N billboards from world-space arrays (N,3), (N,) or scalar, (N,4) or (4,)."""
         n = len(positions)
         sizes = np.broadcast_to(np.asarray(sizes, np.float32), (n,))
         colors = np.broadcast_to(np.asarray(colors, np.float32), (n, 4))
-        self._arrays.setdefault(texture, []).append((positions, sizes, colors))
+        self._arrays.setdefault((texture, blend), []).append((positions, sizes, colors))
 
-    def take(self) -> dict[str, tuple]:
-        """Empty the queue; return texture -> (positions, sizes, colors) arrays."""
-        groups: dict[str, list] = {}
-        for tex, items in self._single.items():
-            a = np.array(items, np.float32)
-            groups.setdefault(tex, []).append((a[:, :3], a[:, 3], a[:, 4:8]))
-        for tex, items in self._arrays.items():
-            groups.setdefault(tex, []).extend(items)
+    def take(self) -> dict[tuple, tuple]:
+        """Empty the queue; return (texture, blend) -> (positions, sizes, colors) arrays."""
+        groups: dict[tuple, list] = {}
+        chain = itertools.chain.from_iterable
+        for key, (ps, ss, cs) in self._single.items():
+            n = len(ps)
+            groups.setdefault(key, []).append((
+                np.fromiter(chain(ps), np.float32, 3 * n).reshape(n, 3),
+                np.array(ss, np.float32),
+                np.fromiter(chain(cs), np.float32, 4 * n).reshape(n, 4)))
+        for key, items in self._arrays.items():
+            groups.setdefault(key, []).extend(items)
         self._single, self._arrays = {}, {}
-        return {
-            tex: tuple(np.concatenate([p[i] for p in parts]).astype(np.float32) for i in range(3))
-            for tex, parts in groups.items()
-        }
+        out = {}
+        for key, parts in groups.items():
+            if len(parts) == 1:
+                out[key] = parts[0]
+            else:
+                out[key] = tuple(np.concatenate([p[i] for p in parts]) for i in range(3))
+        return out
 
     def flush(self, renderer) -> None:
-        """Draw everything queued: one glDrawArrays per texture, in world space."""
+        """Draw everything queued in world space: alpha groups sorted, then additive ones."""
         groups = self.take()
         if not groups:
             return
+        eye = np.array(tuple(renderer.eye), np.float32)
         GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
         GL.glDisable(GL.GL_LIGHTING)
         GL.glDisable(GL.GL_CULL_FACE)
         GL.glDepthMask(GL.GL_FALSE)
         GL.glEnable(GL.GL_BLEND)
-        GL.glBlendFunc(GL.GL_SRC_ALPHA,
-                       GL.GL_ONE if self.blend == "add" else GL.GL_ONE_MINUS_SRC_ALPHA)
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
         GL.glLoadMatrixf(np.asarray(renderer.view, np.float32).T)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glEnableClientState(GL.GL_COLOR_ARRAY)
-        for tex, (pos, sizes, colors) in groups.items():
-            if self.blend != "add":  # over-blending needs the farthest drawn first
-                order = np.argsort(-((pos - np.asarray(renderer.eye, np.float32)) ** 2).sum(1),
-                                   kind="stable")
-                pos, sizes, colors = pos[order], sizes[order], colors[order]
-            verts, tc, cols = billboard_quads(renderer.eye, pos, sizes, colors)
+        renderer.state.forget()
+        renderer.state.lighting = False
+        order = sorted(groups, key=lambda k: k[1] != "alpha")  # alpha first, then additive
+        for tex, blend in order:
+            pos, sizes, colors = groups[(tex, blend)]
+            if blend == "alpha":  # back to front
+                d = pos - eye
+                far_first = np.argsort(-np.einsum("ij,ij->i", d, d), kind="stable")
+                pos, sizes, colors = pos[far_first], sizes[far_first], colors[far_first]
+            verts, tc, cols = billboard_quads(eye, pos, sizes, colors, self._uv)
+            GL.glBlendFunc(*BLEND_FUNCS[blend])
             renderer.bind(tex, "clamp")
             GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
             GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tc)
@@ -103,3 +154,4 @@ class BillboardBatch:
         GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
         GL.glPopMatrix()
         GL.glPopAttrib()
+        renderer.state.forget()

@@ -29,13 +29,34 @@ def haze_alpha(elevation_deg: float, start: float, end: float) -> float:
     return max(0.0, min(1.0, (distance - start) / max(end - start, 1e-6)))
 
 
-def draw_haze(eye, radius: float, fog) -> None:
-    """The haze dome, centred on ``eye``, inside a sky of ``radius``; depth writes off.
+def _dome(rr: float, color, start: float, end: float) -> None:
+    """The dome's quad strips around the origin (compiled into a display list)."""
+    r, g, b = color
+    for lo, hi in zip(ELEVATIONS, ELEVATIONS[1:], strict=False):
+        GL.glBegin(GL.GL_QUAD_STRIP)
+        for i in range(SEGMENTS + 1):
+            a = 2 * math.pi * i / SEGMENTS
+            for e in (lo, hi):
+                c = math.cos(math.radians(e))
+                GL.glColor4f(r, g, b, haze_alpha(e, start, end))
+                GL.glVertex3f(rr * c * math.cos(a), rr * c * math.sin(a),
+                              rr * math.sin(math.radians(e)))
+        GL.glEnd()
 
-    ``fog`` is a :class:`game.core.draw.Fog`.
+
+def draw_haze(renderer, radius: float, fog) -> None:
+    """The haze dome, centred on the eye, inside a sky of ``radius``; depth writes off.
+
+    ``fog`` is a :class:`game.core.draw.Fog`. The dome's 600 vertices are compiled
+    once per radius and fog into a display list (drawn vertex by vertex from Python
+    they cost about 2 ms a frame).
     """
-    r, g, b = (float(c) for c in tuple(fog.color)[:3])
+    color = tuple(float(c) for c in tuple(fog.color)[:3])
     start, end = float(fog.start), float(fog.end)
+    rr = radius * 0.98  # just inside the sky sphere
+    lst = renderer.lists.get(("haze", rr, color, start, end),
+                             lambda: _dome(rr, color, start, end))
+    eye = renderer.eye
     GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
     GL.glDisable(GL.GL_LIGHTING)
     GL.glDisable(GL.GL_TEXTURE_2D)
@@ -44,15 +65,9 @@ def draw_haze(eye, radius: float, fog) -> None:
     GL.glDepthMask(GL.GL_FALSE)
     GL.glEnable(GL.GL_BLEND)
     GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
-    rr = radius * 0.98  # just inside the sky sphere
-    for lo, hi in zip(ELEVATIONS, ELEVATIONS[1:], strict=False):
-        GL.glBegin(GL.GL_QUAD_STRIP)
-        for i in range(SEGMENTS + 1):
-            a = 2 * math.pi * i / SEGMENTS
-            for e in (lo, hi):
-                c = math.cos(math.radians(e))
-                GL.glColor4f(r, g, b, haze_alpha(e, start, end))
-                GL.glVertex3f(eye.x + rr * c * math.cos(a), eye.y + rr * c * math.sin(a),
-                              eye.z + rr * math.sin(math.radians(e)))
-        GL.glEnd()
+    GL.glPushMatrix()
+    GL.glTranslatef(eye.x, eye.y, eye.z)
+    GL.glCallList(lst)
+    GL.glPopMatrix()
     GL.glPopAttrib()
+    renderer.state.forget()  # colours, switches and the blend function changed

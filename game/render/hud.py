@@ -106,6 +106,7 @@ class Hud:
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPopMatrix()
         GL.glPopAttrib()
+        self.renderer.state.forget()  # its own textures, colours and switches
 
     def _text(self, x, y, text, color, size) -> None:
         tex, tw, th = self.text_texture(text, size)

@@ -43,17 +43,76 @@ class ListCache:
         self.names, self.keep = {}, {}
 
 
+SIMPLE_OBJ_SKIP = ("#", "o", "g", "s")  # statements the simple reader may ignore
+
+
+def read_simple_obj(text: str):
+    """The arrays of an OBJ in the form the project writes, else None.
+
+    That form (game/assetgen/meshes.py) is ``v``, ``vt`` and ``vn`` lines of equal
+    count and triangles ``f a/a/a b/b/b c/c/c`` whose three indices agree. Read here it
+    gives exactly the arrays trimesh gives, without importing trimesh (about 0.1 s of
+    the game's start); any other OBJ goes to trimesh.
+    """
+    v, vt, vn, faces = [], [], [], []
+    try:
+        for line in text.splitlines():
+            parts = line.split()
+            if not parts or parts[0].startswith("#") or parts[0] in SIMPLE_OBJ_SKIP:
+                continue
+            tag = parts[0]
+            if tag == "v" and len(parts) == 4:
+                v.append(parts[1:])
+            elif tag == "vt" and len(parts) == 3:
+                vt.append(parts[1:])
+            elif tag == "vn" and len(parts) == 4:
+                vn.append(parts[1:])
+            elif tag == "f" and len(parts) == 4:
+                corner = []
+                for c in parts[1:]:
+                    a, b, n = c.split("/")
+                    if not a == b == n:
+                        return None
+                    corner.append(int(a) - 1)
+                faces.append(corner)
+            else:
+                return None
+        if not faces or not len(v) == len(vt) == len(vn):
+            return None
+        faces = np.array(faces, np.int64)
+        if faces.min() < 0 or faces.max() >= len(v):
+            return None
+        return (np.array(v, np.float32), np.array(vn, np.float32),
+                np.array(vt, np.float32), faces.astype(np.uint32))
+    except ValueError:  # a number that is not one: let trimesh say what is wrong
+        return None
+
+
 def load_obj(path: Path):
-    """Read an OBJ with trimesh: (vertices, normals, uvs or None, faces) as numpy arrays."""
+    """Read an OBJ: (vertices, normals, uvs or None, faces) as numpy arrays.
+
+    The project's own simple form is read directly; anything else with trimesh.
+    """
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except FileNotFoundError:
+        raise UserError(f"{path}: mesh file not found") from None
+    except OSError as exc:
+        raise UserError(f"{path}: cannot read the mesh ({exc.strerror})") from None
+    try:
+        simple = read_simple_obj(data.decode("utf-8"))
+    except UnicodeDecodeError:
+        simple = None
+    if simple is not None:
+        return simple
+    import io
+
     import trimesh
 
     try:
-        with open(path, "rb") as f:
-            mesh = trimesh.load(
-                f, file_type="obj", process=False, maintain_order=True, skip_materials=True
-            )
-    except FileNotFoundError:
-        raise UserError(f"{path}: mesh file not found") from None
+        mesh = trimesh.load(io.BytesIO(data), file_type="obj", process=False,
+                            maintain_order=True, skip_materials=True)
     except Exception as exc:  # trimesh raises many kinds on a broken file
         raise UserError(f"{path}: not a readable OBJ mesh ({type(exc).__name__})") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
@@ -92,6 +151,34 @@ def unit_sphere(quadric, slices: int, stacks: int, inside: bool) -> None:
     GLU.gluQuadricOrientation(quadric, GLU.GLU_INSIDE if inside else GLU.GLU_OUTSIDE)
     GLU.gluSphere(quadric, 1.0, slices, stacks)
     GLU.gluQuadricOrientation(quadric, GLU.GLU_OUTSIDE)
+
+
+TERRAIN_CHUNK = 32  # cells per side of one terrain display list (culled as a box)
+
+
+def terrain_chunks(field, cells: int = TERRAIN_CHUNK):
+    """The height field cut into square chunks of ``cells`` cells a side.
+
+    Returns a list of ``(arrays, lo, hi)``: the ``terrain_arrays`` of the chunk's
+    samples (neighbouring chunks share their border samples) and its bounding box
+    corners (x, y, z) in field space, for frustum culling.
+    """
+    verts, normals, uvs, _ = terrain_arrays(field)
+    ny, nx = np.asarray(field.heights).shape
+    grid = np.arange(ny * nx).reshape(ny, nx)
+    out = []
+    for j0 in range(0, ny - 1, cells):
+        for i0 in range(0, nx - 1, cells):
+            ids = grid[j0:j0 + cells + 1, i0:i0 + cells + 1]
+            h, w = ids.shape
+            a = (np.arange(h - 1)[:, None] * w + np.arange(w - 1)[None, :]).ravel()
+            b, c, d = a + 1, a + w + 1, a + w  # as terrain_arrays: CCW seen from above
+            faces = np.stack([np.stack([a, b, c], 1), np.stack([a, c, d], 1)], 1)
+            flat = ids.ravel()
+            v = verts[flat]
+            arrays = (v, normals[flat], uvs[flat], faces.reshape(-1, 3).astype(np.uint32))
+            out.append((arrays, v.min(axis=0), v.max(axis=0)))
+    return out
 
 
 def terrain_arrays(field):

@@ -9,7 +9,13 @@ blending, depth writes off); then the HUD in pixel coordinates.
 
 The renderer mirrors the model-view stack in PyGLM (``push``/``translate``/...), so
 billboards given in model space land at the right world position although they
-are drawn later in one batch.
+are drawn later in one batch. ``push`` also saves the style (material, blend mode,
+line width) and ``pop`` restores it.
+
+Per-object cost is kept low (profiled with ``python -m game bench scene``): GL state
+goes through :class:`~game.render.glstate.GLState`, which drops repeated bindings,
+switches and materials; the matrix mirror skips work while the model matrix is the
+identity; colours that are already 4-tuples are used as they are.
 """
 
 from __future__ import annotations
@@ -27,29 +33,24 @@ from game.core.assets import Assets
 from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
 from game.render.billboards import BillboardBatch
+from game.render.cull import frustum_planes
+from game.render.glstate import GLState, as4
 from game.render.hud import Hud
-from game.render.meshes import (
-    ListCache,
-    draw_arrays_indexed,
-    load_obj,
-    terrain_arrays,
-    unit_sphere,
-)
+from game.render.meshes import ListCache
+from game.render.primitives import Primitives, tup
 from game.render.shapes import ShapeMixin
+from game.render.sky import draw_sky_sphere
 from game.render.textures import TextureCache
 
-SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
 MAX_LIGHTS = 8  # fixed-function GL guarantees eight
-SPECULAR = (0.25, 0.25, 0.25, 1.0)  # material specular of lit surfaces
-SHININESS = 24.0  # Phong exponent
+SPECULAR = (0.25, 0.25, 0.25)  # default material specular colour of lit surfaces
+SHININESS = 24.0  # default Phong exponent (GL allows 0 to 128)
+NO_EMISSION = (0.0, 0.0, 0.0)
+# the style push saves: specular, shininess, emission, blend mode, line width (pixels)
+DEFAULT_STYLE = (SPECULAR, SHININESS, NO_EMISSION, "add", 1.0)
 
 
-def as4(c, a=1.0) -> tuple[float, float, float, float]:
-    c = tuple(float(x) for x in c)
-    return c if len(c) == 4 else (*c[:3], a)
-
-
-class GLRenderer(ShapeMixin):
+class GLRenderer(Primitives, ShapeMixin):
     """Draws a world with legacy OpenGL into the current context (window or offscreen)."""
 
     def __init__(self, size=(960, 540), assets: Assets | None = None):
@@ -67,9 +68,16 @@ class GLRenderer(ShapeMixin):
         self.proj = glm.mat4(1.0)
         self.far = 2000.0  # units, the far plane of this frame's camera
         self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
-        self._stack: list[glm.mat4] = []
-        self.batch = BillboardBatch()
-        self.smoke = BillboardBatch("alpha")  # particles(blend="alpha"): drawn first
+        self._identity = True  # the model matrix is the identity: billboards skip it
+        self._stack: list[tuple] = []  # (model, identity, style) saved by push
+        self._style = DEFAULT_STYLE
+        self._transparent = False  # inside begin_transparent .. end_transparent
+        self._sky = None  # this frame's settings while its sky is still to be drawn
+        self.batch = BillboardBatch()  # billboards and particles, by texture and blend
+        self.state = GLState()
+        self._filters: dict[str, str] = {}  # texture name -> filter, when not "mipmap"
+        self._bounds: dict = {}  # culling bounds of meshes, models and terrain chunks
+        self._planes = None  # this frame's frustum planes, made on first use
         self._mesh_tex: dict[str, str | None] = {}
         self.show_fps = False
         self.hud_info: dict = {}  # from the play loop to the game's HUD (see RecordingRenderer)
@@ -89,6 +97,8 @@ class GLRenderer(ShapeMixin):
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
         GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
         GL.glHint(GL.GL_PERSPECTIVE_CORRECTION_HINT, GL.GL_NICEST)
+        # per-vertex colours of lit triangles/quads drive ambient and diffuse
+        GL.glColorMaterial(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT_AND_DIFFUSE)
 
     def resize(self, size) -> None:
         """A new viewport size; the projection follows its aspect next frame."""
@@ -115,6 +125,9 @@ class GLRenderer(ShapeMixin):
         self.lists.release()
         self.hud.release()
         self._mesh_tex = {}
+        self._filters = {}
+        self._bounds = {}
+        self.state.forget()
 
     def close(self) -> None:
         self.release_level()
@@ -129,14 +142,22 @@ class GLRenderer(ShapeMixin):
         self.view = glm.lookAt(glm.vec3(cam.eye), glm.vec3(cam.target), glm.vec3(cam.up))
         self.eye = glm.vec3(cam.eye)
         self.far = float(cam.far)
+        self._planes = None
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glLoadMatrixf(np.asarray(self.proj, np.float32).T)
         GL.glMatrixMode(GL.GL_MODELVIEW)
         self._load_view()
 
+    def planes(self) -> list[tuple]:
+        """This frame's world-space frustum planes (game.render.cull)."""
+        if self._planes is None:
+            self._planes = frustum_planes(self.proj, self.view)
+        return self._planes
+
     def _load_view(self) -> None:
         GL.glLoadMatrixf(np.asarray(self.view, np.float32).T)
         self.model = glm.mat4(1.0)
+        self._identity = True
         self._stack.clear()
 
     def view_of(self, world, alpha: float) -> View:
@@ -161,201 +182,88 @@ class GLRenderer(ShapeMixin):
             GL.glLightfv(n, GL.GL_AMBIENT, as4(light.ambient))
             GL.glEnable(n)
 
-    def material(self, color=(1, 1, 1, 1), emission=(0, 0, 0), specular=SPECULAR,
-                 shininess=SHININESS) -> None:
-        """glMaterial for front faces: ambient and diffuse from ``color``."""
-        c = as4(color)
-        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT_AND_DIFFUSE, c)
-        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, as4(specular))
-        GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, float(shininess))
-        GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_EMISSION, as4(emission))
-        GL.glColor4f(*c)
+    def _surface(self, color, emission=NO_EMISSION, specular=None) -> None:
+        """The material of a lit primitive: its colour, the style's highlight and glow."""
+        spec, shininess, glow = self._style[:3]
+        if emission != NO_EMISSION:
+            emission = tup(emission)
+            glow = emission if glow == NO_EMISSION else tuple(
+                a + b for a, b in zip(glow, emission, strict=False))
+        self.state.set_surface(tup(color), glow, spec if specular is None else specular,
+                               shininess)
+        if self._transparent:
+            self.state.set_blend(self._style[3])
+
+    def texture_name(self, texture: str, wrap: str = "repeat") -> int:
+        """The GL name of a texture with its filter (see ``texture_filter``), loaded once."""
+        key = (texture, wrap, self._filters.get(texture, "mipmap"))
+        name = self.textures.names.get(key)
+        if name is None:
+            name = self.textures.get(*key)
+            self.state.texture = None  # the upload left another texture bound
+        return name
 
     def bind(self, texture: str | None, wrap="repeat") -> None:
-        if texture:
-            GL.glEnable(GL.GL_TEXTURE_2D)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, self.textures.get(texture, wrap))
-        else:
-            GL.glDisable(GL.GL_TEXTURE_2D)
+        """Texture a name for what follows (None: untextured)."""
+        self.state.bind(self.texture_name(texture, wrap) if texture else 0)
 
     # -- the matrix stack ----------------------------------------------------------
     def push(self) -> None:
-        """glPushMatrix."""
-        self._stack.append(glm.mat4(self.model))
+        """glPushMatrix; the style (material, blend mode, line width) is saved too."""
+        self._stack.append((self.model, self._identity, self._style))
         GL.glPushMatrix()
 
     def pop(self) -> None:
-        """glPopMatrix."""
-        self.model = self._stack.pop() if self._stack else glm.mat4(1.0)
+        """glPopMatrix; the style saved by the matching push comes back."""
+        if self._stack:
+            self.model, self._identity, self._style = self._stack.pop()
+        else:
+            self.model, self._identity = glm.mat4(1.0), True
         GL.glPopMatrix()
 
     def translate(self, v) -> None:
         """Move the model space by vector ``v``."""
-        v = glm.vec3(v)
+        if type(v) is not glm.vec3:
+            v = glm.vec3(v)
         self.model = glm.translate(self.model, v)
+        self._identity = False
         GL.glTranslatef(v.x, v.y, v.z)
 
     def rotate(self, angle: float, axis) -> None:
         """Rotate the model space by ``angle`` radians about ``axis``."""
-        axis = glm.vec3(axis)
+        if type(axis) is not glm.vec3:
+            axis = glm.vec3(axis)
         self.model = glm.rotate(self.model, float(angle), axis)
+        self._identity = False
         GL.glRotatef(math.degrees(angle), axis.x, axis.y, axis.z)
 
     def rotate_quat(self, q) -> None:
         """Rotate the model space by quaternion ``q`` (model -> world)."""
-        m = glm.mat4_cast(glm.quat(q))
+        m = glm.mat4_cast(q if type(q) is glm.quat else glm.quat(q))
         self.model = self.model * m
+        self._identity = False
         GL.glMultMatrixf(np.asarray(m, np.float32).T)
 
     def scale(self, s) -> None:
         """Scale the model space by a number or a vector."""
         v = glm.vec3(s) if not isinstance(s, int | float) else glm.vec3(float(s))
         self.model = glm.scale(self.model, v)
+        self._identity = False
         GL.glScalef(v.x, v.y, v.z)
-
-    # -- primitives ----------------------------------------------------------------
-    def mesh(self, name: str, color=(1.0, 1.0, 1.0, 1.0)) -> None:
-        """A static mesh from ``assets/meshes/<name>.obj`` (a display list, made once)."""
-        key = ("mesh", name)
-        if key not in self.lists.names:
-            path = self.assets.path(name, "meshes")
-            data = load_obj(path)
-            self.lists.get(key, lambda: draw_arrays_indexed(*data))
-        if name not in self._mesh_tex:  # a texture named like the mesh skins it
-            skin = str(Path(name).with_suffix(".png")) if Path(name).suffix else name
-            self._mesh_tex[name] = skin if self.textures.exists(skin) else None
-        self.bind(self._mesh_tex[name])
-        self.material(color)
-        GL.glCallList(self.lists.names[key])
-
-    def sphere(
-        self,
-        radius: float,
-        texture: str | None = None,
-        color=(1.0, 1.0, 1.0, 1.0),
-        emission=(0.0, 0.0, 0.0),
-        inside: bool = False,
-        slices: int = 32,
-        stacks: int = 20,
-    ) -> None:
-        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
-        key = ("sphere", int(slices), int(stacks), bool(inside))
-        lst = self.lists.get(key, lambda: unit_sphere(self.quadric, slices, stacks, inside))
-        self.bind(texture)
-        self.material(color, emission)
-        if inside:  # from inside, GLU's s runs right to left: flip it so panoramas read on
-            GL.glMatrixMode(GL.GL_TEXTURE)
-            GL.glPushMatrix()
-            GL.glScalef(-1.0, 1.0, 1.0)
-            GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glPushMatrix()
-        GL.glScalef(radius, radius, radius)
-        GL.glCallList(lst)
-        GL.glPopMatrix()
-        if inside:
-            GL.glMatrixMode(GL.GL_TEXTURE)
-            GL.glPopMatrix()
-            GL.glMatrixMode(GL.GL_MODELVIEW)
-
-    def skybox(self, texture: str, size: float) -> None:
-        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
-        faces = [f"{texture}_{f}" for f in SKY_FACES]
-        if not all(self.textures.exists(f) for f in faces):
-            faces = [texture] * 6
-        GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
-        GL.glDisable(GL.GL_LIGHTING)
-        GL.glDisable(GL.GL_FOG)
-        GL.glDisable(GL.GL_CULL_FACE)
-        GL.glDepthMask(GL.GL_FALSE)
-        GL.glEnable(GL.GL_TEXTURE_2D)
-        GL.glColor4f(1, 1, 1, 1)
-        GL.glPushMatrix()
-        GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
-        # centred on the eye with depth writes off, its size only has to beat the far plane
-        s = min(float(size), self.far / 1.8)
-        # each face: outward axis, then its right and up directions seen from inside
-        specs = [((1, 0, 0), (0, -1, 0), (0, 0, 1)), ((-1, 0, 0), (0, 1, 0), (0, 0, 1)),
-                 ((0, 1, 0), (1, 0, 0), (0, 0, 1)), ((0, -1, 0), (-1, 0, 0), (0, 0, 1)),
-                 ((0, 0, 1), (0, -1, 0), (-1, 0, 0)), ((0, 0, -1), (0, -1, 0), (1, 0, 0))]
-        for (n, right, up), tex in zip(specs, faces, strict=True):
-            n, right, up = glm.vec3(n), glm.vec3(right), glm.vec3(up)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, self.textures.get(tex, "clamp"))
-            GL.glBegin(GL.GL_QUADS)
-            for tu, tv in ((0, 0), (1, 0), (1, 1), (0, 1)):
-                p = (n + right * (2 * tu - 1) + up * (2 * tv - 1)) * s
-                GL.glTexCoord2f(tu, tv)
-                GL.glVertex3f(p.x, p.y, p.z)
-            GL.glEnd()
-        GL.glPopMatrix()
-        GL.glPopAttrib()
-
-    def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
-        """A camera-facing quad, additively blended; batched into one draw per frame."""
-        p = self.model * glm.vec4(glm.vec3(position), 1.0)
-        self.batch.add(texture, (p.x, p.y, p.z), size, as4(color))
-
-    def particles(self, positions, sizes, colors, texture: str = "glow",
-                  blend: str = "add") -> None:
-        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw."""
-        pos = np.asarray(positions, np.float32).reshape(-1, 3)
-        if len(pos) == 0:
-            return
-        if self.model != glm.mat4(1.0):
-            m = np.asarray(self.model, np.float32)  # column-major rows: m[col][row]
-            pos = pos @ m[:3, :3] + m[3, :3]
-        (self.batch if blend == "add" else self.smoke).add_many(texture, pos, sizes, colors)
-
-    def terrain(self, field) -> None:
-        """A height field, compiled once into a display list (keyed by the object)."""
-        key = ("terrain", id(field))
-        lst = self.lists.get(key, lambda: draw_arrays_indexed(*terrain_arrays(field)), keep=field)
-        self.bind(getattr(field, "texture", None))
-        self.material((1, 1, 1, 1), specular=(0, 0, 0, 1))
-        GL.glCallList(lst)
-
-    def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
-        """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
-        verts, normals = model.morph(frame_a, frame_b, t)
-        verts = np.ascontiguousarray(verts, np.float32)
-        normals = np.ascontiguousarray(normals, np.float32)
-        tex = np.ascontiguousarray(model.texcoords, np.float32)
-        self.bind(skin or getattr(model, "skin", None))
-        self.material((1, 1, 1, 1))
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
-        GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
-        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tex)
-        GL.glDrawArrays(GL.GL_TRIANGLES, 0, len(verts))
-        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
-
-    def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
-        """A polyline (paths, debug), unlit."""
-        GL.glPushAttrib(GL.GL_ENABLE_BIT)
-        GL.glDisable(GL.GL_LIGHTING)
-        GL.glDisable(GL.GL_TEXTURE_2D)
-        GL.glColor4f(*as4(color))
-        GL.glBegin(GL.GL_LINE_LOOP if loop else GL.GL_LINE_STRIP)
-        for p in points:
-            GL.glVertex3f(float(p[0]), float(p[1]), float(p[2]))
-        GL.glEnd()
-        GL.glPopAttrib()
 
     # -- passes --------------------------------------------------------------------
     def begin_transparent(self) -> None:
         """Start the blended pass: depth writes off, additive blending."""
+        self._draw_sky_behind()
         GL.glDepthMask(GL.GL_FALSE)
-        GL.glEnable(GL.GL_BLEND)
-        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE)
+        self._transparent = True
+        self.state.set_blend(self._style[3])
 
     def end_transparent(self) -> None:
         """End the blended pass."""
-        self.smoke.flush(self)
         self.batch.flush(self)
-        GL.glDisable(GL.GL_BLEND)
+        self._transparent = False
+        self.state.set_blend(None)
         GL.glDepthMask(GL.GL_TRUE)
 
     # -- the HUD (screen space: pixels from the top-left corner) -------------------
@@ -422,19 +330,24 @@ class GLRenderer(ShapeMixin):
         self._last_frame = start
         self.alpha = float(alpha)
         self.use_assets(world.assets)
+        self._style, self._transparent = DEFAULT_STYLE, False
+        st = self.state
+        st.forget()  # whatever ran between frames may have changed anything
         settings = world.settings
         GL.glViewport(0, 0, *self.size)
         GL.glClearColor(*as4(settings.clear_color))
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
         GL.glDepthMask(GL.GL_TRUE)
-        GL.glDisable(GL.GL_BLEND)
+        GL.glEnable(GL.GL_DEPTH_TEST)  # init_gl's, again: other GL code may have run
+        GL.glEnable(GL.GL_CULL_FACE)  # (a frame without culling costs twice the fill)
+        st.set_blend(None)
         self.set_view(self.view_of(world, self.alpha))
-        self.draw_sky(settings)
-        GL.glEnable(GL.GL_LIGHTING)
+        st.set_lighting(True)
         self.set_lights(world.lights(), settings.ambient)
         self.set_fog(settings.fog)
+        self._sky = settings  # drawn once the opaque objects are (begin_transparent)
         world.draw(self)
-        self.smoke.flush(self)
+        self._draw_sky_behind()
         self.batch.flush(self)
         GL.glDisable(GL.GL_FOG)
         if hud:
@@ -446,6 +359,7 @@ class GLRenderer(ShapeMixin):
             if self.show_fps:
                 self.hud_text(8, self.size[1] - 24, self.fps_text(), (1, 1, 0.4, 1), 16)
         self.hud.draw()
+        st.forget()
         self.draw_ms = (time.perf_counter() - start) * 1000.0
 
     def fps_text(self) -> str:
@@ -455,25 +369,34 @@ class GLRenderer(ShapeMixin):
         fps = 1.0 / max(avg, 1e-9)
         return f"FPS {fps:.0f}  frame {avg * 1000:.1f} ms  draw {self.draw_ms:.1f} ms"
 
+    def _draw_sky_behind(self) -> None:
+        """The frame's sky, after the opaque objects, at the far end of the depth range.
+
+        With depth range [1, 1] the sky's fragments only pass where nothing opaque was
+        drawn, so the ground and the objects that cover the sky cost it nothing (a
+        full-screen textured sky is a good part of a frame on a software rasteriser).
+        The picture is the one of a sky drawn first without depth writes.
+        """
+        settings, self._sky = self._sky, None
+        if settings is not None and (settings.skybox or settings.sky_sphere is not None):
+            lit = self.state.lighting
+            GL.glDepthRange(1.0, 1.0)
+            self.draw_sky(settings)
+            GL.glDepthRange(0.0, 1.0)
+            if lit is not None:
+                self.state.set_lighting(lit)
+
     def draw_sky(self, settings: RenderSettings) -> None:
-        GL.glDisable(GL.GL_LIGHTING)
+        """The skybox, then the sky sphere (and over it, in fog, the haze) of the world."""
         if settings.skybox:
             self.skybox(settings.skybox, float(settings.skybox_size))
         sky = settings.sky_sphere
         if sky is not None:
-            GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
-            GL.glDisable(GL.GL_FOG)
-            GL.glDepthMask(GL.GL_FALSE)
-            GL.glPushMatrix()
-            GL.glTranslatef(self.eye.x, self.eye.y, self.eye.z)
-            radius = min(float(sky.radius), self.far * 0.9)  # inside the far plane
-            self.sphere(radius, sky.texture, inside=True)
-            GL.glPopMatrix()
-            GL.glPopAttrib()
+            radius = draw_sky_sphere(self, sky.texture, float(sky.radius))
             if settings.fog is not None:  # a fogged level: the sky thins into the fog, too
                 from game.render.haze import draw_haze
 
-                draw_haze(self.eye, radius, settings.fog)
+                draw_haze(self, radius, settings.fog)
 
     def set_fog(self, fog: Fog | None) -> None:
         if fog is None:

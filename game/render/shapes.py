@@ -3,7 +3,7 @@
 Each is a unit shape compiled once into a display list and scaled on the matrix
 stack (GL_NORMALIZE keeps the lighting right under non-uniform scales). A mixin of
 :class:`game.render.renderer.GLRenderer`, which provides ``lists``, ``quadric``,
-``bind`` and ``material``.
+``bind`` and ``_surface``.
 """
 
 from __future__ import annotations
@@ -57,7 +57,7 @@ class ShapeMixin:
         lst = self.lists.get(("box",), lambda: draw_arrays_indexed(*unit_box_arrays()))
         s = glm.vec3(size)
         self.bind(None)
-        self.material(color)
+        self._surface(color)
         GL.glPushMatrix()
         GL.glScalef(s.x, s.y, s.z)
         GL.glCallList(lst)
@@ -69,7 +69,7 @@ class ShapeMixin:
         key = ("cylinder", int(slices))
         lst = self.lists.get(key, lambda: unit_cylinder(self.quadric, int(slices)))
         self.bind(None)
-        self.material(color)
+        self._surface(color)
         GL.glPushMatrix()
         GL.glScalef(float(radius), float(radius), float(length))
         GL.glCallList(lst)

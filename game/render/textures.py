@@ -18,6 +18,7 @@ from game.core.assets import Assets
 from game.core.errors import UserError
 
 MAX_TEXTURE_SIDE = 8192  # texels
+FILTERS = ("mipmap", "linear", "nearest")  # how a texture is sampled (see upload)
 
 
 def upload(pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:

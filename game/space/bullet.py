@@ -50,6 +50,7 @@ class Bullet(GameObject):
     kind = "bullet"
     interacts_with = (HITTABLE,)
     transparent = True
+    depth_sorted = False  # additive glow: drawn in any order
     Params = BulletParams
 
     def __init__(

@@ -53,6 +53,7 @@ class Explosion(GameObject):
 
     kind = "explosion"
     transparent = True
+    depth_sorted = False  # additive glow: drawn in any order
     Params = ExplosionParams
 
     def __init__(self, position, rng: np.random.Generator, velocity=(0, 0, 0), count=COUNT,

@@ -1,0 +1,276 @@
+"""The drawing interface's primitives on fixed-function GL: a part of GLRenderer.
+
+:class:`Primitives` holds what objects draw with (meshes, spheres, billboards,
+particles, terrain, MD2 models, lines, triangles and quads from arrays) and the
+style they draw in (material, blend mode, texture filter, line width);
+:class:`~game.render.renderer.GLRenderer` adds the frame, camera, lights, matrix
+stack and state around it. The units of every argument are documented on
+:class:`game.core.draw.RecordingRenderer`, the reference.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from OpenGL import GL
+from pyglm import glm
+
+from game.render.cull import boxes_visible, sphere_outside
+from game.render.geometry import (
+    KeyframeMesh,
+    checked_arrays,
+    draw_arrays,
+    gl_rows,
+    transform_rows,
+)
+from game.render.glstate import BLEND_FUNCS, as4
+from game.render.meshes import draw_arrays_indexed, load_obj, terrain_chunks, unit_sphere
+from game.render.sky import draw_skybox
+from game.render.textures import FILTERS
+
+WHITE = (1.0, 1.0, 1.0, 1.0)
+ORIGIN = (0.0, 0.0, 0.0)
+
+
+def bounding_sphere(points: np.ndarray) -> tuple[tuple[float, float, float], float]:
+    """(centre, radius) of a sphere around (N, 3) points: the box centre, the farthest."""
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    c = (lo + hi) / 2.0
+    return tuple(float(x) for x in c), float(np.sqrt(((points - c) ** 2).sum(1)).max())
+
+
+def tup(c) -> tuple:
+    """A colour or vector as a tuple (a tuple stays the same object: it is compared)."""
+    return c if type(c) is tuple else tuple(float(x) for x in c)
+
+
+class Primitives:
+    """The primitives and style of the drawing interface (mixed into GLRenderer)."""
+
+    # -- primitives ----------------------------------------------------------------
+    def mesh(self, name: str, color=(1.0, 1.0, 1.0, 1.0)) -> None:
+        """A static mesh from ``assets/meshes/<name>.obj`` (a display list, made once)."""
+        lst = self.lists.names.get(("mesh", name))
+        if lst is None:
+            path = self.assets.path(name, "meshes")
+            data = load_obj(path)
+            lst = self.lists.get(("mesh", name), lambda: draw_arrays_indexed(*data))
+            self._bounds[("mesh", name)] = bounding_sphere(data[0])
+        center, radius = self._bounds[("mesh", name)]
+        if sphere_outside(self.planes(), self.model, center, radius):
+            return
+        skin = self._mesh_tex.get(name, False)
+        if skin is False:  # a texture named like the mesh skins it
+            skin = str(Path(name).with_suffix(".png")) if Path(name).suffix else name
+            skin = self._mesh_tex[name] = skin if self.textures.exists(skin) else None
+        self.bind(skin)
+        self._surface(color)
+        GL.glCallList(lst)
+
+    def sphere(
+        self,
+        radius: float,
+        texture: str | None = None,
+        color=(1.0, 1.0, 1.0, 1.0),
+        emission=(0.0, 0.0, 0.0),
+        inside: bool = False,
+        slices: int = 32,
+        stacks: int = 20,
+    ) -> None:
+        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
+        key = ("sphere", slices, stacks, inside)
+        lst = self.lists.names.get(key)
+        if lst is None:
+            lst = self.lists.get(key, lambda: unit_sphere(self.quadric, int(slices),
+                                                         int(stacks), bool(inside)))
+        if not inside and sphere_outside(self.planes(), self.model, ORIGIN, radius):
+            return
+        self.bind(texture)
+        self._surface(color, emission)
+        if inside:  # from inside, GLU's s runs right to left: flip it so panoramas read on
+            GL.glMatrixMode(GL.GL_TEXTURE)
+            GL.glPushMatrix()
+            GL.glScalef(-1.0, 1.0, 1.0)
+            GL.glMatrixMode(GL.GL_MODELVIEW)
+        if radius == 1.0:
+            GL.glCallList(lst)
+        else:
+            GL.glPushMatrix()
+            GL.glScalef(radius, radius, radius)
+            GL.glCallList(lst)
+            GL.glPopMatrix()
+        if inside:
+            GL.glMatrixMode(GL.GL_TEXTURE)
+            GL.glPopMatrix()
+            GL.glMatrixMode(GL.GL_MODELVIEW)
+
+    def skybox(self, texture: str, size: float) -> None:
+        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+        draw_skybox(self, texture, size)
+
+    def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
+        """A camera-facing quad, additively blended; batched into one draw per frame."""
+        if not self._identity:
+            p = self.model * glm.vec4(glm.vec3(position), 1.0)
+            position = (p.x, p.y, p.z)
+        self.batch.add(texture, position, size, as4(color), self._style[3])
+
+    def particles(self, positions, sizes, colors, texture: str = "glow",
+                  blend: str = "add") -> None:
+        """Many billboards from numpy arrays (N,3), (N,), (N,4): one array draw per texture.
+
+        ``blend`` "alpha" draws them over what is behind, sorted back to front; "add"
+        (the default) follows the style (``blend()``, itself "add" unless changed).
+        """
+        pos = np.asarray(positions, np.float32).reshape(-1, 3)
+        if len(pos) == 0:
+            return
+        if not self._identity:
+            m = gl_rows(self.model)
+            pos = transform_rows(pos, m, m[3, :3])
+        if blend not in BLEND_FUNCS:
+            raise ValueError(f"particles: blend must be 'add' or 'alpha', got {blend!r}")
+        self.batch.add_many(texture, pos, sizes, colors,
+                            "alpha" if blend == "alpha" else self._style[3])
+
+    def terrain(self, field) -> None:
+        """A height field, compiled once into a display list (keyed by the object)."""
+        key = ("terrain", id(field))
+        chunks = self._bounds.get(key)
+        if chunks is None:  # one display list per chunk, so the unseen ones can be skipped
+            parts = terrain_chunks(field)
+            names = [self.lists.get((*key, k), lambda a=arrays: draw_arrays_indexed(*a),
+                                    keep=field) for k, (arrays, _, _) in enumerate(parts)]
+            chunks = self._bounds[key] = (names, np.array([p[1] for p in parts]),
+                                          np.array([p[2] for p in parts]))
+        names, lo, hi = chunks
+        self.bind(getattr(field, "texture", None))
+        self._surface(WHITE, specular=(0.0, 0.0, 0.0))  # a dull ground whatever the material
+        seen = boxes_visible(self.planes(), self.model, lo, hi)
+        # With no specular there is nothing to add after texturing: one colour per
+        # fragment is the same picture and a little less work for every ground pixel.
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SINGLE_COLOR)
+        for lst, ok in zip(names, seen.tolist(), strict=True):
+            if ok:
+                GL.glCallList(lst)
+        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+
+    def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
+        """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
+        key = ("md2", id(model))
+        entry = self._bounds.get(key)
+        if entry is None:
+            frames = getattr(model, "vertices", None)
+            if frames is None or getattr(model, "normals", None) is None:
+                entry = (None, ORIGIN, math.inf)  # only morph(): unrolled, never culled
+            else:  # every frame's corners bound it, so no pose pokes out
+                entry = (KeyframeMesh(model), *bounding_sphere(
+                    np.asarray(frames, np.float32).reshape(-1, 3)))
+            self._bounds[key] = entry
+            self.lists.keep[key] = model  # the id stays this model's until release
+        mesh, center, radius = entry
+        if sphere_outside(self.planes(), self.model, center, radius):
+            return
+        self.bind(skin or getattr(model, "skin", None))
+        self._surface(WHITE)
+        if mesh is not None:
+            mesh.draw(frame_a, frame_b, t)
+            return
+        verts, normals = model.morph(frame_a, frame_b, t)
+        verts = np.ascontiguousarray(verts, np.float32)
+        normals = np.ascontiguousarray(normals, np.float32)
+        tex = np.ascontiguousarray(model.texcoords, np.float32)
+        draw_arrays(3, verts, normals, tex, None, None)
+
+    def lines(self, points, color=(1.0, 1.0, 1.0, 1.0), loop: bool = False) -> None:
+        """A polyline (paths, debug), unlit."""
+        pts = np.ascontiguousarray(points, np.float32).reshape(-1, 3)
+        if not len(pts):
+            return
+        st = self.state
+        lit = st.lighting
+        st.set_lighting(False)
+        st.bind(0)
+        st.set_color(as4(color))
+        st.set_line_width(self._style[4])
+        if self._transparent:
+            st.set_blend(self._style[3])
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glVertexPointer(3, GL.GL_FLOAT, 0, pts)
+        GL.glDrawArrays(GL.GL_LINE_LOOP if loop else GL.GL_LINE_STRIP, 0, len(pts))
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        if lit is not None:
+            st.set_lighting(lit)
+
+    def triangles(self, vertices, normals=None, texcoords=None, colors=None, texture=None,
+                  color=(1.0, 1.0, 1.0, 1.0), indices=None, static: bool = False) -> None:
+        """Triangles from numpy arrays in model space (see game.core.draw for the units)."""
+        self._geometry(3, vertices, normals, texcoords, colors, texture, color, indices, static)
+
+    def quads(self, vertices, normals=None, texcoords=None, colors=None, texture=None,
+              color=(1.0, 1.0, 1.0, 1.0), indices=None, static: bool = False) -> None:
+        """Quads from numpy arrays in model space (see game.core.draw for the units)."""
+        self._geometry(4, vertices, normals, texcoords, colors, texture, color, indices, static)
+
+    def _geometry(self, corners, vertices, normals, texcoords, colors, texture, color, indices,
+                  static) -> None:
+        if static:
+            key = ("geometry", corners, id(vertices), id(normals), id(texcoords), id(colors),
+                   id(indices))
+            lst = self.lists.names.get(key)
+            if lst is None:
+                arrays = checked_arrays(corners, vertices, normals, texcoords, colors, indices)
+                lst = self.lists.get(key, lambda: draw_arrays(corners, *arrays),
+                                     keep=(vertices, normals, texcoords, colors, indices))
+        else:
+            arrays = checked_arrays(corners, vertices, normals, texcoords, colors, indices)
+        st = self.state
+        lit, was_lit = normals is not None, st.lighting
+        self.bind(texture)
+        st.set_lighting(lit)
+        self._surface(color)
+        tracking = lit and colors is not None
+        if tracking:
+            GL.glEnable(GL.GL_COLOR_MATERIAL)
+        if static:
+            GL.glCallList(lst)
+        else:
+            draw_arrays(corners, *arrays)
+        if tracking:
+            GL.glDisable(GL.GL_COLOR_MATERIAL)
+            st.surface = None  # the colours overwrote the material's ambient and diffuse
+        if colors is not None:
+            st.color = None  # GL leaves the current colour undefined after a colour array
+        if was_lit is not None:
+            st.set_lighting(was_lit)
+
+    # -- style -------------------------------------------------------------------------
+    def material(self, specular=(0.25, 0.25, 0.25), shininess: float = 24.0,
+                 emission=(0.0, 0.0, 0.0)) -> None:
+        """The surface of lit things drawn after it (see game.core.draw for the units)."""
+        shininess = min(128.0, max(0.0, float(shininess)))
+        self._style = (tup(specular)[:3], shininess, tup(emission)[:3], *self._style[3:])
+
+    def blend(self, mode: str = "add") -> None:
+        """How the transparent pass mixes what follows: "add" or "alpha"."""
+        if mode not in BLEND_FUNCS:
+            raise ValueError(f"blend: mode must be 'add' or 'alpha', got {mode!r}")
+        self._style = (*self._style[:3], mode, self._style[4])
+
+    def texture_filter(self, texture: str, mode: str = "nearest") -> None:
+        """How ``texture`` is sampled from now on: "nearest", "linear" or "mipmap"."""
+        if mode not in FILTERS:
+            raise ValueError(f"texture_filter: mode must be one of {', '.join(FILTERS)}, "
+                             f"got {mode!r}")
+        if mode == "mipmap":
+            self._filters.pop(texture, None)
+        else:
+            self._filters[texture] = mode
+
+    def line_width(self, pixels: float) -> None:
+        """Width of the lines drawn after it, in pixels."""
+        if not pixels > 0:
+            raise ValueError(f"line_width: expected pixels > 0, got {pixels!r}")
+        self._style = (*self._style[:4], float(pixels))
