@@ -48,6 +48,21 @@ class ExplosionParams(ObjectParams):
     size_scale: float = Field(SIZE_SCALE, gt=0, le=1000, description="Size multiplier.")
 
 
+# Rows of the explosion's one state array (a column per particle): each field is a
+# contiguous block, so a step is five in-place block updates and dropping the dead
+# is one fancy index for everything, instead of nine arrays each time.
+ROWS = {"pos": slice(0, 3), "vel": slice(3, 6), "acc": slice(6, 9), "age": 9, "size": 10,
+        "dsize": 11, "color": slice(12, 16), "dcolor": slice(16, 20), "lifetime": 20}
+N_ROWS = 21
+
+
+def _field(name: str, doc: str) -> property:
+    rows = ROWS[name]
+    if isinstance(rows, slice):
+        return property(lambda self: self._s[rows].T, doc=doc)  # an (N, k) view
+    return property(lambda self: self._s[rows], doc=doc)  # an (N,) view
+
+
 class Explosion(GameObject):
     """A burst of fading particles held in numpy arrays, one row per particle."""
 
@@ -56,25 +71,36 @@ class Explosion(GameObject):
     depth_sorted = False  # additive glow: drawn in any order
     Params = ExplosionParams
 
+    pos = _field("pos", "(N, 3) positions, units")
+    vel = _field("vel", "(N, 3) velocities, units/s")
+    acc = _field("acc", "(N, 3) accelerations, units/s^2")
+    age = _field("age", "(N,) ages, s")
+    size = _field("size", "(N,) billboard half-widths, units")
+    dsize = _field("dsize", "(N,) growth, units/s")
+    color = _field("color", "(N, 4) colours (r, g, b, a) in [0, 1]")
+    dcolor = _field("dcolor", "(N, 4) colour change, 1/s")
+    lifetime = _field("lifetime", "(N,) lifetimes, s")
+
     def __init__(self, position, rng: np.random.Generator, velocity=(0, 0, 0), count=COUNT,
                  speed_scale=SPEED_SCALE, size_scale=SIZE_SCALE, name=None):
         super().__init__(position=position, velocity=velocity, name=name)
         n = int(count)
-        self.lifetime = rand(rng, 2.0, 1.0, n)  # s
-        self.age = np.zeros(n)  # s
-        self.size = np.full(n, 0.001 * size_scale)  # units
-        self.dsize = rand(rng, 0.5, 0.25, n) * size_scale / self.lifetime  # units/s
-        self.pos = np.tile(np.array(tuple(self.position), dtype=np.float64), (n, 1))
+        self._s = s = np.zeros((N_ROWS, n))
+        # the draws in the seed's order, from world.np_rng (the state hash covers it)
+        s[ROWS["lifetime"]] = lifetime = rand(rng, 2.0, 1.0, n)  # s
+        s[ROWS["size"]] = 0.001 * size_scale  # units
+        s[ROWS["dsize"]] = rand(rng, 0.5, 0.25, n) * size_scale / lifetime  # units/s
+        s[ROWS["pos"]] = np.array(tuple(self.position), dtype=np.float64)[:, None]
         drift = np.array(tuple(self.velocity), dtype=np.float64)
-        self.vel = rand(rng, 0.0, 0.4, (n, 3)) * speed_scale + drift  # units/s
-        self.acc = rand(rng, 0.0, 1.0, (n, 3)) * speed_scale  # units/s^2
-        self.color = np.zeros((n, 4))
-        self.color[:, 0] = 1.0
-        self.color[:, 1] = rand(rng, 0.5, 0.25, n)
-        self.color[:, 3] = 1.0
-        self.dcolor = np.zeros((n, 4))
-        self.dcolor[:, 1] = -0.25 / self.lifetime
-        self.dcolor[:, 3] = -1.0 / self.lifetime
+        self.vel[:] = rand(rng, 0.0, 0.4, (n, 3)) * speed_scale + drift  # units/s
+        self.acc[:] = rand(rng, 0.0, 1.0, (n, 3)) * speed_scale  # units/s^2
+        color = self.color
+        color[:, 0] = 1.0
+        color[:, 1] = rand(rng, 0.5, 0.25, n)
+        color[:, 3] = 1.0
+        dcolor = self.dcolor
+        dcolor[:, 1] = -0.25 / lifetime
+        dcolor[:, 3] = -1.0 / lifetime
 
     @classmethod
     def from_params(cls, p: ExplosionParams, world):
@@ -84,25 +110,24 @@ class Explosion(GameObject):
     @property
     def count(self) -> int:
         """Live particles."""
-        return len(self.age)
+        return self._s.shape[1]
 
     def animate(self, dt):
         """Step every particle at once; drop the dead; die with the last one."""
-        self.pos += self.vel * dt
-        self.vel += self.acc * dt
-        self.age += dt
-        self.size += self.dsize * dt
-        self.color += self.dcolor * dt
-        np.clip(self.color, 0.0, 1.0, out=self.color)
-        live = self.age <= self.lifetime
+        s = self._s
+        s[0:6] += s[3:9] * dt  # pos += vel dt and vel += acc dt (with the old vel)
+        s[9] += dt  # age
+        s[10] += s[11] * dt  # size += dsize dt
+        color = s[12:16]
+        color += s[16:20] * dt
+        np.clip(color, 0.0, 1.0, out=color)
+        live = s[9] <= s[20]
         if not live.all():
-            for name in ("lifetime", "age", "size", "dsize", "pos", "vel", "acc", "color",
-                         "dcolor"):
-                setattr(self, name, getattr(self, name)[live])
-        if self.count == 0:
+            self._s = s = s.take(np.flatnonzero(live), axis=1)
+        if s.shape[1] == 0:
             self.kill()
             return
-        self.position = glm.vec3(*self.pos.mean(axis=0))  # for back-to-front sorting
+        self.position = glm.vec3(*s[0:3].mean(axis=1))  # the cloud's centre
 
     def draw(self, renderer):
         """All particles in one array draw, positions interpolated back by 1 - alpha."""
