@@ -33,6 +33,28 @@ OFFSCREEN_ENV = {
 }
 
 
+def load_pygame():
+    """Import pygame, without the 0.1 s that ``pkg_resources`` costs at start-up.
+
+    ``pygame/__init__`` imports ``pygame.pkgdata``, which imports setuptools'
+    ``pkg_resources`` only to look its own default font up; without it pkgdata opens
+    the font from pygame's folder instead (the same file). So pkg_resources is made
+    unimportable for the duration of that one import, and only if nothing imported it
+    before; everything else still gets it normally afterwards.
+    """
+    if "pygame" in sys.modules:
+        return sys.modules["pygame"]
+    block = "pkg_resources" not in sys.modules
+    if block:
+        sys.modules["pkg_resources"] = None  # an import of it raises ImportError
+    try:
+        import pygame
+    finally:
+        if block and "pkg_resources" in sys.modules and sys.modules["pkg_resources"] is None:
+            del sys.modules["pkg_resources"]
+    return pygame
+
+
 def use_offscreen() -> None:
     """Select SDL's offscreen driver and PyOpenGL's EGL platform (no display needed).
 

@@ -10,10 +10,11 @@ from __future__ import annotations
 import os
 import sys
 
-import pygame
-
 from game.core.errors import UserError
 from game.quiet import c_stderr_captured
+from game.render import load_pygame
+
+pygame = load_pygame()
 
 DEFAULT_SIZE = (960, 540)  # pixels
 MAX_SIZE = 8192  # pixels per side

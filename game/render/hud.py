@@ -16,11 +16,13 @@ import math
 from collections import OrderedDict
 
 import numpy as np
-import pygame
 from OpenGL import GL
 
+from game.render import load_pygame
 from game.render import text as hudtext
 from game.render.textures import upload
+
+pygame = load_pygame()
 
 TEXT_CACHE = 256  # strings kept as textures; the FPS line changes every frame
 BRACKET = 14  # pixels, half-size of the on-screen marker

@@ -14,7 +14,10 @@ from __future__ import annotations
 import math
 from functools import lru_cache
 
-import pygame
+from game.render import load_pygame
+
+pygame = load_pygame()
+
 
 SUPERSAMPLE = 4  # lines are drawn this many times larger, then scaled down
 WHITE = (255, 255, 255)

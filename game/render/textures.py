@@ -11,11 +11,13 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-import pygame
 from OpenGL import GL
 
 from game.core.assets import Assets
 from game.core.errors import UserError
+from game.render import load_pygame
+
+pygame = load_pygame()
 
 MAX_TEXTURE_SIDE = 8192  # texels
 FILTERS = ("mipmap", "linear", "nearest")  # how a texture is sampled (see upload)
