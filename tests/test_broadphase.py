@@ -240,3 +240,20 @@ def test_objects_thrown_far_by_an_interaction_are_met_where_they_landed():
         b.step()
     assert pruned == full and len(full) > 100
     assert state_hash(a) == state_hash(b)
+
+
+def test_ray_queries_for_some_kinds_agree_with_and_without_the_broad_phase():
+    a, b = troll_crowd(5, 40, True), troll_crowd(5, 40, False)
+    rng = np.random.default_rng(2)
+    trolls = a.objects_of("troll")
+    hits = 0
+    for _ in range(150):
+        aim = np.array(tuple(trolls[rng.integers(len(trolls))].hit_center()))
+        o = aim + rng.normal(size=3) * (6.0, 6.0, 1.0) + (0.0, 0.0, 1.5)
+        d = aim - o + rng.normal(size=3) * 0.4
+        for kinds in (("troll",), ("troll", "avatar"), None):
+            ra = a.intersect(tuple(o), tuple(d), 3.0, (), kinds)
+            rb = b.intersect(tuple(o), tuple(d), 3.0, (), kinds)
+            assert (getattr(ra[0], "id", None), ra[1]) == (getattr(rb[0], "id", None), rb[1])
+            hits += ra[0] is not None
+    assert hits > 100

@@ -267,21 +267,29 @@ def near_lists(world) -> dict:
     return out
 
 
-def ray_candidates(objs, origin, direction, max_t: float, default_intersect) -> list:
-    """The objects a ray may hit, in order: every object whose bounding sphere comes
-    within reach of the segment, and every object with its own ``intersect``."""
-    own = [type(o).intersect is not default_intersect for o in objs]
-    pos = vectors(objs, "position")
-    radius = np.fromiter([o.radius for o in objs], np.float64, len(objs))
-    o = np.array(tuple(origin), np.float64)
-    d = np.array(tuple(direction), np.float64)
-    a = float(d @ d)
-    oc = o - pos
-    if a > 0.0:
-        t = np.clip(-(oc @ d) / a, 0.0, max_t if math.isfinite(max_t) else np.inf)
-        closest = oc + t[:, None] * d
+def ray_candidates(objs, origin, direction, max_t: float) -> list:
+    """The objects a ray may hit, in order: those whose ``ray_bound()`` sphere comes
+    within reach of the segment, and those with no bound (their own ``intersect``)."""
+    bounds = [o.ray_bound() for o in objs]
+    if None in bounds:
+        keep = [b is None for b in bounds]
+        bounds = [(o.position, 0.0) if b is None else b for o, b in zip(objs, bounds,
+                                                                          strict=True)]
     else:
-        closest = oc
+        keep = None
+    n = len(objs)
+    centres = np.fromiter(itertools.chain.from_iterable([b[0] for b in bounds]),
+                          np.float64, 3 * n).reshape(n, 3)
+    radius = np.fromiter([b[1] for b in bounds], np.float64, n)
+    d = np.array((direction.x, direction.y, direction.z))
+    oc = np.array((origin.x, origin.y, origin.z)) - centres
+    a = float(d @ d)
+    if a > 0.0:
+        t = -(oc @ d) / a
+        np.clip(t, 0.0, max_t if math.isfinite(max_t) else np.inf, out=t)
+        oc += t[:, None] * d
     lim = radius * (1.0 + SLACK) + SLACK
-    near = (closest * closest).sum(1) <= lim * lim
-    return [obj for obj, n, s in zip(objs, near.tolist(), own, strict=True) if n or s]
+    near = np.einsum("ij,ij->i", oc, oc) <= lim * lim
+    if keep is not None:
+        near |= np.array(keep)
+    return [objs[i] for i in np.flatnonzero(near).tolist()]

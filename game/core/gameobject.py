@@ -130,6 +130,17 @@ class GameObject:
         """
         return ray_sphere(origin, direction, self.position, self.radius)
 
+    def ray_bound(self):
+        """(centre, radius): a sphere holding everything ``intersect`` can hit, or None.
+
+        The world's ray queries skip objects whose sphere the ray misses. The default
+        is the bounding sphere for the default ``intersect``; a kind with its own
+        ``intersect`` gives None (always asked) unless it says better.
+        """
+        if type(self).intersect is GameObject.intersect:
+            return self.position, self.radius
+        return None
+
     def light(self):
         """A ``game.core.draw.Light`` this object casts (a sun), or None."""
         return None

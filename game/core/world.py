@@ -222,8 +222,12 @@ class World:
         best, best_t = None, max_t
         wanted = None if kinds is None else frozenset(kinds)
         objs = self.objects
+        if wanted is not None and self.broad_phase:  # only those kinds, in world order
+            lists = [self._by_kind.get(k, ()) for k in wanted]
+            objs = lists[0] if len(lists) == 1 else sorted(
+                (o for objs_ in lists for o in objs_), key=lambda o: o.id)
         if self.broad_phase and len(objs) >= MIN_OBJECTS:
-            objs = ray_candidates(objs, origin, direction, max_t, GameObject.intersect)
+            objs = ray_candidates(objs, origin, direction, max_t)
         for obj in objs:
             if not obj.alive or obj in ignore or (wanted is not None and obj.kind not in wanted):
                 continue

@@ -188,6 +188,10 @@ class Troll(GameObject):
     def hit_center(self) -> glm.vec3:
         return self.position + glm.vec3(0.0, 0.0, 0.3 * self.p.size)
 
+    def ray_bound(self):
+        """Rays meet a troll only in the sphere around its hit centre."""
+        return self.hit_center(), self.radius
+
     def intersect(self, origin, direction):
         """Ray query against the sphere stones hit (around ``hit_center``); none once dying."""
         if not self.vulnerable():
