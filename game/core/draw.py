@@ -70,7 +70,7 @@ class Light:
 
 @dataclass
 class SkySphere:
-    """A textured sphere seen from inside, centred on the eye (drawn first, unlit)."""
+    """A textured sphere seen from inside, centred on the eye (behind everything, unlit)."""
 
     texture: str | None = None  # texture name; None: untextured
     radius: float = 500.0  # units; kept inside the far plane
@@ -171,7 +171,7 @@ class Renderer(Protocol):
         """A lit, capped cylinder along z, centred on the origin, units."""
 
     def skybox(self, texture: str, size: float) -> None:
-        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+        """A textured cube of half-size ``size`` centred on the eye, behind everything, unlit."""
 
     def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:
         """A camera-facing quad, additively blended; batched into one draw per frame.
@@ -375,7 +375,7 @@ class RecordingRenderer:
         self._rec("cylinder", float(radius), float(length), tuple(color))
 
     def skybox(self, texture: str, size: float) -> None:
-        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+        """A textured cube of half-size ``size`` centred on the eye, behind everything, unlit."""
         self._rec("skybox", texture, size)
 
     def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:

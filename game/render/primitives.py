@@ -107,7 +107,7 @@ class Primitives:
             GL.glMatrixMode(GL.GL_MODELVIEW)
 
     def skybox(self, texture: str, size: float) -> None:
-        """A textured cube of half-size ``size`` centred on the eye, drawn first, unlit."""
+        """A textured cube of half-size ``size`` centred on the eye, behind everything, unlit."""
         draw_skybox(self, texture, size)
 
     def billboard(self, position, size: float, texture: str = "glow", color=(1, 1, 1, 1)) -> None:

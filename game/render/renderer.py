@@ -1,11 +1,12 @@
 """GLRenderer: the drawing interface of ``game.core.draw`` on fixed-function OpenGL.
 
 One frame (:meth:`GLRenderer.draw_frame`): clear; projection (gluPerspective-like,
-from the world's camera at this frame's alpha) and look-at view; the sky (skybox or
-sky sphere, unlit, centred on the eye, no depth writes); lights placed in view
-space; fog; ``world.draw(self)`` (opaque objects, then the transparent pass); the
-batched billboards and particles (one client-array draw per texture, additive
-blending, depth writes off); then the HUD in pixel coordinates.
+from the world's viewer at this frame's alpha) and look-at view; lights placed in
+view space; fog; ``world.draw(self)``: the opaque objects, then the sky (skybox or
+sky sphere and haze, unlit, centred on the eye, at the far end of the depth range so
+it fills only what nothing covers), then the transparent pass; the batched
+billboards and particles (one client-array draw per texture and blend mode, depth
+writes off); then the HUD in pixel coordinates.
 
 The renderer mirrors the model-view stack in PyGLM (``push``/``translate``/...), so
 billboards given in model space land at the right world position although they
