@@ -18,6 +18,7 @@ rams, planets and clubs all call. A projectile lists :data:`HITTABLE` in
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from pyglm import glm
@@ -39,6 +40,8 @@ class GameObject:
     * ``kind``: the key this class has in level files and in the registry.
     * ``interacts_with``: kinds whose objects this one's ``interact`` is called with.
     * ``transparent``: drawn in the blended pass, after all opaque objects.
+    * ``depth_sorted``: a transparent object that must be drawn back to front (alpha
+      blending); False for additive glows, whose order changes nothing.
     * ``Params``: a pydantic model of the level-file keys (see ``game.core.level``).
     * ``hittable``: projectiles (kinds that list :data:`HITTABLE`) test against it.
     * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
@@ -47,7 +50,9 @@ class GameObject:
 
     kind: ClassVar[str] = "object"
     interacts_with: ClassVar[tuple[str, ...]] = ()
+    planar_reach: ClassVar[bool] = False  # reach() is measured in the x-y plane
     transparent: ClassVar[bool] = False
+    depth_sorted: ClassVar[bool] = True
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
     team: ClassVar[str | None] = None
@@ -93,6 +98,21 @@ class GameObject:
         (gravity, avoidance), test collisions, aim at targets.
         """
 
+    def reach(self, kind: str) -> float:
+        """How far this object's ``interact`` reaches objects of ``kind``, in units.
+
+        A promise for the world's broad phase (``game.core.broadphase``): interact
+        with an object of that kind does nothing while the centres are farther apart
+        than ``reach + other.radius + |other.velocity| * dt`` (plus how far the other's
+        ``hit_center`` lies from its centre). The default, ``math.inf``, visits them
+        all. With ``planar_reach = True`` on the kind the distance is measured in the
+        x-y plane only (walkers: the ground's height differs under them).
+
+        The broad phase follows objects that ``control`` (its own object only) and
+        ``interact`` (both) move, so bounces and pushes keep the results exact.
+        """
+        return math.inf
+
     def animate(self, dt: float) -> None:
         """Move: integrate acceleration and velocity, advance angles and keyframes."""
 
@@ -109,6 +129,17 @@ class GameObject:
         The default tests the bounding sphere.
         """
         return ray_sphere(origin, direction, self.position, self.radius)
+
+    def ray_bound(self):
+        """(centre, radius): a sphere holding everything ``intersect`` can hit, or None.
+
+        The world's ray queries skip objects whose sphere the ray misses. The default
+        is the bounding sphere for the default ``intersect``; a kind with its own
+        ``intersect`` gives None (always asked) unless it says better.
+        """
+        if type(self).intersect is GameObject.intersect:
+            return self.position, self.radius
+        return None
 
     def light(self):
         """A ``game.core.draw.Light`` this object casts (a sun), or None."""

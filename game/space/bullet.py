@@ -50,6 +50,7 @@ class Bullet(GameObject):
     kind = "bullet"
     interacts_with = (HITTABLE,)
     transparent = True
+    depth_sorted = False  # additive glow: drawn in any order
     Params = BulletParams
 
     def __init__(
@@ -93,6 +94,10 @@ class Bullet(GameObject):
         self._hit, self._hit_t = None, math.inf
         if self.age >= self.lifetime:
             self.kill()
+
+    def reach(self, kind):
+        """The sweep of one step: the radius plus the distance flown in it."""
+        return self.radius + glm.length(self.velocity) * self.world.dt
 
     def interact(self, other):
         """Sweep against one target; remember it if it is the nearest hit so far."""

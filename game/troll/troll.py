@@ -263,6 +263,10 @@ class Troll(GameObject):
     def hit_center(self) -> glm.vec3:
         return self.position + glm.vec3(0.0, 0.0, 0.3 * self.p.size)
 
+    def ray_bound(self):
+        """Rays meet a troll only in the sphere around its hit centre."""
+        return self.hit_center(), self.radius
+
     def intersect(self, origin, direction):
         """Ray query against the sphere stones hit (around ``hit_center``); none once dying."""
         if not self.vulnerable():
@@ -354,6 +358,12 @@ class Troll(GameObject):
         if walk is not None:  # on a patrol the feet follow the path; the body turns after
             self.velocity = walk if speed > WALKING else glm.vec3(0.0)
         self.orientation = glm.angleAxis(self.yaw, Z)
+
+    planar_reach = True  # interact measures the distance on the ground (x, y)
+
+    def reach(self, kind):
+        """Trolls push apart only when their circles on the ground overlap."""
+        return self.radius if kind == "troll" else math.inf
 
     def interact(self, other):
         """Trolls don't walk into each other: an overlap is pushed apart within one step."""
