@@ -13,7 +13,7 @@ from pathlib import Path
 GAME = Path(__file__).resolve().parents[1] / "game"
 
 ABOVE_RENDER = {"game.common", "game.commands", "game.editor", "game.cli", "game.sim",
-                "game.api", "game.apidoc", "game.leveldoc", "game.registry", "game.docimages"}
+                "game.api", "game.apidoc", "game.leveldoc", "game.docimages"}
 
 
 def game_packages() -> set[str]:

@@ -293,7 +293,7 @@ def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_
         rec = RecordingRenderer()
         frames(p, 1)
         rec.hud_info = dict(p.renderer.hud_info)  # what the play loop handed the HUD
-        from game.registry import games
+        from game.core.registry import games
 
         games()["space"].hud(p.world, rec)
         assert any(c[1][2] == "SCORE 300" for c in rec.calls if c[0] == "hud_text")
