@@ -82,7 +82,9 @@ def test_several_ship_counts_alternate_in_one_run_and_give_their_ratio():
     assert proc.returncode == 0, proc.stderr
     small, big = (json.loads(line) for line in proc.stdout.splitlines())
     assert (small["ships"], big["ships"]) == (3, 6) and "ratio" not in small
-    assert big["ratio"] == pytest.approx(big["median_ms"] / small["median_ms"], rel=1e-2)
+    # the ratio is rounded to 3 places: a tiny one (noisy 2-step runs) is only that exact
+    expected = big["median_ms"] / small["median_ms"]
+    assert big["ratio"] == pytest.approx(expected, rel=1e-2, abs=1e-3)
 
 
 def test_the_profile_holds_the_timed_drawing(every_case):

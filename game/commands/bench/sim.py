@@ -68,7 +68,7 @@ def run_sims(sizes: list[int], steps: int, profile=None) -> list[dict]:
         r.update(summary(t))
         r["objects_at_end"] = w.counts()
         if results:
-            r["ratio"] = round(r["median_ms"] / results[0]["median_ms"], 2)
+            r["ratio"] = round(r["median_ms"] / results[0]["median_ms"], 3)
             r["ratio_to"] = sizes[0]
         results.append(r)
     return results
