@@ -257,3 +257,36 @@ def test_ray_queries_for_some_kinds_agree_with_and_without_the_broad_phase():
             assert (getattr(ra[0], "id", None), ra[1]) == (getattr(rb[0], "id", None), rb[1])
             hits += ra[0] is not None
     assert hits > 100
+
+
+def segment_by_segment(world, points, kinds):
+    """intersect_path's meaning: intersect each segment in turn, the first hit wins."""
+    for i in range(len(points) - 1):
+        origin = glm.vec3(points[i])
+        obj, t = world.intersect(origin, glm.vec3(points[i + 1]) - origin, 1.0, (), kinds)
+        if obj is not None:
+            return obj.id, i, t
+    return None, None, None
+
+
+@pytest.mark.parametrize("broad", [True, False])
+def test_a_path_query_meets_what_its_segments_meet_one_by_one(broad):
+    world = troll_crowd(6, 40, broad)
+    rng = np.random.default_rng(7)
+    trolls = world.objects_of("troll")
+    hits = misses = 0
+    for _ in range(120):
+        aim = np.array(tuple(trolls[rng.integers(len(trolls))].hit_center()))
+        start = aim + rng.normal(size=3) * (8.0, 8.0, 1.0) + (0.0, 0.0, 2.0)
+        velocity = (aim - start) / 0.6 + rng.normal(size=3) * 2.0
+        points, p, v = [], start.copy(), velocity.copy()
+        for _ in range(int(rng.integers(2, 60))):  # a ballistic flight, as a stone's
+            points.append(tuple(p))
+            v[2] -= 9.81 / 60
+            p = p + v / 60
+        for kinds in (("troll",), None):
+            obj, i, t = world.intersect_path(points, (), kinds)
+            assert (getattr(obj, "id", None), i, t) == segment_by_segment(world, points, kinds)
+            hits += obj is not None
+            misses += obj is None
+    assert hits > 40 and misses > 40  # both ends of the question were asked

@@ -293,3 +293,22 @@ def ray_candidates(objs, origin, direction, max_t: float) -> list:
     if keep is not None:
         near |= np.array(keep)
     return [objs[i] for i in np.flatnonzero(near).tolist()]
+
+
+def box_candidates(objs, points) -> list:
+    """The objects a polyline through ``points`` may hit, in order: those whose
+    ``ray_bound()`` sphere reaches into the path's bounding box, and those with no
+    bound (their own ``intersect`` decides)."""
+    n = len(objs)
+    bounds = [o.ray_bound() for o in objs]
+    keep = np.array([b is None for b in bounds])
+    centres = np.fromiter(itertools.chain.from_iterable(
+        [o.position if b is None else b[0] for o, b in zip(objs, bounds, strict=True)]),
+        np.float64, 3 * n).reshape(n, 3)
+    radius = np.fromiter([0.0 if b is None else b[1] for b in bounds], np.float64, n)
+    path = np.array([(p.x, p.y, p.z) for p in points], np.float64)
+    lim = (radius * (1.0 + SLACK) + SLACK)[:, None]
+    near = np.all((centres >= path.min(axis=0) - lim) & (centres <= path.max(axis=0) + lim),
+                  axis=1)
+    near |= keep
+    return [objs[i] for i in np.flatnonzero(near).tolist()]

@@ -11,7 +11,7 @@ import numpy as np
 from pyglm import glm
 
 from game.core.assets import Assets
-from game.core.broadphase import MIN_OBJECTS, BroadPhase, ray_candidates
+from game.core.broadphase import MIN_OBJECTS, BroadPhase, box_candidates, ray_candidates
 from game.core.clock import DT
 from game.core.draw import RenderSettings
 from game.core.gameobject import HITTABLE, GameObject
@@ -235,6 +235,40 @@ class World:
             if t is not None and t <= best_t:
                 best, best_t = obj, t
         return (best, best_t) if best is not None else (None, None)
+
+    def intersect_path(self, points, ignore=(), kinds=None):
+        """The first object hit along a polyline: ``(object, segment, t)`` or
+        ``(None, None, None)``.
+
+        The same answer as asking :meth:`intersect` segment by segment (origin
+        ``points[i]``, direction ``points[i+1] - points[i]``, ``max_t`` 1) and stopping
+        at the first hit, with the candidates gathered once for the whole path: a
+        thrown stone's predicted flight is dozens of short segments, and each
+        :meth:`intersect` would look at every object again.
+        """
+        pts = [glm.vec3(p) for p in points]
+        if len(pts) < 2:
+            return None, None, None
+        wanted = None if kinds is None else frozenset(kinds)
+        objs = self.objects
+        if wanted is not None and self.broad_phase:
+            lists = [self._by_kind.get(k, ()) for k in wanted]
+            objs = lists[0] if len(lists) == 1 else sorted(
+                (o for objs_ in lists for o in objs_), key=lambda o: o.id)
+        objs = [o for o in objs if o.alive and o not in ignore
+                and (wanted is None or o.kind in wanted)]
+        if self.broad_phase and len(objs) >= MIN_OBJECTS:
+            objs = box_candidates(objs, pts)
+        for i in range(len(pts) - 1):
+            origin, direction = pts[i], pts[i + 1] - pts[i]
+            best, best_t = None, 1.0
+            for obj in objs:
+                t = obj.intersect(origin, direction)
+                if t is not None and t <= best_t:
+                    best, best_t = obj, t
+            if best is not None:
+                return best, i, best_t
+        return None, None, None
 
     # -- events --------------------------------------------------------------------
     def emit(self, kind: str, **data) -> Event:

@@ -179,31 +179,31 @@ class Avatar(GameObject):
     def predict_flight(self, max_time: float = 4.0) -> Flight:
         """The whole flight of a stone thrown now, stepped as the stone will be (HUD aim).
 
-        Each step's segment is a ray query into the world restricted to trolls
-        (:func:`game.troll.troll.troll_on_ray`: no smoke, villager or stone stands in
-        the way), so the flight ends at the first live troll it meets; the ground ends
-        it where the stone would land. Trolls are taken where they stand.
+        The flight is stepped until it goes below the ground (or for ``max_time``);
+        then one path query into the world restricted to trolls
+        (:func:`game.troll.troll.trolls_on_path`: no smoke, villager or stone stands in
+        the way) ends it at the first live troll a step meets. Trolls are taken where
+        they stand.
         """
-        from game.troll.troll import troll_on_ray
+        from game.troll.troll import trolls_on_path
 
         position, velocity = self.launch()
         accel = glm.vec3(0.0, 0.0, -self.p.gravity)
         dt = self.world.dt
         points = [glm.vec3(position)]
+        landed = False
         for _ in range(int(max_time / dt)):
             velocity = velocity + accel * dt
-            step = velocity * dt
-            obj, t = troll_on_ray(self.world, position, step, 1.0)
-            if obj is not None:
-                end = position + step * t
-                points.append(end)
-                return Flight(points, end, obj)
-            position = position + step
-            if position.z < ground_height(self.world, position.x, position.y):
-                points.append(glm.vec3(position))
-                return Flight(points, glm.vec3(position), None)
+            position = position + velocity * dt
             points.append(glm.vec3(position))
-        return Flight(points, None, None)
+            if position.z < ground_height(self.world, position.x, position.y):
+                landed = True
+                break
+        obj, i, t = trolls_on_path(self.world, points)
+        if obj is not None:
+            end = points[i] + (points[i + 1] - points[i]) * t
+            return Flight(points[:i + 1] + [end], end, obj)
+        return Flight(points, glm.vec3(position) if landed else None, None)
 
     def throw(self) -> Bullet:
         """Join a stone leaving the eye along the view, pitched up."""

@@ -429,6 +429,12 @@ def troll_on_ray(world, origin, direction, max_t: float = math.inf, ignore=()):
     return world.intersect(origin, direction, max_t, ignore, kinds=("troll",))
 
 
+def trolls_on_path(world, points, ignore=()):
+    """(troll, segment, t): the first live troll a polyline meets, as
+    :func:`troll_on_ray` asked segment by segment; (None, None, None) when none."""
+    return world.intersect_path(points, ignore, kinds=("troll",))
+
+
 # the state machine lives in game.troll.ai; its names stay importable from here
 __all__ = ["STATES", "TRANSITIONS", "AIParams", "Troll", "TrollParams", "angle_between",
-           "next_state", "troll_on_ray"]
+           "next_state", "troll_on_ray", "trolls_on_path"]
