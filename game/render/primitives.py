@@ -26,8 +26,9 @@ from game.render.geometry import (
     transform_rows,
 )
 from game.render.glstate import BLEND_FUNCS, as4
-from game.render.meshes import draw_arrays_indexed, load_obj, terrain_chunks, unit_sphere
+from game.render.meshes import draw_arrays_indexed, load_obj, unit_sphere
 from game.render.sky import draw_skybox
+from game.render.terrain import lod_index, nearest_distances, pixels_per_radian, terrain_chunks
 from game.render.textures import FILTERS
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -136,26 +137,50 @@ class Primitives:
                             "alpha" if blend == "alpha" else self._style[3])
 
     def terrain(self, field) -> None:
-        """A height field, compiled once into a display list (keyed by the object)."""
+        """A height field in chunks compiled once into display lists (keyed by the
+        object), each at the level of detail of its distance (game.render.terrain)."""
         key = ("terrain", id(field))
-        chunks = self._bounds.get(key)
-        if chunks is None:  # one display list per chunk, so the unseen ones can be skipped
-            parts = terrain_chunks(field)
-            names = [self.lists.get((*key, k), lambda a=arrays: draw_arrays_indexed(*a),
-                                    keep=field) for k, (arrays, _, _) in enumerate(parts)]
-            chunks = self._bounds[key] = (names, np.array([p[1] for p in parts]),
-                                          np.array([p[2] for p in parts]))
-        names, lo, hi = chunks
+        entry = self._bounds.get(key)
+        if entry is None:
+            chunks = terrain_chunks(field)
+            entry = self._bounds[key] = (chunks, np.array([c.lo for c in chunks]),
+                                         np.array([c.hi for c in chunks]))
+            self.lists.keep[key] = field  # the id stays this field's until release
+        chunks, lo, hi = entry
         self.bind(getattr(field, "texture", None))
         self._surface(WHITE, specular=(0.0, 0.0, 0.0))  # a dull ground whatever the material
-        seen = boxes_visible(self.planes(), self.model, lo, hi)
+        seen = np.flatnonzero(boxes_visible(self.planes(), self.model, lo, hi)).tolist()
+        eye = glm.inverse(self.model) * glm.vec4(self.eye, 1.0)
+        dist = nearest_distances((eye.x, eye.y, eye.z), lo[seen], hi[seen])
+        ppr = pixels_per_radian(self.proj, self.size[1])
+        levels = [lod_index(chunks[k].errors, d, ppr)
+                  for k, d in zip(seen, dist.tolist(), strict=True)]
+        # nearest first: the depth test then turns away the hidden ground behind a
+        # hill before it is textured, instead of painting it over
+        order = np.argsort(dist, kind="stable").tolist()
+        seen = [seen[i] for i in order]
+        levels = [levels[i] for i in order]
         # With no specular there is nothing to add after texturing: one colour per
         # fragment is the same picture and a little less work for every ground pixel.
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SINGLE_COLOR)
-        for lst, ok in zip(names, seen.tolist(), strict=True):
-            if ok:
-                GL.glCallList(lst)
+        skirts = []
+        for k, lod in zip(seen, levels, strict=True):
+            GL.glCallList(self.lists.get((*key, k, lod), lambda a=chunks[k].surfaces[lod]:
+                                         draw_arrays_indexed(*a)))
+            if chunks[k].skirts[lod] is not None:
+                skirts.append((k, lod))
+        if skirts:  # seen from either side: a gap may open toward the eye or away
+            GL.glDisable(GL.GL_CULL_FACE)
+            for k, lod in skirts:
+                GL.glCallList(self.lists.get((*key, k, lod, "skirt"),
+                                             lambda a=chunks[k].skirts[lod]:
+                                             draw_arrays_indexed(*a)))
+            GL.glEnable(GL.GL_CULL_FACE)
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+        # A software rasteriser (Mesa's llvmpipe) only starts filling at a flush: hand
+        # it the ground, the frame's largest area, while the objects are still being
+        # set up on this thread, instead of all of it once the frame is queued.
+        GL.glFlush()
 
     def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
         """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
@@ -173,7 +198,13 @@ class Primitives:
         mesh, center, radius = entry
         if sphere_outside(self.planes(), self.model, center, radius):
             return
-        self.bind(skin or getattr(model, "skin", None))
+        texture = skin or getattr(model, "skin", None)
+        if mesh is not None and not self._transparent and self._style == self.default_style:
+            name = self.texture_name(texture) if texture else 0
+            self.md2_batch.add(mesh, name, self.state.lighting is not False, frame_a, frame_b,
+                               float(t), self.model)
+            return
+        self.bind(texture)
         self._surface(WHITE)
         if mesh is not None:
             mesh.draw(frame_a, frame_b, t)

@@ -37,8 +37,9 @@ from game.render.billboards import BillboardBatch
 from game.render.cull import frustum_planes
 from game.render.glstate import GLState, as4
 from game.render.hud import Hud
+from game.render.md2batch import Md2Batch
 from game.render.meshes import ListCache
-from game.render.primitives import Primitives, tup
+from game.render.primitives import WHITE, Primitives, tup
 from game.render.shapes import ShapeMixin
 from game.render.sky import draw_sky_sphere
 from game.render.textures import TextureCache
@@ -53,6 +54,8 @@ DEFAULT_STYLE = (SPECULAR, SHININESS, NO_EMISSION, "add", 1.0)
 
 class GLRenderer(Primitives, ShapeMixin):
     """Draws a world with legacy OpenGL into the current context (window or offscreen)."""
+
+    default_style = DEFAULT_STYLE
 
     def __init__(self, size=(960, 540), assets: Assets | None = None):
         self.alpha = 1.0  # interpolation alpha of this frame, in [0, 1)
@@ -75,6 +78,7 @@ class GLRenderer(Primitives, ShapeMixin):
         self._transparent = False  # inside begin_transparent .. end_transparent
         self._sky = None  # this frame's settings while its sky is still to be drawn
         self.batch = BillboardBatch()  # billboards and particles, by texture and blend
+        self.md2_batch = Md2Batch()  # the opaque pass's MD2 models, drawn at its end
         self.state = GLState()
         self._filters: dict[str, str] = {}  # texture name -> filter, when not "mipmap"
         self._bounds: dict = {}  # culling bounds of meshes, models and terrain chunks
@@ -122,6 +126,7 @@ class GLRenderer(Primitives, ShapeMixin):
 
     def release_level(self) -> None:
         """Free every texture and display list (the level is being unloaded)."""
+        self.md2_batch = Md2Batch()  # queued instances may name textures being freed
         self.textures.release()
         self.lists.release()
         self.hud.release()
@@ -195,9 +200,10 @@ class GLRenderer(Primitives, ShapeMixin):
         if self._transparent:
             self.state.set_blend(self._style[3])
 
-    def texture_name(self, texture: str, wrap: str = "repeat") -> int:
-        """The GL name of a texture with its filter (see ``texture_filter``), loaded once."""
-        key = (texture, wrap, self._filters.get(texture, "mipmap"))
+    def texture_name(self, texture: str, wrap: str = "repeat", filter: str | None = None) -> int:
+        """The GL name of a texture with its filter (``filter``, else the one
+        ``texture_filter`` chose, else "mipmap"), loaded once."""
+        key = (texture, wrap, filter or self._filters.get(texture, "mipmap"))
         name = self.textures.names.get(key)
         if name is None:
             name = self.textures.get(*key)
@@ -255,6 +261,7 @@ class GLRenderer(Primitives, ShapeMixin):
     # -- passes --------------------------------------------------------------------
     def begin_transparent(self) -> None:
         """Start the blended pass: depth writes off, additive blending."""
+        self.flush_opaque()
         self._draw_sky_behind()
         GL.glDepthMask(GL.GL_FALSE)
         self._transparent = True
@@ -336,7 +343,10 @@ class GLRenderer(Primitives, ShapeMixin):
         st.forget()  # whatever ran between frames may have changed anything
         settings = world.settings
         GL.glViewport(0, 0, *self.size)
-        GL.glClearColor(*as4(settings.clear_color))
+        clear = settings.clear_color
+        if settings.sky_sphere is not None and settings.fog is not None:
+            clear = settings.fog.color  # the sky covers the background; see draw_sky_sphere
+        GL.glClearColor(*as4(clear))
         GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
         GL.glDepthMask(GL.GL_TRUE)
         GL.glEnable(GL.GL_DEPTH_TEST)  # init_gl's, again: other GL code may have run
@@ -348,6 +358,7 @@ class GLRenderer(Primitives, ShapeMixin):
         self.set_fog(settings.fog)
         self._sky = settings  # drawn once the opaque objects are (begin_transparent)
         world.draw(self)
+        self.flush_opaque()
         self._draw_sky_behind()
         self.batch.flush(self)
         GL.glDisable(GL.GL_FOG)
@@ -393,11 +404,8 @@ class GLRenderer(Primitives, ShapeMixin):
             self.skybox(settings.skybox, float(settings.skybox_size))
         sky = settings.sky_sphere
         if sky is not None:
-            radius = draw_sky_sphere(self, sky.texture, float(sky.radius))
-            if settings.fog is not None:  # a fogged level: the sky thins into the fog, too
-                from game.render.haze import draw_haze
-
-                draw_haze(self, radius, settings.fog)
+            # a fogged level: the sky thins into the fog at the horizon, too
+            draw_sky_sphere(self, sky.texture, float(sky.radius), settings.fog)
 
     def set_fog(self, fog: Fog | None) -> None:
         if fog is None:
@@ -409,13 +417,19 @@ class GLRenderer(Primitives, ShapeMixin):
         GL.glFogf(GL.GL_FOG_START, float(fog.start))
         GL.glFogf(GL.GL_FOG_END, float(fog.end))
 
+    def flush_opaque(self) -> None:
+        """Draw what the opaque pass queued (its MD2 models) now."""
+        self.md2_batch.flush(self, (WHITE, NO_EMISSION, SPECULAR, SHININESS))
+
     def finish(self) -> None:
         """Wait until GL has drawn everything (glFinish), for timing."""
+        self.flush_opaque()
         GL.glFinish()
 
     # -- pixels --------------------------------------------------------------------
     def read_pixels(self) -> np.ndarray:
         """The frame as an (h, w, 3) uint8 array, row 0 at the TOP (as images are)."""
+        self.flush_opaque()
         w, h = self.size
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         data = GL.glReadPixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)

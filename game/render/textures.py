@@ -76,6 +76,7 @@ class TextureCache:
         self.assets = assets if assets is not None else Assets()  # where names resolve
         self.names: dict = {}
         self.arrays: dict[str, np.ndarray] = {}  # procedural textures by name
+        self.sizes: dict[str, tuple[int, int]] = {}  # (width, height) of loaded ones
 
     def get(self, name: str, wrap="repeat", filter="mipmap") -> int:
         """The GL name of a texture file, loading it on first use."""
@@ -86,7 +87,12 @@ class TextureCache:
             if pixels is None:
                 pixels = load_pixels(self.assets.path(name, "textures"))
             tex = self.names[key] = upload(pixels, wrap, filter)
+            self.sizes[name] = (pixels.shape[1], pixels.shape[0])
         return tex
+
+    def size(self, name: str) -> tuple[int, int] | None:
+        """(width, height) in texels of a texture loaded under any key, else None."""
+        return self.sizes.get(name)
 
     def exists(self, name: str) -> bool:
         """True when the texture is loaded, procedural, or its file is there."""
@@ -103,8 +109,9 @@ class TextureCache:
         """Free the GL copies of one texture (it reloads on next use)."""
         for key in [k for k in self.names if k[0] == name]:
             GL.glDeleteTextures([self.names.pop(key)])
+        self.sizes.pop(name, None)
 
     def release(self) -> None:
         if self.names:
             GL.glDeleteTextures(list(self.names.values()))
-        self.names, self.arrays = {}, {}
+        self.names, self.arrays, self.sizes = {}, {}, {}
