@@ -199,7 +199,8 @@ class Primitives:
         if sphere_outside(self.planes(), self.model, center, radius):
             return
         texture = skin or getattr(model, "skin", None)
-        if mesh is not None and not self._transparent and self._style == self.default_style:
+        if (mesh is not None and self.batch_md2 and not self._transparent
+                and self._style == self.default_style):
             name = self.texture_name(texture) if texture else 0
             self.md2_batch.add(mesh, name, self.state.lighting is not False, frame_a, frame_b,
                                float(t), self.model)

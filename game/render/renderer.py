@@ -79,6 +79,7 @@ class GLRenderer(Primitives, ShapeMixin):
         self._sky = None  # this frame's settings while its sky is still to be drawn
         self.batch = BillboardBatch()  # billboards and particles, by texture and blend
         self.md2_batch = Md2Batch()  # the opaque pass's MD2 models, drawn at its end
+        self.batch_md2 = True  # False: each MD2 model drawn at its call (tests compare)
         self.state = GLState()
         self._filters: dict[str, str] = {}  # texture name -> filter, when not "mipmap"
         self._bounds: dict = {}  # culling bounds of meshes, models and terrain chunks

@@ -1,0 +1,242 @@
+"""The frame's shortcuts draw the picture of the plain way: MD2 models batched into
+one array draw, the haze mixed into the sky, the terrain's levels of detail."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from game.core.draw import Fog, SkySphere
+from game.core.paths import ASSETS_DIR
+from game.md2.model import Md2Model
+from game.render import sky as skymod
+from game.render import terrain as terr
+from tests.render_util import offscreen_renderer, scene, sun_from
+
+SIZE = (200, 150)
+
+
+@pytest.fixture(scope="module")
+def r():
+    yield from offscreen_renderer(SIZE)
+
+
+@pytest.fixture(scope="module")
+def troll():
+    return Md2Model.load(ASSETS_DIR / "models" / "troll.md2", skin="troll_skin")
+
+
+def crowd(model):
+    """Trolls in several poses, turned, tilted and scaled (one not uniformly)."""
+    poses = [(0, 0, 0.0), (3, 4, 0.25), (10, 11, 0.5), (5, 5, 0.7), (7, 8, 1.0),
+             (20, 2, 0.4)]
+
+    def draw(rr):
+        for k, (a, b, t) in enumerate(poses):
+            rr.push()
+            rr.translate((-5.0 + 2.0 * k, 4.0 + (k % 2), -0.5))
+            rr.rotate(math.radians(40 * k), (0, 0, 1))
+            if k == 2:
+                rr.rotate(math.radians(25), (1, 0, 0))
+            rr.scale((1.0, 1.3, 0.8) if k == 3 else 0.9 + 0.05 * k)
+            rr.md2(model, a, b, t)
+            rr.pop()
+    return draw
+
+
+def test_batched_md2_models_look_as_drawn_one_by_one(r, troll):
+    world = scene(crowd(troll), eye=(0, -6, 1), target=(0, 4, 0),
+                  lights=[sun_from((0.4, -0.6, 0.7))], ambient=(0.2, 0.2, 0.2),
+                  fog=Fog((0.5, 0.5, 0.6), 4.0, 20.0))
+    pictures = []
+    for batched in (True, False):
+        r.batch_md2 = batched
+        r.draw_frame(world, 0.5, hud=False)
+        pictures.append(r.read_pixels().astype(int))
+    r.batch_md2 = True
+    batched, single = pictures
+    drawn = np.abs(single - single[0, 0]).max(axis=2) > 10  # pixels the trolls cover
+    assert drawn.mean() > 0.05
+    diff = np.abs(batched - single).max(axis=2)
+    assert diff.max() <= 3  # rounding of the corners moved on the CPU, nothing more
+    assert (diff > 1).mean() < 0.01
+
+
+def test_md2_models_queued_outside_a_frame_are_drawn_by_read_pixels(r, troll):
+    world = scene(eye=(0, -6, 1), target=(0, 4, 0), lights=[sun_from((0, -1, 1))])
+    r.draw_frame(world, 0.5, hud=False)
+    empty = r.read_pixels().astype(int)
+    crowd(troll)(r)
+    assert r.md2_batch.groups  # queued, not drawn yet
+    img = r.read_pixels().astype(int)
+    assert not r.md2_batch.groups
+    assert (np.abs(img - empty).max(axis=2) > 10).mean() > 0.05
+
+
+def fogged_sky(r, fog, texture="sky"):
+    world = scene(eye=(0, 0, 1.7), target=(10, 0, 2.5), sky_sphere=SkySphere(texture, 90.0),
+                  fog=fog, clear_color=(1.0, 0.0, 1.0))
+    r.draw_frame(world, 0.5, hud=False)
+    return r.read_pixels().astype(float) / 255.0
+
+
+def test_the_all_fog_part_of_a_sky_is_left_to_the_clear_in_the_fog_colour(r):
+    fog = Fog((0.55, 0.58, 0.62), 20.0, 110.0)
+    verts, _, colors, _ = skymod.sky_arrays(fog)
+    lowest = math.degrees(math.asin(verts[:, 2].min()))
+    bottom = np.isclose(verts[:, 2], verts[:, 2].min())
+    assert lowest > 0.0  # the rings under the haze's full band are gone: from the last
+    assert (colors[bottom, 3] == 1.0).all() and (colors[~bottom, 3] < 1.0).all()  # all-fog one up
+    assert skymod.sky_arrays(Fog((0.5, 0.5, 0.5), 0.0, 0.01)) is None  # all fog: no sky
+    img = fogged_sky(r, fog)
+    below = img[-20:].reshape(-1, 3)  # under the horizon: the clear, in the fog colour
+    assert np.abs(below - np.array(fog.color)).max() < 2 / 255
+    untextured = fogged_sky(r, fog, texture=None)
+    assert np.abs(untextured[-20:].reshape(-1, 3) - np.array(fog.color)).max() < 2 / 255
+    assert untextured[0].mean() > untextured[-1].mean()  # whiter overhead
+
+
+def test_the_sky_sphere_maps_its_texture_as_a_glu_sphere_seen_from_inside():
+    verts, tex, _, _ = skymod.sky_arrays(None)
+    azimuth = np.arctan2(verts[:, 0], verts[:, 1]) % (2 * math.pi)
+    elevation = np.arcsin(np.clip(verts[:, 2], -1, 1))
+    inner = (tex[:, 0] > 1e-6) & (tex[:, 0] < 1 - 1e-6) & (np.abs(verts[:, 2]) < 0.999)
+    assert np.allclose(tex[inner, 0], azimuth[inner] / (2 * math.pi), atol=1e-6)
+    assert np.allclose(tex[:, 1], elevation / math.pi + 0.5, atol=1e-6)
+
+
+def test_a_magnified_sky_is_sampled_without_mipmaps(r):
+    r.set_view(scene().viewer)
+    assert skymod.sky_filter(r, "sky") == "linear"  # 512 texels round, 150 px for 60 deg
+    saved = r.size
+    try:
+        r.size = (8, 6)  # a postage stamp: the panorama is minified
+        assert skymod.sky_filter(r, "sky") == "mipmap"
+    finally:
+        r.size = saved
+
+
+class Field:
+    """A height field as the troll game's terrain kind gives it to the renderer."""
+
+    def __init__(self, heights, cell=2.0, texture=None):
+        self.heights = np.asarray(heights, np.float32)
+        self.cell, self.origin = cell, (0.0, 0.0)
+        self.texture, self.texture_repeat = texture, 4.0
+
+    def normals(self):
+        gy, gx = np.gradient(self.heights.astype(np.float64), self.cell)
+        n = np.stack([-gx, -gy, np.ones_like(gx)], -1)
+        return (n / np.linalg.norm(n, axis=-1, keepdims=True)).astype(np.float32)
+
+
+def hills(n=97, seed=3):
+    rng = np.random.default_rng(seed)
+    x, y = np.meshgrid(np.arange(n), np.arange(n))
+    h = np.zeros((n, n))
+    for _ in range(6):
+        fx, fy, ph = rng.uniform(0.02, 0.15), rng.uniform(0.02, 0.15), rng.uniform(0, 6)
+        h += rng.uniform(1, 4) * np.sin(fx * x + ph) * np.cos(fy * y - ph)
+    return h
+
+
+def test_a_coarse_level_knows_how_far_it_strays():
+    x, y = np.meshgrid(np.arange(33.0), np.arange(33.0))
+    assert terr.level_error(0.3 * x - 0.2 * y + 5.0, 8) < 1e-9  # a plane is exact
+    bump = np.zeros((33, 33))
+    bump[5, 5] = 1.0
+    assert terr.level_error(bump, 1) == 0.0
+    assert terr.level_error(bump, 2) == pytest.approx(1.0)  # an odd sample is skipped
+    h = hills(33)
+    errs = [terr.level_error(h, s) for s in terr.LOD_STEPS]
+    assert errs[0] == 0.0 and errs[1] > 0.0 and errs[-1] >= errs[1]
+
+
+def test_the_level_of_detail_coarsens_with_distance():
+    errors = [0.0, 0.1, 0.3, 0.6]
+    ppr = 400.0
+    picks = [terr.lod_index(errors, d, ppr) for d in (0.0, 5, 30, 60, 120, 200, 1000)]
+    assert picks[0] == 0 and picks[-1] == 3
+    assert picks == sorted(picks)
+    for d, k in zip((0.0, 5, 30, 60, 120, 200, 1000), picks, strict=True):
+        assert errors[k] * ppr <= terr.LOD_ERROR_PX * max(d, 1e-6)  # within the bound
+
+
+def test_skirts_hang_from_inner_edges_only():
+    chunks = terr.terrain_chunks(Field(hills(65)), 32)
+    assert len(chunks) == 4
+    corner = chunks[0]  # the south-west one: inner edges east and north
+    verts = corner.skirts[1][0]
+    top = verts[: len(verts) // 2]
+    assert top[:, 0].max() == pytest.approx(corner.hi[0])  # the east edge
+    assert top[:, 1].max() == pytest.approx(corner.hi[1])  # the north edge
+    assert top[:, 0].min() > corner.lo[0] or top[:, 1].min() > corner.lo[1]
+    flat = terr.terrain_chunks(Field(np.zeros((65, 65))), 32)
+    assert all(s is None for c in flat for s in c.skirts)  # nothing strays: no skirt
+
+
+def terrain_frame(r, field, eye, target, lod_index=None):
+    from game.render import primitives
+
+    saved = primitives.lod_index
+    if lod_index is not None:
+        primitives.lod_index = lod_index
+    try:
+        world = scene(lambda rr: rr.terrain(field), eye=eye, target=target,
+                      lights=[sun_from((0.3, 0.2, 0.9))], clear_color=(1.0, 0.0, 1.0))
+        world.viewer.far = 1000.0
+        r.draw_frame(world, 0.5, hud=False)
+        return r.read_pixels().astype(int)
+    finally:
+        primitives.lod_index = saved
+
+
+MAGENTA = np.array([255, 0, 255])
+
+
+@pytest.mark.parametrize("skirts", [True, False])
+def test_coarse_chunks_beside_fine_ones_leave_no_cracks(r, skirts):
+    field = Field(hills(129) * 3.0, cell=2.0)
+    eye, target = (128.0, 100.0, 80.0), (128.0, 130.0, 0.0)  # all ground: no silhouette
+    full = terrain_frame(r, field, eye, target, lambda e, d, p: 0)
+    # every other chunk as coarse as it goes: the most edges between levels
+    checker = [None]
+
+    def alternate(errors, d, p):
+        checker[0] = 0 if checker[0] else len(errors) - 1
+        return checker[0]
+
+    saved = terr._skirt
+    if not skirts:
+        terr._skirt = lambda *a: None  # no chunk hangs a skirt: the gaps show
+    r.release_level()
+    try:
+        mixed = terrain_frame(r, field, eye, target, alternate)
+    finally:
+        terr._skirt = saved
+        r.release_level()
+    ground = np.abs(full - MAGENTA).max(axis=2) > 30
+    holes = ground & (np.abs(mixed - MAGENTA).max(axis=2) <= 30)
+    assert ground.all()
+    if skirts:
+        assert holes.sum() == 0
+    else:  # the check sees cracks when there are some
+        assert holes.sum() > 0
+
+
+def test_a_distant_field_is_drawn_with_fewer_triangles_and_nearly_the_same_picture(r):
+    field = Field(hills(129), cell=2.0)
+    eye, target = (-60.0, 128.0, 25.0), (128.0, 128.0, 0.0)
+    picks = []
+
+    def spy(errors, d, p):
+        k = terr.lod_index(errors, d, p)
+        picks.append(k)
+        return k
+    lod = terrain_frame(r, field, eye, target, spy)
+    full = terrain_frame(r, field, eye, target, lambda e, d, p: 0)
+    assert max(picks) > 0  # coarse levels were drawn
+    diff = np.abs(lod - full).max(axis=2)
+    assert (diff > 40).mean() < 0.01  # a few silhouette pixels at most
