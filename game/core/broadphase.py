@@ -58,10 +58,34 @@ def vectors(objs, attr: str) -> np.ndarray:
     return flat.reshape(n, 3)
 
 
-def bounds_of(objs, dt: float) -> np.ndarray:
+class Snapshot:
+    """Every object's position and velocity as float64 arrays, read once.
+
+    A build asks for the same vectors of overlapping lists several times (the
+    targets' positions and speeds, the queriers', the bounds); reading them from the
+    glm vectors once and gathering rows is the same numbers for a fraction of the
+    attribute look-ups.
+    """
+
+    def __init__(self, objs):
+        self.row = {id(o): i for i, o in enumerate(objs)}
+        self.arrays = {"position": vectors(objs, "position"),
+                       "velocity": vectors(objs, "velocity")}
+
+    def get(self, objs, attr: str) -> np.ndarray:
+        """(n, 3) ``attr`` of ``objs``, as :func:`vectors` would read them now."""
+        row = self.row
+        try:
+            idx = np.fromiter([row[id(o)] for o in objs], np.intp, len(objs))
+        except KeyError:  # an object the snapshot has not seen: read them all
+            return vectors(objs, attr)
+        return self.arrays[attr][idx]
+
+
+def bounds_of(objs, dt: float, snap: Snapshot | None = None) -> np.ndarray:
     """(n,) bounds: radius + |velocity| * dt, plus how far hit_center lies from the
     centre for the kinds that move it (a troll is hit at its chest)."""
-    vel = vectors(objs, "velocity")
+    vel = vectors(objs, "velocity") if snap is None else snap.get(objs, "velocity")
     out = np.fromiter([o.radius for o in objs], np.float64, len(objs))
     out += np.sqrt((vel * vel).sum(1)) * dt
     for k, o in enumerate(objs):
@@ -174,6 +198,7 @@ class BroadPhase:
                 for kind in world.partners(obj):
                     if kind in large:
                         queriers.setdefault(kind, []).append(obj)
+        snap = self.snap = Snapshot(world.objects)
         jobs = []
         for kind, qs in queriers.items():
             reach = np.fromiter([q.reach(kind) for q in qs], np.float64, len(qs))
@@ -182,7 +207,7 @@ class BroadPhase:
                 if not finite.all():
                     qs = [q for q, f in zip(qs, finite.tolist(), strict=True) if f]
                     reach = reach[finite]
-                jobs.append((kind, qs, reach, bounds_of(by_kind[kind], self.dt)))
+                jobs.append((kind, qs, reach, bounds_of(by_kind[kind], self.dt, snap)))
         if not jobs:
             return
         # the margin: the smallest kind's largest bound (at least a millimetre's worth)
@@ -191,19 +216,22 @@ class BroadPhase:
         for kind, qs, reach, bound in jobs:
             self._pairs(kind, qs, reach, bound)
             self._track(qs)
-            self._track(by_kind[kind])
+            base = self.base  # the targets the queriers did not bring (often none)
+            self._track([t for t in by_kind[kind] if id(t) not in base])
             self.tracked.add(kind)
             self.tracked.update(q.kind for q in qs)
 
     def _track(self, objs) -> None:
         """Remember where the objects are and how fast they go, all at once."""
-        pos, vel = vectors(objs, "position"), vectors(objs, "velocity")
+        if not objs:
+            return
+        pos, vel = self.snap.get(objs, "position"), self.snap.get(objs, "velocity")
         rows = np.column_stack([pos, np.sqrt((vel * vel).sum(1))]).tolist()
         self.base.update(zip(map(id, objs), rows, strict=True))
 
     def _pairs(self, kind, qs, reach, bound) -> None:
         targets = self.world._by_kind[kind]
-        pt_all = vectors(targets, "position")
+        pt_all = self.snap.get(targets, "position")
         planar = np.fromiter([q.planar_reach for q in qs], bool, len(qs))
         picks = self.picks
         for flat_z in (False, True):  # reaches in space, then those in the x-y plane
@@ -211,17 +239,18 @@ class BroadPhase:
             if not pick.any():
                 continue
             sub = qs if pick.all() else [q for q, p in zip(qs, pick.tolist(), strict=True) if p]
-            pq, pt = vectors(sub, "position"), pt_all
+            pq, pt = self.snap.get(sub, "position"), pt_all
             if flat_z:  # distances in the plane: the same search with z set to 0
                 pq, pt = pq * (1.0, 1.0, 0.0), pt * (1.0, 1.0, 0.0)
             qi, ti = candidate_pairs(pq, reach[pick] + self.margin, pt, bound)
             flat = ti.tolist()
             ends = np.searchsorted(qi, np.arange(len(sub) + 1)).tolist()
-            for k, q in enumerate(sub):
+            for q, a, b in zip(sub, ends, ends[1:], strict=False):
                 mine = picks.get(id(q))
                 if mine is None:
-                    mine = picks[id(q)] = {}
-                mine[kind] = flat[ends[k]:ends[k + 1]]
+                    picks[id(q)] = {kind: flat[a:b]}
+                else:
+                    mine[kind] = flat[a:b]
 
     def picks_for(self, obj) -> dict:
         """{kind: indices into the kind's objects that ``obj`` must visit}; a kind not
@@ -232,9 +261,11 @@ class BroadPhase:
 
     def moved(self, o) -> bool:
         """Whether ``o`` has moved or sped up past the limit; then the lists are stale."""
+        if self.stale:  # stays so until the lists are made again
+            return True
         b = self.base.get(id(o))
         if b is None:
-            return self.stale
+            return False
         p = o.position
         dx, dy, dz = p.x - b[0], p.y - b[1], p.z - b[2]
         e = math.sqrt(dx * dx + dy * dy + dz * dz)
