@@ -138,7 +138,32 @@ class Primitives:
 
     def terrain(self, field) -> None:
         """A height field in chunks compiled once into display lists (keyed by the
-        object), each at the level of detail of its distance (game.render.terrain)."""
+        object), each at the level of detail of its distance (game.render.terrain).
+
+        In the opaque pass it is drawn at the pass's end, after the MD2 models:
+        ground hidden behind them then fails the depth test before it is textured.
+        """
+        if self.batch_md2 and not self._transparent:
+            self._terrains.append((field, self.model, self._identity))
+            return
+        self._draw_terrain(field)
+
+    def flush_terrains(self) -> None:
+        """Draw the height fields the opaque pass queued, each under its model matrix."""
+        queued, self._terrains = self._terrains, []
+        if not queued:
+            return
+        saved = self.model, self._identity
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        for field, model, identity in queued:
+            self.model, self._identity = model, identity
+            GL.glPushMatrix()
+            GL.glLoadMatrixf(np.asarray(self.view * model, np.float32).T)
+            self._draw_terrain(field)
+            GL.glPopMatrix()
+        self.model, self._identity = saved
+
+    def _draw_terrain(self, field) -> None:
         key = ("terrain", id(field))
         entry = self._bounds.get(key)
         if entry is None:

@@ -79,7 +79,8 @@ class GLRenderer(Primitives, ShapeMixin):
         self._sky = None  # this frame's settings while its sky is still to be drawn
         self.batch = BillboardBatch()  # billboards and particles, by texture and blend
         self.md2_batch = Md2Batch()  # the opaque pass's MD2 models, drawn at its end
-        self.batch_md2 = True  # False: each MD2 model drawn at its call (tests compare)
+        self.batch_md2 = True  # False: MD2 models and terrain drawn at their call (tests)
+        self._terrains: list[tuple] = []  # (field, model, identity) queued by terrain()
         self.state = GLState()
         self._filters: dict[str, str] = {}  # texture name -> filter, when not "mipmap"
         self._bounds: dict = {}  # culling bounds of meshes, models and terrain chunks
@@ -128,6 +129,7 @@ class GLRenderer(Primitives, ShapeMixin):
     def release_level(self) -> None:
         """Free every texture and display list (the level is being unloaded)."""
         self.md2_batch = Md2Batch()  # queued instances may name textures being freed
+        self._terrains = []
         self.textures.release()
         self.lists.release()
         self.hud.release()
@@ -419,8 +421,9 @@ class GLRenderer(Primitives, ShapeMixin):
         GL.glFogf(GL.GL_FOG_END, float(fog.end))
 
     def flush_opaque(self) -> None:
-        """Draw what the opaque pass queued (its MD2 models) now."""
+        """Draw what the opaque pass queued now: its MD2 models, then its terrain."""
         self.md2_batch.flush(self, (WHITE, NO_EMISSION, SPECULAR, SHININESS))
+        self.flush_terrains()
 
     def finish(self) -> None:
         """Wait until GL has drawn everything (glFinish), for timing."""
