@@ -101,8 +101,19 @@ class Hud:
         GL.glLoadIdentity()
         draw = {"text": self._text, "marker": self._marker, "rect": self._rect,
                 "lines": self._lines, "hurt": self._hurt}
-        for item in items:
+        k = 0
+        while k < len(items):
+            item = items[k]
+            if item[0] == "marker" and item[3] == "dot":
+                run = k + 1  # a dotted arc: its dots of one colour in one draw
+                while (run < len(items) and items[run][0] == "marker"
+                       and items[run][3] == "dot" and items[run][2] == item[2]):
+                    run += 1
+                self._dots([it[1] for it in items[k:run]], item[2])
+                k = run
+                continue
             draw[item[0]](*item[1:])
+            k += 1
         GL.glMatrixMode(GL.GL_PROJECTION)
         GL.glPopMatrix()
         GL.glMatrixMode(GL.GL_MODELVIEW)
@@ -116,13 +127,13 @@ class Hud:
         GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
         # a dark drop shadow first, so light text stays readable over clouds and suns
         d = max(1, size // SHADOW_DIV)
+        GL.glBegin(GL.GL_QUADS)  # both in one draw: a draw costs more than its pixels
         for (ox, oy), c in (((d, d), (0.0, 0.0, 0.0, SHADOW_ALPHA * color[3])), ((0, 0), color)):
             GL.glColor4f(*c)
-            GL.glBegin(GL.GL_QUADS)
             for u, v in ((0, 0), (1, 0), (1, 1), (0, 1)):
                 GL.glTexCoord2f(u, v)
                 GL.glVertex2f(x + ox + u * tw, y + oy + v * th)
-            GL.glEnd()
+        GL.glEnd()
 
     def _rect(self, x, y, w, h, color, filled, width) -> None:
         GL.glDisable(GL.GL_TEXTURE_2D)
@@ -175,6 +186,17 @@ class Hud:
             for dx, dy in ((-DOT, -DOT), (DOT, -DOT), (DOT, DOT), (-DOT, DOT)):
                 GL.glVertex2f(x + dx, y + dy)
             GL.glEnd()
+
+    def _dots(self, projected, color) -> None:
+        """Dot markers (see :meth:`_shape`) of one colour, those on screen, in one draw."""
+        GL.glDisable(GL.GL_TEXTURE_2D)
+        GL.glColor4f(*color)
+        GL.glBegin(GL.GL_QUADS)
+        for x, y, on_screen in projected:
+            if on_screen:
+                for dx, dy in ((-DOT, -DOT), (DOT, -DOT), (DOT, DOT), (-DOT, DOT)):
+                    GL.glVertex2f(x + dx, y + dy)
+        GL.glEnd()
 
     def _hurt(self, projected, strength) -> None:
         """Red edges fading inward; a brighter wedge on the side the damage came from."""

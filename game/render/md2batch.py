@@ -71,8 +71,10 @@ class Md2Batch:
             self._buffers[key] = hit
         return hit
 
-    def morphed(self, group) -> tuple[np.ndarray, np.ndarray]:
-        """World-space corners and normals (k*n, 3) of a group's instances.
+    def morphed(self, group, eye=None) -> tuple[np.ndarray, np.ndarray]:
+        """World-space corners and normals (k*n, 3) of a group's instances, the one
+        nearest ``eye`` first when it is given (a crowd then hides its own back rows
+        from the depth test before they are textured).
 
         The blend is KeyframeMesh.morph's: frame a where t <= 0 or a == b, frame b
         where t >= 1, a + (b - a) * t between. (The 3x3 products are numpy matmuls
@@ -82,9 +84,13 @@ class Md2Batch:
         a = np.asarray(fa, np.intp)
         b = np.asarray(fb, np.intp)
         t = np.asarray(ts, np.float32)
+        m = np.stack(mats)
+        if eye is not None and len(a) > 1:
+            d = m[:, 3, :3] - np.asarray(eye, np.float32)
+            near_first = np.argsort(np.einsum("ij,ij->i", d, d), kind="stable")
+            a, b, t, m = a[near_first], b[near_first], t[near_first], m[near_first]
         t = np.where(a != b, np.clip(t, 0.0, 1.0), 0.0).astype(np.float32)[:, None, None]
         whole = t[:, 0, 0] >= 1.0
-        m = np.stack(mats)
         lin = np.ascontiguousarray(m[:, :3, :3])
         normal_lin = np.ascontiguousarray(np.linalg.inv(lin).transpose(0, 2, 1))
         va, vb, mix, verts, normals = self.buffers(mesh, len(a))
@@ -119,7 +125,7 @@ class Md2Batch:
         GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         for (_, texture, lit), group in groups.items():
-            verts, normals = self.morphed(group)
+            verts, normals = self.morphed(group, tuple(renderer.eye))
             idx, tex = self.tiled(group[0], len(group[1]))
             st.set_lighting(lit)
             st.bind(texture)
