@@ -240,3 +240,16 @@ def test_a_distant_field_is_drawn_with_fewer_triangles_and_nearly_the_same_pictu
     assert max(picks) > 0  # coarse levels were drawn
     diff = np.abs(lod - full).max(axis=2)
     assert (diff > 40).mean() < 0.01  # a few silhouette pixels at most
+
+
+def test_mipmaps_halve_each_side_down_to_one_texel_by_a_rounded_box_filter():
+    from game.render.textures import mipmaps
+
+    img = np.arange(4 * 6 * 3, dtype=np.uint8).reshape(4, 6, 3) * 2
+    levels = mipmaps(img)
+    assert [lv.shape[:2] for lv in levels] == [(4, 6), (2, 3), (1, 1)]
+    box = img.astype(int).reshape(2, 2, 3, 2, 3).sum(axis=(1, 3))
+    assert (levels[1] == (box + 2) // 4).all()
+    assert (levels[2] == (levels[1][:, :2].astype(int).sum(axis=(0, 1)) + 2) // 4).all()
+    assert [lv.shape[:2] for lv in mipmaps(np.zeros((1, 8, 4), np.uint8))] == [
+        (1, 8), (1, 4), (1, 2), (1, 1)]

@@ -46,9 +46,39 @@ def upload(pixels: np.ndarray, wrap="repeat", filter="mipmap") -> int:
     GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, minf)
     GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, fmt, w, h, 0, fmt, GL.GL_UNSIGNED_BYTE, pixels)
     if filter == "mipmap":
-        GL.glGenerateMipmap(GL.GL_TEXTURE_2D)
+        # made here, as gluBuild2DMipmaps did, not by glGenerateMipmap: Mesa's llvmpipe
+        # renders those levels itself and then waits for every frame drawn so far the
+        # first time each frame samples the texture (measured: 6 ms of a crowd scene)
+        for level, image in enumerate(mipmaps(pixels)[1:], start=1):
+            GL.glTexImage2D(GL.GL_TEXTURE_2D, level, fmt, image.shape[1], image.shape[0], 0,
+                            fmt, GL.GL_UNSIGNED_BYTE, image)
     GL.glBindTexture(GL.GL_TEXTURE_2D, 0)
     return tex
+
+
+def mipmaps(pixels: np.ndarray) -> list[np.ndarray]:
+    """The mipmap chain of an (h, w, c) uint8 image down to 1x1, level 0 first.
+
+    Each level halves each side (rounding down, never below 1) by averaging 2x2
+    texels (a box filter, rounded to nearest); an odd last row or column is left
+    out, as GL's own sizes rule (floor(size / 2)) leaves no room for it.
+    """
+    levels = [pixels]
+    img = pixels.astype(np.uint32)
+    while img.shape[0] > 1 or img.shape[1] > 1:
+        if img.shape[0] > 1:
+            rows = img.shape[0] // 2 * 2
+            img = img[0:rows:2] + img[1:rows:2]
+        else:
+            img = img * 2
+        if img.shape[1] > 1:
+            cols = img.shape[1] // 2 * 2
+            img = img[:, 0:cols:2] + img[:, 1:cols:2]
+        else:
+            img = img * 2
+        levels.append(np.ascontiguousarray((img + 2) // 4, np.uint8))
+        img = levels[-1].astype(np.uint32)
+    return levels
 
 
 def load_pixels(path: Path) -> np.ndarray:
