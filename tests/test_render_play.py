@@ -216,18 +216,3 @@ def test_play_is_the_default_for_options_and_level_files_but_not_for_typos(monke
     assert exc.value.code == 2 and "invalid choice: 'simulte'" in capsys.readouterr().err
     assert len(seen) == 2
 
-
-def test_a_frame_is_shown_at_the_next_frame_after_its_steps(player, monkeypatch):
-    """The loop draws a frame and hands it to GL, runs the next frame's steps while GL
-    fills it, then shows it: never a frame late, and the steps come first."""
-    order = []
-    swap, step = player.ctx.swap, player.world.step
-    monkeypatch.setattr(player.ctx, "swap", lambda: (order.append("show"), swap()))
-    monkeypatch.setattr(player.world, "step", lambda *a: (order.append("step"), step(*a)))
-    frames(player, 1)
-    shown = player.ctx.presented
-    assert order.count("show") == 0 and player.unshown  # drawn and submitted, not shown
-    frames(player, 3)
-    assert player.ctx.presented == shown + 3  # one frame behind the drawing, no more
-    firsts = [i for i, what in enumerate(order) if what == "show"]
-    assert all(order[i - 1] == "step" for i in firsts)  # each shown after the next steps

@@ -425,11 +425,6 @@ class GLRenderer(Primitives, ShapeMixin):
         self.md2_batch.flush(self, (WHITE, NO_EMISSION, SPECULAR, SHININESS))
         self.flush_terrains()
 
-    def submit(self) -> None:
-        """Hand the frame to GL to fill without waiting for it (glFlush)."""
-        self.flush_opaque()
-        GL.glFlush()
-
     def finish(self) -> None:
         """Wait until GL has drawn everything (glFinish), for timing."""
         self.flush_opaque()

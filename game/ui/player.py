@@ -77,7 +77,6 @@ class Player(PlayerOptions):
         self.message, self.message_until = "", 0.0
         self.running = True
         self.frames = 0
-        self.unshown = False  # a frame drawn and submitted, to be shown next frame
         self.menus: list = []  # the open menus, the top one last
         self.stick: dict = {}  # menu stick state (see menu.command_of)
         self.capturing = None  # (group, action) waiting for a key in the controls menu
@@ -341,13 +340,6 @@ class Player(PlayerOptions):
 
     # -- the loop ------------------------------------------------------------------
     def frame(self) -> None:
-        """One frame: events, the due steps, then the last frame shown, this one drawn.
-
-        The frame drawn is handed to GL (``submit``) and shown at the start of the
-        next one, after its steps: a software rasteriser then fills the frame on the
-        other core while this one simulates, instead of the two taking turns. What
-        the player sees is the same frame a step's time later, never a frame late.
-        """
         for event in self.pygame.event.get():
             self.handle(event)
             if not self.running:
@@ -361,7 +353,6 @@ class Player(PlayerOptions):
                 return
         elif self.level is not None:
             self.step_level()
-        self.present()
         self.draw()
         self.frames += 1
         if self.max_fps:
@@ -400,14 +391,7 @@ class Player(PlayerOptions):
         else:
             self.renderer.hud_info = {"score_before": self.carried, "overlay": True}
             self.renderer.draw_frame(self.world, alpha, overlay=self.overlay)
-        self.renderer.submit()
-        self.unshown = True
-
-    def present(self) -> None:
-        """Show the frame drawn last (swap buffers), once GL has filled it."""
-        if self.unshown:
-            self.unshown = False
-            self.ctx.swap()
+        self.ctx.swap()
 
     def text_width(self, text: str, size: int) -> int:
         """Pixel width of a HUD line, as the HUD draws it."""

@@ -1,11 +1,8 @@
 """``bench LEVEL`` and the frame loop the ``trolls`` case shares with it.
 
-A timed frame is what the play loop does at 60 Hz with no input
-(``game.ui.player.Player.frame``): one simulation step while GL fills the frame
-before, then waiting for it (``glFinish``, where the loop swaps buffers), then this
-frame drawn at 800x600 and handed to GL. So every timed frame holds one step, one
-draw and one frame's filling, as the player's frames do. The step and the rest
-(wait and draw) are reported apart as well; ``--steps`` more steps are timed on
+A timed frame is what the play loop does at 60 Hz with no input: one simulation
+step, then one drawn frame at 800x600 (``draw_frame`` and ``glFinish``). The step
+and the drawing are reported apart as well; ``--steps`` more steps are timed on
 their own first (the simulation with nothing drawn).
 """
 
@@ -35,16 +32,14 @@ def run_frames(level, frames: int, size, profile=None, steps: int = 0) -> dict:
 
         def frame():
             t0 = clock()
-            world.step()  # beside the filling of the frame before
+            world.step()
             t1 = clock()
-            r.finish()  # count the GPU work, not just the queueing
             r.draw_frame(world, 0.5)
-            r.submit()
+            r.finish()  # count the GPU work, not just the queueing
             parts[0].append((t1 - t0) * 1000.0)
             parts[1].append((clock() - t1) * 1000.0)
 
         times = sample(frame, frames, FRAME_WARMUP, profile)
-        r.finish()
         r.close()
     finally:
         ctx.close()
