@@ -140,4 +140,3 @@ class Md2Batch:
         GL.glPopMatrix()
         if lit_before is not None:
             st.set_lighting(lit_before)
-        GL.glFlush()  # to the rasteriser's threads now, as the terrain (GLRenderer.terrain)

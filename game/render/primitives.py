@@ -202,10 +202,6 @@ class Primitives:
                                              draw_arrays_indexed(*a)))
             GL.glEnable(GL.GL_CULL_FACE)
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
-        # A software rasteriser (Mesa's llvmpipe) only starts filling at a flush: hand
-        # it the ground, the frame's largest area, while the objects are still being
-        # set up on this thread, instead of all of it once the frame is queued.
-        GL.glFlush()
 
     def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
         """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
