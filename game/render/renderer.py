@@ -2,11 +2,13 @@
 
 One frame (:meth:`GLRenderer.draw_frame`): clear; projection (gluPerspective-like,
 from the world's viewer at this frame's alpha) and look-at view; lights placed in
-view space; fog; ``world.draw(self)``: the opaque objects, then the sky (skybox or
-sky sphere and haze, unlit, centred on the eye, at the far end of the depth range so
-it fills only what nothing covers), then the transparent pass; the batched
-billboards and particles (one client-array draw per texture and blend mode, depth
-writes off); then the HUD in pixel coordinates.
+view space; fog; ``world.draw(self)``: the opaque objects, their queued MD2 models
+(one array draw per model, ``game.render.md2batch``) and then their terrain
+(``game.render.terrain``), then the sky (skybox or hazed sky sphere, unlit, centred
+on the eye, at the far end of the depth range so it fills only what nothing
+covers), then the transparent pass; the batched billboards and particles (one
+client-array draw per texture and blend mode, depth writes off); then the HUD in
+pixel coordinates.
 
 The renderer mirrors the model-view stack in PyGLM (``push``/``translate``/...), so
 billboards given in model space land at the right world position although they
