@@ -253,3 +253,31 @@ def test_mipmaps_halve_each_side_down_to_one_texel_by_a_rounded_box_filter():
     assert (levels[2] == (levels[1][:, :2].astype(int).sum(axis=(0, 1)) + 2) // 4).all()
     assert [lv.shape[:2] for lv in mipmaps(np.zeros((1, 8, 4), np.uint8))] == [
         (1, 8), (1, 4), (1, 2), (1, 1)]
+
+
+def test_a_terrain_queued_under_a_transform_lands_where_it_is_drawn_at_once(r, troll):
+    field = Field(hills(65), cell=1.0, texture="grass")
+
+    def draw(rr):
+        rr.push()
+        rr.translate((-20.0, 10.0, -6.0))
+        rr.rotate(math.radians(15), (0, 0, 1))
+        rr.terrain(field)
+        rr.pop()
+        rr.push()
+        rr.translate((0.0, 4.0, 0.0))
+        rr.md2(troll, 3, 4, 0.5)
+        rr.pop()
+
+    world = scene(draw, eye=(0, -6, 3), target=(0, 10, 0), lights=[sun_from((0.3, -0.5, 0.8))],
+                  ambient=(0.2, 0.2, 0.2))
+    pictures = []
+    for batched in (True, False):
+        r.batch_md2 = batched
+        r.draw_frame(world, 0.5, hud=False)
+        pictures.append(r.read_pixels().astype(int))
+    r.batch_md2 = True
+    ground = np.abs(pictures[1] - pictures[1][0, 0]).max(axis=2) > 10
+    assert ground.mean() > 0.3
+    diff = np.abs(pictures[0] - pictures[1]).max(axis=2)
+    assert (diff > 3).mean() < 0.002  # a few pixels where feet meet the ground, at most

@@ -144,7 +144,7 @@ class Primitives:
         ground hidden behind them then fails the depth test before it is textured.
         """
         if self.batch_md2 and not self._transparent:
-            self._terrains.append((field, self.model, self._identity))
+            self._terrains.append((field, self.model, self._identity, self._style))
             return
         self._draw_terrain(field)
 
@@ -153,15 +153,15 @@ class Primitives:
         queued, self._terrains = self._terrains, []
         if not queued:
             return
-        saved = self.model, self._identity
+        saved = self.model, self._identity, self._style
         GL.glMatrixMode(GL.GL_MODELVIEW)
-        for field, model, identity in queued:
-            self.model, self._identity = model, identity
+        for field, model, identity, style in queued:  # as they were when it was called
+            self.model, self._identity, self._style = model, identity, style
             GL.glPushMatrix()
             GL.glLoadMatrixf(np.asarray(self.view * model, np.float32).T)
             self._draw_terrain(field)
             GL.glPopMatrix()
-        self.model, self._identity = saved
+        self.model, self._identity, self._style = saved
 
     def _draw_terrain(self, field) -> None:
         key = ("terrain", id(field))

@@ -82,7 +82,7 @@ class GLRenderer(Primitives, ShapeMixin):
         self.batch = BillboardBatch()  # billboards and particles, by texture and blend
         self.md2_batch = Md2Batch()  # the opaque pass's MD2 models, drawn at its end
         self.batch_md2 = True  # False: MD2 models and terrain drawn at their call (tests)
-        self._terrains: list[tuple] = []  # (field, model, identity) queued by terrain()
+        self._terrains: list[tuple] = []  # (field, model, identity, style) queued by terrain()
         self.state = GLState()
         self._filters: dict[str, str] = {}  # texture name -> filter, when not "mipmap"
         self._bounds: dict = {}  # culling bounds of meshes, models and terrain chunks
