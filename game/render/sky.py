@@ -70,7 +70,7 @@ def sky_rings(fogged: bool) -> list[float]:
     return sorted(float(e) for e in rings)
 
 
-def sky_arrays(fog, textured: bool = True) -> tuple[np.ndarray, ...]:
+def sky_arrays(fog, textured: bool = True) -> tuple[np.ndarray, ...] | None:
     """Vertices (unit sphere), texture coordinates, colours and quads of the sky.
 
     The texture is laid on as on a GLU sphere seen from inside: s runs once around
