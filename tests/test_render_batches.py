@@ -281,3 +281,26 @@ def test_a_terrain_queued_under_a_transform_lands_where_it_is_drawn_at_once(r, t
     assert ground.mean() > 0.3
     diff = np.abs(pictures[0] - pictures[1]).max(axis=2)
     assert (diff > 3).mean() < 0.002  # a few pixels where feet meet the ground, at most
+
+
+def test_normals_are_carried_by_the_inverse_transpose_up_to_a_positive_factor():
+    from game.render.md2batch import normal_rows
+
+    rng = np.random.default_rng(1)
+    lin = rng.normal(size=(30, 3, 3))
+    ratio = normal_rows(lin) / np.linalg.inv(lin).transpose(0, 2, 1)
+    assert np.allclose(ratio, ratio[:, :1, :1], rtol=1e-6)  # one factor per matrix
+    assert (ratio[:, 0, 0] > 0).all()  # and never turned round, mirrors included
+    assert not normal_rows(np.zeros((1, 3, 3))).any()  # defined where no inverse is
+
+
+def test_a_model_scaled_to_nothing_is_queued_and_drawn_without_error(r, troll):
+    def draw(rr):
+        rr.push()
+        rr.scale(0.0)
+        rr.md2(troll, 0, 1, 0.5)
+        rr.pop()
+
+    r.draw_frame(scene(draw, lights=[sun_from((0, -1, 1))]), 0.5, hud=False)
+    img = r.read_pixels()
+    assert (img == img[0, 0]).all()  # nothing to see, and no LinAlgError

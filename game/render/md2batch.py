@@ -24,6 +24,21 @@ from game.render.geometry import gl_rows
 CACHE = 4  # instance counts whose tiled indices and texture coordinates are kept per model
 
 
+def normal_rows(lin: np.ndarray) -> np.ndarray:
+    """What carries normals (rows) for each (k, 3, 3) ``lin`` carrying points: the
+    inverse transpose up to a positive factor, which GL_NORMALIZE takes out again.
+
+    It is the cofactor matrix (rows: cross products of the other two rows), turned
+    round for a mirroring matrix; unlike the inverse it is defined for every matrix
+    (a model scaled to nothing gets zero normals, as it has no surface to light).
+    """
+    r0, r1, r2 = lin[:, 0], lin[:, 1], lin[:, 2]
+    cof = np.stack([np.cross(r1, r2), np.cross(r2, r0), np.cross(r0, r1)], axis=1)
+    det = np.einsum("ij,ij->i", r0, cof[:, 0])
+    cof[det < 0.0] *= -1.0
+    return np.ascontiguousarray(cof)
+
+
 class Md2Batch:
     """Queued MD2 instances by (mesh, texture name, lit), drawn by :meth:`flush`."""
 
@@ -92,7 +107,7 @@ class Md2Batch:
         t = np.where(a != b, np.clip(t, 0.0, 1.0), 0.0).astype(np.float32)[:, None, None]
         whole = t[:, 0, 0] >= 1.0
         lin = np.ascontiguousarray(m[:, :3, :3])
-        normal_lin = np.ascontiguousarray(np.linalg.inv(lin).transpose(0, 2, 1))
+        normal_lin = normal_rows(lin)
         va, vb, mix, verts, normals = self.buffers(mesh, len(a))
         for frames, mat, moved in ((mesh.vertices, lin, verts),
                                    (mesh.normals, normal_lin, normals)):
