@@ -20,6 +20,7 @@ from game.render import load_pygame
 pygame = load_pygame()
 
 MAX_TEXTURE_SIDE = 8192  # texels
+MIP_BAND = 256  # rows of a mipmap level made at a time (bounds the sums' memory)
 FILTERS = ("mipmap", "linear", "nearest")  # how a texture is sampled (see upload)
 
 
@@ -61,23 +62,32 @@ def mipmaps(pixels: np.ndarray) -> list[np.ndarray]:
 
     Each level halves each side (rounding down, never below 1) by averaging 2x2
     texels (a box filter, rounded to nearest); an odd last row or column is left
-    out, as GL's own sizes rule (floor(size / 2)) leaves no room for it.
+    out, as GL's own sizes rule (floor(size / 2)) leaves no room for it. Sums are
+    made in uint16 a band of rows at a time, so an 8192-texel texture needs tens of
+    megabytes beside its levels, not gigabytes.
     """
     levels = [pixels]
-    img = pixels.astype(np.uint32)
-    while img.shape[0] > 1 or img.shape[1] > 1:
-        if img.shape[0] > 1:
-            rows = img.shape[0] // 2 * 2
-            img = img[0:rows:2] + img[1:rows:2]
-        else:
-            img = img * 2
-        if img.shape[1] > 1:
-            cols = img.shape[1] // 2 * 2
-            img = img[:, 0:cols:2] + img[:, 1:cols:2]
-        else:
-            img = img * 2
-        levels.append(np.ascontiguousarray((img + 2) // 4, np.uint8))
-        img = levels[-1].astype(np.uint32)
+    prev = pixels
+    while prev.shape[0] > 1 or prev.shape[1] > 1:
+        h, w = prev.shape[:2]
+        h2, w2 = max(1, h // 2), max(1, w // 2)
+        out = np.empty((h2, w2, prev.shape[2]), np.uint8)
+        for r0 in range(0, h2, MIP_BAND):
+            r1 = min(h2, r0 + MIP_BAND)
+            if h > 1:
+                band = prev[2 * r0:2 * r1:2].astype(np.uint16)
+                band += prev[2 * r0 + 1:2 * r1:2]
+            else:
+                band = prev[r0:r1].astype(np.uint16) * 2
+            if w > 1:
+                band = band[:, 0:2 * w2:2] + band[:, 1:2 * w2:2]
+            else:
+                band *= 2
+            band += 2
+            band >>= 2
+            out[r0:r1] = band
+        levels.append(out)
+        prev = out
     return levels
 
 
