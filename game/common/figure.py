@@ -3,7 +3,9 @@
 The seed's Pman: a tree of rigid parts (boxes, spheres, cylinders or meshes) joined
 at joints (:mod:`game.common.skeleton`), drawn on the matrix stack (push, translate
 to the joint, rotate, draw the part, its children, pop). Without ``parts`` it is the
-built-in villager (:mod:`game.common.villager`).
+built-in villager (:mod:`game.common.villager`). The parts and clips in level form,
+their checks and the IK below are its rig (:mod:`game.common.rig`); this module is
+the kind: its level keys, behaviour, pose and drawing.
 
 Each joint is animated by keyframe clips (``idle``, ``walk``, ``wave``): per part, keys
 of Euler angles that the figure turns into quaternions and slerps between
@@ -29,7 +31,6 @@ in a world without one (a space level).
 from __future__ import annotations
 
 import math
-from typing import Literal
 
 from pydantic import Field, field_validator, model_validator
 from pyglm import glm
@@ -37,23 +38,21 @@ from pyglm import glm
 from game.common import villager
 from game.common.follow import PathTracker
 from game.common.ground import ground_of, height_at
-from game.common.skeleton import Part, Skeleton
-from game.core import ik
-from game.core.gameobject import GameObject
-from game.core.keyframes import Clip, Track, blend, euler_deg, slerp_short
-from game.core.physics import ray_sphere
-from game.core.schema import (
-    AssetRef,
-    Color,
-    Degrees,
-    Model,
-    Name,
-    NonNegative,
-    ObjectParams,
-    Positive,
-    Seconds,
-    Vec3,
+from game.common.rig import (
+    MAX_PARTS,
+    ClipParams,
+    PartParams,
+    build_clip,
+    build_skeleton,
+    check_names,
+    check_tree,
+    plant_legs,
+    reach_arm,
 )
+from game.core.gameobject import GameObject
+from game.core.keyframes import blend, slerp_short
+from game.core.physics import ray_sphere
+from game.core.schema import Color, Degrees, Name, NonNegative, ObjectParams, Vec3
 from game.core.spline import PathParams
 
 Z = glm.vec3(0.0, 0.0, 1.0)
@@ -61,78 +60,7 @@ FADE = 0.3  # s, cross-fade between clips
 REACH_FADE = 0.4  # s, for the reaching arm to come up or go down
 CATCH_UP = 1.0  # s; off its path the figure closes the gap over about this
 WALKING = 0.05  # m/s; slower than this the figure stands
-MAX_PARTS = 64  # parts of one figure
 BODY_RADIUS = 0.9  # m at scale 1: the bounding sphere, around the middle of a 1.8 m body
-MAX_KEYS = 256  # keys of one track
-CCD_ITERATIONS = 12  # sweeps of the reaching arm's CCD per step
-CCD_TOLERANCE = 0.005  # m; the hand is close enough
-
-
-class PartParams(Model):
-    """One part of a figure: its joint, rest rotation, shape, size and colour."""
-
-    name: Name = Field(description="The part's name, for parent, tracks, legs and arm.")
-    parent: Name | None = Field(None, description="The part it hangs from; none: the root "
-                                "(the first part, and only it).")
-    joint: Vec3 = Field((0.0, 0.0, 0.0), description="Where it joins its parent, in the "
-                        "parent's frame (the root: above the figure's ground point), m.")
-    rest_deg: tuple[Degrees, Degrees, Degrees] = Field(
-        (0.0, 0.0, 0.0), description="Rest rotation, Euler angles (x, y, z), degrees.")
-    shape: Literal["box", "sphere", "cylinder", "mesh", "none"] = "box"
-    size: tuple[Positive, Positive, Positive] = Field(
-        (0.2, 0.2, 0.2), description="Extents of the shape (a sphere or cylinder fills this "
-        "box; a cylinder runs along z; a mesh is scaled by it), m.")
-    center: Vec3 = Field((0.0, 0.0, 0.0), description="The shape's centre in the part's "
-                         "frame, m.")
-    tip: Vec3 | None = Field(None, description="End of the bone in the part's frame (an "
-                             "effector for IK), m; none: twice the centre.")
-    color: Color = (0.8, 0.8, 0.8)
-    mesh: AssetRef | None = Field(None, description="Mesh of a shape = \"mesh\" part.")
-
-
-class JointKey(Model):
-    """One key of a track: the joint's rotation at a time."""
-
-    time: Seconds = Field(description="Seconds into the clip.")
-    angles_deg: tuple[Degrees, Degrees, Degrees] = Field(
-        description="Euler angles (x, y, z) on top of the rest rotation, degrees.",
-        examples=[(0, -20, 0)])
-
-
-class TrackParams(Model):
-    """The keys of one part in a clip."""
-
-    part: Name = Field(description="The part the keys turn.")
-    keys: list[JointKey] = Field(min_length=1, max_length=MAX_KEYS,
-                                 description="Keys in increasing time.")
-
-    @model_validator(mode="after")
-    def _times_increase(self):
-        for a, b in zip(self.keys, self.keys[1:], strict=False):
-            if b.time <= a.time:
-                raise ValueError(f"key times must increase: {b.time:g} follows {a.time:g}")
-        return self
-
-
-class ClipParams(Model):
-    """A keyframe clip: tracks of joint rotations, slerped between keys."""
-
-    name: Literal["idle", "walk", "wave"] = Field(description="What the clip is for.")
-    duration: float = Field(gt=0, le=600, description="Length, seconds; a loop wraps from "
-                            "its last key to its first here.", examples=[1.0])
-    loop: bool = True
-    speed: NonNegative = Field(0.0, le=100, description="The ground speed a walk is made "
-                               "for, m/s; it plays faster or slower to match.")
-    tracks: list[TrackParams] = Field(default_factory=list, max_length=MAX_PARTS)
-
-    @model_validator(mode="after")
-    def _keys_inside(self):
-        for tr in self.tracks:
-            last = tr.keys[-1].time
-            if last > self.duration or (self.loop and last >= self.duration):
-                raise ValueError(f"track {tr.part!r}: key at {last:g} s is past the clip's "
-                                 f"duration {self.duration:g} s")
-        return self
 
 
 class FigureParams(ObjectParams):
@@ -176,43 +104,16 @@ class FigureParams(ObjectParams):
     @field_validator("parts")
     @classmethod
     def _a_tree(cls, parts):
-        if parts is None:
-            return parts
-        if not parts:
-            raise ValueError("a figure needs at least one part")
-        seen: set[str] = set()
-        for i, p in enumerate(parts):
-            if p.name in seen:
-                raise ValueError(f"[{i}]: a second part named {p.name!r}")
-            if (p.parent is None) != (i == 0):
-                raise ValueError(f"[{i}] ({p.name}): only the first part has no parent")
-            if p.parent is not None and p.parent not in seen:
-                raise ValueError(f"[{i}] ({p.name}): parent {p.parent!r} is not a part "
-                                 "before it")
-            if p.shape == "mesh" and p.mesh is None:
-                raise ValueError(f"[{i}] ({p.name}): shape = \"mesh\" needs a mesh")
-            seen.add(p.name)
+        if parts is not None:
+            check_tree(parts)
         return parts
 
     @model_validator(mode="after")
     def _parts_fit(self):
-        parts = self.all_parts()
-        seen = {p.name for p in parts}
-        for clip in self.clips:
-            for tr in clip.tracks:
-                if tr.part not in seen:
-                    raise ValueError(f"clip {clip.name}: no part is named {tr.part!r}")
         chains = list(self.legs if self.legs is not None else
                       ([] if self.parts is not None else villager.LEGS))
         arm = self.arm if self.arm is not None else (None if self.parts else villager.ARM)
-        for chain in chains + ([arm] if arm else []):
-            for a, b in zip(chain, chain[1:], strict=False):
-                part_b = next((p for p in parts if p.name == b), None)
-                if a not in seen or part_b is None:
-                    raise ValueError(f"chain {list(chain)}: no part is named "
-                                     f"{a if a not in seen else b!r}")
-                if part_b.parent != a:
-                    raise ValueError(f"chain {list(chain)}: {b!r} does not hang from {a!r}")
+        check_names(self.all_parts(), self.clips, chains + ([arm] if arm else []))
         return self
 
     def all_parts(self) -> list[PartParams]:
@@ -227,29 +128,6 @@ class FigureParams(ObjectParams):
             c["name"]: ClipParams(**c) for c in villager.CLIPS}
         base.update({c.name: c for c in self.clips})
         return base
-
-
-def build_skeleton(p: FigureParams) -> Skeleton:
-    """The skeleton of a figure's parts."""
-    parts = p.all_parts()
-    index = {q.name: i for i, q in enumerate(parts)}
-    out = []
-    for q in parts:
-        center = glm.vec3(q.center)
-        color = p.palette.get(q.name, q.color)
-        out.append(Part(
-            q.name, index[q.parent] if q.parent else -1, glm.vec3(q.joint),
-            euler_deg(q.rest_deg), q.shape, glm.vec3(q.size), center,
-            glm.vec3(q.tip) if q.tip is not None else center * 2.0, (*color, 1.0), q.mesh))
-    return Skeleton(out)
-
-
-def build_clip(c: ClipParams) -> Clip:
-    """A runtime clip from its level form."""
-    tracks = {tr.part: Track([k.time for k in tr.keys], [euler_deg(k.angles_deg)
-                                                         for k in tr.keys])
-              for tr in c.tracks}
-    return Clip(c.name, c.duration, tracks, c.loop, c.speed)
 
 
 class Figure(GameObject):
@@ -403,7 +281,6 @@ class Figure(GameObject):
         """Clip pose, then the legs planted on the ground and the arm reaching (IK)."""
         pose = self.clip_pose()
         origin, turn = self.frame()
-        sk, s = self.skeleton, self.scale
         self.root_z = 0.0
         if self.p.plant_feet and self.legs:
             pose = self.plant(pose, origin, turn)
@@ -411,44 +288,14 @@ class Figure(GameObject):
         if self.arm and self.reach > 0.0:
             aim = self.target_point()
             if aim is not None:
-                pos, rot = sk.world(origin, turn, pose, s)
-                points = sk.chain_points(self.arm, pos, rot, s)
-                if len(self.arm) == 2:
-                    pole = turn * glm.vec3(-1.0, 0.0, -1.0)  # elbow back and down
-                    solved = ik.two_bone(*points, aim, pole)
-                else:
-                    solved = ik.ccd(points, aim, CCD_ITERATIONS, CCD_TOLERANCE * s,
-                                    self.arm_limits)
-                reached = sk.apply_chain(self.arm, solved, origin, turn, pose, s)
-                w = self.reach * self.reach * (3.0 - 2.0 * self.reach)  # smoothstep
-                for i in self.arm:
-                    pose[i] = slerp_short(pose[i], reached[i], w)
+                pose = reach_arm(self.skeleton, self.arm, self.arm_limits, pose, origin, turn,
+                                 self.scale, aim, self.reach)
         self.pose = pose
 
     def plant(self, pose, origin, turn) -> list[glm.quat]:
         """Legs solved so each ankle is the clip's height above the ground under it."""
-        sk, s = self.skeleton, self.scale
-        flat = glm.vec3(origin.x, origin.y, 0.0)
-        pos, rot = sk.world(flat, turn, pose, s)
-        rest_pos, rest_rot = sk.world(glm.vec3(0.0), glm.quat(), sk.rest_pose(), s)
-        ankles = [sk.tip(leg[-1], pos, rot, s) for leg in self.legs]
-        rest_ankle = min(sk.tip(leg[-1], rest_pos, rest_rot, s).z for leg in self.legs)
-        lowest = min(a.z for a in ankles)
-        targets = []
-        for a in ankles:  # the clip's lift above its lowest ankle, over the ground here
-            targets.append(glm.vec3(a.x, a.y, self.ground(a.x, a.y) + rest_ankle
-                                    + (a.z - lowest)))
-        # the hips drop until the foot that needs it most can reach
-        drop = min(t.z - a.z for t, a in zip(targets, ankles, strict=True))
-        self.root_z = drop - origin.z
-        root = glm.vec3(origin.x, origin.y, drop)
-        for leg, target in zip(self.legs, targets, strict=True):
-            pos, rot = sk.world(root, turn, pose, s)
-            points = sk.chain_points(leg, pos, rot, s)
-            mid = (points[0] + points[-1]) * 0.5
-            bend = points[1] - mid
-            pole = bend if glm.length(bend) > 1e-4 * s else turn * glm.vec3(1.0, 0.0, 0.0)
-            pose = sk.apply_chain(leg, ik.two_bone(*points, target, pole), root, turn, pose, s)
+        pose, self.root_z = plant_legs(self.skeleton, self.legs, pose, origin, turn,
+                                       self.scale, self.ground)
         return pose
 
     # -- drawing ---------------------------------------------------------------------
@@ -523,5 +370,4 @@ class Figure(GameObject):
         return s
 
 
-__all__ = ["ClipParams", "Figure", "FigureParams", "JointKey", "PartParams", "Seconds",
-           "TrackParams"]
+__all__ = ["Figure", "FigureParams"]
