@@ -222,14 +222,15 @@ def test_the_limits_table_lists_every_limit_of_the_readers():
     import game.core.assetcheck
     import game.core.inputs
     import game.core.level
+    import game.core.levelcheck
     import game.md2.format
     from game.limits import limit_rows
 
     listed = {id(v) for _, rows in limit_rows() for _, v, _ in rows}
     values = {v for _, rows in limit_rows() for _, v, _ in rows}
     missing = []
-    for module in (game.core.level, game.core.inputs, game.core.assetcheck, schema,
-                   game.md2.format):
+    for module in (game.core.level, game.core.levelcheck, game.core.inputs,
+                   game.core.assetcheck, schema, game.md2.format):
         for name, value in vars(module).items():
             if name.startswith(("MAX_", "MIN_")) and isinstance(value, int | float):
                 if id(value) not in listed and value not in values:
