@@ -31,12 +31,12 @@ def troll():
 def crowd(model):
     """Trolls in several poses, turned, tilted and scaled (one not uniformly)."""
     poses = [(0, 0, 0.0), (3, 4, 0.25), (10, 11, 0.5), (5, 5, 0.7), (7, 8, 1.0),
-             (20, 2, 0.4)]
+             (20, 2, 0.4)] * 2  # twelve: enough to be batched (md2batch.MIN_BATCH)
 
     def draw(rr):
         for k, (a, b, t) in enumerate(poses):
             rr.push()
-            rr.translate((-5.0 + 2.0 * k, 4.0 + (k % 2), -0.5))
+            rr.translate((-5.0 + 2.0 * (k % 6), 4.0 + (k % 2) + 3.0 * (k // 6), -0.5))
             rr.rotate(math.radians(40 * k), (0, 0, 1))
             if k == 2:
                 rr.rotate(math.radians(25), (1, 0, 0))
@@ -46,7 +46,12 @@ def crowd(model):
     return draw
 
 
-def test_batched_md2_models_look_as_drawn_one_by_one(r, troll):
+def test_batched_md2_models_look_as_drawn_one_by_one(r, troll, monkeypatch):
+    from game.render.md2batch import Md2Batch
+
+    morphs = []
+    real = Md2Batch.morphed
+    monkeypatch.setattr(Md2Batch, "morphed", lambda self, *a: morphs.append(1) or real(self, *a))
     world = scene(crowd(troll), eye=(0, -6, 1), target=(0, 4, 0),
                   lights=[sun_from((0.4, -0.6, 0.7))], ambient=(0.2, 0.2, 0.2),
                   fog=Fog((0.5, 0.5, 0.6), 4.0, 20.0))
@@ -57,6 +62,7 @@ def test_batched_md2_models_look_as_drawn_one_by_one(r, troll):
         pictures.append(r.read_pixels().astype(int))
     r.batch_md2 = True
     batched, single = pictures
+    assert morphs == [1]  # the batched path drew them, once
     drawn = np.abs(single - single[0, 0]).max(axis=2) > 10  # pixels the trolls cover
     assert drawn.mean() > 0.05
     diff = np.abs(batched - single).max(axis=2)
@@ -304,3 +310,29 @@ def test_a_model_scaled_to_nothing_is_queued_and_drawn_without_error(r, troll):
     r.draw_frame(scene(draw, lights=[sun_from((0, -1, 1))]), 0.5, hud=False)
     img = r.read_pixels()
     assert (img == img[0, 0]).all()  # nothing to see, and no LinAlgError
+
+
+def test_a_few_md2_models_are_drawn_one_by_one_at_the_end_of_the_pass(r, troll, monkeypatch):
+    from game.render.md2batch import MIN_BATCH, Md2Batch
+
+    morphs = []
+    real = Md2Batch.morphed
+    monkeypatch.setattr(Md2Batch, "morphed", lambda self, *a: morphs.append(1) or real(self, *a))
+
+    def few(rr):
+        for k in range(MIN_BATCH - 1):
+            rr.push()
+            rr.translate((-3.0 + k, 4.0, -0.5))
+            rr.md2(troll, k, k + 1, 0.5)
+            rr.pop()
+
+    world = scene(few, eye=(0, -6, 1), target=(0, 4, 0), lights=[sun_from((0.4, -0.6, 0.7))])
+    pictures = []
+    for batched in (True, False):
+        r.batch_md2 = batched
+        r.draw_frame(world, 0.5, hud=False)
+        pictures.append(r.read_pixels().astype(int))
+    r.batch_md2 = True
+    assert morphs == []  # too few to be worth a batch
+    assert (np.abs(pictures[0] - pictures[0][0, 0]).max(axis=2) > 10).mean() > 0.02
+    assert np.abs(pictures[0] - pictures[1]).max() <= 1  # the same draws, only later
