@@ -28,6 +28,27 @@ def troll():
     return Md2Model.load(ASSETS_DIR / "models" / "troll.md2", skin="troll_skin")
 
 
+def queued_and_at_once(r, world) -> list[np.ndarray]:
+    """The frame drawn with the opaque pass's queues, then with everything at its call."""
+    pictures = []
+    for batched in (True, False):
+        r.batch_md2 = batched
+        r.draw_frame(world, 0.5, hud=False)
+        pictures.append(r.read_pixels().astype(int))
+    r.batch_md2 = True
+    return pictures
+
+
+def count_morphs(monkeypatch) -> list:
+    """A list that grows by one each time the MD2 batch morphs a group."""
+    from game.render.md2batch import Md2Batch
+
+    calls = []
+    real = Md2Batch.morphed
+    monkeypatch.setattr(Md2Batch, "morphed", lambda self, *a: calls.append(1) or real(self, *a))
+    return calls
+
+
 def crowd(model):
     """Trolls in several poses, turned, tilted and scaled (one not uniformly)."""
     poses = [(0, 0, 0.0), (3, 4, 0.25), (10, 11, 0.5), (5, 5, 0.7), (7, 8, 1.0),
@@ -47,20 +68,11 @@ def crowd(model):
 
 
 def test_batched_md2_models_look_as_drawn_one_by_one(r, troll, monkeypatch):
-    from game.render.md2batch import Md2Batch
-
-    morphs = []
-    real = Md2Batch.morphed
-    monkeypatch.setattr(Md2Batch, "morphed", lambda self, *a: morphs.append(1) or real(self, *a))
+    morphs = count_morphs(monkeypatch)
     world = scene(crowd(troll), eye=(0, -6, 1), target=(0, 4, 0),
                   lights=[sun_from((0.4, -0.6, 0.7))], ambient=(0.2, 0.2, 0.2),
                   fog=Fog((0.5, 0.5, 0.6), 4.0, 20.0))
-    pictures = []
-    for batched in (True, False):
-        r.batch_md2 = batched
-        r.draw_frame(world, 0.5, hud=False)
-        pictures.append(r.read_pixels().astype(int))
-    r.batch_md2 = True
+    pictures = queued_and_at_once(r, world)
     batched, single = pictures
     assert morphs == [1]  # the batched path drew them, once
     drawn = np.abs(single - single[0, 0]).max(axis=2) > 10  # pixels the trolls cover
@@ -277,12 +289,7 @@ def test_a_terrain_queued_under_a_transform_lands_where_it_is_drawn_at_once(r, t
 
     world = scene(draw, eye=(0, -6, 3), target=(0, 10, 0), lights=[sun_from((0.3, -0.5, 0.8))],
                   ambient=(0.2, 0.2, 0.2))
-    pictures = []
-    for batched in (True, False):
-        r.batch_md2 = batched
-        r.draw_frame(world, 0.5, hud=False)
-        pictures.append(r.read_pixels().astype(int))
-    r.batch_md2 = True
+    pictures = queued_and_at_once(r, world)
     ground = np.abs(pictures[1] - pictures[1][0, 0]).max(axis=2) > 10
     assert ground.mean() > 0.3
     diff = np.abs(pictures[0] - pictures[1]).max(axis=2)
@@ -313,11 +320,9 @@ def test_a_model_scaled_to_nothing_is_queued_and_drawn_without_error(r, troll):
 
 
 def test_a_few_md2_models_are_drawn_one_by_one_at_the_end_of_the_pass(r, troll, monkeypatch):
-    from game.render.md2batch import MIN_BATCH, Md2Batch
+    from game.render.md2batch import MIN_BATCH
 
-    morphs = []
-    real = Md2Batch.morphed
-    monkeypatch.setattr(Md2Batch, "morphed", lambda self, *a: morphs.append(1) or real(self, *a))
+    morphs = count_morphs(monkeypatch)
 
     def few(rr):
         for k in range(MIN_BATCH - 1):
@@ -327,12 +332,7 @@ def test_a_few_md2_models_are_drawn_one_by_one_at_the_end_of_the_pass(r, troll, 
             rr.pop()
 
     world = scene(few, eye=(0, -6, 1), target=(0, 4, 0), lights=[sun_from((0.4, -0.6, 0.7))])
-    pictures = []
-    for batched in (True, False):
-        r.batch_md2 = batched
-        r.draw_frame(world, 0.5, hud=False)
-        pictures.append(r.read_pixels().astype(int))
-    r.batch_md2 = True
+    pictures = queued_and_at_once(r, world)
     assert morphs == []  # too few to be worth a batch
     assert (np.abs(pictures[0] - pictures[0][0, 0]).max(axis=2) > 10).mean() > 0.02
     assert np.abs(pictures[0] - pictures[1]).max() <= 1  # the same draws, only later
