@@ -298,12 +298,13 @@ def near_lists(world) -> dict:
     return out
 
 
-def ray_candidates(objs, origin, direction, max_t: float) -> list:
-    """The objects a ray may hit, in order: those whose ``ray_bound()`` sphere comes
-    within reach of the segment, and those with no bound (their own ``intersect``)."""
+def ray_bounds(objs) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """(centres (n, 3), radii (n,), keep) of the objects' ``ray_bound()`` spheres;
+    ``keep`` marks those with no bound (their own ``intersect`` decides), None when
+    every object has one."""
     bounds = [o.ray_bound() for o in objs]
     if None in bounds:
-        keep = [b is None for b in bounds]
+        keep = np.array([b is None for b in bounds])
         bounds = [(o.position, 0.0) if b is None else b for o, b in zip(objs, bounds,
                                                                           strict=True)]
     else:
@@ -312,6 +313,19 @@ def ray_candidates(objs, origin, direction, max_t: float) -> list:
     centres = np.fromiter(itertools.chain.from_iterable([b[0] for b in bounds]),
                           np.float64, 3 * n).reshape(n, 3)
     radius = np.fromiter([b[1] for b in bounds], np.float64, n)
+    return centres, radius, keep
+
+
+def _kept(objs, near: np.ndarray, keep: np.ndarray | None) -> list:
+    if keep is not None:
+        near |= keep
+    return [objs[i] for i in np.flatnonzero(near).tolist()]
+
+
+def ray_candidates(objs, origin, direction, max_t: float) -> list:
+    """The objects a ray may hit, in order: those whose ``ray_bound()`` sphere comes
+    within reach of the segment, and those with no bound (their own ``intersect``)."""
+    centres, radius, keep = ray_bounds(objs)
     d = np.array((direction.x, direction.y, direction.z))
     oc = np.array((origin.x, origin.y, origin.z)) - centres
     a = float(d @ d)
@@ -320,26 +334,16 @@ def ray_candidates(objs, origin, direction, max_t: float) -> list:
         np.clip(t, 0.0, max_t if math.isfinite(max_t) else np.inf, out=t)
         oc += t[:, None] * d
     lim = radius * (1.0 + SLACK) + SLACK
-    near = np.einsum("ij,ij->i", oc, oc) <= lim * lim
-    if keep is not None:
-        near |= np.array(keep)
-    return [objs[i] for i in np.flatnonzero(near).tolist()]
+    return _kept(objs, np.einsum("ij,ij->i", oc, oc) <= lim * lim, keep)
 
 
 def box_candidates(objs, points) -> list:
     """The objects a polyline through ``points`` may hit, in order: those whose
     ``ray_bound()`` sphere reaches into the path's bounding box, and those with no
     bound (their own ``intersect`` decides)."""
-    n = len(objs)
-    bounds = [o.ray_bound() for o in objs]
-    keep = np.array([b is None for b in bounds])
-    centres = np.fromiter(itertools.chain.from_iterable(
-        [o.position if b is None else b[0] for o, b in zip(objs, bounds, strict=True)]),
-        np.float64, 3 * n).reshape(n, 3)
-    radius = np.fromiter([0.0 if b is None else b[1] for b in bounds], np.float64, n)
+    centres, radius, keep = ray_bounds(objs)
     path = np.array([(p.x, p.y, p.z) for p in points], np.float64)
     lim = (radius * (1.0 + SLACK) + SLACK)[:, None]
     near = np.all((centres >= path.min(axis=0) - lim) & (centres <= path.max(axis=0) + lim),
                   axis=1)
-    near |= keep
-    return [objs[i] for i in np.flatnonzero(near).tolist()]
+    return _kept(objs, near, keep)

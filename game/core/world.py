@@ -210,6 +210,15 @@ class World:
                             break
 
     # -- queries -------------------------------------------------------------------
+    def _of_kinds(self, wanted: frozenset | None) -> list[GameObject]:
+        """The objects a query looks at, in world order: with the broad phase on, only
+        those of the ``wanted`` kinds (callers still check the kind without it)."""
+        if wanted is None or not self.broad_phase:
+            return self.objects
+        lists = [self._by_kind.get(k, ()) for k in wanted]
+        return lists[0] if len(lists) == 1 else sorted(
+            (o for objs_ in lists for o in objs_), key=lambda o: o.id)
+
     def intersect(self, origin, direction, max_t: float = math.inf, ignore=(), kinds=None):
         """Nearest object hit by the ray origin + t*direction, t in [0, max_t].
 
@@ -221,11 +230,7 @@ class World:
         direction = glm.vec3(direction)
         best, best_t = None, max_t
         wanted = None if kinds is None else frozenset(kinds)
-        objs = self.objects
-        if wanted is not None and self.broad_phase:  # only those kinds, in world order
-            lists = [self._by_kind.get(k, ()) for k in wanted]
-            objs = lists[0] if len(lists) == 1 else sorted(
-                (o for objs_ in lists for o in objs_), key=lambda o: o.id)
+        objs = self._of_kinds(wanted)
         if self.broad_phase and len(objs) >= MIN_OBJECTS:
             objs = ray_candidates(objs, origin, direction, max_t)
         for obj in objs:
@@ -250,12 +255,7 @@ class World:
         if len(pts) < 2:
             return None, None, None
         wanted = None if kinds is None else frozenset(kinds)
-        objs = self.objects
-        if wanted is not None and self.broad_phase:
-            lists = [self._by_kind.get(k, ()) for k in wanted]
-            objs = lists[0] if len(lists) == 1 else sorted(
-                (o for objs_ in lists for o in objs_), key=lambda o: o.id)
-        objs = [o for o in objs if o.alive and o not in ignore
+        objs = [o for o in self._of_kinds(wanted) if o.alive and o not in ignore
                 and (wanted is None or o.kind in wanted)]
         if self.broad_phase and len(objs) >= MIN_OBJECTS:
             objs = box_candidates(objs, pts)

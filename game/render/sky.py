@@ -171,16 +171,10 @@ def draw_sky_sphere(renderer, texture: str | None, radius: float, fog=None) -> f
 
 
 def _compile_sky(fog, textured: bool) -> None:
-    arrays = _sky_checked(fog, textured)
-    if arrays is not None:  # (an empty list for a sky that is all fog)
-        draw_arrays(4, *arrays)
-
-
-def _sky_checked(fog, textured: bool):
+    """The sky's draw, inside its display list (an empty list for a sky all fog)."""
     arrays = sky_arrays(fog, textured)
     if arrays is None:
-        return None
+        return
     verts, tex, colors, quads = arrays
-    if fog is None:
-        colors = None  # white: the current colour
-    return checked_arrays(4, verts, None, tex if textured else None, colors, quads)
+    colors = None if fog is None else colors  # without haze: white, the current colour
+    draw_arrays(4, *checked_arrays(4, verts, None, tex if textured else None, colors, quads))
