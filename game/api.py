@@ -70,7 +70,7 @@ from game.core.schema import (
     Unit,
     Vec3,
 )
-from game.core.spec import GameSpec
+from game.core.spec import Action, Controls, GameSpec
 from game.core.spline import PathFollower, PathKey, PathParams, Spline
 from game.core.statehash import state_hash
 from game.core.world import Event, World
@@ -80,7 +80,7 @@ __all__ = [
     # objects and the world
     "GameObject", "World", "Event", "HITTABLE", "DT", "TICK_RATE",
     # a game
-    "GameSpec", "LevelCamera", "CameraParams", "take_view", "UserError",
+    "GameSpec", "Action", "Controls", "LevelCamera", "CameraParams", "take_view", "UserError",
     # level keys
     "Model", "ObjectParams", "AssetRef", "Color", "Coord", "Count", "Degrees", "Direction",
     "Finite", "GridSize", "Name", "NonNegative", "Positive", "Seconds", "Signed", "Unit",

@@ -29,6 +29,49 @@ from game.core.schema import ObjectParams
 NAME = re.compile(r"^[a-z][a-z0-9_]{0,31}$")  # game and kind names: level files spell them
 
 
+MOUSE_MODES = ("none", "look", "steer")  # how the mouse turns a game (Controls.mouse)
+
+
+@dataclass(frozen=True)
+class Action:
+    """One thing the player does: the name the kinds read, its label, its default keys.
+
+    ``keys[0]`` is the key name the simulation sees whatever the player bound (a
+    recording replays the same on any machine); the rest are further default
+    bindings. Key names are pygame's (``"up"``, ``"space"``), ``"pad N"`` for a
+    gamepad button and ``"mouse N"`` for a mouse button.
+    """
+
+    name: str  # "thrust": the settings file's [keys.<game>] key
+    label: str  # "Thrust": what the controls menu shows
+    keys: tuple[str, ...]  # default bindings; keys[0] is what the simulation reads
+
+
+@dataclass(frozen=True)
+class Controls:
+    """The player's inputs: actions, the axes the kinds read, and how the mouse turns.
+
+    ``axes`` are named floats in [-1, 1] in ``world.input`` (``"move_x"``,
+    ``"look_y"``: a gamepad's sticks; ``"mouse_x"``, ``"mouse_y"``: one step's mouse
+    motion). ``mouse`` is ``"look"`` (the mouse always turns while playing),
+    ``"steer"`` (it turns when the player's option says so) or ``"none"``;
+    ``mouse_turn`` is the turn, in radians in one step, that a mouse axis of 1.0 means.
+    """
+
+    actions: tuple[Action, ...] = ()
+    axes: tuple[str, ...] = ()  # the axis names the kinds read
+    mouse: str = "none"  # one of MOUSE_MODES
+    mouse_turn: float = 0.25  # rad of turn in one step that a mouse axis of 1.0 means
+
+    def default_keys(self) -> dict[str, list[str]]:
+        """Action name -> its default bindings (a fresh, mutable copy)."""
+        return {a.name: list(a.keys) for a in self.actions}
+
+    def action(self, name: str) -> Action | None:
+        """The action called ``name``, or None."""
+        return next((a for a in self.actions if a.name == name), None)
+
+
 @dataclass(frozen=True)
 class GameSpec:
     """What a game contributes.
@@ -50,6 +93,18 @@ class GameSpec:
       ``loc`` a tuple such as ``("objects", 3, "parent")`` or ``("objects",)`` (the line
       is found from it). Build (``from_params``, ``setup``) should then not fail.
     * ``description``: one line for ``python -m game games``.
+
+    What the player side reads (each has a default that works):
+
+    * ``title``: the display title ("Space shooter"); "" means the name, capitalised.
+    * ``levels``: the folder of the game's shipped levels, inside its package (a wheel
+      carries it); each ``*.toml`` in it is the level ``<name>/<file stem>``.
+    * ``score(world) -> int``: the level's score so far (best scores, the result
+      screen); None scores every level 0.
+    * ``controls``: the player's :class:`Controls`: actions with their menu labels and
+      default keys, the gamepad and mouse axes the kinds read, how the mouse turns.
+    * ``music``: the sound name of the game's music; None looks for ``music_<name>``.
+    * ``palette``: the kinds the level editor offers to add, in order; None: every kind.
     """
 
     name: str  # [level] game = "name"; the entry point's name
@@ -61,6 +116,20 @@ class GameSpec:
     assets: Path | None = None  # the game's own assets folder
     check: Callable | None = None  # check(objects, report): rules between objects
     description: str = ""  # one line for python -m game games
+    title: str = ""  # display title; "" -> the name, capitalised
+    levels: Path | None = None  # folder of shipped levels (inside the game's package)
+    score: Callable | None = None  # score(world) -> int; None: always 0
+    controls: Controls = field(default_factory=Controls)  # the player's inputs
+    music: str | None = None  # sound name of the music; None: "music_<name>" if it exists
+    palette: tuple[str, ...] | None = None  # kinds the editor offers; None: every kind
+
+    def display_title(self) -> str:
+        """What menus call the game."""
+        return self.title or self.name.replace("_", " ").capitalize()
+
+    def level_score(self, world) -> int:
+        """The score of ``world`` by the game's ``score`` hook (0 without one)."""
+        return int(self.score(world)) if self.score is not None else 0
 
 
 def spec_problems(spec) -> list[str]:
@@ -86,6 +155,53 @@ def spec_problems(spec) -> list[str]:
         out.append("sounds: expected a dict of event kind -> sound name")
     if spec.assets is not None and not Path(spec.assets).is_dir():
         out.append(f"assets: {spec.assets} is not a folder")
+    if not isinstance(spec.title, str) or len(spec.title) > 40 or not spec.title.isprintable():
+        out.append("title: expected printable text of at most 40 characters")
+    if spec.levels is not None and not Path(spec.levels).is_dir():
+        out.append(f"levels: {spec.levels} is not a folder")
+    if spec.score is not None and not callable(spec.score):
+        out.append(f"score: expected a function, got {type(spec.score).__name__}")
+    if spec.music is not None and not (isinstance(spec.music, str) and NAME.match(spec.music)):
+        out.append(f"music: expected a sound name, got {spec.music!r}")
+    out += _controls_problems(spec.controls)
+    if spec.palette is not None:
+        if isinstance(spec.palette, str) or not all(isinstance(k, str) for k in spec.palette):
+            out.append("palette: expected a tuple of kind names")
+        else:
+            out += [f"palette names {k!r}, not a kind of this game{suggest(k, spec.kinds)}"
+                    for k in spec.palette if k not in spec.kinds]
+    return out
+
+
+def _controls_problems(controls) -> list[str]:
+    if not isinstance(controls, Controls):
+        return [f"controls: expected a game.api.Controls, got {type(controls).__name__}"]
+    out = []
+    if controls.mouse not in MOUSE_MODES:
+        out.append(f"controls.mouse: expected one of {', '.join(MOUSE_MODES)}, "
+                   f"got {controls.mouse!r}")
+    turn = controls.mouse_turn
+    if isinstance(turn, bool) or not isinstance(turn, int | float) or not 0 < turn <= 10:
+        out.append(f"controls.mouse_turn: expected radians in (0, 10], got {turn!r}")
+    if isinstance(controls.axes, str) or not all(
+            isinstance(a, str) and NAME.match(a) for a in controls.axes):
+        out.append("controls.axes: expected a tuple of axis names (move_x, look_y, ...)")
+    seen = set()
+    for a in controls.actions:
+        if not isinstance(a, Action):
+            out.append(f"controls.actions: expected game.api.Action, got {type(a).__name__}")
+            continue
+        where = f"controls action {a.name!r}"
+        if not isinstance(a.name, str) or not NAME.match(a.name):
+            out.append(f"{where}: expected a lower-case name (letters, digits, _)")
+        elif a.name in seen:
+            out.append(f"{where}: named twice")
+        seen.add(a.name)
+        if not isinstance(a.label, str) or not a.label or len(a.label) > 32:
+            out.append(f"{where}: label: expected 1 to 32 characters")
+        if isinstance(a.keys, str) or not a.keys or len(a.keys) > 8 or not all(
+                isinstance(k, str) and 0 < len(k) <= 32 for k in a.keys):
+            out.append(f"{where}: keys: expected 1 to 8 key names")
     return out
 
 

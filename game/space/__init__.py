@@ -15,9 +15,10 @@ from game.common.effects import EXHAUST
 from game.common.emitter import Emitter
 from game.common.figure import Figure
 from game.core.draw import Light, RenderSettings
+from game.core.paths import LEVELS_DIR
 from game.core.schema import Color, Direction, Model, TextureRef
-from game.core.spec import GameSpec
-from game.space.avatar import Avatar
+from game.core.spec import Action, Controls, GameSpec
+from game.space.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
 from game.space.hud import hud
@@ -101,6 +102,23 @@ def setup(world, settings: SpaceSettings, by_name: dict) -> None:
     )
 
 
+def score(world) -> int:
+    """The avatar's score (kept on the avatar, which stays in the rules once it died)."""
+    avatar = getattr(world.rules, "avatar", None)
+    return int(avatar.score) if avatar is not None else 0
+
+
+LABELS = {"thrust": "Thrust", "brake": "Brake", "left": "Turn left", "right": "Turn right",
+          "climb": "Climb", "dive": "Dive", "fire": "Fire", "lock": "Lock target"}
+CONTROLS = Controls(
+    actions=tuple(Action(name, LABELS[name], tuple(keys)) for name, keys in DEFAULT_KEYS.items()),
+    axes=("move_x", "move_y", "look_y", "mouse_x", "mouse_y"),
+    mouse="steer", mouse_turn=MOUSE_TURN,
+)
+
 SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,
                 sounds=SOUNDS, check=check,
-                description="A space shooter: destroy every raider ship.")
+                description="A space shooter: destroy every raider ship.",
+                title="Space shooter", levels=LEVELS_DIR / "space", score=score,
+                controls=CONTROLS, music="music_space",
+                palette=("avatar", "ship", "planet", "camera", "figure", "emitter"))

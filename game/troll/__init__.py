@@ -14,11 +14,12 @@ from game.common.camera import LevelCamera, check_cameras, take_view
 from game.common.emitter import Emitter
 from game.common.figure import Figure
 from game.core.draw import Fog, Light, RenderSettings, SkySphere
+from game.core.paths import LEVELS_DIR
 from game.core.schema import Color, Direction, Model, TextureRef
-from game.core.spec import GameSpec
-from game.troll.avatar import Avatar
+from game.core.spec import Action, Controls, GameSpec
+from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
-from game.troll.hud import HELP, HELP_SECONDS, hud  # noqa: F401  (HELP: the game's key help)
+from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
 from game.troll.terrain import Terrain, ground_height
 from game.troll.troll import Troll
 
@@ -107,8 +108,19 @@ def setup(world, settings: TrollSettings, by_name: dict) -> None:
     )
 
 
+LABELS = {"forward": "Walk forward", "back": "Walk back", "strafe_left": "Strafe left",
+          "strafe_right": "Strafe right", "turn_left": "Turn left", "turn_right": "Turn right",
+          "look_up": "Look up", "look_down": "Look down", "throw": "Throw a stone"}
+CONTROLS = Controls(
+    actions=tuple(Action(name, LABELS[name], tuple(keys)) for name, keys in DEFAULT_KEYS.items()),
+    axes=("move_x", "move_y", "look_x", "look_y", "mouse_x", "mouse_y"),
+    mouse="look", mouse_turn=MOUSE_TURN,
+)
+
 SPEC = GameSpec(
     name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud,
     sounds={"fired": "shot", "hit": "hit", "killed": "explosion"}, check=check,
     description="A troll hunt on foot: stone every troll on the terrain.",
+    title="Troll hunt", levels=LEVELS_DIR / "troll", score=score, controls=CONTROLS,
+    music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
 )
