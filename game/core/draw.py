@@ -123,8 +123,8 @@ class Renderer(Protocol):
     interpolation between the last two steps, in [0, 1); ``eye`` is the camera position.
     """
 
-    alpha: float
-    eye: glm.vec3
+    alpha: float  # in [0, 1): how far this frame is between the last two steps
+    eye: glm.vec3  # units; where the camera is this frame
     size: tuple[int, int]  # pixels, the window the HUD draws into
     hud_info: Mapping  # from the play loop to the game's HUD (see RecordingRenderer)
 

@@ -11,14 +11,24 @@ Then each drawn frame calls ``draw(renderer)``. Every phase is a no-op by defaul
 
 Kinds declare what they are instead of being listed in other kinds' files:
 ``hittable`` (projectiles aim at it), ``team`` (projectiles never hit their owner's
-team) and one damage protocol, ``take_damage(amount, source)``, which bullets,
-rams, planets and clubs all call. A projectile lists :data:`HITTABLE` in
-``interacts_with`` to meet every hittable kind of its game.
+team), and they take damage through one path, ``world.damage(target, amount,
+source)`` (:meth:`game.core.world.World.damage`, in the manner of Quake 2's
+``T_Damage``): it checks the team and ``vulnerable()``, lowers ``health``, records the
+hurt for the HUD, emits ``killed`` and calls the kind's ``pain`` or ``die`` hook. A
+projectile lists :data:`HITTABLE` in ``interacts_with`` to meet every hittable kind of
+its game.
+
+The instance attributes below (annotated on the class, with their units) are the
+engine's part of every object; docs/api.md lists them from these lines. Those in
+:data:`ENGINE_OWNED` only the engine writes. A kind must not redefine any of them
+as a class attribute, property or method: registration refuses it
+(:func:`shadowed_attributes`), where it used to crash at the first step.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from typing import TYPE_CHECKING, Any, ClassVar
 
 from pyglm import glm
@@ -30,6 +40,10 @@ if TYPE_CHECKING:
     from game.core.world import World
 
 HITTABLE = "*hittable"  # in interacts_with: every kind whose class sets hittable = True
+# Instance attributes only the engine writes (join, kill, save_previous, world.damage);
+# a kind reads them.
+ENGINE_OWNED = frozenset({"alive", "world", "id", "prev_position", "prev_orientation",
+                          "hurt_tick", "hurt_from"})
 
 
 class GameObject:
@@ -42,10 +56,15 @@ class GameObject:
     * ``transparent``: drawn in the blended pass, after all opaque objects.
     * ``depth_sorted``: a transparent object that must be drawn back to front (alpha
       blending); False for additive glows, whose order changes nothing.
-    * ``Params``: a pydantic model of the level-file keys (see ``game.core.level``).
+    * ``Params``: a pydantic model of the level-file keys (an ``ObjectParams``).
     * ``hittable``: projectiles (kinds that list :data:`HITTABLE`) test against it.
     * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
-      owner's team. None: no side, hit by everyone's shots.
+      owner's team, nor does ``world.damage`` let a source hurt its own side. None: no
+      side, hit by everyone's shots.
+    * ``planar_reach``: ``reach()`` is measured in the x-y plane (walkers).
+
+    The instance attributes are in the table below; a kind sets its own in
+    ``__init__`` (after ``super().__init__``) and must not redefine the engine's.
     """
 
     kind: ClassVar[str] = "object"
@@ -56,6 +75,23 @@ class GameObject:
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
     team: ClassVar[str | None] = None
+
+    # -- instance attributes (the table in docs/api.md is made from these lines) -------
+    position: glm.vec3  # units, world frame; the kind moves it (in animate)
+    velocity: glm.vec3  # units/s; the kind sets it; the broad phase and sweeps read it
+    acceleration: glm.vec3  # units/s^2; the kind sets it when it integrates forces
+    orientation: glm.quat  # model -> world rotation; identity faces +X, +Z up
+    radius: float  # units; the bounding sphere (rays, the broad phase, projectiles)
+    name: str | None  # the level's name for it (`name = "..."`), or None
+    parent: GameObject | None  # the object it dies with (the world kills it then)
+    health: float = math.inf  # points; the kind sets the start, world.damage lowers it; inf: unhurt
+    alive: bool  # False once kill() was called; the world removes it after the phase
+    world: World | None  # the world it joined (World.join sets it), None before
+    id: int  # unique in its world, increasing in join order (0 before joining)
+    prev_position: glm.vec3  # units; position at the start of this step (for lerp_position)
+    prev_orientation: glm.quat  # orientation at the start of this step
+    hurt_tick: int  # the tick world.damage last hurt it; -1: never
+    hurt_from: glm.vec3 | None  # units; where that damage's source stood, None: no source
 
     def __init__(
         self,
@@ -76,6 +112,8 @@ class GameObject:
         self.parent: GameObject | None = None  # killed with its parent
         self.prev_position = glm.vec3(self.position)
         self.prev_orientation = glm.quat(self.orientation)
+        self.hurt_tick = -1
+        self.hurt_from: glm.vec3 | None = None
 
     # -- construction from a level -------------------------------------------------
     @classmethod
@@ -117,7 +155,7 @@ class GameObject:
         """Move: integrate acceleration and velocity, advance angles and keyframes."""
 
     def draw(self, renderer: Renderer) -> None:
-        """Describe how the object looks through ``renderer`` (game.core.draw.Renderer).
+        """Describe how the object looks through ``renderer`` (a ``game.api.Renderer``).
 
         Use ``self.lerp_position(renderer.alpha)`` for smooth motion. Never call
         OpenGL from here: the renderer owns all GL state.
@@ -142,19 +180,43 @@ class GameObject:
         return None
 
     def light(self):
-        """A ``game.core.draw.Light`` this object casts (a sun), or None."""
+        """A ``game.api.Light`` this object casts (a sun), or None."""
         return None
 
-    # -- damage: the one protocol every kind shares ---------------------------------
-    def take_damage(self, amount: float, source: GameObject | None = None) -> None:
-        """Lose ``amount`` health (hull, hit points) dealt by ``source`` (or None).
+    # -- damage: world.damage(target, amount, source) calls these hooks ----------------
+    def pain(self, amount: float, source: GameObject | None, cause: str) -> None:
+        """Damage landed and the object lives on (``health`` > 0): react (a pain clip).
 
-        Called by whatever hurts: a bullet (source: its shooter), a ram, a planet, a
-        troll's club. The default ignores it (a planet is not hurt by shots).
+        Called by ``world.damage`` after ``health`` went down by ``amount``; ``source``
+        is who dealt it (a shooter, a troll, a planet) or None; ``cause`` how ("shot",
+        "collision", ...). The default does nothing.
         """
 
+    def die(self, source: GameObject | None, cause: str) -> None:
+        """Damage brought ``health`` to 0 or below: the default kills the object.
+
+        Called by ``world.damage`` once, after the ``killed`` event; a kind overrides
+        it to explode, play a death clip (and kill itself later), credit a score, ...
+        """
+        self.kill()
+
+    def take_damage(self, amount: float, source: GameObject | None = None, **info) -> None:
+        """Deprecated: call ``self.world.damage(self, amount, source)`` instead.
+
+        Kept for one release for outside code that calls it; a kind that still defines
+        its own ``take_damage`` is called by ``world.damage`` (with a warning) in place
+        of the engine's health, ``pain`` and ``die``.
+        """
+        if type(self).take_damage is not GameObject.take_damage:
+            return  # a kind's own take_damage called super(): the old default did nothing
+        warnings.warn("GameObject.take_damage is deprecated; call world.damage(target, "
+                      "amount, source)", DeprecationWarning, stacklevel=2)
+        if self.world is not None:
+            self.world.damage(self, amount, source, **info)
+
     def vulnerable(self) -> bool:
-        """Whether a hit now lands; a dying troll lets stones pass. Default: alive."""
+        """Whether a hit now lands (``world.damage`` asks; projectiles too): a dying troll
+        lets stones pass. Default: alive."""
         return self.alive
 
     def hit_center(self) -> glm.vec3:
@@ -197,3 +259,33 @@ class GameObject:
     def __repr__(self) -> str:
         label = f" {self.name!r}" if self.name else ""
         return f"<{type(self).__name__}#{self.id}{label} at {tuple(self.position)}>"
+
+
+def instance_attributes(cls=GameObject) -> list[str]:
+    """The names of the engine's instance attributes of ``cls`` (its annotated, non-
+    ClassVar class-body lines), in order: what docs/api.md lists and kinds may not shadow."""
+    return [name for name, kind in cls.__dict__.get("__annotations__", {}).items()
+            if not str(kind).startswith(("ClassVar", "typing.ClassVar"))]
+
+
+def shadowed_attributes(cls) -> list[tuple[type, str]]:
+    """(defining class, name) for each engine instance attribute a kind redefines.
+
+    A class attribute, property or method of that name, on the kind or any base below
+    GameObject, shadows what the engine sets in every object (an ``alive`` property
+    without a setter crashed the first ``kill()``). ``health`` may be a plain number
+    (a class-wide start value); as anything else it is shadowed too.
+    """
+    owned = instance_attributes()
+    out = []
+    for base in cls.__mro__:
+        if base is GameObject or not issubclass(base, GameObject):
+            continue
+        for name in owned:
+            if name not in vars(base):
+                continue
+            value = vars(base)[name]
+            if name == "health" and isinstance(value, int | float) and not isinstance(value, bool):
+                continue
+            out.append((base, name))
+    return out

@@ -61,6 +61,12 @@ def euler_step(position: glm.vec3, velocity: glm.vec3, acceleration: glm.vec3, d
     return position, velocity
 
 
-def rand(rng, mean: float, var: float) -> float:
-    """The seed's Rand(mean, var): uniform in [mean - var, mean + var] from ``rng``."""
-    return mean + var * (2.0 * rng.random() - 1.0)
+def uniform_about(rng, mean: float, spread: float) -> float:
+    """One draw uniform in [mean - spread, mean + spread] from ``rng`` (``world.rng``).
+
+    The seed's Rand(mean, var), whose "var" is this half-width, not a variance.
+    """
+    return mean + spread * (2.0 * rng.random() - 1.0)
+
+
+rand = uniform_about  # the old name (game.api warns about it)

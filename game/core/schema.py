@@ -7,7 +7,7 @@ them and ``python -m game docs`` writes ``docs/levels.md`` from them.
 Kinds use the typed aliases below rather than bare ``float``/``int``/``str``:
 
 * ``Finite``/``Coord`` (any coordinate), ``Positive`` (at least ``MIN_POSITIVE``, so a
-  mass of 5e-324 cannot divide a force into infinity), ``NonNegative``, ``Unit``
+  mass of 5e-324 cannot divide a force into infinity), ``NonNegative``, ``Fraction``
   (0..1), ``Degrees``, ``Seconds``, ``Vec3``, ``Direction`` (not zero), ``Color``;
 * ``Count`` for how many things an object makes (particles, debris, enemies): each
   is at most ``MAX_COUNT`` and the level's total at most ``MAX_TOTAL_COUNT``, so a
@@ -94,7 +94,8 @@ Finite = Annotated[float, Field(allow_inf_nan=False, ge=-LIMIT, le=LIMIT)]
 Coord = Finite
 Positive = Annotated[float, Field(allow_inf_nan=False, ge=MIN_POSITIVE, le=LIMIT)]
 NonNegative = Annotated[float, Field(allow_inf_nan=False, ge=0, le=LIMIT)]
-Unit = Annotated[float, Field(allow_inf_nan=False, ge=0, le=1)]
+Fraction = Annotated[float, Field(allow_inf_nan=False, ge=0, le=1)]  # 0..1: a share, an alpha
+Unit = Fraction  # the old name (game.api warns about it): it read as a unit of length
 Signed = Annotated[float, Field(allow_inf_nan=False, ge=-1, le=1)]
 Degrees = Annotated[float, Field(allow_inf_nan=False, ge=-3600, le=3600)]
 Seconds = Annotated[float, Field(allow_inf_nan=False, ge=0, le=MAX_SECONDS)]
@@ -110,7 +111,7 @@ def _not_zero(v):
 
 
 Direction = Annotated[Vec3, AfterValidator(_not_zero)]  # any length but zero
-Color = tuple[Unit, Unit, Unit]
+Color = tuple[Fraction, Fraction, Fraction]
 Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
 AssetRef = Annotated[
     str, Field(min_length=1, max_length=200), AfterValidator(check_asset_ref), ASSET

@@ -22,7 +22,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
-from game.core.gameobject import HITTABLE, GameObject
+from game.core.gameobject import HITTABLE, GameObject, shadowed_attributes
 from game.core.levelmsg import suggest
 from game.core.schema import ObjectParams
 
@@ -210,7 +210,9 @@ def _kind_problems(key, cls, kinds: dict) -> list[str]:
         return ["expected a lower-case name (letters, digits, _)"]
     if not (inspect.isclass(cls) and issubclass(cls, GameObject)):
         return [f"expected a GameObject subclass, got {cls!r}"]
-    out = []
+    out = [f"{owner.__name__}.{attr} shadows the engine's instance attribute "
+           f"GameObject.{attr} (docs/api.md lists them); rename it"
+           for owner, attr in shadowed_attributes(cls)]
     if cls.kind != key:
         out.append(f"{cls.__name__}.kind is {cls.kind!r}, not the key it is registered under")
     params = cls.Params

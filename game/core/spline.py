@@ -36,10 +36,11 @@ Every curve offers the same questions (:class:`Curve`): ``position``, ``velocity
 :func:`make_curve` builds the one a level's path asks for.
 
 A kind adopts a path with a key ``path: PathParams | None = Field(None, ...)`` in
-its Params, a ``PathFollower(params.path)`` made in ``from_params``, and in
-``animate(dt)``, with ``t = (world.tick + 1) * dt``: ``position = follower.position_at(t)``,
-``velocity = follower.velocity_at(t)``, ``orientation = follower.orientation_at(t)``.
-The pose is a function of time, so it never drifts. The editor draws and edits any
+its Params, a ``TimedPath(params.path)`` made in ``from_params``, and in
+``animate(dt)``, with ``t = (world.tick + 1) * dt``: ``position = timed.position_at(t)``,
+``velocity = timed.velocity_at(t)``, ``orientation = timed.orientation_at(t)``.
+The pose is a function of time, so it never drifts. (A body with motion of its own
+steers toward the path instead: ``game.common.follow.PathSteering``.) The editor draws and edits any
 key of type PathParams.
 """
 
@@ -323,11 +324,13 @@ def make_curve(p: PathParams) -> Curve:
     return Spline.from_params(p)  # catmull-rom's keys are checked to hold T = C = B = 0
 
 
-class PathFollower:
-    """What an object on a path asks: where and how turned it is at time t.
+class TimedPath:
+    """A path against the simulation clock: where it is, and how turned, at time t.
 
-    ``start`` offsets the path's clock (an object joining later starts at its first
-    key); ``speed`` scales it (2 = twice as fast).
+    An object placed on it each step (a camera, a lift) takes ``position_at(t)``
+    and ``orientation_at(t)`` and never drifts. ``start`` offsets the path's clock (an
+    object joining later starts at its first key); ``speed`` scales it (2 = twice as
+    fast). Time t is simulation seconds (``world.time``).
     """
 
     def __init__(self, path: PathParams, start: float = 0.0, speed: float = 1.0):
@@ -357,5 +360,7 @@ class PathFollower:
         return not self.spline.loop and self._local(t) >= self.spline.end
 
 
+PathFollower = TimedPath  # the old name (game.api warns about it)
+
 __all__ = ["MAX_SECONDS", "Curve", "PathFollower", "PathKey", "PathParams", "Spline",
-           "make_curve"]
+           "TimedPath", "make_curve"]

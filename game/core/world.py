@@ -4,8 +4,11 @@ from __future__ import annotations
 
 import math
 import random
+import warnings
 from collections import Counter, deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from pyglm import glm
@@ -16,6 +19,11 @@ from game.core.clock import DT
 from game.core.draw import RenderSettings
 from game.core.gameobject import HITTABLE, GameObject
 from game.core.inputs import InputState
+
+if TYPE_CHECKING:
+    from pathlib import Path
+
+    from game.core.spec import GameSpec
 
 MAX_EVENTS = 10_000  # events kept in world.events (the HUD and tests read recent ones)
 
@@ -39,7 +47,31 @@ class World:
     The world owns the only random generators the simulation may use: ``rng``
     (``random.Random``) for single draws and ``np_rng`` (numpy PCG64) for arrays,
     both seeded from ``seed``.
+
+    The attributes annotated below are what a game reads (and its setup sets:
+    ``rules``, ``viewer``, ``settings``); docs/api.md lists them from these lines.
     """
+
+    # -- attributes (the table in docs/api.md is made from these lines) ----------------
+    seed: int  # the seed the generators were made from (the level's, or --seed)
+    dt: float  # s; one step, DT (1/60)
+    tick: int  # steps done so far; the time is tick * dt (the `time` property)
+    objects: list[GameObject]  # the objects in join order; the world replaces it: don't edit
+    input: InputState  # this step's keys and axes (the engine sets it before each step)
+    outcome: str  # "running", "won" or "lost": what `rules` last said (then it stays)
+    rng: random.Random  # the only generator for single draws (seeded: use no other)
+    np_rng: np.random.Generator  # the only generator for arrays (numpy PCG64, seeded)
+    events: deque[Event]  # the newest MAX_EVENTS events, oldest first
+    event_counts: Counter[str]  # every event ever emitted, counted by kind
+    rules: Callable | None  # the game's setup sets it: rules(world) -> outcome, after each step
+    viewer: object | None  # setup sets it: anything with view(alpha) -> View; None: framed
+    settings: RenderSettings  # setup sets it: sky, fog, lights, clear colour
+    assets: Assets  # the one resolver of asset names: level folder, game's, shared
+    game: str  # the name of the game the level names ([level] game)
+    spec: GameSpec | None  # the GameSpec the level was built with (HUD, sounds), or None
+    level_path: Path | None  # the level file it was built from (for messages), or None
+    level_objects: list[GameObject]  # the object each [[objects]] entry made, in file order
+    broad_phase: bool  # prune interactions and rays (same results; False: visit all pairs)
 
     def __init__(self, seed: int = 0, dt: float = DT, game: str = ""):
         self.seed = int(seed)
@@ -269,6 +301,49 @@ class World:
             if best is not None:
                 return best, i, best_t
         return None, None, None
+
+    # -- damage --------------------------------------------------------------------
+    def damage(self, target: GameObject, amount: float, source: GameObject | None = None, *,
+               cause: str = "hit", friendly_fire: bool = False) -> bool:
+        """Hurt ``target`` by ``amount`` health points dealt by ``source``: the one damage
+        path every kind takes, in the manner of Quake 2's ``T_Damage``. True if it landed.
+
+        In order:
+
+        1. nothing happens (False) when the target is not alive, not ``vulnerable()``
+           or already at ``health`` <= 0, or when ``source`` is on its team
+           (``source.hostile_to(target)`` is False) unless ``friendly_fire`` (wingmen
+           colliding hurt each other);
+        2. ``target.health`` goes down by ``amount``; ``hurt_tick`` and ``hurt_from``
+           (where the source stood) record it for the HUD's hurt flash;
+        3. with health left, ``target.pain(amount, source, cause)``; at 0 or below, the
+           event ``killed`` (``what``, ``id``, ``name``, ``cause``) and then
+           ``target.die(source, cause)``, whose default is ``kill()``.
+
+        ``cause`` says how ("shot", "collision", "ram", ...): the hooks and the event
+        carry it. The caller emits what it is (a ``hit``, a ``crashed``) itself.
+        """
+        if not target.alive or not target.vulnerable():
+            return False
+        if source is not None and not friendly_fire and not source.hostile_to(target):
+            return False
+        if type(target).take_damage is not GameObject.take_damage:
+            warnings.warn(f"{type(target).__name__}.take_damage is deprecated: let "
+                          "world.damage lower health and override pain() and die()",
+                          DeprecationWarning, stacklevel=2)
+            target.take_damage(amount, source)
+            return True
+        if target.health <= 0.0:
+            return False
+        target.health -= amount
+        target.hurt_tick = self.tick
+        target.hurt_from = glm.vec3(source.position) if source is not None else None
+        if target.health > 0.0:
+            target.pain(amount, source, cause)
+        else:
+            self.emit("killed", what=target.kind, id=target.id, name=target.name, cause=cause)
+            target.die(source, cause)
+        return True
 
     # -- events --------------------------------------------------------------------
     def emit(self, kind: str, **data) -> Event:
