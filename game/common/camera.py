@@ -31,7 +31,7 @@ from pyglm import glm
 from game.core.draw import View
 from game.core.gameobject import GameObject
 from game.core.schema import Name, ObjectParams, Vec3
-from game.core.spline import PathFollower, PathParams
+from game.core.spline import PathParams, TimedPath
 
 X = glm.vec3(1.0, 0.0, 0.0)
 Y = glm.vec3(0.0, 1.0, 0.0)
@@ -83,7 +83,7 @@ class LevelCamera(GameObject):
     def __init__(self, p: CameraParams):
         super().__init__(position=p.position, radius=0.0, name=p.name)
         self.p = p
-        self.follower = PathFollower(p.path) if p.path is not None else None
+        self.follower = TimedPath(p.path) if p.path is not None else None
         self.up = glm.vec3(p.path.up) if p.path is not None and p.path.up is not None else Z
         self.target = None  # the object named by p.target, linked by take_view
         self.fallback = None  # the view before this camera took it (the avatar)

@@ -1,8 +1,9 @@
 """``emitter``: a particle system that emits continuously, the seed's ParticleSystem.
 
 Every step the emitter adds ``rate`` x dt particles (the fraction carries over), each
-drawn with the seed's Rand(mean, variance), uniform in [mean - variance, mean +
-variance], from ``world.np_rng``: its lifetime, speed, direction inside a cone of
+drawn with the seed's Rand(mean, variance) (a :class:`UniformRange`: uniform in
+[mean - variance, mean + variance]; the "variance" is that half-width, not a
+statistical variance) from ``world.np_rng``: its lifetime, speed, direction inside a cone of
 half-angle ``spread_deg`` around ``direction``, gravity, drag, and its colour and
 size at birth and at death. A particle then lives in numpy arrays (one row each)::
 
@@ -34,19 +35,19 @@ import numpy as np
 from pydantic import BaseModel, Field, model_validator
 from pyglm import glm
 
-from game.common.ground import height_at
+from game.common.ground import ground_height
 from game.core.gameobject import GameObject
 from game.core.schema import (
     AssetRef,
     Count,
     Direction,
     Finite,
+    Fraction,
     Model,
     Name,
     NonNegative,
     ObjectParams,
     Seconds,
-    Unit,
     Vec3,
 )
 
@@ -54,8 +55,12 @@ Z = np.array([0.0, 0.0, 1.0])
 MAX_PARTICLES = 20_000  # live particles of one emitter at most
 
 
-class Rand(Model):
-    """The seed's Rand(mean, variance): uniform in [mean - variance, mean + variance]."""
+class UniformRange(Model):
+    """A number drawn per particle, uniform in [mean - variance, mean + variance].
+
+    The seed's Rand(mean, variance); ``variance`` is the half-width of the range (the
+    level keys keep the seed's names). ``UniformRange(mean=2.0, variance=0.5)``.
+    """
 
     mean: Finite = Field(description="The middle of the range.", examples=[1.0])
     variance: NonNegative = Field(0.0, description="How far either side of the mean.")
@@ -65,24 +70,29 @@ class Rand(Model):
         return self.mean + self.variance * (2.0 * rng.random(size) - 1.0)
 
 
-class RandColor(Model):
-    """A colour drawn per particle: each of r, g, b, a is Rand(mean, variance), clipped to 0..1."""
+class UniformColor(Model):
+    """A colour drawn per particle: each of r, g, b, a is a UniformRange, clipped to 0..1."""
 
-    mean: tuple[Unit, Unit, Unit, Unit] = Field(description="r, g, b, alpha.",
-                                                examples=[(1.0, 1.0, 1.0, 1.0)])
-    variance: tuple[Unit, Unit, Unit, Unit] = (0.0, 0.0, 0.0, 0.0)
+    mean: tuple[Fraction, Fraction, Fraction, Fraction] = Field(
+        description="r, g, b, alpha.", examples=[(1.0, 1.0, 1.0, 1.0)])
+    variance: tuple[Fraction, Fraction, Fraction, Fraction] = (0.0, 0.0, 0.0, 0.0)
 
     def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
         mean, var = np.array(self.mean), np.array(self.variance)
         return np.clip(mean + var * (2.0 * rng.random((n, 4)) - 1.0), 0.0, 1.0)
 
 
-def rand(mean: float, variance: float = 0.0) -> Rand:
-    return Rand(mean=mean, variance=variance)
+def rand(mean: float, variance: float = 0.0) -> UniformRange:
+    """Shorthand for ``UniformRange(mean=mean, variance=variance)``."""
+    return UniformRange(mean=mean, variance=variance)
 
 
-def rgba(mean, variance=(0.0, 0.0, 0.0, 0.0)) -> RandColor:
-    return RandColor(mean=tuple(mean), variance=tuple(variance))
+def rgba(mean, variance=(0.0, 0.0, 0.0, 0.0)) -> UniformColor:
+    """Shorthand for ``UniformColor(mean=mean, variance=variance)``."""
+    return UniformColor(mean=tuple(mean), variance=tuple(variance))
+
+
+Rand, RandColor = UniformRange, UniformColor  # the old names (game.api warns about Rand)
 
 
 # (key, lowest value the range may reach, highest): checked against mean -+ variance
@@ -99,37 +109,37 @@ def _within(key: str) -> str:
 class EmitterSpec(Model):
     """How an emitter emits and how its particles live (the keys of ``emitter``)."""
 
-    rate: Rand = Field(default_factory=lambda: rand(20.0), description="Particles per "
+    rate: UniformRange = Field(default_factory=lambda: rand(20.0), description="Particles per "
                        "second, drawn each step." + _within("rate"))
     burst: Count = Field(0, le=MAX_PARTICLES, description="Particles emitted at once at the "
                          "start.")
     duration: Seconds = Field(0.0, description="Seconds it emits; 0: for ever.")
     max_particles: Count = Field(2000, ge=1, le=MAX_PARTICLES,
                                  description="Live particles at most; more wait.")
-    lifetime: Rand = Field(default_factory=lambda: rand(2.0, 0.5),
+    lifetime: UniformRange = Field(default_factory=lambda: rand(2.0, 0.5),
                            description="Seconds each particle lives." + _within("lifetime"))
-    speed: Rand = Field(default_factory=lambda: rand(2.0, 0.5),
+    speed: UniformRange = Field(default_factory=lambda: rand(2.0, 0.5),
                         description="Start speed, units/s." + _within("speed"))
     direction: Direction = Field((0.0, 0.0, 1.0), description="Axis of the emission cone "
                                  "(in the attached object's frame when attached).")
-    spread_deg: Rand = Field(default_factory=lambda: rand(15.0, 5.0),
+    spread_deg: UniformRange = Field(default_factory=lambda: rand(15.0, 5.0),
                              description="Angle from the axis, degrees (180: all round)."
                              + _within("spread_deg"))
     radius: NonNegative = Field(0.0, le=1e4, description="Particles start anywhere in a "
                                 "ball this big around the emitter, units.")
-    gravity: Rand = Field(default_factory=lambda: rand(0.0), description="Downward "
+    gravity: UniformRange = Field(default_factory=lambda: rand(0.0), description="Downward "
                           "acceleration, units/s^2; negative rises." + _within("gravity"))
-    drag: Rand = Field(default_factory=lambda: rand(0.0), description="Velocity lost per "
+    drag: UniformRange = Field(default_factory=lambda: rand(0.0), description="Velocity lost per "
                        "second, 1/s." + _within("drag"))
-    inherit: Unit = Field(0.0, description="Fraction of the attached object's velocity "
+    inherit: Fraction = Field(0.0, description="Fraction of the attached object's velocity "
                           "new particles take.")
-    size_start: Rand = Field(default_factory=lambda: rand(0.3, 0.1),
+    size_start: UniformRange = Field(default_factory=lambda: rand(0.3, 0.1),
                              description="Half-width at birth, units." + _within("size_start"))
-    size_end: Rand = Field(default_factory=lambda: rand(1.0, 0.2),
+    size_end: UniformRange = Field(default_factory=lambda: rand(1.0, 0.2),
                            description="Half-width at death, units." + _within("size_end"))
-    color_start: RandColor = Field(default_factory=lambda: rgba((1.0, 0.8, 0.4, 1.0)),
+    color_start: UniformColor = Field(default_factory=lambda: rgba((1.0, 0.8, 0.4, 1.0)),
                                    description="Colour and alpha at birth.")
-    color_end: RandColor = Field(default_factory=lambda: rgba((1.0, 0.2, 0.0, 0.0)),
+    color_end: UniformColor = Field(default_factory=lambda: rgba((1.0, 0.2, 0.0, 0.0)),
                                  description="Colour and alpha at death.")
     texture: AssetRef = Field("glow", description="Sprite texture.")
     blend: Literal["add", "alpha"] = Field(
@@ -173,7 +183,7 @@ def spec_of(params: BaseModel) -> EmitterSpec:
 COLUMNS = {"pos": slice(0, 3), "vel": slice(3, 6), "age": 6, "life": 7, "size0": 8,
            "size1": 9, "col0": slice(10, 14), "col1": slice(14, 18), "drag": 18, "grav": 19}
 WIDTH = 20
-# the Rand parameters drawn per particle, in the order of one block of uniform draws
+# the UniformRange parameters drawn per particle, in the order of one block of uniform draws
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 
 
@@ -193,7 +203,7 @@ def cone(axis: glm.vec3, spread_rad: np.ndarray, phi: np.ndarray) -> np.ndarray:
 
 
 class Emitter(GameObject):
-    """A particle system that emits continuously; its numbers are Rand(mean, variance).
+    """A particle system that emits continuously; its numbers are UniformRange tables.
 
     Each particle draws its own values, uniform in [mean - variance, mean + variance], from
     the world's generator; particles are rows of numpy arrays, drawn in one array per texture.
@@ -264,7 +274,7 @@ class Emitter(GameObject):
             self.host = self.world.find(self.host_name)
             self.host_name = None
         if getattr(self, "on_ground", False):
-            self.position.z += height_at(self.world, self.position.x, self.position.y)
+            self.position.z += ground_height(self.world, self.position.x, self.position.y)
             self.on_ground = False
 
     # -- the step ----------------------------------------------------------------------
@@ -303,9 +313,9 @@ class Emitter(GameObject):
             self.kill()
 
     def emit(self, n: int, rng: np.random.Generator) -> None:
-        """Add n particles at the emitter, drawn from its Rand parameters.
+        """Add n particles at the emitter, drawn from its UniformRange parameters.
 
-        One block of uniform draws: a column per Rand value (the seed's
+        One block of uniform draws: a column per UniformRange value (the seed's
         mean + variance * (2 u - 1)) and one for the turn round the cone's axis.
         """
         s = self.spec

@@ -36,8 +36,8 @@ from pydantic import Field, field_validator, model_validator
 from pyglm import glm
 
 from game.common import villager
-from game.common.follow import PathTracker
-from game.common.ground import ground_of, height_at
+from game.common.follow import PathSteering
+from game.common.ground import ground_height, ground_of
 from game.common.rig import (
     MAX_PARTS,
     ClipParams,
@@ -157,7 +157,7 @@ class Figure(GameObject):
         self.prev_clip, self.prev_clip_time, self.fade = "idle", 0.0, 1.0  # fade 1: done
         self.reach = 0.0  # weight of the reaching arm, 0..1
         self.speed = 0.0  # m/s over the ground this step
-        self.patrol: PathTracker | None = None
+        self.patrol: PathSteering | None = None
         self.target = None  # resolved on the first step
         self.pose = self.skeleton.rest_pose()
         self.prev_pose = list(self.pose)
@@ -168,7 +168,7 @@ class Figure(GameObject):
         fig = cls(p)
         fig.world = world
         if p.path is not None:
-            fig.patrol = PathTracker(p.path, world.time)
+            fig.patrol = PathSteering(p.path, world.time)
             point = fig.patrol.point(world.time)[0]
             fig.position = glm.vec3(point.x, point.y, fig.position.z)
         fig.settle()
@@ -176,7 +176,7 @@ class Figure(GameObject):
 
     # -- ground ----------------------------------------------------------------------
     def ground(self, x: float, y: float) -> float:
-        return height_at(self.world, x, y, self.base_z)
+        return ground_height(self.world, x, y, self.base_z)
 
     def settle(self) -> None:
         """Stand on the ground and take the pose of this moment."""

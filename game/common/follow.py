@@ -1,5 +1,8 @@
 """Steering along a spline path: where a path says to be now, and how to get there.
 
+:class:`PathSteering` is for a body with motion rules of its own; a body that is
+simply *placed* on the path each step uses :class:`TimedPath` (``game.core.spline``).
+
 Objects that fly or walk with their own motion rules (ships under a force limit,
 trolls at a walking pace) don't snap onto the curve: each step they steer toward the
 path's point at the current simulation time. The desired velocity is the path's own
@@ -21,21 +24,31 @@ from __future__ import annotations
 
 from pyglm import glm
 
-from game.core.spline import PathFollower, PathParams
+from game.core.spline import PathParams, TimedPath
 
 ZERO = glm.vec3(0.0)
 
 
-class PathTracker:
-    """A path started at simulation time ``start``, for steering toward it."""
+class PathSteering:
+    """Steering toward a path started at simulation time ``start`` (seconds).
+
+    The path's clock runs on whatever the body does; :meth:`desired_velocity` and
+    :meth:`acceleration` say how to get to where the path is *now*. ``timed`` is the
+    underlying :class:`TimedPath`.
+    """
 
     def __init__(self, path: PathParams, start: float = 0.0):
         self.path = path
-        self.follower = PathFollower(path, start=start)
+        self.timed = TimedPath(path, start=start)
+
+    @property
+    def follower(self) -> TimedPath:
+        """The old name of :attr:`timed`."""
+        return self.timed
 
     def point(self, t: float) -> tuple[glm.vec3, glm.vec3, glm.vec3]:
         """(position, velocity, acceleration) the path asks for at simulation time t."""
-        f = self.follower
+        f = self.timed
         position = f.position_at(t)
         if f.finished(t):
             return position, glm.vec3(ZERO), glm.vec3(ZERO)
@@ -43,7 +56,8 @@ class PathTracker:
         return position, f.velocity_at(t), f.spline.acceleration(local) * f.speed**2
 
     def finished(self, t: float) -> bool:
-        return self.follower.finished(t)
+        """True once an open path's last key has passed (never for a loop)."""
+        return self.timed.finished(t)
 
     def desired_velocity(self, t: float, position, catch_up: float, max_catch_up: float,
                          planar: bool = False) -> glm.vec3:
@@ -65,3 +79,6 @@ class PathTracker:
         """Acceleration that keeps a body with inertia on the path, units/s^2."""
         want = self.desired_velocity(t, position, catch_up, max_catch_up)
         return self.point(t)[2] + (want - glm.vec3(velocity)) / response
+
+
+PathTracker = PathSteering  # the old name (game.api warns about it)
