@@ -1,4 +1,5 @@
-"""game.api is the public surface: every name exists and is documented; kinds declare roles."""
+"""game.api (and game.api.tools) is the public surface: every name exists and is
+documented; kinds declare roles."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ from pathlib import Path
 from pyglm import glm
 
 import game.api as api
+import game.api.tools as tools
 from game.api import HITTABLE, GameObject, World
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -15,12 +17,15 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_every_public_name_exists_and_docs_api_md_documents_each():
     doc = (ROOT / "docs" / "api.md").read_text()
-    documented = set(re.findall(r"^#+ `(\w+)`", doc, re.M))
-    assert len(api.__all__) == len(set(api.__all__))
+    documented = re.findall(r"^#+ `(\w+)`", doc, re.M)
+    public = api.__all__ + tools.__all__
+    assert len(public) == len(set(public))  # no name in both
     missing = [n for n in api.__all__ if not hasattr(api, n)]
+    missing += [n for n in tools.__all__ if not hasattr(tools, n)]
     assert missing == []
-    assert sorted(set(api.__all__) - documented) == []
-    assert sorted(documented - set(api.__all__)) == []  # docs name nothing that is not public
+    assert len(documented) == len(set(documented))  # each name once
+    assert sorted(set(public) - set(documented)) == []
+    assert sorted(set(documented) - set(public)) == []  # docs name nothing that is not public
 
 
 class Target(GameObject):
@@ -32,7 +37,7 @@ class Target(GameObject):
         self.team = team
         self.taken = []
 
-    def take_damage(self, amount, source=None):
+    def pain(self, amount, source, cause):
         self.taken.append((amount, source))
 
 
@@ -70,7 +75,7 @@ def test_hittable_expands_to_every_hittable_kind_in_order_of_first_join():
     assert w.partners(s) == ("scenery", "wall", "target")  # a known kind changes nothing
 
 
-def test_a_space_bullet_hits_any_hittable_kind_through_take_damage_and_respects_teams():
+def test_a_space_bullet_hits_any_hittable_kind_through_world_damage_and_respects_teams():
     from game.space.bullet import Bullet
 
     w = World()
@@ -83,17 +88,17 @@ def test_a_space_bullet_hits_any_hittable_kind_through_take_damage_and_respects_
     assert friend.taken == [] and rock.taken == [(2.5, shooter)]
 
 
-def test_damage_has_one_verb_for_every_kind_and_the_default_ignores_it():
+def test_damage_has_one_path_for_every_kind_and_endless_health_ignores_it():
     from game.space.avatar import Avatar as Pilot
     from game.space.planet import Planet
 
     w = World()
     pilot = w.join(Pilot(health=10))
-    pilot.take_damage(4.0, None)
+    assert w.damage(pilot, 4.0, None)
     assert pilot.health == 6.0
     planet = w.join(Planet())
-    planet.take_damage(100.0, pilot)  # planets are not hurt
-    assert planet.alive and planet.vulnerable()
+    assert w.damage(planet, 100.0, pilot)  # it lands, but a planet's health is endless
+    assert planet.alive and planet.vulnerable() and planet.health == float("inf")
     assert not pilot.hostile_to(pilot) and pilot.hostile_to(planet)
     assert glm.distance(planet.hit_center(), planet.position) == 0.0
 

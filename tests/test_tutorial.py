@@ -124,14 +124,14 @@ def test_its_own_test_needs_a_golden_then_passes(project):
 
 
 def test_it_plays_space_lifts_the_balloon(project, tmp_path, monkeypatch):
-    from game.api import registered
+    from game.api.tools import register_games
     from game.ui.player import Player
     from tests.render_util import FakeTime, frames, key
 
     monkeypatch.syspath_prepend(str(project))
     import balloon_game
 
-    with registered(balloon_game.SPEC):
+    with register_games(balloon_game.SPEC):
         clock = FakeTime()
         p = Player(project / "levels" / "first.toml", size=(96, 64), time_source=clock,
                    screenshots=tmp_path, max_fps=0, ready_seconds=0.0)
