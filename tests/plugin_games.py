@@ -49,11 +49,8 @@ class Rock(GameObject):
     def from_params(cls, p, world):
         return cls(p)
 
-    def take_damage(self, amount, source=None):
+    def pain(self, amount, source, cause):  # world.damage lowered health; it lives on
         self.hits.append((amount, source))
-        self.health -= amount
-        if self.health <= 0:
-            self.kill()
 
 
 class PebbleParams(ObjectParams):
@@ -76,8 +73,7 @@ class Pebble(GameObject):
         return cls(position=p.position, velocity=p.velocity, radius=0.5, name=p.name)
 
     def interact(self, other):
-        if other.vulnerable() and self.hostile_to(other):
-            other.take_damage(1.0, self)
+        self.world.damage(other, 1.0, self)  # it checks the team and vulnerable()
 
 
 def setup(world, settings, by_name):

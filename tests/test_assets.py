@@ -109,7 +109,7 @@ def test_a_mesh_beside_a_level_validates_and_is_the_one_drawn(tmp_path, r):
 
 
 def test_an_md2_model_beside_a_level_validates_and_loads(tmp_path):
-    from game.troll.troll import _MODELS
+    from game.md2.cache import _MODELS
 
     shutil.copy(ASSETS_DIR / "models" / "troll.md2", tmp_path / "mine.md2")
     for ref in ("mine.md2", "mine"):

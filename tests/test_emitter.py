@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from pyglm import glm
 
-from game.common.effects import DUST, EXHAUST, SMOKE
 from game.common.emitter import Emitter, EmitterSpec, Rand, rand, rgba
 from game.core.draw import RecordingRenderer
 from game.core.gameobject import GameObject
@@ -14,6 +13,8 @@ from game.core.level import check_text, parse_level
 from game.core.statehash import state_hash
 from game.core.world import World
 from game.sim import run
+from game.space.effects import EXHAUST
+from game.troll.effects import DUST, SMOKE
 
 DT = 1 / 60
 
@@ -196,7 +197,7 @@ def test_the_games_attach_exhaust_smoke_and_dust():
 
     w = load_level(ROOT / "levels" / "troll" / "level1.toml").build()
     troll = w.objects_of("troll")[0]
-    troll.take_damage(1e3)
+    w.damage(troll, 1e3)
     w.step()
     smoke = [em for em in w.objects_of("emitter") if em.host is troll]
     assert len(smoke) == 1 and smoke[0].spec == SMOKE

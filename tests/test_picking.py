@@ -143,7 +143,7 @@ def test_the_troll_query_sees_through_villagers_and_smoke_and_skips_the_dying():
     anything, _ = w.intersect(eye, (1, 0, 0), ignore=(w.objects_of("avatar")[0],))
     assert anything.kind == "figure"  # the unrestricted query stops at the villager
     assert troll_on_ray(w, eye, (1, 0, 0), max_t=5.0) == (None, None)
-    near.take_damage(near.health)  # dying: no longer a target
+    w.damage(near, near.health)  # dying: no longer a target
     hit, _ = troll_on_ray(w, eye, (1, 0, 0))
     assert hit is far
     assert troll_on_ray(w, eye, (0, 1, 0)) == (None, None)

@@ -77,7 +77,7 @@ def test_health_reaching_zero_kills_the_avatar_and_loses_the_level():
     world = load_level("levels/space/level1.toml").build()
     avatar = world.viewer
     assert isinstance(avatar, Avatar)
-    avatar.take_damage(avatar.health)
+    world.damage(avatar, avatar.health)
     world.step()
     assert world.outcome == "lost"
     assert avatar not in world.objects and world.objects_of("explosion")

@@ -170,7 +170,7 @@ def test_with_the_avatar_dead_the_ships_break_off_and_circle_where_they_started(
     for _ in range(120):
         world.step()
     assert raider.mode in ("attack", "break") and patrol.mode == "attack"
-    avatar.take_damage(1e6)  # shot down
+    world.damage(avatar, 1e6)  # shot down
     for _ in range(60 * 20):
         world.step()
     assert raider.mode == patrol.mode == "patrol"
@@ -188,7 +188,6 @@ def test_shooting_a_ship_down_scores_for_the_avatar():
     world = World()
     avatar = world.join(Avatar(position=(0, 0, 0)))
     ship = world.join(Ship(position=(20, 0, 0), hull=1.0, score=250))
-    avatar.take_damage(0.0)
     from game.space.bullet import Bullet
 
     world.join(Bullet(position=(3, 0, 0), velocity=(200, 0, 0), owner=avatar))

@@ -12,6 +12,7 @@ from game.core import errors
 from game.core.errors import UserError
 from game.core.level import parse_level
 from game.md2 import build_md2, clips_from_names, frame_stem, write_md2
+from game.md2 import cache as md2_cache
 from game.md2.clips import QUAKE2_NAMES, find_clip
 from game.troll import troll as troll_module
 
@@ -39,7 +40,7 @@ def assets(tmp_path, monkeypatch):
     """The level's folder, where the resolver finds models/ and textures/ first."""
     (tmp_path / "models").mkdir()
     (tmp_path / "textures").mkdir()
-    monkeypatch.setattr(troll_module, "_MODELS", {})
+    monkeypatch.setattr(md2_cache, "_MODELS", {})
     monkeypatch.setattr(errors, "_WARNED", set())
     return tmp_path
 

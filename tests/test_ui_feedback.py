@@ -103,7 +103,7 @@ def test_a_hit_flashes_a_cross_and_damage_a_red_wedge_toward_its_source():
     avatar = world.objects_of("avatar")[0]
     ship = world.objects_of("ship")[0]
     world.emit("hit", target="ship", id=ship.id, by="avatar")
-    avatar.take_damage(5.0, ship)
+    world.damage(avatar, 5.0, ship)
     rec = RecordingRenderer(eye=avatar.view(1.0).eye)
     hud(world, rec)
     assert calls(rec, "hud_marker", "hit")
@@ -166,7 +166,7 @@ def test_a_troll_strike_flashes_from_the_trolls_side():
     from game.troll.hud import hud
 
     world, avatar, troll = troll_world()
-    avatar.take_damage(10.0, troll)
+    world.damage(avatar, 10.0, troll)
     rec = RecordingRenderer()
     hud(world, rec)
     (source, strength), = calls(rec, "hud_hurt")

@@ -10,16 +10,26 @@ from __future__ import annotations
 from pydantic import Field
 from pyglm import glm
 
-from game.common.camera import LevelCamera, check_cameras, take_view
-from game.common.effects import EXHAUST
-from game.common.emitter import Emitter
-from game.common.figure import Figure
-from game.core.draw import Light, RenderSettings
-from game.core.paths import LEVELS_DIR
-from game.core.schema import Color, Direction, Model, TextureRef
-from game.core.spec import Action, Controls, GameSpec
+from game.api import (
+    Action,
+    Color,
+    Controls,
+    Direction,
+    Emitter,
+    Figure,
+    GameSpec,
+    LevelCamera,
+    Light,
+    Model,
+    RenderSettings,
+    TextureRef,
+    builtin_levels,
+    check_cameras,
+    take_view,
+)
 from game.space.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.space.bullet import Bullet
+from game.space.effects import EXHAUST
 from game.space.explosion import Explosion
 from game.space.hud import hud
 from game.space.planet import Planet, PlanetParams
@@ -119,6 +129,6 @@ CONTROLS = Controls(
 SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, hud=hud,
                 sounds=SOUNDS, check=check,
                 description="A space shooter: destroy every raider ship.",
-                title="Space shooter", levels=LEVELS_DIR / "space", score=score,
+                title="Space shooter", levels=builtin_levels("space"), score=score,
                 controls=CONTROLS, music="music_space",
                 palette=("avatar", "ship", "planet", "camera", "figure", "emitter"))

@@ -2,8 +2,9 @@
 
 It exists to make the recorded input files that tests replay
 (``levels/space/level1.win.jsonl``): each tick it looks at the world, decides which
-of the avatar's default keys to hold, and the changes are written in the input-file
-format of :mod:`game.core.inputs`. Nothing is hand-tuned per level.
+of the avatar's default keys to hold, and the changes are written as an input file
+(``game.api.tools.InputRecorder``), which ``simulate --inputs`` replays. Nothing is
+hand-tuned per level.
 
 Run: ``python -m game.space.autopilot LEVEL OUT.jsonl [--ticks N]``. It prints the
 outcome and the tick the level ended at.
@@ -22,8 +23,7 @@ import sys
 
 from pyglm import glm
 
-from game.core.inputs import InputRecorder, InputTracker
-from game.core.level import load_level
+from game.api.tools import InputRecorder, InputTracker, load_level
 
 AIM_DEADBAND = 0.01  # sin of the angle below which the pilot stops turning
 FIRE_COS = math.cos(math.radians(2.5))  # fires when aimed this well

@@ -33,10 +33,16 @@ import math
 from pydantic import Field, field_validator
 from pyglm import glm
 
-from game.core.draw import View
-from game.core.gameobject import GameObject
-from game.core.physics import euler_step
-from game.core.schema import Degrees, NonNegative, ObjectParams, Positive, Vec3
+from game.api import (
+    Degrees,
+    GameObject,
+    NonNegative,
+    ObjectParams,
+    Positive,
+    Vec3,
+    View,
+    euler_step,
+)
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
 from game.space.lock import TargetLock
@@ -130,8 +136,6 @@ class Avatar(GameObject):
         self.score = 0
         self.throttle = IDLE_THROTTLE  # 0..1, how hard the engine burns (its exhaust reads it)
         self.lock = TargetLock()
-        # the last hurt, for the HUD's flash and direction cue (not simulation state)
-        self.hurt_tick, self.hurt_from = -1, None
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
@@ -196,7 +200,7 @@ class Avatar(GameObject):
             if inward < 0.0:
                 self.velocity -= normal * (inward * (1.0 + BOUNCE))
             self.world.emit("crashed", what=self.kind, into=planet.name)
-            self.take_damage(PLANET_DAMAGE, planet)
+            self.world.damage(self, PLANET_DAMAGE, planet, cause="planet")
 
     def animate(self, dt):
         """The seed's Euler step."""
@@ -205,17 +209,11 @@ class Avatar(GameObject):
                                                   self.acceleration, dt)
 
     # -- health ------------------------------------------------------------------------
-    def take_damage(self, amount: float, source=None) -> None:
-        """Lose health; explode at 0 (game over)."""
-        if not self.alive:
-            return
-        self.health = max(0.0, self.health - amount)
-        if source is not None:
-            self.hurt_tick, self.hurt_from = self.world.tick, glm.vec3(source.position)
-        if self.health <= 0.0:
-            self.kill()
-            self.world.join(Explosion(self.position, self.world.np_rng, self.velocity * 0.3))
-            self.world.emit("killed", what=self.kind, id=self.id, name=self.name)
+    def die(self, source, cause: str) -> None:
+        """Health 0 (``world.damage`` took it): explode; the game is over."""
+        self.health = 0.0
+        self.kill()
+        self.world.join(Explosion(self.position, self.world.np_rng, self.velocity * 0.3))
 
     # -- view ----------------------------------------------------------------------------
     def view(self, alpha: float) -> View:

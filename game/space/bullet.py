@@ -2,14 +2,14 @@
 
 A bullet moves in a straight line (no forces). Each step it sweeps its bounding
 sphere against every possible target along the relative velocity (the seed's ray
-method through :func:`game.core.physics.swept_sphere`): a hit is a ray parameter t
+method through :func:`game.api.swept_sphere`): a hit is a ray parameter t
 below dt, so no speed tunnels through a ship. The nearest hit of the step wins.
 
 Targets are the kinds that declare ``hittable`` (ships, the avatar, planets), except
 those of the owner's ``team`` (no friendly fire among enemies; planets have no team,
 so every shot hits them). A bullet with no owner hits all of them; it never hits
-its owner. A hit calls the target's ``take_damage(damage, owner)`` and leaves a
-small spark burst.
+its owner. A hit is ``world.damage(target, damage, owner)`` (which checks the team
+and lowers health) and leaves a small spark burst.
 """
 
 from __future__ import annotations
@@ -19,9 +19,17 @@ import math
 from pydantic import Field
 from pyglm import glm
 
-from game.core.gameobject import HITTABLE, GameObject
-from game.core.physics import euler_step, swept_sphere
-from game.core.schema import Color, NonNegative, ObjectParams, Positive, Vec3
+from game.api import (
+    HITTABLE,
+    Color,
+    GameObject,
+    NonNegative,
+    ObjectParams,
+    Positive,
+    Vec3,
+    euler_step,
+    swept_sphere,
+)
 from game.space.explosion import Explosion
 
 LIFETIME = 2.0  # s, before a bullet fades out
@@ -120,7 +128,7 @@ class Bullet(GameObject):
                                       SPARK_SPEED, SPARK_SIZE))
             self.world.emit("hit", target=target.kind, id=target.id,
                             by=getattr(self.owner, "kind", None))
-            target.take_damage(self.damage, self.owner)
+            self.world.damage(target, self.damage, self.owner, cause="shot")
             self.kill()
             return
         self.position, self.velocity = euler_step(self.position, self.velocity, glm.vec3(0.0), dt)

@@ -24,8 +24,7 @@ import numpy as np
 from pydantic import Field
 from pyglm import glm
 
-from game.core.gameobject import GameObject
-from game.core.schema import Count, ObjectParams, Vec3
+from game.api import Count, GameObject, ObjectParams, Vec3
 
 COUNT = 160  # particles in a default explosion
 SPEED_SCALE = 12.0  # the seed's velocities and accelerations are multiplied by this

@@ -21,7 +21,7 @@ import math
 
 from pyglm import glm
 
-from game.core.physics import ray_sphere
+from game.api import hurt_flash, ray_sphere
 
 HUD_COLOR = (0.7, 1.0, 0.8, 1.0)
 LOW_HEALTH_COLOR = (1.0, 0.35, 0.25, 1.0)
@@ -111,10 +111,8 @@ def hud(world, renderer) -> None:
     planets = world.objects_of("planet")
     eye = getattr(renderer, "eye", glm.vec3(0.0))
     target = None
-    if avatar is not None and avatar.hurt_tick >= 0 and avatar.alive:
-        age = world.tick - avatar.hurt_tick  # first, so the text stays on top of it
-        if age < HURT_TICKS:
-            renderer.hud_hurt(avatar.hurt_from, 1.0 - age / HURT_TICKS)
+    if avatar is not None and avatar.alive:  # first, so the text stays on top of it
+        hurt_flash(world, renderer, avatar, HURT_TICKS)
     if avatar is not None:
         low = avatar.health < LOW_HEALTH * avatar.max_health
         score = info.get("score_before", 0) + avatar.score

@@ -23,9 +23,17 @@ import math
 from pydantic import Field
 from pyglm import glm
 
-from game.core.draw import Light
-from game.core.gameobject import GameObject
-from game.core.schema import Color, Name, NonNegative, ObjectParams, Positive, TextureRef, Vec3
+from game.api import (
+    Color,
+    GameObject,
+    Light,
+    Name,
+    NonNegative,
+    ObjectParams,
+    Positive,
+    TextureRef,
+    Vec3,
+)
 
 Z = glm.vec3(0.0, 0.0, 1.0)
 ZONE_FACTOR = 1.6  # planet radii; the repulsion zone's radius, besides ZONE_PAD

@@ -1,7 +1,7 @@
 """``ship``: an enemy fighter with mass, thrust, a turning nose and an AI pilot.
 
 Motion is the seed's Euler step: acceleration = force / mass, velocity +=
-acceleration dt, position += velocity dt (:func:`game.core.physics.euler_step`).
+acceleration dt, position += velocity dt (:func:`game.api.euler_step`).
 The force is the AI's steering (a "seek" toward a desired velocity, capped at
 ``force``) plus the planets' repulsion.
 
@@ -33,7 +33,7 @@ closer it leaves the path and attacks as above, and once the avatar is more than
 ``DISENGAGE`` times that far again it flies back to where the path is by then. With
 ``path_only`` it never leaves the path. On the path the ship is *steered*, not placed:
 the same force limit and Euler step apply, with the path's acceleration fed forward
-(:mod:`game.common.follow`), so the nose still follows the velocity at the turn rate,
+(``game.api.PathSteering``), so the nose still follows the velocity at the turn rate,
 planets still push, and leaving or rejoining the path is as smooth as any other
 manoeuvre. A path must therefore be flyable: its acceleration within ``force / mass``
 and clear of planets' repulsion zones. A ship fires when aimed in every mode.
@@ -46,11 +46,18 @@ import math
 from pydantic import Field, model_validator
 from pyglm import glm
 
-from game.common.follow import PathTracker
-from game.core.gameobject import GameObject
-from game.core.physics import euler_step
-from game.core.schema import Degrees, MeshRef, NonNegative, ObjectParams, Positive, Vec3
-from game.core.spline import PathParams
+from game.api import (
+    Degrees,
+    GameObject,
+    MeshRef,
+    NonNegative,
+    ObjectParams,
+    PathParams,
+    PathSteering,
+    Positive,
+    Vec3,
+    euler_step,
+)
 from game.space.bullet import Bullet
 from game.space.collide import HULL_PER_SPEED, bounce
 from game.space.explosion import Explosion
@@ -133,7 +140,7 @@ class Ship(GameObject):
         self.velocity = self.orientation * X * p.speed
         self.mass, self.max_force, self.max_speed = p.mass, p.force, p.max_speed
         self.turn_rate = math.radians(p.turn_rate_deg)  # rad/s
-        self.hull = p.hull
+        self.health = p.hull  # hit points of the hull (also ``hull``)
         self.fire_range, self.fire_angle = p.fire_range, math.radians(p.fire_angle_deg)
         self.fire_cooldown, self.cooldown = p.fire_cooldown, 0.0  # s
         self.bullet_speed, self.bullet_damage = p.bullet_speed, p.bullet_damage
@@ -143,7 +150,7 @@ class Ship(GameObject):
         self.mode_timer = 0.0  # s left in "break"
         self.desired = self.orientation * X  # unit direction the AI wants to fly
         self.engage_range, self.path_only = p.engage_range, p.path_only
-        self.patrol: PathTracker | None = None  # set by follow()
+        self.patrol: PathSteering | None = None  # set by follow()
         self.throttle = 1.0  # 0..1, how hard the engine burns (its exhaust reads it)
         self.home = glm.vec3(self.position)  # where it circles when there is no avatar
 
@@ -156,15 +163,24 @@ class Ship(GameObject):
 
     def follow(self, path: PathParams, start: float) -> None:
         """Patrol ``path`` from simulation time ``start``, beginning on it, nose along it."""
-        self.patrol = PathTracker(path, start)
+        self.patrol = PathSteering(path, start)
         position, velocity, _ = self.patrol.point(start)
-        spline = self.patrol.follower.spline
+        spline = self.patrol.timed.spline
         up = glm.vec3(path.up) if path.up is not None else Z  # level flight unless told
         self.position, self.velocity = glm.vec3(position), glm.vec3(velocity)
         self.orientation = spline.orientation(spline.start, up)
         self.save_previous()
         self.desired = self.nose()
         self.mode = "patrol"
+
+    @property
+    def hull(self) -> float:
+        """The hull's hit points left: the ship's ``health``."""
+        return self.health
+
+    @hull.setter
+    def hull(self, value: float) -> None:
+        self.health = value
 
     def nose(self) -> glm.vec3:
         """Unit vector along the model's +X in world space."""
@@ -292,14 +308,15 @@ class Ship(GameObject):
             speed = bounce(self, other)
             if speed > 0.0:
                 self.world.emit("crashed", what=self.kind, id=self.id, into=other.name)
-                self.take_damage(speed * HULL_PER_SPEED, other, cause="planet")
+                self.world.damage(self, speed * HULL_PER_SPEED, other, cause="planet")
         elif other.kind == "ship":  # wingmen keep apart rather than fly through each other
             if self.id < other.id and other.alive:  # each touching pair once a step
                 speed = bounce(self, other, b_mass=other.mass)
                 if speed > 0.0:
                     self.world.emit("crashed", what=self.kind, id=self.id, into=other.name)
-                    self.take_damage(speed * HULL_PER_SPEED, other, cause="collision")
-                    other.take_damage(speed * HULL_PER_SPEED, self, cause="collision")
+                    hurt = speed * HULL_PER_SPEED  # wingmen hurt each other: friendly fire
+                    self.world.damage(self, hurt, other, cause="collision", friendly_fire=True)
+                    self.world.damage(other, hurt, self, cause="collision", friendly_fire=True)
                 dist = glm.distance(self.position, other.position)
             if dist < SEPARATION:
                 if dist > 1e-6:
@@ -308,7 +325,7 @@ class Ship(GameObject):
                     away = self.orientation * Y * (1.0 if self.id > other.id else -1.0)
                 self.force += away * (self.max_force * (1.0 - dist / SEPARATION))
         elif dist < self.radius + other.radius:
-            other.take_damage(RAM_DAMAGE, self)
+            self.world.damage(other, RAM_DAMAGE, self, cause="ram")
             self.destroy(cause="ram")
 
     # -- motion ------------------------------------------------------------------------
@@ -325,22 +342,16 @@ class Ship(GameObject):
                                            self.turn_rate * dt)
 
     # -- damage ------------------------------------------------------------------------
-    def take_damage(self, amount: float, source=None, cause: str = "shot") -> None:
-        """Lose hull points; explode at 0 (``cause`` says how, in the killed event)."""
-        if not self.alive:
-            return
-        self.hull -= amount
-        if self.hull <= 0.0:
-            self.destroy(source, cause=cause)
+    def destroy(self, source=None, cause: str = "shot") -> None:
+        """Explode now (a ram): the damage of the whole hull, by ``source`` or no one."""
+        self.world.damage(self, self.health, source, cause=cause, friendly_fire=True)
 
-    def destroy(self, source=None, cause="shot") -> None:
-        """Explode, tell the world, and credit the avatar that shot it."""
-        if not self.alive:
-            return
+    def die(self, source, cause: str) -> None:
+        """The hull is gone (``world.damage`` took it): explode and credit the avatar
+        whose shot it was."""
         self.kill()
         world = self.world
         world.join(Explosion(self.position, world.np_rng, self.velocity * 0.3))
-        world.emit("killed", what=self.kind, id=self.id, name=self.name, cause=cause)
         if getattr(source, "kind", None) == "avatar":
             source.score += self.score
             world.emit("scored", points=self.score, total=source.score)
@@ -356,6 +367,6 @@ class Ship(GameObject):
 
     def state(self):
         s = super().state()
-        s.update(hull=self.hull, cooldown=self.cooldown, mode=self.mode,
+        s.update(hull=self.health, cooldown=self.cooldown, mode=self.mode,
                  mode_timer=self.mode_timer, force=self.force)
         return s

@@ -10,17 +10,30 @@ from __future__ import annotations
 from pydantic import Field, model_validator
 from pyglm import glm
 
-from game.common.camera import LevelCamera, check_cameras, take_view
-from game.common.emitter import Emitter
-from game.common.figure import Figure
-from game.core.draw import Fog, Light, RenderSettings, SkySphere
-from game.core.paths import LEVELS_DIR
-from game.core.schema import Color, Direction, Model, TextureRef
-from game.core.spec import Action, Controls, GameSpec
+from game.api import (
+    Action,
+    Color,
+    Controls,
+    Direction,
+    Emitter,
+    Figure,
+    Fog,
+    GameSpec,
+    LevelCamera,
+    Light,
+    Model,
+    RenderSettings,
+    SkySphere,
+    TextureRef,
+    builtin_levels,
+    check_cameras,
+    ground_height,
+    take_view,
+)
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
-from game.troll.terrain import Terrain, ground_height
+from game.troll.terrain import Terrain
 from game.troll.troll import Troll
 
 
@@ -121,6 +134,6 @@ SPEC = GameSpec(
     name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud,
     sounds={"fired": "shot", "hit": "hit", "killed": "explosion"}, check=check,
     description="A troll hunt on foot: stone every troll on the terrain.",
-    title="Troll hunt", levels=LEVELS_DIR / "troll", score=score, controls=CONTROLS,
+    title="Troll hunt", levels=builtin_levels("troll"), score=score, controls=CONTROLS,
     music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
 )

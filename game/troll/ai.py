@@ -10,7 +10,7 @@ import math
 
 from pydantic import Field, model_validator
 
-from game.core.schema import Model
+from game.api import Model
 
 
 class AIParams(Model):

@@ -23,11 +23,18 @@ from typing import Literal
 from pydantic import Field
 from pyglm import glm
 
-from game.core.draw import View
-from game.core.gameobject import GameObject
-from game.core.schema import Degrees, Finite, NonNegative, ObjectParams, Positive
+from game.api import (
+    Degrees,
+    Finite,
+    GameObject,
+    NonNegative,
+    ObjectParams,
+    Positive,
+    View,
+    ground_height,
+    ground_of,
+)
 from game.troll.bullet import GRAVITY, Bullet
-from game.troll.terrain import ground_height, ground_of
 
 Z = glm.vec3(0.0, 0.0, 1.0)
 MAX_PITCH = math.radians(60.0)  # rad, how far the view tilts up or down
@@ -95,8 +102,6 @@ class Avatar(GameObject):
         self.turn = 0.0  # rad/s this step
         self.pitch = self.prev_pitch = 0.0  # rad, view elevation
         self.look = 0.0  # rad/s this step
-        # the last hurt, for the HUD's flash and direction cue (not simulation state)
-        self.hurt_tick, self.hurt_from = -1, None
 
     @classmethod
     def from_params(cls, p: AvatarParams, world):
@@ -113,18 +118,12 @@ class Avatar(GameObject):
     def dead(self) -> bool:
         return self.health <= 0.0
 
-    def take_damage(self, amount: float, source=None) -> None:
-        """Lose health; at zero the avatar is dead (and the level is lost).
+    def die(self, source, cause: str) -> None:
+        """Health 0 (``world.damage`` took it): the avatar falls and the level is lost.
 
-        ``source`` (the troll that struck) is remembered with the tick for the HUD.
+        It stays in the world (its view drops to the ground); ``dead`` says so.
         """
-        if self.dead:
-            return
-        self.health = max(0.0, self.health - amount)
-        self.hurt_tick = self.world.tick
-        self.hurt_from = glm.vec3(source.position) if source is not None else None
-        if self.dead:
-            self.world.emit("killed", what="avatar", id=self.id)
+        self.health = 0.0
 
     def eye(self) -> glm.vec3:
         return self.position + glm.vec3(0.0, 0.0, self.p.eye_height - self.p.leg_length)

@@ -1,7 +1,7 @@
 """``bullet``: a stone thrown under gravity; it hits trolls (any hittable kind) or the ground.
 
 Motion is the seed's: acceleration = (0, 0, -g); velocity += acceleration*dt;
-position += velocity*dt (``game.core.physics.euler_step``). Against trolls it uses
+position += velocity*dt (``game.api.euler_step``). Against trolls it uses
 the swept-sphere test with the velocity it is about to move with, so a fast throw
 never passes through a troll between two steps; when it would reach two in one step,
 the nearer along its flight takes the hit (delivered in ``animate``, as the space
@@ -15,12 +15,21 @@ import math
 from pydantic import Field
 from pyglm import glm
 
-from game.common.effects import DUST
-from game.common.emitter import Emitter
-from game.core.gameobject import HITTABLE, GameObject
-from game.core.physics import euler_step, swept_sphere
-from game.core.schema import Finite, NonNegative, ObjectParams, Positive, Vec3
-from game.troll.terrain import ground_height, ground_of
+from game.api import (
+    HITTABLE,
+    Emitter,
+    Finite,
+    GameObject,
+    NonNegative,
+    ObjectParams,
+    Positive,
+    Vec3,
+    euler_step,
+    ground_height,
+    ground_of,
+    swept_sphere,
+)
+from game.troll.effects import DUST
 
 GRAVITY = 9.81  # m/s^2
 RADIUS = 0.12  # m, the stone's bounding sphere
@@ -79,7 +88,7 @@ class Bullet(GameObject):
         target = self._hit
         if target is not None and target.alive and target.vulnerable():
             self.world.emit("hit", target=target.kind, id=target.id, by=self.id)
-            target.take_damage(self.damage, self.owner)
+            self.world.damage(target, self.damage, self.owner, cause="stone")
             self.kill()
             return
         self.position, self.velocity = euler_step(

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from game.core.errors import UserError
+from game.api import UserError
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 MAX_PNG_SIDE = 1025  # pixels; a height map larger than the terrain's sample limit is refused

@@ -13,6 +13,8 @@ Reads the world only: nothing here changes the simulation.
 
 from __future__ import annotations
 
+from game.api import hurt_flash
+
 HELP = "W/S walk  A/D strafe  mouse or arrows look  Space or click throw  Esc pause"
 HELP_SECONDS = 8.0  # s the key help stays on screen at the start
 TEXT = (1.0, 1.0, 1.0, 1.0)
@@ -33,10 +35,8 @@ def hud(world, renderer) -> None:
     avatars = world.objects_of("avatar")
     trolls = [t for t in world.objects_of("troll") if t.vulnerable()]
     running = world.outcome == "running"
-    if avatars and avatars[0].hurt_tick >= 0 and not avatars[0].dead:
-        age = world.tick - avatars[0].hurt_tick  # first, so the text stays on top of it
-        if age < HURT_TICKS:
-            renderer.hud_hurt(avatars[0].hurt_from, 1.0 - age / HURT_TICKS)
+    if avatars and not avatars[0].dead:  # first, so the text stays on top of it
+        hurt_flash(world, renderer, avatars[0], HURT_TICKS)
     if avatars:
         a = avatars[0]
         low = a.health < LOW_HEALTH * a.p.health
@@ -104,6 +104,6 @@ def cue(world, renderer) -> None:
         fade = 1.0 - (world.tick - event.tick) / CUE_TICKS
         hit = event.data["target"] == "troll"
         text, color = ("HIT", (0.4, 1.0, 0.4, fade)) if hit else ("miss", (1.0, 1.0, 1.0, fade))
-        w, h = getattr(renderer, "size", (960, 540))
+        w, h = renderer.size
         renderer.hud_text(w // 2 + 24, h // 2 + 16, text, color, 26 if hit else 20)
         return

@@ -5,10 +5,10 @@ The terrain is a square grid of height samples centred on the origin: sample
 ``height(x, y)`` interpolates bilinearly and clamps outside the grid, so walkers and
 bullets read a continuous surface; ``normal(x, y)`` is the gradient's normal.
 
-The object itself is what ``renderer.terrain(field)`` takes (game/core/draw.py):
+The object itself is what ``renderer.terrain(field)`` takes (``game.api.Renderer``):
 ``heights``, ``origin``, ``cell``, ``normals()``, ``texture``, ``texture_repeat``.
 A PNG height map is read with the pure-Python decoder in ``heightmap.py``; the
-asset resolver (:mod:`game.core.assets`) finds it in the level's folder, then in
+asset resolver (``world.assets``, :class:`game.api.Assets`) finds it in the level's folder, then in
 ``assets/`` (a bare name in ``assets/heightmaps``); row 0 of the image is the north
 (+Y) edge, black is ``base`` and white ``base + png_height``; ``size`` is the side of
 the square it covers.
@@ -22,15 +22,17 @@ import numpy as np
 from pydantic import Field
 from pyglm import glm
 
-from game.core.gameobject import GameObject
-from game.core.schema import (
+from game.api import (
     Finite,
+    GameObject,
     HeightmapRef,
     Model,
     NonNegative,
     ObjectParams,
     Positive,
     TextureRef,
+    ground_height,
+    ground_of,
 )
 from game.troll.heightmap import hills, read_gray_png, value_noise
 
@@ -175,13 +177,7 @@ class Terrain(GameObject):
         return s
 
 
-def ground_of(world):
-    """The world's terrain object, or None (then the ground is the plane z = 0)."""
-    found = world.objects_of("terrain") if world is not None else []
-    return found[0] if found else None
-
-
-def ground_height(world, x: float, y: float) -> float:
-    """Height of the ground under (x, y): the terrain's, or 0 with no terrain."""
-    terrain = ground_of(world)
-    return terrain.height(x, y) if terrain is not None else 0.0
+# The ground of a troll level is the engine's (game.api): its walkers and stones ask
+# ground_height(world, x, y) and ground_of(world); the names stay importable from here.
+__all__ = ["MAX_CELLS", "MAX_LATTICE", "MAX_SIZE", "HillParams", "Terrain", "TerrainParams",
+           "ground_height", "ground_of"]

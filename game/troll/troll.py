@@ -22,7 +22,7 @@ avatar radius + ``REACH_PAD``): the seed's 1 m is less than that at the default 
 Patrols: a troll with a ``path`` starts on it and, in dont_care, walks it (x, y from
 the path at the current time, z from the ground + legs; the keys' z is unused) with
 the run clip while it moves; other states are unchanged, and back in dont_care it
-walks to where the path is by then (:mod:`game.common.follow`, catch-up at most
+walks to where the path is by then (``game.api.PathSteering``, catch-up at most
 ``run_speed``). Its body turns toward the walk at ``turn_rate_deg``.
 """
 
@@ -30,25 +30,37 @@ from __future__ import annotations
 
 import math
 import re
-from pathlib import Path
 from typing import Literal
 
 from pydantic import Field
 from pyglm import glm
 
-from game.common.effects import SMOKE
-from game.common.emitter import Emitter
-from game.common.follow import PathTracker
-from game.core.assets import Assets
-from game.core.errors import UserError, warn
-from game.core.gameobject import GameObject
-from game.core.physics import ray_sphere
-from game.core.schema import Degrees, Finite, ModelRef, Name, ObjectParams, Positive, TextureRef
-from game.core.spline import PathParams
-from game.md2 import Animator, Md2Model, Move
-from game.md2.clips import find_clip
+from game.api import (
+    Animator,
+    Assets,
+    Degrees,
+    Emitter,
+    Finite,
+    GameObject,
+    Md2Model,
+    ModelRef,
+    Move,
+    Name,
+    ObjectParams,
+    PathParams,
+    PathSteering,
+    Positive,
+    TextureRef,
+    UserError,
+    find_clip,
+    ground_height,
+    ground_of,
+    load_model,
+    ray_sphere,
+    warn,
+)
 from game.troll.ai import STATES, TRANSITIONS, AIParams, angle_between, next_state
-from game.troll.terrain import ground_height, ground_of
+from game.troll.effects import SMOKE
 
 MODEL_SCALE = 1.0 / 32.0  # m per MD2 unit: the troll model is made at 32 units per metre
 Z = glm.vec3(0.0, 0.0, 1.0)
@@ -69,25 +81,6 @@ MOVES = {
 MoveName = Literal["stand", "run", "attack", "pain", "death"]
 DEFAULT_SKIN = "troll_skin"  # drawn when a model's own skin is not found
 _PLAIN = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.\-]*$")  # a texture name a resolver can find
-_MODELS: dict[tuple, Md2Model] = {}  # loaded once per file version, shared by every troll
-
-
-def load_model(assets: Assets, name: str, where: str) -> Md2Model:
-    """The MD2 model ``name`` means (the level's folder, the game's, assets/), loaded once."""
-    path = assets.find(name, "models")
-    if path is None:
-        raise UserError(f"{where}: model: {assets.missing(name, 'models')}")
-    stat = path.stat()
-    key = (path.resolve(), stat.st_mtime_ns, stat.st_size)  # an edited file loads anew
-    if key not in _MODELS:
-        _MODELS[key] = Md2Model.load(path, scale=MODEL_SCALE)
-    return _MODELS[key]
-
-
-def forget_models(paths) -> None:
-    """Drop the cached models of these files (changed on disk: a reload reads them again)."""
-    for path in paths:
-        _MODELS.pop(Path(path), None)
 
 
 def move_clips(p: TrollParams, model: Md2Model, where: str, level: str) -> dict[str, str]:
@@ -95,7 +88,7 @@ def move_clips(p: TrollParams, model: Md2Model, where: str, level: str) -> dict[
 
     A level's ``clips`` table first (an unknown clip there is an error naming the
     model's clips); then the move's name or a Quake 2 spelling of it (``attak``,
-    ``death1``...: :data:`game.md2.clips.QUAKE2_NAMES`); failing those, the stand clip,
+    ``death1``...: ``game.api.find_clip``); failing those, the stand clip,
     with one warning line per level and model (``level`` starts it; ``where``, naming
     the troll, starts errors). A model without stand stands in its first clip.
     """
@@ -214,12 +207,12 @@ class Troll(GameObject):
             self.moves[key] = Move.from_clip(model.clips, clip, name=key, **spec)
         self.skin = skin_of(p, model, level, assets or Assets())
         self.anim = Animator(self, self.moves["stand"])
-        self.patrol: PathTracker | None = None
+        self.patrol: PathSteering | None = None
         self._reach_ai: AIParams | None = None  # self.ai with attack_dist raised to contact
 
     def follow(self, path: PathParams, start: float) -> None:
         """Patrol ``path`` from simulation time ``start``, standing on its first point."""
-        self.patrol = PathTracker(path, start)
+        self.patrol = PathSteering(path, start)
         point = self.patrol.point(start)[0]
         self.position = glm.vec3(point.x, point.y, self.position.z)
 
@@ -227,7 +220,8 @@ class Troll(GameObject):
     def from_params(cls, p: TrollParams, world):
         level = str(world.level_path or "<level>")
         where = f"{level}: troll {p.name or ''}".rstrip()
-        troll = cls(p, load_model(world.assets, p.model, where), where, level, world.assets)
+        model = load_model(world.assets, p.model, MODEL_SCALE, where)  # one per file, shared
+        troll = cls(p, model, where, level, world.assets)
         if p.path is not None:
             troll.follow(p.path, world.time)
         troll.settle(world)
@@ -243,7 +237,7 @@ class Troll(GameObject):
         m = self.measures()
         if m["dist"] < self.ai.hit_dist and m["facing_angle"] < 90.0:
             self.world.emit("hit", target="avatar", by=self.id, damage=self.p.damage)
-            self.target.take_damage(self.p.damage, self)
+            self.world.damage(self.target, self.p.damage, self, cause="club")
 
     def swing_done(self):
         self.swing = 1
@@ -309,17 +303,14 @@ class Troll(GameObject):
         if not self.in_pain:
             self.anim.move = self.moves[STATES[state][0]]
 
-    def take_damage(self, amount: float, source=None) -> None:
-        """A stone's hit: pain, or the start of dying."""
-        if not self.vulnerable():
-            return
-        self.health -= amount
-        if self.health <= 0.0:
-            self.world.emit("killed", what="troll", id=self.id)
-            self.set_state("dying")
-        else:
-            self.in_pain = True
-            self.anim.move = self.moves["pain"]
+    def pain(self, amount: float, source, cause: str) -> None:
+        """A stone's hit that leaves health (``world.damage``): the pain clip."""
+        self.in_pain = True
+        self.anim.move = self.moves["pain"]
+
+    def die(self, source, cause: str) -> None:
+        """The last hit: start dying (the death clip, then the corpse sinks and leaves)."""
+        self.set_state("dying")
 
     def control(self, dt):
         if self.state_name == "dying":

@@ -472,6 +472,6 @@ def watched_files(level, assets) -> dict[Path, float | None]:
 
 def forget_models(paths) -> None:
     """Drop cached MD2 models whose files changed, so the next build reads them anew."""
-    from game.troll.troll import forget_models as forget
+    from game.md2 import forget_models as forget
 
     forget([p for p in paths if p.suffix == ".md2"])

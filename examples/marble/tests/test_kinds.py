@@ -137,7 +137,7 @@ def test_the_time_limit_loses_the_level(retro3d, level):
 
 
 def test_a_level_breaking_the_games_rules_fails_validation_with_the_lines(level):
-    from game.api import check_file
+    from game.api.tools import check_file
 
     path = level(obj("marble", position=(30.0, 0.0)), obj("marble"))
     built, issues = check_file(path)

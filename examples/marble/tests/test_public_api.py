@@ -14,7 +14,7 @@ PACKAGE = Path(marble_maze.__file__).resolve().parent
 # game.api has no play driver (the window is the CLI's business, not a game's).
 PLAY_TEST = {"test_play.py": {"game.commands.play"}}
 ALLOWED = {"game.api"}  # for the game's own modules
-ALLOWED_IN_TESTS = {"game.api", "game.testing"}
+ALLOWED_IN_TESTS = {"game.api", "game.api.tools", "game.testing"}
 
 
 def game_imports(path: Path) -> set[str]:

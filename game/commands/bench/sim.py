@@ -29,10 +29,11 @@ def ships_world(n: int, seed: int = 0):
     from game.space.ship import Ship
 
     class BenchAvatar(Avatar):
-        """The avatar in bench mode: it takes no damage, so the ships never win."""
+        """The avatar in bench mode: endless health, so the ships never win."""
 
-        def take_damage(self, amount: float, source=None) -> None:
-            pass
+        def __init__(self):
+            super().__init__()
+            self.health = math.inf
 
     world = World(seed=seed, game="space")
     avatar = world.join(BenchAvatar())
