@@ -17,7 +17,6 @@ from pydantic_core import PydanticUndefined
 
 from game.core import schema
 from game.core.level import MAX_FILE_BYTES, MAX_OBJECTS, LevelHeader
-from game.core.paths import LEVELS_DIR
 from game.core.spline import PathParams
 from game.limits import limits_markdown
 
@@ -390,7 +389,7 @@ def generate_docs() -> str:
         "line naming the file and, where there is one, the line or the key (exit code 2); "
         "a level within them validates in seconds, however big.",
         "",
-        *limits_markdown(),
+        *limits_markdown(registry.values()),
     ]
     return "\n".join(out)
 
@@ -398,12 +397,20 @@ def generate_docs() -> str:
 TEMPLATE_SPACING = 40.0  # units between the template's objects along +X
 
 
+def game_levels_dir(game: str):
+    """The folder of ``game``'s shipped levels (its spec's ``levels``), or None."""
+    from game.core.paths import game_level_dirs
+
+    return game_level_dirs().get(game)
+
+
 def level_pictures(game: str) -> list[str]:
     """Markdown pictures of the game's shipped levels (``docs --images`` makes them)."""
     import tomllib
 
     lines = []
-    for path in sorted((LEVELS_DIR / game).glob("*.toml")):
+    folder = game_levels_dir(game)
+    for path in sorted(folder.glob("*.toml")) if folder is not None else ():
         try:
             title = tomllib.loads(path.read_text(encoding="utf-8-sig"))["level"].get("name", "")
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, KeyError, AttributeError):
@@ -417,16 +424,15 @@ def level_pictures(game: str) -> list[str]:
 
 
 def shipped_kinds(game: str) -> set[str]:
-    """Kinds placed by the game's own levels (levels/<game>/*.toml).
+    """Kinds placed by the game's own shipped levels (its spec's ``levels`` folder).
 
-    The template places these and leaves the others (bullets, explosions: things
-    made during play) commented out.
+    The template places these and leaves the others commented out.
     """
     import tomllib
 
-    kinds = set()
-    folder = LEVELS_DIR / game
-    for path in sorted(folder.glob("*.toml")):
+    kinds: set[str] = set()
+    folder = game_levels_dir(game)
+    for path in sorted(folder.glob("*.toml")) if folder is not None else ():
         try:
             data = tomllib.loads(path.read_text(encoding="utf-8"))
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError):
@@ -477,6 +483,7 @@ def template(game: str) -> str:
         for key, value in example_entry(model).items():
             lines.append(f"# {key} = {toml_value(value)}")
     shipped = shipped_kinds(game)
+    palette = set(spec.palette) if spec.palette is not None else set(spec.kinds)
     spot = 0
     for kind, cls in sorted(spec.kinds.items()):
         entry = {"kind": kind, **example_entry(cls.Params)}
@@ -486,7 +493,7 @@ def template(game: str) -> str:
             spot += 1
         lines += ["", f"# {first_line(cls.__doc__)}"]
         if not placed:
-            made = "made during play; " if kind in ("bullet", "explosion") else ""
+            made = "" if kind in palette else "made during play; "
             lines.append(f"# (optional: {made}uncomment to place one)")
         block = ["[[objects]]"]
         for key, value in entry.items():

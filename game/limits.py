@@ -1,7 +1,9 @@
 """Every bound on what the commands read, gathered from the modules that enforce them.
 
 Each row names the limit, its value (the constant itself, imported, so the table
-cannot drift from the code) and what passing it gives. ``python -m game docs`` puts
+cannot drift from the code) and what passing it gives. The engine's rows come from
+its modules; a game's own bounds (a terrain's size) from its spec
+(``GameSpec.limits``), so no game is named here. ``python -m game docs`` puts
 the table in docs/levels.md. Anything past a limit is refused with one line naming
 the file (and the line or field where there is one), exit code 2.
 """
@@ -9,15 +11,22 @@ the file (and the line or field where there is one), exit code 2.
 from __future__ import annotations
 
 
-def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
-    """(section, [(what, value, unit)]) for every limit, in reading order."""
+def limit_rows(specs=None) -> list[tuple[str, list[tuple[str, int | float, str]]]]:
+    """(section, [(what, value, unit)]) for every limit, in reading order.
+
+    ``specs``: the games whose own limits follow the engine's (default: every
+    installed game), a section each.
+    """
     from game import sim
     from game.core import assetcheck, inputs, level, schema, spline
     from game.editor import model as editor
     from game.md2 import format as md2
-    from game.troll import heightmap, terrain
 
-    return [
+    if specs is None:
+        from game.core.registry import games
+
+        specs = games().values()
+    rows = [
         ("Level files", [
             ("file size", level.MAX_FILE_BYTES, "bytes"),
             ("one line", level.MAX_LINE_CHARS, "characters"),
@@ -39,16 +48,12 @@ def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
             ("a side of a grid or height field", schema.MAX_GRID, "cells"),
             ("a chain of parents (moon -> planet -> sun)", schema.MAX_CHAIN_DEPTH, "parents"),
             ("keys of one spline path", spline.MAX_KEYS, "keys"),
-            ("terrain side", terrain.MAX_SIZE, "m"),
-            ("terrain cells per side", terrain.MAX_CELLS, "cells"),
-            ("noise lattice per side, finest octave", terrain.MAX_LATTICE, "points"),
         ]),
         ("Assets a level names", [
             ("one asset file", assetcheck.MAX_ASSET_BYTES, "bytes"),
             ("an OBJ mesh", assetcheck.MAX_MESH_BYTES, "bytes"),
             ("a PNG or JPEG image's side", assetcheck.MAX_IMAGE_SIDE, "pixels"),
             ("a PNG or JPEG image in all", assetcheck.MAX_IMAGE_PIXELS, "pixels"),
-            ("a height-map PNG's side", heightmap.MAX_PNG_SIDE, "pixels"),
             ("an MD2 file", md2.MAX_FILE_BYTES, "bytes"),
             ("MD2 triangles", md2.MAX_TRIANGLES, "triangles"),
             ("MD2 vertices per frame", md2.MAX_VERTS, "vertices"),
@@ -72,6 +77,10 @@ def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
             ("editor undo steps", editor.MAX_UNDO, "edits"),
         ]),
     ]
+    for spec in sorted(specs, key=lambda sp: sp.name):
+        if spec.limits:
+            rows.append((f"Values in {spec.name} levels", [tuple(r) for r in spec.limits]))
+    return rows
 
 
 def number_text(value: int | float, unit: str) -> str:
@@ -84,10 +93,10 @@ def number_text(value: int | float, unit: str) -> str:
     return text
 
 
-def limits_markdown() -> list[str]:
+def limits_markdown(specs=None) -> list[str]:
     """The limits as Markdown: one table per section."""
     out = []
-    for section, rows in limit_rows():
+    for section, rows in limit_rows(specs):
         out += [f"### {section}", "", "| limit | bound | unit |", "| --- | ---: | --- |"]
         for what, value, unit in rows:
             sign = "≥" if "least" in what else "≤"

@@ -10,10 +10,6 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from game.core.paths import LEVELS_DIR
-
-DEFAULT_LEVEL = LEVELS_DIR / "space" / "level1.toml"
-
 
 def __getattr__(name: str):
     """``Player`` stays importable from here (plugins' play tests use it) without
@@ -39,8 +35,8 @@ def add_parser(sub) -> None:
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
     p.add_argument("--record", default=None, help="save the inputs to this file on exit")
     p.add_argument("--replay", default=None, metavar="FILE",
-                   help="watch a recording (input file) of LEVEL (default: the first "
-                   "space level): Space pauses, [ and ] change the speed, Esc quits")
+                   help="watch a recording (input file) of LEVEL: Space pauses, [ and ] "
+                   "change the speed, Esc quits")
     p.add_argument("--exit-at-end", action="store_true",
                    help="with --replay: quit at the recording's end and print the JSON "
                    "summary that simulate --inputs prints")
@@ -80,6 +76,9 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
     if args.exit_at_end and not args.replay:
         raise UserError("--exit-at-end: only with --replay FILE")
+    if args.replay and not args.level:
+        raise UserError(f"--replay {args.replay}: name the LEVEL the recording was made on "
+                        "(python -m game play LEVEL --replay FILE)")
     if args.replay and args.record:
         raise UserError("--record: not with --replay (the recording exists already)")
     if args.record:
@@ -89,6 +88,5 @@ def run(args: argparse.Namespace) -> int:
 
         InputScript.load(args.replay)  # a bad file: one line, before a window opens
     size = parse_size(args.size)
-    level = args.level if args.level or not args.replay else str(DEFAULT_LEVEL)
-    return Player(level, args.seed, args.record, size, args.fullscreen, replay=args.replay,
+    return Player(args.level, args.seed, args.record, size, args.fullscreen, replay=args.replay,
                   exit_at_end=args.exit_at_end, dev=args.dev).run()

@@ -6,9 +6,10 @@ still exits 0, and the editor shows them on save. Today one check:
 * a path that asks for more than the kind's top speed: the curve the object is meant
   to follow (:func:`game.core.spline.make_curve`, whatever its kind: through the keys,
   or a Bezier through its control points) is sampled, and where its speed exceeds the
-  top speed the object falls behind its path. The top speed is the kind's
-  ``max_speed`` (ships) or ``run_speed`` (trolls, who walk the path's x, y) key; kinds
-  with neither (cameras) move along their paths at any speed and are not checked.
+  top speed the object falls behind its path. The kind says which of its level keys
+  is its top speed with the class attribute ``top_speed_key`` (and, with
+  ``path_on_ground = True``, that it walks only the path's x, y); a kind without one
+  (a camera) moves along its path at any speed and is not checked.
 """
 
 from __future__ import annotations
@@ -17,17 +18,20 @@ import math
 
 from game.core.spline import PathParams, make_curve
 
-SPEED_KEYS = ("max_speed", "run_speed")  # the level key that bounds a kind's speed
 SLACK = 1.05  # a path may ask this much over the top speed before a warning
 SAMPLES = 16  # speed samples per stretch between two keys (64 over a Bezier curve)
 
 
-def top_speed(params) -> tuple[str, float] | None:
-    """(key, units/s) that bounds how fast objects of this kind move, or None."""
-    for key in SPEED_KEYS:
-        value = getattr(params, key, None)
-        if isinstance(value, int | float) and not isinstance(value, bool):
-            return key, float(value)
+def top_speed(params, kind_class) -> tuple[str, float] | None:
+    """(key, units/s) that bounds how fast this object moves, or None.
+
+    ``kind_class.top_speed_key`` names the level key; None (the default) means the
+    kind follows a path at any speed.
+    """
+    key = getattr(kind_class, "top_speed_key", None)
+    value = getattr(params, key, None) if key else None
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        return key, float(value)
     return None
 
 
@@ -36,13 +40,14 @@ def _speed(curve, t: float, planar: bool) -> float:
     return math.hypot(v.x, v.y) if planar else math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z)
 
 
-def path_warnings(index: int, params) -> list[str]:
-    """The too-fast stretches of every path of one object (``objects[index]``)."""
-    bound = top_speed(params)
+def path_warnings(index: int, params, kind_class) -> list[str]:
+    """The too-fast stretches of every path of one object (``objects[index]``, an
+    object of ``kind_class``)."""
+    bound = top_speed(params, kind_class)
     if bound is None or bound[1] <= 0:
         return []
     key, top = bound
-    planar = params.kind == "troll"  # a troll walks the keys' x, y on the ground
+    planar = bool(getattr(kind_class, "path_on_ground", False))  # walks the keys' x, y
     out = []
     for field, value in params:
         if not isinstance(value, PathParams):
@@ -70,5 +75,6 @@ def level_warnings(level) -> list[str]:
     """Every warning about a loaded level, each naming the file and the field."""
     out = []
     for i, params in enumerate(level.objects):
-        out += [f"{level.path}: {w}" for w in path_warnings(i, params)]
+        cls = level.spec.kinds[params.kind]
+        out += [f"{level.path}: {w}" for w in path_warnings(i, params, cls)]
     return out

@@ -46,6 +46,11 @@ class GameObject:
     * ``hittable``: projectiles (kinds that list :data:`HITTABLE`) test against it.
     * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
       owner's team. None: no side, hit by everyone's shots.
+    * ``top_speed_key``: the level key that bounds how fast the object moves
+      (``"max_speed"``, units/s); ``validate`` warns where a path asks for more. None:
+      it follows a path at any speed (a camera).
+    * ``path_on_ground``: it walks only a path's x, y (the ground sets its height), so
+      path advice measures the path's speed in the x-y plane.
     """
 
     kind: ClassVar[str] = "object"
@@ -56,6 +61,8 @@ class GameObject:
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
     team: ClassVar[str | None] = None
+    top_speed_key: ClassVar[str | None] = None  # level key of the top speed, units/s
+    path_on_ground: ClassVar[bool] = False  # a path's x, y only (path advice)
 
     def __init__(
         self,

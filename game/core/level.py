@@ -72,7 +72,8 @@ TOP_LEVEL = ("level", "settings", "objects")
 class LevelHeader(Model):
     """The ``[level]`` table."""
 
-    game: str = Field(description="The game: space or troll.", max_length=32, examples=["space"])
+    game: str = Field(description="The game whose kinds and rules the level uses (python -m "
+                      "game games lists them).", max_length=32, examples=["space"])
     name: str = Field("", max_length=100, description="Title shown to the player.")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Default random seed.")
     next: Name | None = Field(None, description="File stem of the level that follows.")

@@ -4,6 +4,11 @@ The repository keeps both folders at its top level. A wheel carries copies of th
 inside the package as ``game/_data/assets`` and ``game/_data/levels`` (the build
 puts them there; see setup.py), found through :mod:`importlib.resources`. A checkout
 or an editable install has no ``_data`` and uses the top-level folders.
+
+The shipped levels of every game, the built-in ones and installed plugins alike,
+come from the game's spec (``GameSpec.levels``): :func:`packaged_levels` is the one
+list of ``GAME/NAME`` level names that every command, the title screen and the
+tests use.
 """
 
 from __future__ import annotations
@@ -26,16 +31,36 @@ ASSETS_DIR = data_dir("assets")  # textures/, meshes/, models/, sounds/
 LEVELS_DIR = data_dir("levels")  # one folder per game, TOML level files inside
 
 
-def packaged_level(ref: str) -> Path | None:
-    """The shipped level a name such as ``space/level1`` means, or None.
+def game_level_dirs() -> dict[str, Path]:
+    """Game name -> the folder of its shipped levels, for every working game that has one.
 
-    Only a ``GAME/NAME`` reference without a suffix is a level name; anything that
-    exists as a file is a path and never shadowed by a packaged level.
+    The folder is the game's ``GameSpec.levels`` (inside its package, so its wheel
+    carries it); the built-in games' are the top-level ``levels/<name>``.
+    """
+    from game.core.registry import games
+
+    out = {}
+    for name, spec in sorted(games().items()):
+        folder = getattr(spec, "levels", None)
+        if folder is not None and Path(folder).is_dir():
+            out[name] = Path(folder)
+    return out
+
+
+def packaged_level(ref: str) -> Path | None:
+    """The shipped level a name such as ``space/level1`` or ``marble/level2`` means, or None.
+
+    Only a ``GAME/NAME`` reference without a suffix is a level name, GAME an installed
+    game with a levels folder; anything that exists as a file is a path and never
+    shadowed by a packaged level.
     """
     parts = ref.replace("\\", "/").split("/")
     if len(parts) != 2 or not all(p and p.replace("-", "_").isidentifier() for p in parts):
         return None
-    candidate = LEVELS_DIR / parts[0] / f"{parts[1]}.toml"
+    folder = game_level_dirs().get(parts[0])
+    if folder is None:
+        return None
+    candidate = folder / f"{parts[1]}.toml"
     return candidate if candidate.is_file() else None
 
 
@@ -48,9 +73,29 @@ def level_path(ref) -> Path:
 
 
 def packaged_levels() -> list[tuple[str, Path]]:
-    """Every shipped level as (name, path), sorted by name (``space/level1``, ...)."""
+    """Every shipped level as (name, path), sorted by name (``marble/level1``, ``space/level1``).
+
+    The levels of every installed game that ships some (``GameSpec.levels``): one list
+    serves ``python -m game levels``, LEVEL arguments, the title screen and the tests.
+    """
     found = []
-    if LEVELS_DIR.is_dir():
-        for path in sorted(LEVELS_DIR.glob("*/*.toml")):
-            found.append((f"{path.parent.name}/{path.stem}", path))
-    return found
+    for game, folder in game_level_dirs().items():
+        for path in sorted(folder.glob("*.toml")):
+            found.append((f"{game}/{path.stem}", path))
+    return sorted(found)
+
+
+def shipped_level_name(path) -> str | None:
+    """The ``GAME/NAME`` of a shipped level file, or None for a file elsewhere."""
+    try:
+        path = Path(path).resolve()
+    except OSError:
+        return None
+    for game, folder in game_level_dirs().items():
+        try:
+            rel = path.relative_to(folder.resolve())
+        except (ValueError, OSError):
+            continue
+        if len(rel.parts) == 1 and rel.suffix == ".toml":
+            return f"{game}/{rel.stem}"
+    return None

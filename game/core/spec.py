@@ -29,6 +29,7 @@ from game.core.schema import ObjectParams
 NAME = re.compile(r"^[a-z][a-z0-9_]{0,31}$")  # game and kind names: level files spell them
 
 
+RESERVED_NAMES = {"menu": "the player's settings keep the menus' keys under it"}
 MOUSE_MODES = ("none", "look", "steer")  # how the mouse turns a game (Controls.mouse)
 
 
@@ -105,6 +106,9 @@ class GameSpec:
       default keys, the gamepad and mouse axes the kinds read, how the mouse turns.
     * ``music``: the sound name of the game's music; None looks for ``music_<name>``.
     * ``palette``: the kinds the level editor offers to add, in order; None: every kind.
+    * ``limits``: the bounds the game's own kinds keep on what they read, as ``(what,
+      value, unit)`` rows (``("terrain side", MAX_SIZE, "m")``); ``docs/levels.md``
+      lists them with the engine's.
     """
 
     name: str  # [level] game = "name"; the entry point's name
@@ -122,6 +126,7 @@ class GameSpec:
     controls: Controls = field(default_factory=Controls)  # the player's inputs
     music: str | None = None  # sound name of the music; None: "music_<name>" if it exists
     palette: tuple[str, ...] | None = None  # kinds the editor offers; None: every kind
+    limits: tuple[tuple[str, int | float, str], ...] = ()  # (what, value, unit) for the docs
 
     def display_title(self) -> str:
         """What menus call the game."""
@@ -130,6 +135,10 @@ class GameSpec:
     def level_score(self, world) -> int:
         """The score of ``world`` by the game's ``score`` hook (0 without one)."""
         return int(self.score(world)) if self.score is not None else 0
+
+    def music_track(self) -> str:
+        """The sound name of the music to loop: ``music``, else ``music_<name>``."""
+        return self.music or f"music_{self.name}"
 
 
 def spec_problems(spec) -> list[str]:
@@ -140,6 +149,8 @@ def spec_problems(spec) -> list[str]:
     if not isinstance(spec.name, str) or not NAME.match(spec.name):
         out.append(f"name {spec.name!r}: expected lower-case letters, digits and _ "
                    "(at most 32, a letter first)")
+    elif spec.name in RESERVED_NAMES:
+        out.append(f"name {spec.name!r}: reserved ({RESERVED_NAMES[spec.name]})")
     if not isinstance(spec.kinds, dict) or not spec.kinds:
         return out + ["kinds: expected a dict of kind name -> GameObject subclass"]
     for key, cls in spec.kinds.items():
@@ -164,6 +175,11 @@ def spec_problems(spec) -> list[str]:
     if spec.music is not None and not (isinstance(spec.music, str) and NAME.match(spec.music)):
         out.append(f"music: expected a sound name, got {spec.music!r}")
     out += _controls_problems(spec.controls)
+    if isinstance(spec.limits, str) or not all(
+            isinstance(r, tuple) and len(r) == 3 and isinstance(r[0], str)
+            and isinstance(r[1], int | float) and not isinstance(r[1], bool)
+            and isinstance(r[2], str) for r in spec.limits):
+        out.append("limits: expected (what, number, unit) tuples")
     if spec.palette is not None:
         if isinstance(spec.palette, str) or not all(isinstance(k, str) for k in spec.palette):
             out.append("palette: expected a tuple of kind names")

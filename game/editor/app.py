@@ -14,8 +14,8 @@ play-test (the level as edited, saved or not, opens in a game window; the editor
 waits and carries on when it closes), wheel zoom, right or middle drag pan, Esc
 cancel, Ctrl+Q quit.
 
-The palette offers the kinds a level places; the bullets and explosions the games
-spawn while playing are left out. Object labels are placed beside their objects
+The palette offers the kinds the game's spec names (``GameSpec.palette``: what a
+level places, leaving out what the game spawns while playing), else every kind. Object labels are placed beside their objects
 where they overlap no other label (right, left, above, below), else left out.
 """
 
@@ -37,7 +37,6 @@ from game.editor.view import (
     KEY_SIZE,
     PALETTE_W,
     ROW_H,
-    SPAWNED_KINDS,
     STATUS_H,
     EditorView,
 )
@@ -96,8 +95,9 @@ class EditorApp(EditorView):
         return pygame.Rect(8, 36 + i * (ROW_H + 4), PALETTE_W - 16, ROW_H)
 
     def palette(self) -> list[str]:
-        """The kinds a level author places (the games spawn bullets and explosions)."""
-        return [k for k in self.model.kinds() if k not in SPAWNED_KINDS]
+        """The kinds a level author places: the game's ``GameSpec.palette`` in its order
+        (kinds made during play, such as bullets, are left out there), else every kind."""
+        return self.model.palette()
 
     def to_world(self, pos) -> tuple[float, float]:
         """A screen position in world units, on the grid when snapping is on."""
@@ -340,8 +340,10 @@ class EditorApp(EditorView):
         from game.core.advice import path_warnings
 
         out = []
+        kinds = self.model.spec.kinds
         for i in range(len(self.model.level.objects)):
-            out += path_warnings(i, self.model.params(i))
+            params = self.model.params(i)
+            out += path_warnings(i, params, kinds[params.kind])
         return out
 
     # -- the loop ----------------------------------------------------------------

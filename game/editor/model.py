@@ -217,8 +217,14 @@ class EditorModel:
         return self.level.spec
 
     def kinds(self) -> list[str]:
-        """The palette: every kind of the level's game."""
+        """Every kind of the level's game, sorted."""
         return sorted(self.spec.kinds)
+
+    def palette(self) -> list[str]:
+        """The kinds the editor offers to add: the game's ``GameSpec.palette``, in its
+        order, or every kind when the game names none."""
+        palette = self.spec.palette
+        return list(palette) if palette is not None else self.kinds()
 
     def entries(self):
         """The ``[[objects]]`` tables of the document (empty if there are none)."""

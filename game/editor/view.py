@@ -28,7 +28,6 @@ PATH = (90, 200, 255)
 HULL = (110, 120, 150)  # a bezier path's control polygon
 ERROR = (255, 110, 100)
 WARN = (255, 190, 90)
-SPAWNED_KINDS = {"bullet", "explosion"}  # made by the games in play, never placed by hand
 def kind_color(kind: str) -> tuple[int, int, int]:
     """A stable, bright colour per kind."""
     h = zlib.crc32(kind.encode())

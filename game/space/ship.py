@@ -120,6 +120,7 @@ class Ship(GameObject):
     Params = ShipParams
     hittable = True
     team = "raiders"
+    top_speed_key = "max_speed"  # a path faster than its cruise speed leaves it behind
 
     def __init__(self, p: ShipParams | None = None, **keys):
         """A ship from its level keys: ``p``, or the keys themselves (``Ship(hull=1)``).

@@ -19,8 +19,9 @@ from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import Action, Controls, GameSpec
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
+from game.troll.heightmap import MAX_PNG_SIDE
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
-from game.troll.terrain import Terrain, ground_height
+from game.troll.terrain import MAX_CELLS, MAX_LATTICE, MAX_SIZE, Terrain, ground_height
 from game.troll.troll import Troll
 
 
@@ -123,4 +124,7 @@ SPEC = GameSpec(
     description="A troll hunt on foot: stone every troll on the terrain.",
     title="Troll hunt", levels=LEVELS_DIR / "troll", score=score, controls=CONTROLS,
     music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
+    limits=(("terrain side", MAX_SIZE, "m"), ("terrain cells per side", MAX_CELLS, "cells"),
+            ("noise lattice per side, finest octave", MAX_LATTICE, "points"),
+            ("a height-map PNG's side", MAX_PNG_SIDE, "pixels")),
 )

@@ -186,6 +186,8 @@ class Troll(GameObject):
     interacts_with = ("troll",)
     hittable = True
     team = "trolls"
+    top_speed_key = "run_speed"  # a patrol path faster than its run leaves it behind
+    path_on_ground = True  # it walks the path's x, y; the terrain gives the height
 
     def __init__(self, p: TrollParams, model: Md2Model, where: str = "troll", level: str = "",
                  assets: Assets | None = None):

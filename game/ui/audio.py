@@ -2,8 +2,8 @@
 
 Sounds are found as every asset is (:class:`game.core.assets.Assets`: the level's
 folder, the game's, then ``assets/sounds/<name>.wav``); each game's music loop is
-the sound ``music_<game>`` (made by ``game.assetgen.music`` for the two games of the
-repository), streamed by ``pygame.mixer.music`` and looped forever. Without an audio
+the sound its spec names (``GameSpec.music_track()``: ``music``, else
+``music_<game>``), streamed by ``pygame.mixer.music`` and looped forever. Without an audio
 device everything is a quiet no-op that says so by returning False.
 """
 
@@ -13,7 +13,7 @@ import sys
 
 
 class Audio:
-    """The mixer: ``play(name)`` an effect, ``music(game)`` a loop, ``set_volumes``."""
+    """The mixer: ``play(name)`` an effect, ``music(track)`` a loop, ``set_volumes``."""
 
     def __init__(self, assets=None, settings=None):
         import pygame
@@ -25,7 +25,7 @@ class Audio:
         self.cache: dict = {}
         self.effects_volume = 1.0
         self.music_volume = 1.0
-        self.track: str | None = None  # the music loop playing (its game), if any
+        self.track: str | None = None  # the sound name of the music loop playing, if any
         try:
             with c_stderr_captured():  # ALSA prints a dozen lines on a machine with no card
                 pygame.mixer.init()
@@ -73,16 +73,17 @@ class Audio:
         sound.play()
         return True
 
-    def music(self, game: str | None) -> bool:
-        """Loop the sound ``music_<game>`` (None stops the music); True when it plays."""
+    def music(self, track: str | None) -> bool:
+        """Loop the sound ``track`` (a game's ``spec.music_track()``; None stops the
+        music); True when it plays."""
         pg = self.pygame
-        if not self.ok or game == self.track:
-            return self.ok and game is not None and self.track == game
+        if not self.ok or track == self.track:
+            return self.ok and track is not None and self.track == track
         pg.mixer.music.stop()
         self.track = None
-        if game is None:
+        if track is None:
             return False
-        path = self.find(f"music_{game}")
+        path = self.find(track)
         if path is None:
             return False
         try:
@@ -91,7 +92,7 @@ class Audio:
             pg.mixer.music.play(-1)
         except pg.error:
             return False
-        self.track = game
+        self.track = track
         return True
 
     def pause_music(self, paused: bool) -> None:

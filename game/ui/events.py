@@ -179,15 +179,15 @@ def game_event(p, event) -> None:
 
 
 def mouse_motion(p, dx: float, dy: float) -> None:
-    """Pixels of motion -> the avatar's mouse axes (see its ``MOUSE_TURN``)."""
+    """Pixels of motion -> the game's mouse axes: an axis of 1.0 is the spec's
+    ``controls.mouse_turn`` radians of turn in one step."""
     s = p.store.settings
     if s.invert_y:
         dy = -dy
-    if p.world.game == "troll":
-        from game.troll.avatar import MOUSE_TURN
-    else:
-        from game.space.avatar import MOUSE_TURN
-    k = s.mouse_rad_per_pixel() / MOUSE_TURN
+    spec = p.world.spec
+    if spec is None:
+        return
+    k = s.mouse_rad_per_pixel() / spec.controls.mouse_turn
     p.input.add(dx * k, dy * k)
 
 

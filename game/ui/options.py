@@ -9,7 +9,6 @@ while it steers.
 from __future__ import annotations
 
 from game.ui.bindings import Binder, rebind
-from game.ui.settings import default_keys
 
 
 class PlayerOptions:
@@ -59,12 +58,20 @@ class PlayerOptions:
         self.apply_options()
 
     def make_binder(self) -> Binder:
+        """The level's key mapping: the player's bindings onto the names the game reads.
+
+        The names the simulation reads are the first key of each action in the game's
+        spec (``GameSpec.controls``); an avatar whose level sets its own ``keys`` reads
+        those instead.
+        """
         game = self.world.game
+        spec = self.world.spec
+        defaults = spec.controls.default_keys() if spec is not None else {}
         avatars = self.world.objects_of("avatar")
-        avatar_keys = getattr(avatars[0], "keys", None) if avatars else None
-        defaults = default_keys().get(game, {})
+        level_keys = getattr(avatars[0], "keys", None) if avatars else None
+        read = {**defaults, **level_keys} if isinstance(level_keys, dict) else defaults
         bound = self.store.settings.keys.get(game, defaults)
-        return Binder(avatar_keys or defaults, bound)
+        return Binder(read, bound)
 
     def is_fullscreen(self) -> bool:
         return bool(self.ctx.flags & self.pygame.FULLSCREEN)
@@ -94,11 +101,12 @@ class PlayerOptions:
 
     # -- mouse and keys ------------------------------------------------------------
     def mouse_look(self) -> bool:
-        """Whether the mouse steers now: while playing, in the troll game always, in
-        the space game when the option says so."""
-        if not self.playing() or self.world is None:
+        """Whether the mouse turns the game now: while playing, always for a game whose
+        ``controls.mouse`` is ``"look"``, for ``"steer"`` when the option says so."""
+        if not self.playing() or self.world is None or self.world.spec is None:
             return False
-        return self.world.game == "troll" or self.store.settings.space_mouse
+        mode = self.world.spec.controls.mouse
+        return mode == "look" or (mode == "steer" and self.store.settings.mouse_steers)
 
     def grab_mouse(self) -> None:
         """Relative mouse mode (hidden and grabbed) while it steers; free in menus."""

@@ -21,7 +21,7 @@ from pathlib import Path
 from game.ui import screens
 from game.ui.clocks import GameTime, MouseInput
 from game.ui.options import PlayerOptions
-from game.ui.progress import LEVELS, Progress, format_time, level_score
+from game.ui.progress import Progress, format_time, level_score
 from game.ui.settings import Store
 
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
@@ -99,7 +99,7 @@ class Player(PlayerOptions):
 
             self.begin(load_level(level_path))
         else:
-            self.title_game = "space"
+            self.title_game = first_game()
             self.open_title()
 
     # -- screens -------------------------------------------------------------------
@@ -119,16 +119,17 @@ class Player(PlayerOptions):
 
     def open_title(self) -> None:
         """The title screen over the first level of the chosen game (not running)."""
-        self.title_levels = screens.game_levels(LEVELS, self.title_game)
+        self.title_levels = screens.game_levels(self.title_game)
         if self.title_levels:
             self.show(self.title_levels[0])
         self.level = None  # a backdrop only: no run, no game HUD
         self.menus = [screens.title(self)]
-        self.audio.music(self.title_game)
+        spec = screens.game_spec(self.title_game)
+        self.audio.music(spec.music_track() if spec is not None else None)
         self.grab_mouse()
 
     def cycle_game(self, step: int) -> None:
-        names = screens.title_games(LEVELS)
+        names = screens.title_games()
         if self.title_game not in names:
             names.append(self.title_game)
         self.title_game = names[(names.index(self.title_game) + step) % len(names)]
@@ -136,7 +137,7 @@ class Player(PlayerOptions):
         self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
-        self.title_game = self.world.game if self.world is not None else "space"
+        self.title_game = self.world.game if self.world is not None else first_game()
         self.carried, self.chain_scores = 0, []
         self.open_title()
         self.set_caption("retro3d")
@@ -180,7 +181,7 @@ class Player(PlayerOptions):
         self.binder = self.make_binder()
         self.watched = watched_files(level, world.assets)
         self.set_caption(f"retro3d - {self.level_title() or 'play'}")
-        self.audio.music(world.game)
+        self.audio.music(world.spec.music_track() if world.spec is not None else None)
         self.grab_mouse()
 
     def begin(self, level) -> None:
@@ -205,7 +206,6 @@ class Player(PlayerOptions):
         if not changed and not self.dev:
             self.say("F5: nothing changed on disk (--dev reloads always)")
             return
-        forget_models(changed)
         try:
             self.start(load_level(self.level.path))
             self.say(f"reloaded {self.level.path.name}")
@@ -470,8 +470,7 @@ def watched_files(level, assets) -> dict[Path, float | None]:
     return {p: mtime(p) for p in paths}
 
 
-def forget_models(paths) -> None:
-    """Drop cached MD2 models whose files changed, so the next build reads them anew."""
-    from game.troll.troll import forget_models as forget
-
-    forget([p for p in paths if p.suffix == ".md2"])
+def first_game() -> str:
+    """The game the title screen opens on: the first installed game that ships levels."""
+    names = screens.title_games()
+    return names[0] if names else ""

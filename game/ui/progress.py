@@ -1,14 +1,16 @@
 """Best scores and times per level, kept in the user data folder as JSON.
 
 ``progress.json`` in :func:`game.ui.paths.data_dir`: ``{"levels": {KEY: {"best_score":
-N, "best_time": S}}}`` where KEY is the level's path relative to the repository's
-``levels/`` folder (``space/level1.toml``) or, for a level elsewhere, its absolute
-path. ``best_time`` is the shortest won run in game seconds. Written atomically after
-every finished level; an unreadable file is one warning line and a fresh start (the
-old file is replaced only when a new best is saved).
+N, "best_time": S}}}`` where KEY is a shipped level's ``GAME/FILE`` (``space/level1.toml``,
+``marble/level2.toml``: the same wherever the game is installed, a checkout or
+site-packages) or, for a level elsewhere, its absolute path. ``best_time`` is the
+shortest won run in game seconds. Written atomically after every finished level; an
+unreadable file is one warning line and a fresh start (the old file is replaced only
+when a new best is saved).
 
-The score of a level: the space avatar's score; in the troll game 100 points per
-troll killed. A chain of levels (``next``) adds its levels' scores up.
+The score of a level is what its game's spec says (``GameSpec.score``, through
+``spec.level_score(world)``); a game without a score hook scores 0. A chain of levels
+(``next``) adds its levels' scores up.
 """
 
 from __future__ import annotations
@@ -18,34 +20,27 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from game.core.paths import LEVELS_DIR
+from game.core.paths import LEVELS_DIR, shipped_level_name
 from game.ui.paths import data_dir
 
 FILE_NAME = "progress.json"
 MAX_BYTES = 4 * 1024 * 1024  # bytes; a best score per level is some 80
-LEVELS = LEVELS_DIR
+LEVELS = LEVELS_DIR  # deprecated: the title screen asks the games' specs for their levels
 
 
 def level_key(path) -> str:
-    path = Path(path).resolve()
-    try:
-        return path.relative_to(LEVELS).as_posix()
-    except ValueError:
-        return str(path)
+    """The key of a level in progress.json: ``GAME/FILE`` for a shipped level, else its
+    absolute path."""
+    name = shipped_level_name(path)
+    if name is not None:
+        return f"{name}.toml"
+    return str(Path(path).resolve())
 
 
 def level_score(world) -> int:
-    """The score of this level so far (read-only: the world is not touched)."""
-    if world.game == "troll":
-        from game.troll.hud import score
-
-        return score(world)
-    avatars = world.objects_of("avatar")
-    if avatars:
-        return int(avatars[0].score)
-    rules = getattr(world, "rules", None)  # a dead avatar has left the world
-    avatar = getattr(rules, "avatar", None)
-    return int(getattr(avatar, "score", 0))
+    """The score of this level so far, by its game's ``score`` hook (read-only)."""
+    spec = getattr(world, "spec", None)
+    return spec.level_score(world) if spec is not None else 0
 
 
 @dataclass

@@ -59,7 +59,7 @@ class Replay:
         self.finished = self.end == 0
         self.game_time.running = self.running()
         p.set_caption(f"retro3d - replay of {self.level.header.name or self.level.path.stem}")
-        p.audio.music(world.game)
+        p.audio.music(world.spec.music_track() if world.spec is not None else None)
 
     @property
     def speed(self) -> float:

@@ -12,15 +12,7 @@ from pathlib import Path
 from game.ui.menu import Item, Menu
 from game.ui.progress import format_time
 
-GAMES = {"space": "Space shooter", "troll": "Troll hunt"}  # display names; others: their own
-ACTION_NAMES = {  # action -> what the controls menu calls it
-    "thrust": "Thrust", "brake": "Brake", "left": "Turn left", "right": "Turn right",
-    "climb": "Climb", "dive": "Dive", "fire": "Fire",
-    "forward": "Walk forward", "back": "Walk back", "strafe_left": "Strafe left",
-    "strafe_right": "Strafe right", "turn_left": "Turn left", "turn_right": "Turn right",
-    "look_up": "Look up", "look_down": "Look down", "throw": "Throw a stone",
-    "pause": "Pause",
-}
+MENU_LABELS = {"pause": "Pause"}  # the menu's own actions (every game shares them)
 VOLUME_STEP = 0.1  # of full volume per Left/Right
 SENSITIVITY_STEPS = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0)
 
@@ -29,26 +21,45 @@ def on_off(value: bool) -> str:
     return "on" if value else "off"
 
 
-def title_games(levels_root: Path) -> list[str]:
-    """The installed games that ship levels (a folder of them under ``levels/``)."""
+def title_games() -> list[str]:
+    """The installed games that ship levels (``GameSpec.levels``), by name."""
+    from game.core.paths import game_level_dirs
+
+    return list(game_level_dirs())
+
+
+def game_spec(name: str):
+    """The working game called ``name``, or None."""
     from game.core.registry import games
 
-    names = [n for n in games() if (levels_root / n).is_dir()]
-    return sorted(names, key=lambda n: (n not in GAMES, n)) or ["space"]
+    return games().get(name)
 
 
 def game_title(name: str) -> str:
-    return GAMES.get(name, name.replace("_", " ").capitalize())
+    """What the menus call a game: its spec's display title."""
+    spec = game_spec(name)
+    return spec.display_title() if spec is not None else name.replace("_", " ").capitalize()
 
 
-def game_levels(levels_root: Path, game: str) -> list:
+def action_label(game: str, action: str) -> str:
+    """What the controls menu calls an action: the label the game's spec gives it."""
+    if game == "menu":
+        return MENU_LABELS.get(action, action)
+    spec = game_spec(game)
+    found = spec.controls.action(action) if spec is not None else None
+    return found.label if found is not None else action.replace("_", " ").capitalize()
+
+
+def game_levels(game: str) -> list:
     """The levels of ``game`` in play order: each chain of ``next`` from its first level,
     then whatever no chain reached, by file name. Unreadable files are left out."""
     from game.core.errors import UserError
     from game.core.level import load_level
+    from game.core.paths import game_level_dirs
 
+    folder = game_level_dirs().get(game)
     loaded = {}
-    for path in sorted((levels_root / game).glob("*.toml")):
+    for path in sorted(folder.glob("*.toml")) if folder is not None else ():
         try:
             loaded[path.stem] = load_level(path)
         except UserError:
@@ -154,16 +165,37 @@ def options(p) -> Menu:
     items = [volume("master"), volume("music"), volume("effects"), toggle("mute", "Mute"),
              Item(lambda: f"Mouse sensitivity:  < {s.mouse_sensitivity:g} >",
                   on_left=lambda: sensitivity(-1), on_right=lambda: sensitivity(1)),
-             toggle("invert_y", "Invert Y"), toggle("space_mouse", "Mouse steers the ship"),
-             toggle("fullscreen", "Fullscreen (F11)"), toggle("show_fps", "Show FPS (F3)"),
-             Item("Controls: space shooter", on_enter=lambda: p.push(controls(p, "space"))),
-             Item("Controls: troll hunt", on_enter=lambda: p.push(controls(p, "troll"))),
-             Item("Reset to defaults", on_enter=p.reset_options),
-             Item("Save and back", on_enter=p.leave_options)]
+             toggle("invert_y", "Invert Y")]
+    steering = steer_games()
+    if steering:  # games whose mouse steers only when the player wants it to
+        items.append(toggle("mouse_steers", "Mouse steers (" + ", ".join(steering) + ")"))
+    items += [toggle("fullscreen", "Fullscreen (F11)"), toggle("show_fps", "Show FPS (F3)")]
+    for name, title in rebindable_games():
+        items.append(Item(f"Controls: {title}",
+                          on_enter=lambda n=name: p.push(controls(p, n))))
+    items += [Item("Reset to defaults", on_enter=p.reset_options),
+              Item("Save and back", on_enter=p.leave_options)]
 
     def lines():
         return [p.options_note or f"Saved in {p.store.path}"]
     return Menu("Options", items, on_back=p.leave_options, lines=lines)
+
+
+def steer_games() -> list[str]:
+    """Titles of the installed games whose mouse steers when the option says so."""
+    from game.core.registry import games
+
+    return [spec.display_title() for _, spec in sorted(games().items())
+            if spec.controls.mouse == "steer"]
+
+
+def rebindable_games() -> list[tuple[str, str]]:
+    """(name, title) of every installed game with actions to rebind, by title."""
+    from game.core.registry import games
+
+    found = [(name, spec.display_title()) for name, spec in games().items()
+             if spec.controls.actions]
+    return sorted(found, key=lambda g: (g[1], g[0]))
 
 
 def controls(p, game: str) -> Menu:
@@ -172,16 +204,17 @@ def controls(p, game: str) -> Menu:
     def item(group, action):
         def label():
             names = ", ".join(keys[group][action]) or "(none)"
-            return f"{ACTION_NAMES.get(action, action)}:  {names}"
+            return f"{action_label(group, action)}:  {names}"
         return Item(label, on_enter=lambda: p.capture(group, action))
 
-    items = [item(game, a) for a in keys[game]] + [item("menu", a) for a in keys["menu"]]
+    items = [item(game, a) for a in keys.get(game, {})]
+    items += [item("menu", a) for a in keys["menu"]]
     items.append(Item("Back", on_enter=p.pop))
 
     def lines():
         if p.capturing is not None:
             group, action = p.capturing
-            return [f"Press a key or button for {ACTION_NAMES.get(action, action)} "
+            return [f"Press a key or button for {action_label(group, action)} "
                     "(Esc cancels)"]
         return ["Enter, then press the new key; a key replaces the keyboard keys,",
                 "a pad button the pad buttons"]

@@ -8,8 +8,14 @@ is not wiped by merely starting the game. Unknown keys are ignored (a newer vers
 may have written them); numbers out of range are clamped.
 
 Bindings are per game and action (``[keys.space] fire = ["space", "pad 0"]``), plus
-the ``menu`` actions both games share. Key names are pygame's, gamepad buttons
-``pad N``, mouse buttons ``mouse N``.
+the ``menu`` actions every game shares; each game's actions and default keys come
+from its spec (``GameSpec.controls``), so an installed game's controls are rebound
+like the built-in games'. The bindings of a game that is not installed now are kept
+as they were written, so uninstalling a game for a while loses nothing. Key names
+are pygame's, gamepad buttons ``pad N``, mouse buttons ``mouse N``.
+
+``mouse_steers`` (the mouse turns games whose ``controls.mouse`` is ``"steer"``) was
+called ``space_mouse`` before; a file that says ``space_mouse`` still works.
 """
 
 from __future__ import annotations
@@ -28,15 +34,18 @@ MOUSE_RAD_PER_PIXEL = 0.0025  # rad of view turn per pixel of mouse motion at se
 MENU_KEYS = {"pause": ["escape", "p", "pad 7"]}  # pad 7: Start on XInput-style pads
 
 
+OLD_NAMES = {"space_mouse": "mouse_steers"}  # option names older files may use
+
+
 def default_keys() -> dict[str, dict[str, list[str]]]:
-    """Game -> action -> keys: the avatars' own defaults, and the menu's."""
-    from game.space.avatar import DEFAULT_KEYS as SPACE
-    from game.troll.avatar import DEFAULT_KEYS as TROLL
+    """Game -> action -> keys: every installed game's defaults (its spec's controls),
+    and the menu's."""
+    from game.core.registry import games
 
-    def copy(d):
-        return {a: list(k) for a, k in d.items()}
-
-    return {"space": copy(SPACE), "troll": copy(TROLL), "menu": copy(MENU_KEYS)}
+    out = {name: spec.controls.default_keys() for name, spec in sorted(games().items())
+           if spec.controls.actions}
+    out["menu"] = {a: list(k) for a, k in MENU_KEYS.items()}
+    return out
 
 
 @dataclass
@@ -49,10 +58,21 @@ class Settings:
     mute: bool = False
     mouse_sensitivity: float = 1.0
     invert_y: bool = False
-    space_mouse: bool = True  # the mouse steers the ship
+    mouse_steers: bool = True  # the mouse turns the games whose controls.mouse is "steer"
     fullscreen: bool = False
     show_fps: bool = False
     keys: dict[str, dict[str, list[str]]] = field(default_factory=default_keys)
+
+    @property
+    def space_mouse(self) -> bool:
+        """Deprecated name of :attr:`mouse_steers`."""
+        _deprecated("space_mouse")
+        return self.mouse_steers
+
+    @space_mouse.setter
+    def space_mouse(self, value: bool) -> None:
+        _deprecated("space_mouse")
+        self.mouse_steers = value
 
     # -- derived -------------------------------------------------------------------
     def volume(self, channel: str) -> float:
@@ -82,6 +102,13 @@ class Settings:
         return tomlkit.dumps(doc)
 
 
+def _deprecated(old: str) -> None:
+    import warnings
+
+    warnings.warn(f"Settings.{old} is deprecated; use Settings.{OLD_NAMES[old]}",
+                  DeprecationWarning, stacklevel=3)
+
+
 class SettingsError(ValueError):
     """A settings file that is not usable; the message names the field."""
 
@@ -100,6 +127,9 @@ def parse(text: str) -> Settings:
     except (RecursionError, ValueError):  # [[[[... or an integer of 5,000 digits
         raise SettingsError("not TOML (nested too deeply, or a number too long)") from None
     s = Settings()
+    for old, new in OLD_NAMES.items():
+        if old in data and new not in data:
+            data[new] = data[old]
     for f in fields(Settings):
         if f.name not in data or f.name == "keys":
             continue
@@ -117,18 +147,17 @@ def parse(text: str) -> Settings:
     if not isinstance(keys, dict):
         raise SettingsError("keys: expected a table of games")
     for game, actions in keys.items():
-        if game not in s.keys:
-            continue
         if not isinstance(actions, dict):
             raise SettingsError(f"keys.{game}: expected a table of actions")
+        known = game in s.keys  # a game not installed now: its bindings are kept as written
         for action, names in actions.items():
-            if action not in s.keys[game]:
+            if known and action not in s.keys[game]:
                 continue
             if not isinstance(names, list) or not all(
                 isinstance(n, str) and 0 < len(n) <= 32 for n in names
             ) or len(names) > 8:
                 raise SettingsError(f"keys.{game}.{action}: expected up to 8 key names")
-            s.keys[game][action] = list(names)
+            s.keys.setdefault(game, {})[action] = list(names)
     return s
 
 

@@ -123,10 +123,9 @@ def run_one(target: str, args, profile) -> list[dict]:
         return [run_particles(args.count or DEFAULTS["particle_count"],
                               args.steps or DEFAULTS["particle_steps"], profile)]
     if target == "startup":
-        from game.commands.bench.startup import run_startup
-        from game.commands.play import DEFAULT_LEVEL
+        from game.commands.bench.startup import STARTUP_LEVEL, run_startup
 
-        return [run_startup(args.level or str(DEFAULT_LEVEL), args.size, args.runs)]
+        return [run_startup(args.level or STARTUP_LEVEL, args.size, args.runs)]
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]

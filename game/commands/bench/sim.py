@@ -1,13 +1,16 @@
 """The ``sim`` and ``particles`` cases: simulation steps with no drawing.
 
 ``sim``: N AI ships of the space game around an idle avatar in open space (no
-planets), with the bullets they fire; the avatar is in bench mode (it takes no
-damage, so the run never ends). Ships start uniformly in a ball whose volume grows
-with N (constant density), outside 30 units of the avatar, heading anywhere at half
-their cruise speed. The figure is ms per ``world.step()``.
+planets), with the bullets they fire; the avatar has so much health that the run
+never ends. Ships start uniformly in a ball whose volume grows with N (constant
+density), outside 30 units of the avatar, heading anywhere at half their cruise
+speed. The figure is ms per ``world.step()``. The world is a level made from the
+shipped ``space/level1`` (its header and settings, its avatar, N ships in place of
+everything else) and built as any level is: the bench imports no game.
 
-``particles``: one explosion of N particles, ms per ``Explosion.animate`` step,
-against a bare numpy kernel doing the same maths on the same arrays.
+``particles``: one explosion of N particles, ms per ``animate`` step, against a bare
+numpy kernel doing the same maths on the same arrays; the kind is the registered
+space game's ``explosion``.
 """
 
 from __future__ import annotations
@@ -17,37 +20,50 @@ import math
 import numpy as np
 from pyglm import glm
 
+SIM_LEVEL = "space/level1"  # the shipped level the sim case takes its avatar from
+SHIP, AVATAR = "ship", "avatar"  # the kinds of that level's game the sim case places
+SETTINGS = {"exhaust": False}  # no engine trails: the case times the ships, not emitters
+PARTICLES = ("space", "explosion")  # (game, kind) whose particle update is timed
+IMMORTAL = 1e6  # health points of the avatar: more than every ship can take in a bench
 DENSITY_RADIUS = 40.0  # units; the ships' ball has radius this times cbrt(N)
 CLEAR = 30.0  # units kept free around the avatar at the start
 SIM_WARMUP = 10  # steps before timing
 
 
-def ships_world(n: int, seed: int = 0):
-    """A space world: an invulnerable idle avatar and ``n`` ships around it."""
-    from game.core.world import World
-    from game.space.avatar import Avatar
-    from game.space.ship import Ship
+def ships_level_text(n: int, seed: int = 0) -> str:
+    """``SIM_LEVEL`` with its avatar (made immortal) and ``n`` ships around it."""
+    import tomllib
 
-    class BenchAvatar(Avatar):
-        """The avatar in bench mode: it takes no damage, so the ships never win."""
+    import tomlkit
 
-        def take_damage(self, amount: float, source=None) -> None:
-            pass
+    from game.core.paths import packaged_level
 
-    world = World(seed=seed, game="space")
-    avatar = world.join(BenchAvatar())
-    world.viewer = avatar
+    path = packaged_level(SIM_LEVEL)
+    data = tomllib.loads(path.read_text(encoding="utf-8"))
+    avatar = next(o for o in data["objects"] if o["kind"] == AVATAR)
+    objects = [{**avatar, "health": IMMORTAL, "position": [0.0, 0.0, 0.0]}]
     rng = np.random.default_rng(seed)
     radius = DENSITY_RADIUS * n ** (1.0 / 3.0) + CLEAR
-    placed = 0
-    while placed < n:
+    while len(objects) <= n:
         p = rng.uniform(-radius, radius, 3)
         d = float(np.linalg.norm(p))
         if CLEAR <= d <= radius:
             heading = float(rng.uniform(0.0, 360.0))
-            world.join(Ship(position=tuple(p), heading_deg=heading, speed=8.0))
-            placed += 1
-    return world
+            objects.append({"kind": SHIP, "position": [float(v) for v in p],
+                            "heading_deg": heading, "speed": 8.0})
+    doc = {"level": {**data["level"], "seed": seed},
+           "settings": {**data.get("settings", {}), **SETTINGS}, "objects": objects}
+    doc["level"].pop("next", None)
+    return tomlkit.dumps(doc)
+
+
+def ships_world(n: int, seed: int = 0):
+    """A space world: an immortal idle avatar and ``n`` ships around it."""
+    from game.core.level import parse_level
+    from game.core.paths import packaged_level
+
+    level = parse_level(ships_level_text(n, seed), packaged_level(SIM_LEVEL))
+    return level.build(seed)
 
 
 def run_sims(sizes: list[int], steps: int, profile=None) -> list[dict]:
@@ -97,10 +113,12 @@ def kernel_step(s: dict, dt: float) -> None:
 def run_particles(count: int, steps: int, profile=None) -> dict:
     """ms per update of an explosion of ``count`` particles, and of the bare kernel."""
     from game.commands.bench.timing import interleaved, summary
-    from game.space.explosion import Explosion
+    from game.core.registry import get
 
+    game, kind = PARTICLES
+    explosion = get(game).kinds[kind]
     dt = 1.0 / 60.0
-    boom = Explosion(glm.vec3(0.0), np.random.default_rng(1), count=count)
+    boom = explosion(glm.vec3(0.0), np.random.default_rng(1), count=count)
     state = kernel_state(boom)
 
     def mine():

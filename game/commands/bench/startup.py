@@ -19,7 +19,7 @@ import time
 
 EXIT_AFTER = "RETRO3D_EXIT_AFTER_FRAMES"  # env var: present N frames, then exit
 TIMEOUT = 120.0  # s for one run before the bench gives up
-
+STARTUP_LEVEL = "space/level1"  # the shipped level timed when --level names none
 
 def one_run(level: str, size: str) -> float:
     """Seconds of one child play until its first presented frame."""
