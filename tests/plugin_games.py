@@ -102,3 +102,7 @@ TYPO = GameSpec(name="typo", kinds={"typo": Typo, "rock": Rock}, settings=RocksS
                 setup=setup)
 MISNAMED = GameSpec(name="other", kinds={"rock": Rock}, settings=RocksSettings, setup=setup)
 NOT_A_SPEC = {"name": "dict", "kinds": {}}
+ROCKS_TOO = GameSpec(name="rocks", kinds={"rock": Rock}, settings=RocksSettings, setup=setup,
+                     description="A second package's rocks.")
+MANY_PROBLEMS = GameSpec(name="bad", kinds={"rock": Rock}, settings=RocksSettings, setup=setup,
+                         title="x" * 50, music="Not A Sound", palette=("rok",))

@@ -100,15 +100,49 @@ def test_a_broken_plugin_stops_only_the_levels_that_need_it(tmp_path):
     assert proc.returncode == 0, proc.stderr
 
 
-def test_two_packages_with_one_game_name_break_that_name_only(tmp_path):
+def test_a_second_package_with_a_taken_name_is_refused_and_the_first_keeps_working(tmp_path):
     site = fake_site(tmp_path, {"dupe-0.2": "troll = tests.plugin_games:SPEC"})
     proc = cli(site, "validate", str(ROOT / "levels/troll/level1.toml"))
-    assert proc.returncode == 2
-    assert "the name 'troll' is registered twice: by " in proc.stderr
-    assert "dupe 0.2 (tests.plugin_games:SPEC)" in proc.stderr
-    assert "retro3d 0.1.0 (game.troll:SPEC)" in proc.stderr
-    proc = cli(site, "validate", str(ROOT / "levels/space/level1.toml"))
-    assert proc.returncode == 0, proc.stderr
+    assert proc.returncode == 0, proc.stderr  # the built-in troll game still plays
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("warning: game plugin 'troll' (dupe 0.2, "
+                                                   "tests.plugin_games:SPEC) refused: ")
+    assert "the name 'troll' is registered by retro3d" in lines[0]
+    assert "(game.troll:SPEC) already" in lines[0] and "Traceback" not in proc.stderr
+    games = cli(site, "games")
+    assert games.returncode == 0
+    out = games.stdout.splitlines()
+    assert "troll  (dupe 0.2, tests.plugin_games:SPEC)" in out
+    assert any(line.startswith("  refused: the name 'troll'") for line in out)
+    assert any(line.startswith("  troll ") for line in out)  # the built-in game's kinds
+
+
+def test_of_two_plugins_with_one_name_the_first_by_package_keeps_it():
+    a, b = ep("rocks", "tests.plugin_games:SPEC"), ep("rocks", "tests.plugin_games:ROCKS_TOO")
+    for order in ([a, b], [b, a]):  # the same winner whatever order they are found in
+        refused: list = []
+        found = registry.load_entries(order, refused)
+        assert found["rocks"].spec is plugin_games.ROCKS_TOO and found["rocks"].problem is None
+        assert [e.value for e in refused] == ["tests.plugin_games:SPEC"]
+        assert refused[0].problem.startswith("refused: the name 'rocks' is registered by ")
+
+
+def test_registered_refuses_a_name_that_is_taken():
+    import dataclasses
+
+    with pytest.raises(ValueError, match="game 'space': the name is registered by retro3d"):
+        with registry.registered(dataclasses.replace(plugin_games.SPEC, name="space")):
+            pass
+    assert registry.games()["space"].title == "Space shooter"
+
+
+def test_every_registration_problem_is_listed():
+    found = registry.load_entries([ep("bad", "tests.plugin_games:MANY_PROBLEMS")])
+    problem = found["bad"].problem
+    assert "(and" not in problem and problem.count("; ") >= 2, problem
+    for part in ("title: expected printable text", "music: expected a sound name",
+                 "palette names 'rok'"):
+        assert part in problem
 
 
 @pytest.mark.parametrize("value, problem", [

@@ -275,6 +275,12 @@ def test_replay_keys_pause_and_change_speed(tmp_path):
         close_player(p)
 
 
+def win(world) -> None:
+    """End a space level won, by its own rules: every enemy ship gone."""
+    for ship in world.objects_of("ship"):
+        ship.kill()
+
+
 def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_path):
     from game.core.draw import RecordingRenderer
 
@@ -283,7 +289,7 @@ def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_
     p = open_player(SPACE / "level1.toml", tmp_path, "level1.toml")
     try:
         p.world.objects_of("avatar")[0].score = 300
-        p.world.rules = lambda world: "won"
+        win(p.world)
         frames(p, 100)
         assert p.menu.title == "You won"
         assert p.progress.best(tmp_path / "level1.toml")["best_score"] == 300
@@ -298,11 +304,11 @@ def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_
         games()["space"].hud(p.world, rec)
         assert any(c[1][2] == "SCORE 300" for c in rec.calls if c[0] == "hud_text")
         p.world.objects_of("avatar")[0].score = 50
-        p.world.rules = lambda world: "won"
+        win(p.world)
         frames(p, 100)
         p.menu.command("enter")
         assert p.level.path.name == "level3.toml" and p.carried == 350
-        p.world.rules = lambda world: "won"
+        win(p.world)
         frames(p, 100)
         assert p.menu.title == "The end"
         lines = p.menu.text_lines()
@@ -310,7 +316,7 @@ def test_the_score_carries_through_a_chain_and_the_last_level_ends_the_game(tmp_
         p.menu.command("down")
         p.menu.command("enter")  # play again: the chain from its start, score from 0
         assert p.level.path.name == "level1.toml" and p.carried == 0 and p.menu is None
-        p.world.rules = lambda world: "won"
+        win(p.world)
         frames(p, 100)
         p.menu.command("down")
         p.menu.command("down")
@@ -361,13 +367,13 @@ def test_music_follows_the_game_and_shots_sound_by_who_fired(tmp_path):
     p = open_player(TROLL1, tmp_path, "level1.toml")
     try:
         if p.audio.ok:  # the dummy audio driver still runs the mixer
-            assert p.audio.track == "troll" and pygame.mixer.music.get_busy()
+            assert p.audio.track == "music_troll" and pygame.mixer.music.get_busy()
             assert pygame.mixer.music.get_volume() == pytest.approx(
                 p.store.settings.volume("music"), abs=0.01)
             p.set_option("mute", True)
             assert pygame.mixer.music.get_volume() == 0.0
         else:
-            assert p.audio.music("troll") is False
+            assert p.audio.music("music_troll") is False
     finally:
         close_player(p)
 
@@ -415,7 +421,7 @@ def test_the_mouse_steers_the_ship_only_when_the_option_says_so(tmp_path):
         assert p.world.input.axis("mouse_x") == 0.0  # then nothing more
         turned = nose0.x * avatar.nose().y - nose0.y * avatar.nose().x
         assert turned > 0.01  # yawed left (counter-clockwise seen from above)
-        p.set_option("space_mouse", False)
+        p.set_option("mouse_steers", False)
         n = len(p.recorder.lines)
         frames(p, 3, [ev(pygame.MOUSEMOTION, pos=(0, 0), rel=(-60, 0), buttons=(0, 0, 0))])
         assert p.world.input.axis("mouse_x") == 0.0

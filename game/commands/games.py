@@ -13,7 +13,8 @@ def add_parser(sub) -> None:
         description="List every game registered through the entry-point group "
         "retro3d.games: its name (what [level] game names), the package it comes from, "
         "and each object kind with a one-line description. A broken plugin is listed "
-        "with its problem; it stops only the levels that need it.",
+        "with its problems; it stops only the levels that need it. A plugin whose game "
+        "name another package registers already is listed as refused.",
     )
     p.set_defaults(run=run)
 
@@ -26,7 +27,7 @@ def summary(doc: str | None) -> str:
 def run(args: argparse.Namespace) -> int:
     import sys
 
-    from game.core.registry import GROUP, entries
+    from game.core.registry import GROUP, entries, refused
 
     found = entries()
     if not found:
@@ -43,4 +44,7 @@ def run(args: argparse.Namespace) -> int:
         width = max(len(k) for k in spec.kinds)
         for kind, cls in sorted(spec.kinds.items()):
             print(f"  {kind:<{width}}  {summary(cls.__doc__)}")
+    for entry in refused():  # a second package with a name that is taken
+        print(f"{entry.name}  ({entry.dist}, {entry.value})")
+        print(f"  {entry.problem}")
     return 0

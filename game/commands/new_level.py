@@ -15,7 +15,7 @@ def add_parser(sub) -> None:
         "and one example object of each kind; it validates as written.",
     )
     p.add_argument("path", metavar="PATH", help="the level file to create (.toml)")
-    p.add_argument("--game", required=True, help="an installed game (python -m game games lists them)")
+    p.add_argument("--game", required=True, help="an installed game (see: python -m game games)")
     p.add_argument("--force", action="store_true", help="overwrite an existing file")
     p.set_defaults(run=run)
 

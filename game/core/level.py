@@ -42,6 +42,13 @@ from pydantic import Field
 from game.core import registry
 from game.core.assets import Assets
 from game.core.errors import UserError
+from game.core.faults import (
+    code_place,
+    describe_failure,
+    level_line,
+    object_label,
+    spec_failure,
+)
 from game.core.levelcheck import (
     MAX_ARRAY_ITEMS,
     MAX_DEPTH,
@@ -122,8 +129,13 @@ class Level:
             cls = self.spec.kinds[params.kind]
             try:
                 obj = cls.from_params(params, world)
-            except (ValueError, ArithmeticError) as exc:
-                raise UserError(f"{self.path}: objects[{i}] ({params.kind}): {exc}") from None
+            except UserError:
+                raise
+            except (ValueError, ArithmeticError) as exc:  # the kind refuses its keys
+                raise refusal(self.path, self.spec.name, params, i, exc) from None
+            except Exception as exc:  # the kind's bug: one line naming it
+                raise describe_failure(self.path, self.spec.name, object_label(params),
+                                       "from_params", exc, cls.__module__, i) from exc
             world.join(obj)
             world.level_objects.append(obj)
             if params.name:
@@ -132,9 +144,20 @@ class Level:
             return world
         try:
             self.spec.setup(world, self.settings, by_name)
+        except UserError:
+            raise
         except (ValueError, ArithmeticError) as exc:
             raise UserError(f"{self.path}: {exc}") from None
+        except Exception as exc:  # the game's bug: one line naming it
+            raise spec_failure(world, "setup", exc, self.spec.setup) from exc
         return world
+
+
+def refusal(path, game: str, params, index: int, exc: Exception) -> UserError:
+    """A kind's ``from_params`` refusing its keys (a ValueError): one line with its line."""
+    issue = Issue(str(path), level_line(path, index), f"objects[{index}]",
+                  f"game {game!r}, {object_label(params)}: {exc}")
+    return UserError(str(issue))
 
 
 def check_text(text: str, path, deep: bool = False,
@@ -250,8 +273,10 @@ def check_text(text: str, path, deep: bool = False,
         try:
             spec.check(objects, lambda loc, message: rc.add(tuple(loc), message))
         except Exception as exc:  # a plugin's bug is one line naming it, not a traceback
+            place = code_place(exc, getattr(spec.check, "__module__", None))
             c.add(("level", "game"), f"game {spec.name!r}: its check() failed "
-                  f"({type(exc).__name__}: {exc}); the plugin that registers it is broken")
+                  f"({type(exc).__name__}: {exc}{', at ' + place if place else ''}); the "
+                  "plugin that registers it is broken")
         unmet = rc.issues if not rules else []
     if c.issues:
         return None, capped(c.issues)

@@ -11,9 +11,14 @@ it is looked up among the registered games, never imported from a path, so a lev
 never executes code.
 
 A broken plugin (it fails to import, its object is not a GameSpec, its spec fails
-:func:`~game.core.spec.spec_problems`, two packages register one name) never stops
-the other games: it is remembered as a one-line problem naming the plugin, which
+:func:`~game.core.spec.spec_problems`) never stops the other games: it is remembered
+as a one-line problem naming the plugin and every problem of its spec, which
 :func:`get` raises (a UserError, exit 2) only when a level needs that game.
+
+A plugin that registers a name another package has already (a second ``space``) is
+refused: the name stays with the first (retro3d's own games first, then by package
+name), which keeps working; the refused one is :func:`refused`, listed by ``python
+-m game games`` and named in one warning line.
 """
 
 from __future__ import annotations
@@ -22,7 +27,7 @@ import importlib.metadata as md
 from contextlib import contextmanager
 from dataclasses import dataclass
 
-from game.core.errors import UserError
+from game.core.errors import UserError, warn
 from game.core.levelmsg import suggest
 from game.core.spec import GameSpec, spec_problems
 
@@ -44,7 +49,9 @@ class Entry:
 
 
 _entries: dict[str, Entry] | None = None  # loaded once per process
+_refused: list[Entry] = []  # plugins refused for a name another package has
 _extra: dict[str, Entry] = {}  # games registered in-process (tests: registered())
+ENGINE_PACKAGE = "game."  # entry points into retro3d's own package: the built-in games
 
 
 def _dist_label(ep) -> str:
@@ -54,8 +61,17 @@ def _dist_label(ep) -> str:
     return f"{dist.metadata['Name']} {dist.version}"
 
 
-def load_entries(eps) -> dict[str, Entry]:
-    """Load entry points into entries by game name; broken ones carry their problem."""
+def _precedence(ep) -> tuple:
+    """Who keeps a name two packages register: retro3d's own game, then by package."""
+    return (not ep.value.startswith(ENGINE_PACKAGE), _dist_label(ep), ep.value)
+
+
+def load_entries(eps, refused: list | None = None) -> dict[str, Entry]:
+    """Load entry points into entries by game name; broken ones carry their problem.
+
+    Of two packages registering one name the first by :func:`_precedence` keeps it;
+    the others are appended to ``refused`` (as entries whose problem says why).
+    """
     seen: dict[str, list] = {}
     for ep in eps:
         same = seen.setdefault(ep.name, [])
@@ -63,12 +79,13 @@ def load_entries(eps) -> dict[str, Entry]:
             same.append(ep)  # one package found twice on sys.path is one registration
     out = {}
     for name, group in sorted(seen.items()):
-        if len(group) > 1:
-            where = " and ".join(f"{_dist_label(e)} ({e.value})" for e in group)
-            out[name] = Entry(name, _dist_label(group[0]), group[0].value,
-                              problem=f"the name {name!r} is registered twice: by {where}")
-            continue
-        out[name] = _load(group[0])
+        first, *others = sorted(group, key=_precedence)
+        out[name] = _load(first)
+        for ep in others:
+            if refused is not None:
+                refused.append(Entry(name, _dist_label(ep), ep.value, problem=(
+                    f"refused: the name {name!r} is registered by {_dist_label(first)} "
+                    f"({first.value}) already")))
     return out
 
 
@@ -84,8 +101,7 @@ def _load(ep) -> Entry:
     if not problems and spec.name != ep.name:
         problems = [f"its spec is named {spec.name!r}; the entry point must use that name"]
     if problems:
-        more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
-        return _broken(entry, problems[0] + more)
+        return _broken(entry, "; ".join(problems))
     return Entry(entry.name, entry.dist, entry.value, spec=spec)
 
 
@@ -97,8 +113,17 @@ def entries() -> dict[str, Entry]:
     """Every registered game, working or broken, by name (installed, then in-process)."""
     global _entries
     if _entries is None:
-        _entries = load_entries(md.entry_points(group=GROUP))
+        _refused.clear()
+        _entries = load_entries(md.entry_points(group=GROUP), _refused)
+        for entry in _refused:
+            warn(f"{entry.describe()} {entry.problem}")
     return {**_entries, **_extra}
+
+
+def refused() -> list[Entry]:
+    """The plugins refused because another package registers their name already."""
+    entries()
+    return list(_refused)
 
 
 def games() -> dict[str, GameSpec]:
@@ -142,7 +167,11 @@ def registered(*specs: GameSpec):
         for spec in specs:
             problems = spec_problems(spec)
             if problems:
-                raise ValueError(f"game {getattr(spec, 'name', spec)!r}: {problems[0]}")
+                raise ValueError(f"game {getattr(spec, 'name', spec)!r}: {'; '.join(problems)}")
+            taken = entries().get(spec.name)
+            if taken is not None:
+                raise ValueError(f"game {spec.name!r}: the name is registered by "
+                                 f"{taken.dist} ({taken.value}) already")
             _extra[spec.name] = Entry(spec.name, "in-process", f"{type(spec).__module__}",
                                       spec=spec)
             added.append(spec.name)

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from pydantic import BaseModel
 
+from game.core.errors import UserError
 from game.core.gameobject import HITTABLE, GameObject
 from game.core.levelmsg import suggest
 from game.core.schema import ObjectParams
@@ -133,8 +134,18 @@ class GameSpec:
         return self.title or self.name.replace("_", " ").capitalize()
 
     def level_score(self, world) -> int:
-        """The score of ``world`` by the game's ``score`` hook (0 without one)."""
-        return int(self.score(world)) if self.score is not None else 0
+        """The score of ``world`` by the game's ``score`` hook (0 without one); a hook
+        that raises is one PluginError line naming the game."""
+        if self.score is None:
+            return 0
+        try:
+            return int(self.score(world))
+        except UserError:
+            raise
+        except Exception as exc:
+            from game.core.faults import spec_failure
+
+            raise spec_failure(world, "score", exc, self.score) from exc
 
     def music_track(self) -> str:
         """The sound name of the music to loop: ``music``, else ``music_<name>``."""

@@ -14,6 +14,8 @@ from game.core.assets import Assets
 from game.core.broadphase import MIN_OBJECTS, BroadPhase, box_candidates, ray_candidates
 from game.core.clock import DT
 from game.core.draw import RenderSettings
+from game.core.errors import UserError
+from game.core.faults import failed_object, object_failure, spec_failure
 from game.core.gameobject import HITTABLE, GameObject
 from game.core.inputs import InputState
 
@@ -160,6 +162,13 @@ class World:
             for obj in self.objects:
                 obj.animate(dt)
             self._reap()
+        except UserError:
+            raise
+        except Exception as exc:  # a kind's bug: one line naming it (game.core.faults)
+            obj, phase = failed_object(exc, World.step.__code__, World._control_pruned.__code__)
+            if obj is None:
+                raise
+            raise object_failure(self, obj, phase, exc) from exc
         finally:
             self._stepping = False
         self.tick += 1
@@ -170,7 +179,12 @@ class World:
         if any(obj.parent is not None for obj in pending):
             self._reap()  # a parent that died this step takes the children it just joined
         if self.rules is not None and self.outcome == "running":
-            self.outcome = self.rules(self)
+            try:
+                self.outcome = self.rules(self)
+            except UserError:
+                raise
+            except Exception as exc:
+                raise spec_failure(self, "rules", exc, self.rules) from exc
 
     def _control_pruned(self, dt: float) -> None:
         """The control phase through the broad phase: the all-pairs loop's visits, in
@@ -296,6 +310,17 @@ class World:
         (additive glows: their sum does not depend on the order) they keep the world's
         order and the sort is skipped.
         """
+        try:
+            self._draw(renderer)
+        except UserError:
+            raise
+        except Exception as exc:  # a kind's bug: one line naming it (game.core.faults)
+            obj, phase = failed_object(exc, World._draw.__code__)
+            if obj is None:
+                raise
+            raise object_failure(self, obj, phase, exc) from exc
+
+    def _draw(self, renderer) -> None:
         eye = glm.vec3(getattr(renderer, "eye", (0.0, 0.0, 0.0)))
         transparent = []
         for obj in self.objects:

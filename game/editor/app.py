@@ -15,8 +15,9 @@ waits and carries on when it closes), wheel zoom, right or middle drag pan, Esc
 cancel, Ctrl+Q quit.
 
 The palette offers the kinds the game's spec names (``GameSpec.palette``: what a
-level places, leaving out what the game spawns while playing), else every kind. Object labels are placed beside their objects
-where they overlap no other label (right, left, above, below), else left out.
+level places, leaving out what the game spawns while playing), else every kind.
+Object labels are placed beside their objects where they overlap no other label
+(right, left, above, below), else left out.
 """
 
 from __future__ import annotations

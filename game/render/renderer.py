@@ -335,8 +335,27 @@ class GLRenderer(Primitives, ShapeMixin):
     def draw_frame(self, world, alpha: float, hud: bool = True, overlay=None) -> None:
         """Clear, camera, sky, lights, fog, the world, billboards, then the HUD.
 
-        ``overlay(renderer)`` may add HUD items (messages of the play loop).
+        ``overlay(renderer)`` may add HUD items (messages of the play loop). A game's
+        ``draw``, ``view``, ``light`` or HUD that raises is one PluginError line
+        (:mod:`game.core.faults`); the matrix stack is left as a frame starts it.
         """
+        try:
+            self.frame_of(world, alpha, hud, overlay)
+        except Exception as exc:
+            while self._stack:
+                self.pop()
+            if isinstance(exc, UserError):
+                raise
+            from game.core.faults import game_failure
+
+            failure = game_failure(world, exc, type(self).frame_of.__code__,
+                                   type(self).view_of.__code__, type(world).lights.__code__)
+            if failure is None:
+                raise
+            raise failure from exc
+
+    def frame_of(self, world, alpha: float, hud: bool = True, overlay=None) -> None:
+        """One frame of ``world`` (what :meth:`draw_frame` runs)."""
         start = time.perf_counter()
         if self._last_frame is not None:
             self.frame_times.append(start - self._last_frame)

@@ -61,6 +61,7 @@ class Player(PlayerOptions):
         self.dev = dev
         self.ready_seconds = ready_seconds
         self.out = out or sys.stdout
+        self.err = sys.stderr
         self.store = store or Store.load()
         self.progress = progress or Progress.load()
         settings = self.store.settings
@@ -119,9 +120,16 @@ class Player(PlayerOptions):
 
     def open_title(self) -> None:
         """The title screen over the first level of the chosen game (not running)."""
+        from game.core.errors import UserError
+
         self.title_levels = screens.game_levels(self.title_game)
+        self.level = None
         if self.title_levels:
-            self.show(self.title_levels[0])
+            try:
+                self.show(self.title_levels[0])
+            except UserError as exc:  # its game cannot build it: no backdrop
+                self.world = None
+                self.say(str(exc))
         self.level = None  # a backdrop only: no run, no game HUD
         self.menus = [screens.title(self)]
         spec = screens.game_spec(self.title_game)
@@ -340,6 +348,17 @@ class Player(PlayerOptions):
 
     # -- the loop ------------------------------------------------------------------
     def frame(self) -> None:
+        from game.core.errors import UserError
+
+        try:
+            self._frame()
+        except UserError as exc:  # a game's bug (game.core.faults) or a level that broke
+            self.fault(str(exc))
+        self.frames += 1
+        if self.max_fps:
+            self.pace.tick(self.max_fps)
+
+    def _frame(self) -> None:
         for event in self.pygame.event.get():
             self.handle(event)
             if not self.running:
@@ -354,9 +373,27 @@ class Player(PlayerOptions):
         elif self.level is not None:
             self.step_level()
         self.draw()
-        self.frames += 1
-        if self.max_fps:
-            self.pace.tick(self.max_fps)
+
+    def fault(self, message: str) -> None:
+        """A game's code failed (one line): say so on screen and go back to the title.
+
+        The line goes to stderr too. A replay that should exit at its end stops with
+        the error instead (exit code 2), as ``simulate`` would; a failure of the
+        title's backdrop level drops the backdrop and keeps the menus.
+        """
+        from game.core.errors import UserError
+
+        print(f"error: {message}", file=self.err)
+        if self.replay is not None and self.replay.exit_at_end:
+            self.running = False
+            raise UserError(message)
+        on_title = self.level is None and self.replay is None
+        self.replay = None
+        if on_title:
+            self.world = None
+        else:
+            self.to_title()
+        self.say(message)
 
     def step_level(self) -> None:
         world = self.world
@@ -382,9 +419,13 @@ class Player(PlayerOptions):
 
     def draw(self) -> None:
         alpha = getattr(self, "alpha", 1.0) if self.level is not None else 1.0
-        if self.world is None:
-            self.renderer.hud_text(20, 20, "no levels found", (1, 1, 1, 1), 24)
-            self.renderer.hud.draw()
+        if self.world is None:  # no backdrop: the menus over a plain background
+            from game.core.world import World
+
+            if not self.menus:
+                self.renderer.hud_text(20, 20, "no levels found", (1, 1, 1, 1), 24)
+            self.overlay(self.renderer)
+            self.renderer.draw_frame(World(), 1.0, hud=False)
         elif self.level is None and self.replay is None:  # the title: no game HUD
             self.overlay(self.renderer)  # queued now, drawn at the end of the frame
             self.renderer.draw_frame(self.world, alpha, hud=False)

@@ -7,8 +7,6 @@ the simulation waits while any is open.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 from game.ui.menu import Item, Menu
 from game.ui.progress import format_time
 

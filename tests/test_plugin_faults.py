@@ -1,0 +1,173 @@
+"""A plugin can't break anything else: a game's bug is one line naming the game, the kind,
+the object and its level line, exit 2; in play, a message on screen and back to the title."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pygame
+import pytest
+
+from game.cli import main
+from game.core.errors import UserError
+from game.core.level import parse_level
+from game.core.registry import registered
+from tests import plugin_games
+from tests.render_util import FakeTime, frames
+
+LEVEL = """[level]
+game = "rocks"
+
+[[objects]]
+kind = "pebble"
+position = [50.0, 0.0, 0.0]
+
+[[objects]]
+kind = "rock"
+name = "big"
+health = 2.0
+"""
+ROCK_LINE = 8  # the line of the rock's [[objects]] table above
+
+
+def boom(*args, **kwargs):
+    return {}["radius"]  # a KeyError, as a typo in a plugin gives
+
+
+class BadRock(plugin_games.Rock):
+    """A rock with a bug in each phase, switched on by ``broken``."""
+
+    broken = ""
+
+    @classmethod
+    def from_params(cls, p, world):
+        return {}["radius"] if cls.broken == "from_params" else cls(p)
+
+    def control(self, dt):
+        return {}["radius"] if self.broken == "control" else None
+
+    def animate(self, dt):
+        return {}["radius"] if self.broken == "animate" else None
+
+    def draw(self, renderer):
+        return {}["radius"] if self.broken == "draw" else None
+
+
+def rocks_with(method: str, hook: str | None = None):
+    """The rocks game with the rock's ``method`` (or the spec's ``hook``) raising."""
+    if hook is not None:
+        return dataclasses.replace(plugin_games.SPEC, **{hook: boom})
+    rock = type("Rock", (BadRock,), {"broken": method})
+    return dataclasses.replace(plugin_games.SPEC,
+                               kinds={"rock": rock, "pebble": plugin_games.Pebble})
+
+
+def one_line(capsys) -> str:
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    assert "Traceback" not in err[0]
+    return err[0]
+
+
+@pytest.mark.parametrize("method, command", [
+    ("from_params", ["validate"]),
+    ("from_params", ["simulate", "--ticks", "3"]),
+    ("control", ["simulate", "--ticks", "3"]),
+    ("animate", ["simulate", "--ticks", "3"]),
+    ("draw", ["render", "--size", "64x48"]),
+])
+def test_a_kind_that_raises_is_one_line_naming_game_kind_object_and_line(
+        method, command, tmp_path, capsys):
+    level = tmp_path / "rocks.toml"
+    level.write_text(LEVEL)
+    args = [command[0], str(level), *command[1:]]
+    if command[0] == "render":
+        args += ["--out", str(tmp_path / "r.png")]
+    with registered(rocks_with(method)):
+        code = main(args)
+    line = one_line(capsys)
+    assert code == 2
+    assert line.startswith(f"error: {level}: objects[1]: game 'rocks', rock 'big': "
+                           f"{method}() failed (KeyError: 'radius', at "
+                           "tests/test_plugin_faults.py:")
+    assert line.endswith(f"(line {ROCK_LINE})")
+
+
+@pytest.mark.parametrize("hook, command", [
+    ("setup", ["simulate", "--ticks", "1"]),
+    ("hud", ["render", "--size", "64x48"]),
+])
+def test_a_spec_hook_that_raises_is_one_line_naming_the_game(hook, command, tmp_path, capsys):
+    level = tmp_path / "rocks.toml"
+    level.write_text(LEVEL)
+    args = [command[0], str(level), *command[1:]]
+    if command[0] == "render":
+        args += ["--out", str(tmp_path / "r.png")]
+    with registered(rocks_with("", hook=hook)):
+        code = main(args)
+    line = one_line(capsys)
+    assert code == 2
+    assert line.startswith(f"error: {level}: game 'rocks': {hook}() failed (KeyError: 'radius'")
+
+
+def test_rules_that_raise_are_one_line(capsys):
+    with registered(plugin_games.SPEC):
+        world = parse_level(LEVEL, "rocks.toml").build()
+
+        def rules(world):
+            raise RuntimeError("no rules today")
+
+        world.rules = rules
+        with pytest.raises(UserError, match=r"game 'rocks': rules\(\) failed \(RuntimeError: "
+                                            r"no rules today, at tests/test_plugin_faults.py"):
+            world.step()
+
+
+def test_an_object_made_during_play_is_named_by_kind_and_id():
+    class Boom(plugin_games.Pebble):
+        def animate(self, dt):
+            raise ValueError("bad spin")
+
+    with registered(plugin_games.SPEC):
+        world = parse_level(LEVEL, "rocks.toml").build()
+        world.join(Boom())
+        with pytest.raises(UserError) as caught:
+            world.step()
+    assert "game 'rocks', pebble (#3, made during play): animate() failed (ValueError: " \
+           "bad spin" in str(caught.value)
+    assert "(line" not in str(caught.value)
+
+
+def test_an_engine_bug_still_shows_its_traceback():
+    """Only a game's own code becomes a one-line message: the engine's faults stay loud."""
+    with registered(plugin_games.SPEC):
+        world = parse_level(LEVEL, "rocks.toml").build()
+        world._by_kind = None  # the engine's own state broken: not a plugin's fault
+        with pytest.raises(AttributeError):
+            world.step()
+
+
+def test_in_play_a_failing_kind_shows_its_line_and_goes_back_to_the_title(tmp_path, capsys):
+    from game.ui.player import Player
+    from game.ui.progress import Progress
+    from game.ui.settings import Store
+
+    level = tmp_path / "rocks.toml"
+    level.write_text(LEVEL)
+    with registered(rocks_with("control")):
+        clock = FakeTime()
+        p = Player(level, size=(96, 64), time_source=clock, screenshots=tmp_path, max_fps=0,
+                   ready_seconds=0.0, store=Store.load(tmp_path / "s.toml"),
+                   progress=Progress.load(tmp_path / "p.json"))
+        p.fake_time = clock
+        try:
+            frames(p, 3)
+            assert p.running and p.level is None and p.menu.title == "RETRO3D"
+            assert "rock 'big': control() failed (KeyError" in p.message
+            assert p.message.endswith(f"(line {ROCK_LINE})")
+            frames(p, 3)  # the title goes on
+            assert p.running and p.menu.title == "RETRO3D"
+        finally:
+            p.close()
+            pygame.display.quit()
+    assert "control() failed" in capsys.readouterr().err
