@@ -171,3 +171,36 @@ def test_in_play_a_failing_kind_shows_its_line_and_goes_back_to_the_title(tmp_pa
             p.close()
             pygame.display.quit()
     assert "control() failed" in capsys.readouterr().err
+
+
+# -- asset names in code -------------------------------------------------------------------
+class Marked(plugin_games.Rock):
+    """A rock drawn as a textured sphere; its texture name is written in the code."""
+
+    texture = "granit"  # a typo of the game's "granite"
+
+    def draw(self, renderer):
+        renderer.sphere(self.radius, self.texture)
+
+
+def test_a_misspelt_texture_in_draw_fails_validate_with_the_object_line_and_a_hint(
+        tmp_path, capsys):
+    from tests.test_assets import solid
+
+    assets = tmp_path / "rocks-assets"
+    solid(assets / "textures" / "granite.png", (120, 120, 120))
+    level = tmp_path / "rocks.toml"
+    level.write_text(LEVEL)
+    spec = dataclasses.replace(plugin_games.SPEC, assets=assets,
+                               kinds={"rock": Marked, "pebble": plugin_games.Pebble})
+    with registered(spec):
+        assert main(["validate", str(level)]) == 2
+        line = one_line(capsys)
+        assert line.startswith(f"error: {level}: objects[1]: rock 'big': draw() asks for "
+                               "the texture 'granit': no texture is named 'granit'")
+        assert line.endswith("(did you mean 'granite'?) (line 8)")
+        Marked.texture = "granite"
+        try:
+            assert main(["validate", str(level)]) == 0
+        finally:
+            Marked.texture = "granit"

@@ -13,7 +13,8 @@ def add_parser(sub) -> None:
         help="check level files; print each problem with file, line and field",
         description="Check each level file against the schema (docs/levels.md) and print "
         "every problem as FILE: FIELD: what was expected (line N). Also builds each valid level "
-        "once, to catch problems between objects, checks that level.next names a level "
+        "once, to catch problems between objects, draws it (no window) to check every "
+        "texture and mesh the game's code asks for, checks that level.next names a level "
         "file in the same folder, and warns (exit code unchanged) where a path asks an "
         "object for more than its top speed. Exit 2 if any file is invalid, else 0.",
     )
@@ -25,6 +26,7 @@ def add_parser(sub) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from game.core.advice import level_warnings
+    from game.core.drawcheck import draw_issues
     from game.core.errors import UserError, escape_controls
     from game.core.level import check_file
 
@@ -33,7 +35,7 @@ def run(args: argparse.Namespace) -> int:
         level, issues = check_file(path, deep=True)  # every image and mesh decoded
         if level is not None:
             try:
-                level.build()
+                issues = draw_issues(level, level.build())
             except UserError as exc:
                 issues = [str(exc)]
             chained = next_issue(level)

@@ -101,6 +101,21 @@ def object_failure(world, obj, phase: str, exc: BaseException) -> PluginError:
                             what, phase, exc, type(obj).__module__, index)
 
 
+def object_error(world, obj, phase: str, exc: UserError) -> UserError:
+    """A UserError raised under a kind's ``phase`` (a texture its ``draw`` names is
+    missing), with the object it concerns put first."""
+    index = next((i for i, o in enumerate(getattr(world, "level_objects", None) or [])
+                  if o is obj), None)
+    if index is None:
+        return UserError(f"{object_label(obj)} (#{obj.id}, made during play): {phase}(): {exc}")
+    from game.core.levelcheck import Issue
+
+    path = getattr(world, "level_path", None)
+    issue = Issue(str(path or "<level>"), level_line(path, index) if path else None,
+                  f"objects[{index}]", f"{object_label(obj)}: {phase}(): {exc}")
+    return UserError(str(issue))
+
+
 def spec_failure(world, hook: str, exc: BaseException, func=None) -> PluginError:
     """The error for one of the game's spec hooks (``setup``, ``hud``, ``score``, rules)."""
     module = getattr(func, "__module__", None)

@@ -15,7 +15,13 @@ from game.core.broadphase import MIN_OBJECTS, BroadPhase, box_candidates, ray_ca
 from game.core.clock import DT
 from game.core.draw import RenderSettings
 from game.core.errors import UserError
-from game.core.faults import failed_object, object_failure, spec_failure
+from game.core.faults import (
+    PluginError,
+    failed_object,
+    object_error,
+    object_failure,
+    spec_failure,
+)
 from game.core.gameobject import HITTABLE, GameObject
 from game.core.inputs import InputState
 
@@ -312,12 +318,12 @@ class World:
         """
         try:
             self._draw(renderer)
-        except UserError:
-            raise
         except Exception as exc:  # a kind's bug: one line naming it (game.core.faults)
             obj, phase = failed_object(exc, World._draw.__code__)
-            if obj is None:
+            if obj is None or isinstance(exc, PluginError):
                 raise
+            if isinstance(exc, UserError):  # a missing texture its draw names, say
+                raise object_error(self, obj, phase, exc) from None
             raise object_failure(self, obj, phase, exc) from exc
 
     def _draw(self, renderer) -> None:
