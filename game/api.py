@@ -19,6 +19,9 @@ internal and may change. ``docs/api.md`` lists these names with their signatures
 * Running levels (tools, tests): :func:`load_level`, :func:`run`, :func:`state_hash`,
   :class:`InputState`, :class:`InputScript`, :func:`registered`, :func:`games`;
   :class:`Assets`, the one resolver of asset names (``world.assets``).
+* Testing: :class:`LevelRun`, a level stepped headless with keys pressed in Python
+  (what the pytest plugin's fixtures give), and :class:`HeadlessPlay`, the real play
+  loop (menus, bindings, HUD) in an offscreen window, one frame one step.
 """
 
 from __future__ import annotations
@@ -75,6 +78,8 @@ from game.core.spline import PathFollower, PathKey, PathParams, Spline
 from game.core.statehash import state_hash
 from game.core.world import Event, World
 from game.sim import run
+from game.testing import LevelRun
+from game.ui.headless import HeadlessPlay
 
 __all__ = [
     # objects and the world
@@ -96,4 +101,6 @@ __all__ = [
     # running levels
     "Level", "load_level", "parse_level", "check_file", "run", "state_hash", "InputState",
     "InputScript", "games", "registered", "Assets",
+    # testing
+    "LevelRun", "HeadlessPlay",
 ]

@@ -1,9 +1,11 @@
 """Headless level runs and golden state hashes, for your own tests of your own levels.
 
-The pytest plugin (``game.pytest_plugin``, loaded automatically once retro3d is
-installed) wraps this module in fixtures; you can also use it without pytest::
+The public name is ``game.api.LevelRun`` (this module is its implementation, and
+``from game.testing import LevelRun`` keeps working). The pytest plugin
+(``game.pytest_plugin``, loaded automatically once retro3d is installed) wraps it in
+fixtures; you can also use it without pytest::
 
-    from game.testing import LevelRun
+    from game.api import LevelRun
 
     run = LevelRun.load("levels/field.toml", seed=3)
     run.press("up")

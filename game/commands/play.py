@@ -12,11 +12,15 @@ from pathlib import Path
 
 
 def __getattr__(name: str):
-    """``Player`` stays importable from here (plugins' play tests use it) without
-    loading the window's modules for every other command."""
+    """``Player`` stays importable from here for a release (plugins' play tests used it),
+    with a DeprecationWarning: ``game.api.HeadlessPlay`` is the public play loop."""
     if name == "Player":
+        import warnings
+
         from game.ui.player import Player
 
+        warnings.warn("game.commands.play.Player is internal and deprecated; use "
+                      "game.api.HeadlessPlay", DeprecationWarning, stacklevel=2)
         return Player
     raise AttributeError(name)
 

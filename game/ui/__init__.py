@@ -10,7 +10,9 @@
 * ``game.ui.bindings``: physical keys -> the game's action keys (rebinding);
 * ``game.ui.clocks``: game time that stops in menus, mouse motion as one-step input;
 * ``game.ui.audio``: effects and music with the options' volumes;
-* ``game.ui.replay``: watching a recording in the window.
+* ``game.ui.replay``: watching a recording in the window;
+* ``game.ui.headless``: the play loop offscreen, frame by frame, for tests
+  (``game.api.HeadlessPlay``).
 
 Nothing here reaches the simulation except through ``LiveInput``: menus never
 step the world, so a recording replays bit for bit whatever the menus did.

@@ -7,7 +7,9 @@ over, Esc or Q quits. The replay stops at the recording's end
 (:func:`game.core.inputs.recording_ticks`); with ``--exit-at-end`` the window closes
 there and the same JSON summary as ``simulate LEVEL --ticks N --inputs FILE``
 is printed (the same state hash: the replay never steps past the end, and speed
-and pause only change how fast the steps come).
+and pause only change how fast the steps come). A replayed run that ends the level
+counts as a run: its score (and, for a win, its time) goes into the best scores,
+as when it was played.
 """
 
 from __future__ import annotations
@@ -57,6 +59,7 @@ class Replay:
         self.game_time = GameTime(p.time_source)
         self.clock = FixedClock(self.game_time)
         self.finished = self.end == 0
+        self.recorded = False  # the outcome's score noted in the best scores
         self.game_time.running = self.running()
         p.set_caption(f"retro3d - replay of {self.level.header.name or self.level.path.stem}")
         p.audio.music(world.spec.music_track() if world.spec is not None else None)
@@ -92,12 +95,25 @@ class Replay:
                 break
             world.step(self.script.snapshot(world.tick))
         self.p.play_sounds(before)
+        if world.outcome != "running" and not self.recorded:
+            self.record(world)
         if world.tick >= self.end and not self.finished:
             self.finished = True
             self.p.alpha = 1.0 - 1e-9
             if self.exit_at_end:
                 self.print_summary()
                 self.p.quit()
+
+    def record(self, world) -> None:
+        """The level ended in the replay: note its score and time as a played run's."""
+        from game.ui.progress import level_score
+
+        self.recorded = True
+        won = world.outcome == "won"
+        self.p.progress.record(self.level.path, level_score(world), world.time if won else None)
+        problem = self.p.progress.save()
+        if problem:
+            self.p.say(problem)
 
     def summary(self) -> dict:
         from game.sim import summary

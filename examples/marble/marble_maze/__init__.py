@@ -8,6 +8,10 @@ installed ``python -m game`` validates, simulates, renders and plays levels that
 Rules: the level is won when the marble rolls into an open goal (a goal opens once
 every gem is collected) and lost when the marble has no lives left or, with a
 ``time_limit``, when time runs out.
+
+The spec declares everything the player side asks of a game: a title, the levels
+that ship in the package (``marble/level1``, ``marble/level2`` once installed), the
+score, the controls the options menu rebinds, the music and the editor's palette.
 """
 
 from __future__ import annotations
@@ -17,7 +21,17 @@ from pathlib import Path
 from pydantic import Field
 from pyglm import glm
 
-from game.api import Color, Direction, GameSpec, Light, Model, RenderSettings, Seconds
+from game.api import (
+    Action,
+    Color,
+    Controls,
+    Direction,
+    GameSpec,
+    Light,
+    Model,
+    RenderSettings,
+    Seconds,
+)
 from marble_maze.bumper import Bumper
 from marble_maze.floor import Floor
 from marble_maze.gem import Gem
@@ -27,6 +41,7 @@ from marble_maze.marble import Marble
 from marble_maze.wall import Wall
 
 ASSETS = Path(__file__).resolve().parent / "assets"  # textures/, meshes/, sounds/
+LEVELS = Path(__file__).resolve().parent / "levels"  # the shipped levels, in the wheel too
 
 
 class MarbleSettings(Model):
@@ -98,22 +113,45 @@ WARN = (1.0, 0.45, 0.3, 1.0)  # colour of the HUD text that needs attention
 
 
 def hud(world, renderer) -> None:
-    """Gems left, score, lives, time left, and what the goal needs."""
+    """Gems left and score on the left, lives on the right, time left, what the goal needs.
+
+    ``renderer.size`` is the window in pixels, so the lives sit at its right edge and
+    the hint at the bottom whatever the window's size.
+    """
     rules = world.rules if isinstance(world.rules, MarbleRules) else None
     if rules is None:
         return
+    width, height = renderer.size
     marble = rules.marble
     gems = len(world.objects_of("gem"))
     renderer.hud_text(16, 12, f"GEMS LEFT {gems}   SCORE {marble.score}", HUD, 22)
-    renderer.hud_text(16, 40, f"LIVES {max(marble.lives, 0)}", WARN if marble.lives == 1
-                      else HUD, 22)
-    y = 68  # pixels from the top: the next free line
+    lives = f"LIVES {max(marble.lives, 0)}"
+    renderer.hud_text(width - 16 - renderer.hud_text_size(lives, 22)[0], 12, lives,
+                      WARN if marble.lives == 1 else HUD, 22)
     left = rules.time_left(world)
     if left is not None:
-        renderer.hud_text(16, y, f"TIME {left:5.1f}", WARN if left < 10 else HUD, 22)
-        y += 28
+        renderer.hud_text(16, 40, f"TIME {left:5.1f}", WARN if left < 10 else HUD, 22)
     if gems and world.outcome == "running":
-        renderer.hud_text(16, y, "collect every gem to open the goal", HUD, 16)
+        hint = "collect every gem to open the goal"
+        renderer.hud_text((width - renderer.hud_text_size(hint, 16)[0]) // 2, height - 28,
+                          hint, HUD, 16)
+
+
+def score(world) -> int:
+    """The level's score: the gems' values the marble has collected."""
+    rules = world.rules if isinstance(world.rules, MarbleRules) else None
+    return rules.marble.score if rules is not None else 0
+
+
+# The marble reads each action's first key (and the left stick as move_x, move_y);
+# the options menu rebinds them, and the play loop maps the player's keys onto these.
+CONTROLS = Controls(
+    actions=(Action("up", "Tilt forward", ("up", "w")),
+             Action("down", "Tilt back", ("down", "s")),
+             Action("left", "Tilt left", ("left", "a")),
+             Action("right", "Tilt right", ("right", "d"))),
+    axes=("move_x", "move_y"),
+)
 
 
 SPEC = GameSpec(
@@ -126,4 +164,10 @@ SPEC = GameSpec(
     assets=ASSETS,
     check=check,
     description="Tilt the board to roll a marble past holes to the goal.",
+    title="Marble maze",
+    levels=LEVELS,
+    score=score,
+    controls=CONTROLS,
+    music="theme",  # marble_maze/assets/sounds/theme.wav, made by assetgen.py
+    palette=("marble", "floor", "wall", "hole", "gem", "goal", "bumper"),
 )

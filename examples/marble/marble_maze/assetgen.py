@@ -1,4 +1,4 @@
-"""The marble game's assets, made by code: textures (PNG), meshes (OBJ) and sounds (WAV).
+"""The marble game's assets, made by code: textures (PNG), meshes (OBJ), sounds and music (WAV).
 
 Run ``python -m marble_maze.assetgen`` to regenerate ``marble_maze/assets/``. The
 files are committed (and installed with the package), so players and tests never
@@ -24,6 +24,7 @@ import numpy as np
 
 ASSETS = Path(__file__).resolve().parent / "assets"
 RATE = 22050  # Hz, sample rate of the sounds
+MUSIC_RATE = 11025  # Hz, sample rate of the music loop (soft tones need no more)
 SEED = 7  # seed of every random pattern here
 
 
@@ -54,8 +55,8 @@ def obj_text(vertices, normals, uvs, faces, comment: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def wav_bytes(samples: np.ndarray) -> bytes:
-    """Mono 16-bit samples in [-1, 1] as a WAV file."""
+def wav_bytes(samples: np.ndarray, rate: int = RATE) -> bytes:
+    """Mono 16-bit samples in [-1, 1] as a WAV file at ``rate`` Hz."""
     import io
 
     pcm = (np.clip(samples, -1.0, 1.0) * 32000).astype("<i2").tobytes()
@@ -63,7 +64,7 @@ def wav_bytes(samples: np.ndarray) -> bytes:
     with wave.open(buf, "wb") as w:
         w.setnchannels(1)
         w.setsampwidth(2)
-        w.setframerate(RATE)
+        w.setframerate(rate)
         w.writeframes(pcm)
     return buf.getvalue()
 
@@ -301,6 +302,38 @@ def win_sound() -> np.ndarray:
 SOUNDS = {"pickup": pickup_sound, "bump": bump_sound, "fall": fall_sound, "win": win_sound}
 
 
+# -- music ------------------------------------------------------------------------------
+BPM = 112  # beats per minute of the theme
+THEME = [  # (bar's chord root, Hz; the melody's notes in eighths: semitones over the root)
+    (130.81, [12, 16, 19, 16, 24, 19, 16, 19]),  # C
+    (110.00, [12, 15, 19, 15, 24, 19, 15, 12]),  # Am
+    (87.31, [12, 16, 19, 24, 19, 16, 12, 16]),  # F
+    (98.00, [12, 16, 19, 16, 23, 19, 14, 19]),  # G
+]
+
+
+def theme_music() -> np.ndarray:
+    """The board's theme: a looping arpeggio over C - Am - F - G, a soft bass under it.
+
+    Four bars of 4/4 at ``BPM``; every note starts and ends at zero, so the loop's
+    seam does not click.
+    """
+    eighth = 60.0 / BPM / 2
+    out = []
+    for root, notes in THEME:
+        for k, step in enumerate(notes):
+            t = np.arange(int(MUSIC_RATE * eighth)) / MUSIC_RATE
+            f = root * 2 ** (step / 12)
+            env = np.minimum(1.0, t / 0.01) * np.exp(-t * 5.0) * (1 - t / eighth)
+            tone = np.sin(2 * math.pi * f * t) + 0.3 * np.sin(4 * math.pi * f * t)
+            bass = np.sin(2 * math.pi * root * (t + k * eighth)) * (0.6 if k % 2 == 0 else 0.4)
+            out.append(0.28 * tone * env + 0.18 * bass * np.minimum(1.0, (eighth - t) / 0.01))
+    return np.concatenate(out)
+
+
+MUSIC = {"theme": theme_music}  # GameSpec(music="theme") loops it
+
+
 def generate(out: Path = ASSETS) -> list[Path]:
     """Write every asset under ``out``; returns the files written."""
     written = []
@@ -317,6 +350,8 @@ def generate(out: Path = ASSETS) -> list[Path]:
             .encode("utf-8"))
     for name, fn in SOUNDS.items():
         put(out / "sounds" / f"{name}.wav", wav_bytes(fn()))
+    for name, fn in MUSIC.items():
+        put(out / "sounds" / f"{name}.wav", wav_bytes(fn(), MUSIC_RATE))
     return written
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 from autopilot import LEVEL1, fly
 
-LEVELS = Path(__file__).resolve().parents[1] / "levels"
+LEVELS = Path(__file__).resolve().parents[1] / "marble_maze" / "levels"
 ENV = {**os.environ, "SDL_VIDEODRIVER": "offscreen", "PYOPENGL_PLATFORM": "egl",
        "SDL_AUDIODRIVER": "dummy", "PYGAME_HIDE_SUPPORT_PROMPT": "1"}
 
@@ -45,7 +45,7 @@ def test_validate_passes_both_levels_and_names_a_broken_one(tmp_path):
 
 
 def test_simulate_replays_a_winning_run_to_the_hash_the_plugin_saw(retro3d, tmp_path):
-    run = retro3d.load("../levels/level1.toml")
+    run = retro3d.load("../marble_maze/levels/level1.toml")
     fly(run, LEVEL1)
     run.step(2)
     assert run.outcome == "won"

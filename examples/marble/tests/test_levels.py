@@ -10,7 +10,7 @@ LEVELS = {"level1": LEVEL1, "level2": LEVEL2}
 
 @pytest.mark.parametrize("name", sorted(LEVELS))
 def test_the_level_can_be_won_and_the_win_is_golden(retro3d, name, tmp_path):
-    run = retro3d.load(f"../levels/{name}.toml")
+    run = retro3d.load(f"../marble_maze/levels/{name}.toml")
     gems = len(run.objects("gem"))
     fly(run, LEVELS[name])
     run.step(2)  # the rules decide after the step that reached the goal
@@ -21,7 +21,8 @@ def test_the_level_can_be_won_and_the_win_is_golden(retro3d, name, tmp_path):
     retro3d.check_golden(run)
 
 
-@pytest.mark.level("../levels/level2.toml", ticks=360, inputs="inputs/level2_bridge.jsonl")
+@pytest.mark.level("../marble_maze/levels/level2.toml", ticks=360,
+                   inputs="inputs/level2_bridge.jsonl")
 def test_a_scripted_push_rolls_onto_the_bridge_and_takes_its_gem(level_run, retro3d):
     m = level_run.find("player")
     assert -4.0 < m.position.x < 2.0 and abs(m.position.y) < 0.75  # on the bridge
@@ -32,7 +33,7 @@ def test_a_scripted_push_rolls_onto_the_bridge_and_takes_its_gem(level_run, retr
 
 def test_idle_levels_stay_put(retro3d):
     for name in LEVELS:
-        run = retro3d.run(f"../levels/{name}.toml", 120)
+        run = retro3d.run(f"../marble_maze/levels/{name}.toml", 120)
         m = run.find("player")
         assert m.position == m.start and m.velocity.x == m.velocity.y == 0.0
         assert run.outcome == "running" and run.event_counts == {}

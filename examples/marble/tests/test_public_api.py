@@ -10,11 +10,7 @@ from marble_maze import assetgen
 
 HERE = Path(__file__).resolve().parent
 PACKAGE = Path(marble_maze.__file__).resolve().parent
-# The one test that opens the play loop imports it from the command that owns it:
-# game.api has no play driver (the window is the CLI's business, not a game's).
-PLAY_TEST = {"test_play.py": {"game.commands.play"}}
-ALLOWED = {"game.api"}  # for the game's own modules
-ALLOWED_IN_TESTS = {"game.api", "game.testing"}
+ALLOWED = {"game.api"}  # for the game's own modules and its tests (LevelRun, HeadlessPlay)
 
 
 def game_imports(path: Path) -> set[str]:
@@ -40,13 +36,14 @@ def test_the_game_imports_nothing_of_retro3d_but_game_api():
     assert used["marble.py"] == {"game.api"}  # the check finds imports where they are
 
 
-def test_its_tests_import_only_the_api_and_the_test_helpers():
+def test_its_tests_import_only_the_api():
     bad = {}
     for f in sorted(HERE.glob("*.py")):
-        extra = game_imports(f) - ALLOWED_IN_TESTS - PLAY_TEST.get(f.name, set())
+        extra = game_imports(f) - ALLOWED
         if extra:
             bad[f.name] = extra
     assert bad == {}
+    assert game_imports(HERE / "test_play.py") == {"game.api"}  # the play loop too
 
 
 def test_the_import_check_catches_an_internal_import(tmp_path):
@@ -58,7 +55,8 @@ def test_the_import_check_catches_an_internal_import(tmp_path):
 
 def test_the_committed_assets_are_what_the_generator_makes(tmp_path):
     made = assetgen.generate(tmp_path)
-    assert len(made) == len(assetgen.TEXTURES) + len(assetgen.MESHES) + len(assetgen.SOUNDS)
+    assert len(made) == (len(assetgen.TEXTURES) + len(assetgen.MESHES) + len(assetgen.SOUNDS)
+                         + len(assetgen.MUSIC))
     for path in made:
         rel = path.relative_to(tmp_path)
         shipped = PACKAGE / "assets" / rel
