@@ -55,14 +55,17 @@ def image_name(level_name: str) -> str:
 
 
 def example_levels(root: Path) -> list[tuple[str, Path]]:
-    """Levels of the example games in a checkout (``examples/NAME/levels/*.toml``)."""
-    return [(f"{p.parents[1].name}/{p.stem}", p)
-            for p in sorted(root.glob("examples/*/levels/*.toml"))]
+    """Levels of the example games in a checkout (``examples/NAME/PACKAGE/levels/*.toml``)."""
+    return [(f"{p.parents[2].name}/{p.stem}", p)
+            for p in sorted(root.glob("examples/*/*/levels/*.toml"))]
 
 
 def all_levels(root: Path) -> list[tuple[str, Path]]:
-    """Every level that gets a picture: the shipped ones, then the examples'."""
-    return packaged_levels() + example_levels(root)
+    """Every level that gets a picture: the shipped ones (an installed example's among
+    them), then the checkout's examples that are not installed."""
+    shipped = packaged_levels()
+    names = {name for name, _ in shipped}
+    return shipped + [(n, p) for n, p in example_levels(root) if n not in names]
 
 
 def _run(args: list[str], what: str) -> None:

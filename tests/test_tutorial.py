@@ -19,6 +19,11 @@ TUTORIAL = ROOT / "docs" / "tutorial.md"
 BLOCK = re.compile(r"^```(\w+)\n(.*?)^```", re.S | re.M)
 
 
+def levels_of(project: Path) -> Path:
+    """The tutorial's levels folder, inside its package."""
+    return project / "balloon_game" / "levels"
+
+
 def tutorial_files() -> dict[str, str]:
     """Every code block whose first line is ``# file: PATH``, by PATH."""
     files = {}
@@ -64,7 +69,7 @@ def run(project, *args, module="game"):
 
 def test_the_tutorial_names_every_file_of_its_folder():
     assert sorted(tutorial_files()) == ["balloon_game/__init__.py", "balloon_game/balloon.py",
-                                        "levels/first.toml", "pyproject.toml",
+                                        "balloon_game/levels/first.toml", "pyproject.toml",
                                         "tests/test_balloon.py"]
 
 
@@ -81,26 +86,26 @@ def test_games_validate_simulate_and_render_take_the_new_game(project):
     assert "balloon  (balloon-game 0.1.0, balloon_game:SPEC)" in games.stdout
     assert "A hot-air balloon the player flies." in games.stdout
 
-    check = run(project, "validate", "levels/first.toml")
-    assert check.returncode == 0 and "levels/first.toml: ok" in check.stdout
+    check = run(project, "validate", "balloon/first")
+    assert check.returncode == 0 and "balloon/first: ok" in check.stdout
 
-    bad = project / "levels" / "bad.toml"
-    bad.write_text((project / "levels" / "first.toml").read_text().replace(
+    bad = project / "bad.toml"
+    bad.write_text((levels_of(project) / "first.toml").read_text().replace(
         "fuel = 10.0", "fuel = -1"))
-    broken = run(project, "validate", "levels/bad.toml")
+    broken = run(project, "validate", "bad.toml")
     assert broken.returncode == 2
     said = broken.stdout + broken.stderr
-    assert "levels/bad.toml: objects[0].fuel: expected a number >= 0.001" in said
+    assert "bad.toml: objects[0].fuel: expected a number >= 0.001" in said
     assert "(line 13)" in said and "Traceback" not in said
 
-    sim = run(project, "simulate", "levels/first.toml", "--ticks", 120)
+    sim = run(project, "simulate", "balloon/first", "--ticks", 120)
     assert sim.returncode == 0, sim.stderr
     summary = json.loads(sim.stdout)
     assert summary["objects"] == {"balloon": 1} and summary["outcome"] == "running"
-    again = json.loads(run(project, "simulate", "levels/first.toml", "--ticks", 120).stdout)
+    again = json.loads(run(project, "simulate", "balloon/first", "--ticks", 120).stdout)
     assert again["state_hash"] == summary["state_hash"]
 
-    render = run(project, "render", "levels/first.toml", "--out", "first.png",
+    render = run(project, "render", "balloon/first", "--out", "first.png",
                  "--size", "160x120")
     assert render.returncode == 0, render.stderr
     img = pygame.surfarray.array3d(pygame.image.load(str(project / "first.png")))
@@ -133,7 +138,7 @@ def test_it_plays_space_lifts_the_balloon(project, tmp_path, monkeypatch):
 
     with registered(balloon_game.SPEC):
         clock = FakeTime()
-        p = Player(project / "levels" / "first.toml", size=(96, 64), time_source=clock,
+        p = Player(levels_of(project) / "first.toml", size=(96, 64), time_source=clock,
                    screenshots=tmp_path, max_fps=0, ready_seconds=0.0)
         p.fake_time = clock
         try:
@@ -148,3 +153,39 @@ def test_it_plays_space_lifts_the_balloon(project, tmp_path, monkeypatch):
             assert not p.running
         finally:
             p.close()
+
+
+def test_the_package_as_written_builds_a_wheel_that_ships_its_level(project, tmp_path):
+    """pip builds the tutorial's folder as it stands; installed from the wheel (not the
+    folder), the game lists, names and runs its level from anywhere."""
+    import shutil
+    import zipfile
+
+    src = tmp_path / "balloon"
+    shutil.copytree(project, src, ignore=shutil.ignore_patterns("*.dist-info", "tests",
+                                                                "*.png", "bad.toml"))
+    dist = tmp_path / "dist"
+    built = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w",
+                            str(dist), str(src)], capture_output=True, text=True, timeout=300)
+    assert built.returncode == 0, built.stderr
+    (wheel,) = dist.glob("balloon_game-0.1.0-*.whl")
+    names = zipfile.ZipFile(wheel).namelist()
+    assert "balloon_game/levels/first.toml" in names and "balloon_game/balloon.py" in names
+    site = tmp_path / "site"
+    installed = subprocess.run([sys.executable, "-m", "pip", "install", "--no-deps", "-q",
+                                "--target", str(site), str(wheel)], capture_output=True,
+                               text=True, timeout=300)
+    assert installed.returncode == 0, installed.stderr
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    env = {**os.environ, "PYTHONPATH": str(site)}
+    levels = subprocess.run([sys.executable, "-m", "game", "levels"], cwd=elsewhere, env=env,
+                            capture_output=True, text=True, timeout=120)
+    assert levels.returncode == 0, levels.stderr
+    row = next(line for line in levels.stdout.splitlines() if line.startswith("balloon/"))
+    assert row.split()[:3] == ["balloon/first", "balloon", "First"]
+    sim = subprocess.run([sys.executable, "-m", "game", "simulate", "balloon/first", "--ticks",
+                          "30"], cwd=elsewhere, env=env, capture_output=True, text=True,
+                         timeout=120)
+    assert sim.returncode == 0, sim.stderr
+    assert json.loads(sim.stdout)["objects"] == {"balloon": 1}

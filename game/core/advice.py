@@ -59,13 +59,16 @@ def path_warnings(index: int, params, kind_class) -> list[str]:
         else:
             stretches = [(k + 1, a.time, b.time, SAMPLES)
                          for k, (a, b) in enumerate(zip(keys, keys[1:], strict=False))]
+            if value.loop:  # the closing stretch, back to the first key (k 0)
+                stretches.append((0, keys[-1].time, curve.end, SAMPLES))
         for k, t0, t1, n in stretches:
             times = [t0 + (t1 - t0) * (i + 0.5) / n for i in range(n)]
             speed, when = max((_speed(curve, t, planar), t) for t in times)
             if speed <= top * SLACK:
                 continue
-            where = f"{field}.keys[{k}]" if k is not None else field
-            out.append(f"objects[{index}].{where}: the path moves {speed:.3g} units/s at "
+            where = f"{field}.keys[{k}]" if k else f"{field}.loop" if k == 0 else field
+            what = "the loop's way back to keys[0]" if k == 0 else "the path"
+            out.append(f"objects[{index}].{where}: {what} moves {speed:.3g} units/s at "
                        f"{when:.3g} s, over the {params.kind}'s {key} {top:g}; it will "
                        "fall behind its path")
     return out

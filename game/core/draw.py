@@ -119,8 +119,14 @@ class Renderer(Protocol):
     """The drawing interface: what ``draw(renderer)`` may call. The reference.
 
     :class:`RecordingRenderer` (tests) and ``game.render.renderer.GLRenderer`` implement
-    every method with these signatures (a test checks it). ``alpha`` is this frame's
-    interpolation between the last two steps, in [0, 1); ``eye`` is the camera position.
+    every method with these signatures (a test checks it). Attributes, read-only:
+
+    * ``alpha``: this frame's interpolation between the last two steps, in [0, 1);
+    * ``eye``: the camera position, units;
+    * ``size``: ``(width, height)`` of the window in pixels, what the HUD lays out in
+      (``hud_*`` coordinates are pixels from the top-left corner; it follows a resize
+      or a switch to fullscreen);
+    * ``hud_info``: what the play loop tells the game's HUD (see RecordingRenderer).
     """
 
     alpha: float

@@ -47,6 +47,12 @@ def game_level_dirs() -> dict[str, Path]:
     return out
 
 
+def game_level_files(game: str) -> list[Path]:
+    """The shipped level files of ``game``, sorted ([] for a game that ships none)."""
+    folder = game_level_dirs().get(game)
+    return sorted(folder.glob("*.toml")) if folder is not None else []
+
+
 def packaged_level(ref: str) -> Path | None:
     """The shipped level a name such as ``space/level1`` or ``marble/level2`` means, or None.
 
@@ -78,11 +84,8 @@ def packaged_levels() -> list[tuple[str, Path]]:
     The levels of every installed game that ships some (``GameSpec.levels``): one list
     serves ``python -m game levels``, LEVEL arguments, the title screen and the tests.
     """
-    found = []
-    for game, folder in game_level_dirs().items():
-        for path in sorted(folder.glob("*.toml")):
-            found.append((f"{game}/{path.stem}", path))
-    return sorted(found)
+    return sorted((f"{game}/{path.stem}", path) for game in game_level_dirs()
+                  for path in game_level_files(game))
 
 
 def shipped_level_name(path) -> str | None:

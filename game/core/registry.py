@@ -169,7 +169,7 @@ def registered(*specs: GameSpec):
             if problems:
                 raise ValueError(f"game {getattr(spec, 'name', spec)!r}: {'; '.join(problems)}")
             taken = entries().get(spec.name)
-            if taken is not None:
+            if taken is not None and taken.spec is not spec:  # the same spec: no change
                 raise ValueError(f"game {spec.name!r}: the name is registered by "
                                  f"{taken.dist} ({taken.value}) already")
             _extra[spec.name] = Entry(spec.name, "in-process", f"{type(spec).__module__}",
