@@ -37,10 +37,16 @@ def test_a_shipped_level_by_name_simulates_exactly_as_its_file(capsys):
 
 
 def test_levels_lists_every_shipped_level_with_its_game_and_title(capsys):
+    from game.core.registry import games
+
     assert main(["levels", "--json"]) == 0
     rows = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
-    files = sorted(LEVELS_DIR.glob("*/*.toml"))
-    assert [r["name"] for r in rows] == [f"{p.parent.name}/{p.stem}" for p in files]
+    named = sorted((f"{name}/{p.stem}", p) for name, spec in games().items() if spec.levels
+                   for p in Path(spec.levels).glob("*.toml"))  # installed plugins' too
+    files = [p for _, p in named]
+    assert [r["name"] for r in rows] == [n for n, _ in named]
+    assert {f"space/{p.stem}" for p in LEVELS_DIR.glob("space/*.toml")} <= set(
+        r["name"] for r in rows)
     for row, path in zip(rows, files, strict=True):
         header = tomllib.loads(path.read_text())["level"]
         assert (row["game"], row["title"]) == (header["game"], header.get("name", ""))
@@ -57,7 +63,9 @@ def test_an_existing_file_is_never_shadowed_by_a_shipped_name(tmp_path, monkeypa
     assert level_path("space/level1") == Path("space/level1")
     assert level_path("space/level3") == LEVELS_DIR / "space" / "level3.toml"
     assert level_path("../space/level3") == Path("../space/level3")  # never a name
-    assert [name for name, _ in packaged_levels()][:1] == ["space/flyby"]
+    names = [name for name, _ in packaged_levels()]
+    assert names == sorted(names) and [n for n in names if n.startswith("space/")][:1] == [
+        "space/flyby"]
 
 
 def test_an_unknown_level_name_is_one_line_pointing_at_levels(capsys):

@@ -107,3 +107,52 @@ def test_the_space_score_outlives_the_avatar():
     run(world, 2)
     assert not world.objects_of("avatar")
     assert spec.level_score(world) == 250
+
+
+def test_a_plugin_with_a_levels_folder_is_served_like_the_built_in_games(tmp_path):
+    """Its levels are listed and named GAME/NAME, it is on the title screen, its score and
+    its controls are the spec's, and its progress key does not depend on where it lives."""
+    from game.core.paths import level_path, packaged_levels
+    from game.core.registry import registered
+    from game.ui import screens
+    from game.ui.progress import level_key, level_score
+    from game.ui.settings import Settings, default_keys
+
+    levels = tmp_path / "site" / "rocks_pkg" / "levels"
+    levels.mkdir(parents=True)
+    (levels / "quarry.toml").write_text('[level]\ngame = "rocks"\nname = "Quarry"\n\n'
+                                        '[[objects]]\nkind = "rock"\nname = "big"\n')
+    controls = Controls(actions=(Action("smash", "Smash a rock", ("x", "pad 0")),))
+    spec = dataclasses.replace(plugin_games.SPEC, title="Rock quarry", levels=levels,
+                               score=lambda world: 7 * len(world.objects_of("rock")),
+                               controls=controls)
+    with registered(spec):
+        assert ("rocks/quarry", levels / "quarry.toml") in packaged_levels()
+        assert level_path("rocks/quarry") == levels / "quarry.toml"
+        assert "rocks" in screens.title_games()
+        assert screens.game_title("rocks") == "Rock quarry"
+        assert [lv.header.name for lv in screens.game_levels("rocks")] == ["Quarry"]
+        assert screens.action_label("rocks", "smash") == "Smash a rock"
+        assert ("rocks", "Rock quarry") in screens.rebindable_games()
+        assert default_keys()["rocks"] == {"smash": ["x", "pad 0"]}
+        assert Settings().keys["rocks"] == {"smash": ["x", "pad 0"]}
+        world = load_level("rocks/quarry").build()
+        assert level_score(world) == 7
+        assert level_key(levels / "quarry.toml") == "rocks/quarry.toml"
+    assert "rocks" not in screens.title_games()
+
+
+def test_old_settings_files_keep_the_mouse_option_and_other_games_keys():
+    import warnings
+
+    from game.ui.settings import Settings, parse
+
+    s = parse('space_mouse = false\n[keys.gone]\nfly = ["g"]\n[keys.space]\nfire = ["k"]\n')
+    assert s.mouse_steers is False  # the old name of the option
+    assert s.keys["gone"] == {"fly": ["g"]}  # a game not installed now: kept as written
+    assert s.keys["space"]["fire"] == ["k"]
+    assert "[keys.gone]" in s.to_toml() and "mouse_steers = false" in s.to_toml()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        assert Settings().space_mouse is True
+    assert caught and issubclass(caught[0].category, DeprecationWarning)

@@ -46,8 +46,21 @@ def texts(menu):
     return [i.text() for i in menu.items]
 
 
+def show_game(p, name: str) -> None:
+    """Cycle the title's game line to ``name`` (installed plugins may come first)."""
+    from game.core.registry import games
+
+    for _ in range(len(games())):
+        if p.title_game == name:
+            break
+        p.cycle_game(1)
+    assert p.title_game == name
+    p.menu.selected = 1
+
+
 def test_the_title_lists_each_games_levels_with_their_best_and_starts_one(title, tmp_path):
     assert title.menu.title == "RETRO3D" and title.level is None
+    show_game(title, "space")
     labels = texts(title.menu)
     assert labels[0].startswith("Game:") and "Space shooter" in labels[0]
     assert labels[1] == "First light   not played"  # the campaign's first level first
