@@ -8,6 +8,7 @@ import dataclasses
 import pygame
 import pytest
 
+from game.api import HeadlessPlay
 from game.cli import main
 from game.core.errors import UserError
 from game.core.level import parse_level
@@ -204,3 +205,26 @@ def test_a_misspelt_texture_in_draw_fails_validate_with_the_object_line_and_a_hi
             assert main(["validate", str(level)]) == 0
         finally:
             Marked.texture = "granit"
+
+
+def test_a_level_whose_game_cannot_build_it_is_a_message_and_the_title_stays(tmp_path):
+    levels = tmp_path / "levels"
+    levels.mkdir()
+    (levels / "a_calm.toml").write_text('[level]\ngame = "rocks"\nname = "Calm"\n\n'
+                                        '[[objects]]\nkind = "pebble"\n')
+    (levels / "b_rocky.toml").write_text(LEVEL.replace('game = "rocks"',
+                                                       'game = "rocks"\nname = "Rocky"'))
+    spec = dataclasses.replace(rocks_with("from_params"), levels=levels)
+    with registered(spec), HeadlessPlay(user_dir=tmp_path) as play:
+        p = play.player
+        p.title_game = "rocks"
+        p.open_title()
+        backdrop = play.world
+        assert [i.text().split("   ")[0] for i in play.menu.items[1:3]] == ["Calm", "Rocky"]
+        play.menu.selected = 2
+        play.tap("return")
+        assert play.menu.title == "RETRO3D" and p.level is None and play.world is backdrop
+        assert "rock 'big': from_params() failed (KeyError: 'radius'" in play.message
+        play.menu.selected = 1
+        play.tap("return")  # the other level still starts
+        assert p.level.header.name == "Calm" and play.menu is None

@@ -219,3 +219,14 @@ def test_a_plugin_check_that_raises_is_one_line_naming_the_game(tmp_path, capsys
     assert code == 2 and len(err) == 1, err
     assert "game 'rocks'" in err[0] and "check() failed" in err[0] and "KeyError" in err[0]
     assert "level.game" in err[0]
+
+
+def test_games_lists_every_problem_of_a_broken_spec_on_its_own_line(tmp_path):
+    site = fake_site(tmp_path, {"badgame-0.3": "bad = tests.plugin_games:MANY_PROBLEMS"})
+    proc = cli(site, "games")
+    assert proc.returncode == 0, proc.stderr
+    out = proc.stdout.splitlines()
+    at = out.index("bad  (badgame 0.3, tests.plugin_games:MANY_PROBLEMS)")
+    assert out[at + 1] == "  broken: 3 problems"
+    assert [line.split(":")[0].strip() for line in out[at + 2:at + 5]] == [
+        "title", "music", "palette names 'rok', not a kind of this game (did you mean 'rock'?)"]

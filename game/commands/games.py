@@ -36,7 +36,12 @@ def run(args: argparse.Namespace) -> int:
     for name, entry in found.items():
         print(f"{name}  ({entry.dist}, {entry.value})")
         if entry.problem:
-            print(f"  broken: {entry.problem}")
+            if len(entry.problems) > 1:  # every problem, one a line
+                print(f"  broken: {len(entry.problems)} problems")
+                for problem in entry.problems:
+                    print(f"    {problem}")
+            else:
+                print(f"  broken: {entry.problem}")
             continue
         spec = entry.spec
         if spec.description:

@@ -42,7 +42,8 @@ class Entry:
     dist: str  # the distribution (package) that registers it, "name version"
     value: str  # the entry point, "module:attribute"
     spec: GameSpec | None = None
-    problem: str | None = None  # why it is broken; None for a working game
+    problem: str | None = None  # why it is broken (every problem, "; "); None: it works
+    problems: tuple[str, ...] = ()  # the same, one by one
 
     def describe(self) -> str:
         return f"game plugin {self.name!r} ({self.dist}, {self.value})"
@@ -101,7 +102,8 @@ def _load(ep) -> Entry:
     if not problems and spec.name != ep.name:
         problems = [f"its spec is named {spec.name!r}; the entry point must use that name"]
     if problems:
-        return _broken(entry, "; ".join(problems))
+        return Entry(entry.name, entry.dist, entry.value, problem="; ".join(problems),
+                     problems=tuple(problems))
     return Entry(entry.name, entry.dist, entry.value, spec=spec)
 
 

@@ -145,7 +145,8 @@ class Player(PlayerOptions):
         self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
-        self.title_game = self.world.game if self.world is not None else first_game()
+        game = self.world.game if self.world is not None else None
+        self.title_game = game if game in screens.title_games() else first_game()
         self.carried, self.chain_scores = 0, []
         self.open_title()
         self.set_caption("retro3d")
@@ -197,6 +198,17 @@ class Player(PlayerOptions):
         self.carried, self.chain_scores = 0, []
         self.chain_start = level
         self.start(level)
+
+    def choose(self, level) -> None:
+        """A level chosen on the title: begin it; one its game cannot build is a message,
+        and the title stays."""
+        from game.core.errors import UserError
+
+        try:
+            self.begin(level)
+        except UserError as exc:
+            print(f"error: {exc}", file=self.err)
+            self.say(str(exc))
 
     def play_again(self) -> None:
         """From the ending: the chain again from the level it was started at."""

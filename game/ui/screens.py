@@ -87,7 +87,7 @@ def title(p) -> Menu:
     items = [Item(game_label, on_left=lambda: p.cycle_game(-1),
                   on_right=lambda: p.cycle_game(1))]
     for level in p.title_levels:
-        items.append(Item(_level_label(p, level), on_enter=lambda lv=level: p.begin(lv)))
+        items.append(Item(_level_label(p, level), on_enter=lambda lv=level: p.choose(lv)))
     if not p.title_levels:
         items.append(Item("(no levels found)", enabled=False))
     items += [Item("Options", on_enter=lambda: p.push(options(p))),
