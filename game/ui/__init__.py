@@ -5,6 +5,7 @@
 * ``game.ui.menu``: menus as data (items, selection), drawn with the HUD;
 * ``game.ui.screens``: the title, pause, options, controls, result and ending menus;
 * ``game.ui.options``: options applied live (fullscreen, volumes, bindings, the mouse);
+* ``game.ui.results``: a level's score, its best results and the result menus;
 * ``game.ui.settings``: the options file in the user config folder;
 * ``game.ui.progress``: best scores and times in the user data folder;
 * ``game.ui.bindings``: physical keys -> the game's action keys (rebinding);

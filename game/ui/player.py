@@ -21,7 +21,8 @@ from pathlib import Path
 from game.ui import screens
 from game.ui.clocks import GameTime, MouseInput
 from game.ui.options import PlayerOptions
-from game.ui.progress import Progress, format_time, level_score
+from game.ui.progress import Progress
+from game.ui.results import PlayerResults
 from game.ui.settings import Store
 
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
@@ -34,7 +35,7 @@ MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD li
 MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
 
 
-class Player(PlayerOptions):
+class Player(PlayerOptions, PlayerResults):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
     ``level_path`` None opens the title screen; ``replay`` names a recording to watch
@@ -247,13 +248,6 @@ class Player(PlayerOptions):
         self.start(level)
         self.say(self.level_title())
 
-    def score(self) -> int:
-        """This level's score so far."""
-        return level_score(self.world)
-
-    def total_score(self) -> int:
-        return self.carried + self.score()
-
     def set_caption(self, text: str) -> None:
         self.pygame.display.set_caption(text)
 
@@ -294,41 +288,6 @@ class Player(PlayerOptions):
             return self.replay.running()
         return (self.playing() and self.focused
                 and self.time_source() >= self.ready_until)
-
-    def end_of_level(self) -> None:
-        """The outcome was just decided: save the bests, then (later) the result menu."""
-        world = self.world
-        won = world.outcome == "won"
-        score = self.score()
-        beaten = self.progress.record(self.level.path, score, world.time if won else None)
-        problem = self.progress.save()
-        if problem:
-            self.say(problem)
-        self.ended_at = self.time_source()
-        self.end_lines = self.result_lines(won, score, beaten)
-
-    def result_lines(self, won: bool, score: int, beaten: list[str]) -> list[str]:
-        best = self.progress.best(self.level.path)
-        lines = [self.level_title(), f"Score {score}   best {best.get('best_score', score)}"]
-        if won:
-            lines.append(f"Time {format_time(self.world.time)}   best "
-                         f"{format_time(best.get('best_time', self.world.time))}")
-        if self.carried:
-            lines.append(f"Total score {self.carried + score}")
-        if beaten:
-            lines.append("New best " + " and ".join(beaten) + "!")
-        return lines
-
-    def open_result(self) -> None:
-        won = self.world.outcome == "won"
-        if won and not self.level.header.next:
-            lines = [f"{screens.game_title(self.world.game)} complete",
-                     f"Total score {self.total_score()}"]
-            for name, s in [*self.chain_scores, (self.level_title(), self.score())]:
-                lines.append(f"{name}: {s}")
-            self.push(screens.ending(self, lines))
-        else:
-            self.push(screens.result(self, won, self.end_lines))
 
     def release_keys(self) -> None:
         """Let go of every held key and stick (a menu opens): nothing stays pressed."""
