@@ -76,9 +76,9 @@ def path_timing_markdown() -> list[str]:
     return [
         "### Path timing",
         "",
-        "A path's clock is the object's: `time` is seconds from the start of the level "
-        "(for an object made later, from when it joins). What a key's time means depends "
-        "on the curve:",
+        "A key's `time` is seconds of game time from the start of the level, the clock the "
+        "kinds that follow paths read (a kind may start it later, for an object made "
+        "during play). What a key's time means depends on the curve:",
         "",
         "* `kochanek-bartels` and `catmull-rom` pass through every key at its `time`. "
         "Between two keys the object covers that stretch in the time between them, so a "
