@@ -45,6 +45,7 @@ TOOLS_SECTIONS = [  # (title, names); every name of game.api.tools.__all__ is in
                                 "state_hash"]),
     ("Games", ["games", "register_games"]),
     ("Tests of drawing", ["RecordingRenderer"]),
+    ("Testing", ["LevelRun", "HeadlessPlay"]),
 ]
 
 INTRO = """\

@@ -14,6 +14,10 @@ stable (docs/api.md lists it); nothing here imports OpenGL or pygame.
 * Games: :func:`games` (the working ones by name), :func:`register_games` (a game
   made in-process, for the length of a ``with`` block, checked as a plugin is).
 * :class:`RecordingRenderer`: the Renderer that records calls, for tests of ``draw``.
+* Testing: :class:`LevelRun`, a level stepped headless with keys pressed in Python
+  (what the pytest plugin's fixtures give), and :class:`HeadlessPlay`, the real play
+  loop (menus, bindings, HUD) in an offscreen window, one frame one step (it loads
+  pygame and opens a GL context only when a session starts).
 """
 
 from __future__ import annotations
@@ -25,6 +29,8 @@ from game.core.registry import games
 from game.core.registry import registered as register_games
 from game.core.statehash import state_hash
 from game.sim import run as run_ticks
+from game.testing import LevelRun
+from game.ui.headless import HeadlessPlay
 
 __all__ = [
     # levels
@@ -35,4 +41,6 @@ __all__ = [
     "games", "register_games",
     # tests of drawing
     "RecordingRenderer",
+    # testing
+    "LevelRun", "HeadlessPlay",
 ]

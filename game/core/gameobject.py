@@ -62,6 +62,11 @@ class GameObject:
       owner's team, nor does ``world.damage`` let a source hurt its own side. None: no
       side, hit by everyone's shots.
     * ``planar_reach``: ``reach()`` is measured in the x-y plane (walkers).
+    * ``top_speed_key``: the level key that bounds how fast the object moves
+      (``"max_speed"``, units/s); ``validate`` warns where a path asks for more. None:
+      it follows a path at any speed (a camera).
+    * ``path_on_ground``: it walks only a path's x, y (the ground sets its height), so
+      path advice measures the path's speed in the x-y plane.
 
     The instance attributes are in the table below; a kind sets its own in
     ``__init__`` (after ``super().__init__``) and must not redefine the engine's.
@@ -75,6 +80,8 @@ class GameObject:
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
     team: ClassVar[str | None] = None
+    top_speed_key: ClassVar[str | None] = None  # level key of the top speed, units/s
+    path_on_ground: ClassVar[bool] = False  # a path's x, y only (path advice)
 
     # -- instance attributes (the table in docs/api.md is made from these lines) -------
     position: glm.vec3  # units, world frame; the kind moves it (in animate)

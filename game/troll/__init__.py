@@ -32,8 +32,9 @@ from game.api import (
 )
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
+from game.troll.heightmap import MAX_PNG_SIDE
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
-from game.troll.terrain import Terrain
+from game.troll.terrain import MAX_CELLS, MAX_LATTICE, MAX_SIZE, Terrain
 from game.troll.troll import Troll
 
 
@@ -136,4 +137,7 @@ SPEC = GameSpec(
     description="A troll hunt on foot: stone every troll on the terrain.",
     title="Troll hunt", levels=builtin_levels("troll"), score=score, controls=CONTROLS,
     music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
+    limits=(("terrain side", MAX_SIZE, "m"), ("terrain cells per side", MAX_CELLS, "cells"),
+            ("noise lattice per side, finest octave", MAX_LATTICE, "points"),
+            ("a height-map PNG's side", MAX_PNG_SIDE, "pixels")),
 )

@@ -5,12 +5,15 @@
 * ``game.ui.menu``: menus as data (items, selection), drawn with the HUD;
 * ``game.ui.screens``: the title, pause, options, controls, result and ending menus;
 * ``game.ui.options``: options applied live (fullscreen, volumes, bindings, the mouse);
+* ``game.ui.results``: a level's score, its best results and the result menus;
 * ``game.ui.settings``: the options file in the user config folder;
 * ``game.ui.progress``: best scores and times in the user data folder;
 * ``game.ui.bindings``: physical keys -> the game's action keys (rebinding);
 * ``game.ui.clocks``: game time that stops in menus, mouse motion as one-step input;
 * ``game.ui.audio``: effects and music with the options' volumes;
-* ``game.ui.replay``: watching a recording in the window.
+* ``game.ui.replay``: watching a recording in the window;
+* ``game.ui.headless``: the play loop offscreen, frame by frame, for tests
+  (``game.api.tools.HeadlessPlay``).
 
 Nothing here reaches the simulation except through ``LiveInput``: menus never
 step the world, so a recording replays bit for bit whatever the menus did.

@@ -21,7 +21,8 @@ from pathlib import Path
 from game.ui import screens
 from game.ui.clocks import GameTime, MouseInput
 from game.ui.options import PlayerOptions
-from game.ui.progress import LEVELS, Progress, format_time, level_score
+from game.ui.progress import Progress
+from game.ui.results import PlayerResults
 from game.ui.settings import Store
 
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
@@ -34,7 +35,7 @@ MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD li
 MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
 
 
-class Player(PlayerOptions):
+class Player(PlayerOptions, PlayerResults):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
     ``level_path`` None opens the title screen; ``replay`` names a recording to watch
@@ -61,6 +62,7 @@ class Player(PlayerOptions):
         self.dev = dev
         self.ready_seconds = ready_seconds
         self.out = out or sys.stdout
+        self.err = sys.stderr
         self.store = store or Store.load()
         self.progress = progress or Progress.load()
         settings = self.store.settings
@@ -99,7 +101,7 @@ class Player(PlayerOptions):
 
             self.begin(load_level(level_path))
         else:
-            self.title_game = "space"
+            self.title_game = first_game()
             self.open_title()
 
     # -- screens -------------------------------------------------------------------
@@ -119,16 +121,24 @@ class Player(PlayerOptions):
 
     def open_title(self) -> None:
         """The title screen over the first level of the chosen game (not running)."""
-        self.title_levels = screens.game_levels(LEVELS, self.title_game)
+        from game.core.errors import UserError
+
+        self.title_levels = screens.game_levels(self.title_game)
+        self.level = None
         if self.title_levels:
-            self.show(self.title_levels[0])
+            try:
+                self.show(self.title_levels[0])
+            except UserError as exc:  # its game cannot build it: no backdrop
+                self.world = None
+                self.say(str(exc))
         self.level = None  # a backdrop only: no run, no game HUD
         self.menus = [screens.title(self)]
-        self.audio.music(self.title_game)
+        spec = screens.game_spec(self.title_game)
+        self.audio.music(spec.music_track() if spec is not None else None)
         self.grab_mouse()
 
     def cycle_game(self, step: int) -> None:
-        names = screens.title_games(LEVELS)
+        names = screens.title_games()
         if self.title_game not in names:
             names.append(self.title_game)
         self.title_game = names[(names.index(self.title_game) + step) % len(names)]
@@ -136,7 +146,8 @@ class Player(PlayerOptions):
         self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
-        self.title_game = self.world.game if self.world is not None else "space"
+        game = self.world.game if self.world is not None else None
+        self.title_game = game if game in screens.title_games() else first_game()
         self.carried, self.chain_scores = 0, []
         self.open_title()
         self.set_caption("retro3d")
@@ -180,7 +191,7 @@ class Player(PlayerOptions):
         self.binder = self.make_binder()
         self.watched = watched_files(level, world.assets)
         self.set_caption(f"retro3d - {self.level_title() or 'play'}")
-        self.audio.music(world.game)
+        self.audio.music(world.spec.music_track() if world.spec is not None else None)
         self.grab_mouse()
 
     def begin(self, level) -> None:
@@ -188,6 +199,17 @@ class Player(PlayerOptions):
         self.carried, self.chain_scores = 0, []
         self.chain_start = level
         self.start(level)
+
+    def choose(self, level) -> None:
+        """A level chosen on the title: begin it; one its game cannot build is a message,
+        and the title stays."""
+        from game.core.errors import UserError
+
+        try:
+            self.begin(level)
+        except UserError as exc:
+            print(f"error: {exc}", file=self.err)
+            self.say(str(exc))
 
     def play_again(self) -> None:
         """From the ending: the chain again from the level it was started at."""
@@ -205,7 +227,9 @@ class Player(PlayerOptions):
         if not changed and not self.dev:
             self.say("F5: nothing changed on disk (--dev reloads always)")
             return
-        forget_models(changed)
+        from game.md2 import forget_models
+
+        forget_models([p for p in changed if p.suffix == ".md2"])  # free the stale ones
         try:
             self.start(load_level(self.level.path))
             self.say(f"reloaded {self.level.path.name}")
@@ -226,13 +250,6 @@ class Player(PlayerOptions):
         self.chain_scores.append((self.level_title(), self.score()))
         self.start(level)
         self.say(self.level_title())
-
-    def score(self) -> int:
-        """This level's score so far."""
-        return level_score(self.world)
-
-    def total_score(self) -> int:
-        return self.carried + self.score()
 
     def set_caption(self, text: str) -> None:
         self.pygame.display.set_caption(text)
@@ -275,41 +292,6 @@ class Player(PlayerOptions):
         return (self.playing() and self.focused
                 and self.time_source() >= self.ready_until)
 
-    def end_of_level(self) -> None:
-        """The outcome was just decided: save the bests, then (later) the result menu."""
-        world = self.world
-        won = world.outcome == "won"
-        score = self.score()
-        beaten = self.progress.record(self.level.path, score, world.time if won else None)
-        problem = self.progress.save()
-        if problem:
-            self.say(problem)
-        self.ended_at = self.time_source()
-        self.end_lines = self.result_lines(won, score, beaten)
-
-    def result_lines(self, won: bool, score: int, beaten: list[str]) -> list[str]:
-        best = self.progress.best(self.level.path)
-        lines = [self.level_title(), f"Score {score}   best {best.get('best_score', score)}"]
-        if won:
-            lines.append(f"Time {format_time(self.world.time)}   best "
-                         f"{format_time(best.get('best_time', self.world.time))}")
-        if self.carried:
-            lines.append(f"Total score {self.carried + score}")
-        if beaten:
-            lines.append("New best " + " and ".join(beaten) + "!")
-        return lines
-
-    def open_result(self) -> None:
-        won = self.world.outcome == "won"
-        if won and not self.level.header.next:
-            lines = [f"{screens.game_title(self.world.game)} complete",
-                     f"Total score {self.total_score()}"]
-            for name, s in [*self.chain_scores, (self.level_title(), self.score())]:
-                lines.append(f"{name}: {s}")
-            self.push(screens.ending(self, lines))
-        else:
-            self.push(screens.result(self, won, self.end_lines))
-
     def release_keys(self) -> None:
         """Let go of every held key and stick (a menu opens): nothing stays pressed."""
         live = getattr(self, "live", None)
@@ -340,6 +322,17 @@ class Player(PlayerOptions):
 
     # -- the loop ------------------------------------------------------------------
     def frame(self) -> None:
+        from game.core.errors import UserError
+
+        try:
+            self._frame()
+        except UserError as exc:  # a game's bug (game.core.faults) or a level that broke
+            self.fault(str(exc))
+        self.frames += 1
+        if self.max_fps:
+            self.pace.tick(self.max_fps)
+
+    def _frame(self) -> None:
         for event in self.pygame.event.get():
             self.handle(event)
             if not self.running:
@@ -354,9 +347,27 @@ class Player(PlayerOptions):
         elif self.level is not None:
             self.step_level()
         self.draw()
-        self.frames += 1
-        if self.max_fps:
-            self.pace.tick(self.max_fps)
+
+    def fault(self, message: str) -> None:
+        """A game's code failed (one line): say so on screen and go back to the title.
+
+        The line goes to stderr too. A replay that should exit at its end stops with
+        the error instead (exit code 2), as ``simulate`` would; a failure of the
+        title's backdrop level drops the backdrop and keeps the menus.
+        """
+        from game.core.errors import UserError
+
+        print(f"error: {message}", file=self.err)
+        if self.replay is not None and self.replay.exit_at_end:
+            self.running = False
+            raise UserError(message)
+        on_title = self.level is None and self.replay is None
+        self.replay = None
+        if on_title:
+            self.world = None
+        else:
+            self.to_title()
+        self.say(message)
 
     def step_level(self) -> None:
         world = self.world
@@ -382,9 +393,13 @@ class Player(PlayerOptions):
 
     def draw(self) -> None:
         alpha = getattr(self, "alpha", 1.0) if self.level is not None else 1.0
-        if self.world is None:
-            self.renderer.hud_text(20, 20, "no levels found", (1, 1, 1, 1), 24)
-            self.renderer.hud.draw()
+        if self.world is None:  # no backdrop: the menus over a plain background
+            from game.core.world import World
+
+            if not self.menus:
+                self.renderer.hud_text(20, 20, "no levels found", (1, 1, 1, 1), 24)
+            self.overlay(self.renderer)
+            self.renderer.draw_frame(World(), 1.0, hud=False)
         elif self.level is None and self.replay is None:  # the title: no game HUD
             self.overlay(self.renderer)  # queued now, drawn at the end of the frame
             self.renderer.draw_frame(self.world, alpha, hud=False)
@@ -470,8 +485,7 @@ def watched_files(level, assets) -> dict[Path, float | None]:
     return {p: mtime(p) for p in paths}
 
 
-def forget_models(paths) -> None:
-    """Drop cached MD2 models whose files changed, so the next build reads them anew."""
-    from game.md2 import forget_models as forget
-
-    forget([p for p in paths if p.suffix == ".md2"])
+def first_game() -> str:
+    """The game the title screen opens on: the first installed game that ships levels."""
+    names = screens.title_games()
+    return names[0] if names else ""
