@@ -20,6 +20,7 @@ TILE_SIZE = 256  # texels, square tileable terrain textures
 SKY_SIZE = (512, 256)  # texels, sky sphere map
 STAR_SIZE = 512  # texels, one skybox face (used for all six)
 GLOW_SIZE = 64  # texels, the billboard sprite
+BANNER_SIZE = (256, 128)  # texels (width, height), the flag's cloth
 
 
 # -- PNG ------------------------------------------------------------------------------
@@ -253,11 +254,46 @@ def enemy() -> np.ndarray:
     return np.clip(img, 0, 255).astype(np.uint8)
 
 
+def banner() -> np.ndarray:
+    """The flag's cloth: a woven crimson field, a gold hem all round, a cream sleeve at
+    the hoist (left, where the pole goes) and a gold mountain under a sun.
+
+    The emblem is mirror-symmetric, so it reads the same from the back of the cloth; it
+    points up, so a cloth drawn upside down shows. The hem has one colour on every edge,
+    so texels that repeat-wrapping blends in at the borders match.
+    """
+    w, h = BANNER_SIZE
+    sub = 4  # samples per texel a side: the emblem's edges are antialiased
+    x = (np.arange(w * sub) + 0.5) / sub
+    y = (np.arange(h * sub) + 0.5) / sub  # row 0 is the top of the cloth
+    gx, gy = np.meshgrid(x, y)
+    cx = (24 + w) / 2  # the emblem's centre line, between the sleeve and the fly edge
+    peak = (gy > 44) & (gy < 104) & (np.abs(gx - cx) < (gy - 44) * 0.8)
+    snow = peak & (gy < 62)
+    sun = (gx - cx) ** 2 + (gy - 28) ** 2 < 12 ** 2
+
+    def cover(mask):
+        return mask.reshape(h, sub, w, sub).mean(axis=(1, 3))[..., None]
+
+    weave = tile_noise(w, 71, cells=16, octaves=3)[:h]
+    threads = 1.0 - 0.06 * ((np.arange(w)[None, :] + np.arange(h)[:, None]) % 2)
+    img = np.array([150.0, 28.0, 36.0]) * ((0.85 + 0.3 * weave) * threads)[..., None]
+    gold, cream = np.array([214.0, 170.0, 62.0]), np.array([226.0, 214.0, 186.0])
+    img[:, 5:24] = cream * (0.92 + 0.16 * weave[:, 5:24, None])
+    for mask, colour in ((sun, gold), (peak, gold), (snow, np.array([245.0, 245.0, 240.0]))):
+        a = cover(mask)
+        img = img * (1 - a) + colour * a
+    hem = np.zeros((h, w), bool)
+    hem[:5], hem[-5:], hem[:, :5], hem[:, -5:] = True, True, True, True
+    img[hem] = gold * 0.9
+    return np.clip(img, 0, 255).astype(np.uint8)
+
+
 def images() -> dict[str, np.ndarray]:
     """Every texture by name."""
     out = {name: planet(name) for name in PLANETS}
     out.update(starfield=starfield(), glow=glow(), puff=puff(), grass=grass(), rock=rock(),
-               sky=sky(), ship=ship(), enemy=enemy())
+               sky=sky(), ship=ship(), enemy=enemy(), banner=banner())
     return out
 
 
