@@ -19,6 +19,7 @@ from game.core.schema import Color, Direction, Model, TextureRef
 from game.core.spec import Action, Controls, GameSpec
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
+from game.troll.flag import Flag
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
 from game.troll.terrain import Terrain, ground_height
 from game.troll.troll import Troll
@@ -57,7 +58,7 @@ class TrollSettings(Model):
 
 
 KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, LevelCamera, Figure,
-                                    Emitter)}
+                                    Emitter, Flag)}
 
 
 def rules(world) -> str:
@@ -122,5 +123,6 @@ SPEC = GameSpec(
     sounds={"fired": "shot", "hit": "hit", "killed": "explosion"}, check=check,
     description="A troll hunt on foot: stone every troll on the terrain.",
     title="Troll hunt", levels=LEVELS_DIR / "troll", score=score, controls=CONTROLS,
-    music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
+    music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter",
+             "flag"),
 )
