@@ -125,7 +125,7 @@ def test_every_object_draws_through_the_interface_only():
         obj.draw(r)
         kinds.add(obj.kind)
         assert r.names().count("push") == r.names().count("pop")
-    assert kinds == {"terrain", "avatar", "troll", "bullet", "figure", "emitter"}
+    assert kinds == {"terrain", "avatar", "troll", "bullet", "figure", "emitter", "flag"}
     r = StrictRenderer(alpha=0.25)
     world.draw(r)
     world.viewer.view(0.25)
