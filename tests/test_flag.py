@@ -10,7 +10,7 @@ from pyglm import glm
 
 from game.api import DT, RecordingRenderer, UserError, World, load_level, parse_level
 from game.core.paths import LEVELS_DIR
-from game.troll.flag import Cloth, Flag, FlagParams, grid
+from game.troll.flag import Cloth, ClothGrid, Flag, FlagParams, grid
 
 CLOTH = Cloth(width=2.4, height=1.3, top=5.0, amplitude=0.3, wavelength=1.6, speed=2.4,
               droop=0.15)
@@ -42,6 +42,17 @@ def test_normals_are_the_normalised_cross_product_of_the_partials_and_unit(t):
         want = glm.normalize(glm.cross(glm.dvec3(*du[k]), glm.dvec3(*dv[k])))
         np.testing.assert_allclose(n[k], tuple(want), atol=1e-6)
     np.testing.assert_allclose(np.linalg.norm(n, axis=-1), 1.0, atol=1e-12)
+
+
+@pytest.mark.parametrize("t", TIMES)
+def test_the_per_frame_sampler_gives_the_surface_and_its_normals_on_both_sides(t):
+    verts, normals = np.zeros((2 * len(U), 3), np.float32), np.zeros((2 * len(U), 3), np.float32)
+    ClothGrid(CLOTH, U, V).fill(t, verts, normals)
+    n = len(U)
+    np.testing.assert_allclose(verts[:n], CLOTH.position(U, V, t), atol=2e-6)
+    np.testing.assert_allclose(normals[:n], CLOTH.normals(U, V, t), atol=1e-6)
+    np.testing.assert_array_equal(verts[n:], verts[:n])
+    np.testing.assert_array_equal(normals[n:], -normals[:n])
 
 
 def test_a_still_flat_cloth_faces_minus_y_and_hangs_from_the_top_of_the_pole():

@@ -12,8 +12,9 @@ A travelling wave (wave number k = 2 pi / wavelength, speed c) runs from the pol
 the free edge; its amplitude grows from nothing at the pole, where the cloth is tied,
 to A at the free edge; its crests lean (q = SLANT k per metre of height); the free
 edge droops by D. The normal at each vertex is the cross product of the analytic
-partial derivatives dr/du x dr/dv, normalised (:meth:`Cloth.partials`), never a
-difference of neighbouring vertices. The time t is simulated time, the tick count
+partial derivatives dr/du x dr/dv, normalised (:meth:`Cloth.partials`; each frame
+:class:`ClothGrid` evaluates the same expressions), never a difference of neighbouring
+vertices. The time t is simulated time, the tick count
 times DT, taken between the last two steps by the frame's alpha as every kind's pose
 is, so the same tick draws the same cloth on every run.
 
@@ -143,6 +144,46 @@ class Cloth:
         return n / np.linalg.norm(n, axis=-1, keepdims=True)
 
 
+class ClothGrid:
+    """A :class:`Cloth` sampled at fixed (u, v): what time does not change is kept.
+
+    ``fill`` writes r and the unit normal at time t with one sine and cosine per vertex
+    and the cross product of the partials written out: the same numbers as
+    ``Cloth.position`` and ``Cloth.normals`` (a test checks it) in a sixth of the time
+    (about 80 against 550 us a frame for the 25 x 9 vertices of troll/level1's flag).
+    """
+
+    def __init__(self, cloth: Cloth, u: np.ndarray, v: np.ndarray):
+        k, w, h, a = cloth.k, cloth.width, cloth.height, cloth.amplitude
+        self.omega = k * cloth.speed  # rad/s
+        self.space = cloth.phase(u, v, 0.0)  # theta at t = 0
+        self.au = a * u  # the swing's amplitude at each vertex, m
+        self.x = w * u
+        self.z = cloth.top - h + h * v - cloth.droop * u * u
+        self.pz = -2.0 * cloth.droop * u  # z of dr/du
+        self.wh = w * h  # -y of the normal before normalising: W H
+        self.kw, self.qh = k * w, SLANT * k * h
+        self.a, self.w, self.h = a, w, h
+
+    def fill(self, t: float, vertices: np.ndarray, normals: np.ndarray) -> None:
+        """Front rows then back rows of (2N, 3) ``vertices`` and ``normals`` at time t."""
+        n = len(self.x)
+        theta = self.space - self.omega * t
+        s, c = np.sin(theta), np.cos(theta)
+        auc = self.au * c
+        py = self.a * s + auc * self.kw  # y of dr/du
+        qy = auc * self.qh  # y of dr/dv
+        nx = py * self.h - self.pz * qy  # dr/du x dr/dv, with dr/du = (W, py, pz) and
+        nz = self.w * qy  # dr/dv = (0, qy, H)
+        inv = 1.0 / np.sqrt(nx * nx + self.wh * self.wh + nz * nz)
+        front, back = vertices[:n], vertices[n:]
+        front[:, 0], front[:, 1], front[:, 2] = self.x, self.au * s, self.z
+        back[:] = front
+        nf, nb = normals[:n], normals[n:]
+        nf[:, 0], nf[:, 1], nf[:, 2] = nx * inv, -self.wh * inv, nz * inv
+        np.negative(nf, out=nb)
+
+
 def grid(columns: int, rows: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(u, v, quads) of a (rows + 1) x (columns + 1) vertex grid.
 
@@ -174,6 +215,7 @@ class Flag(GameObject):
         self.cloth = Cloth(p.width, p.height, p.pole_height, p.amplitude, p.wavelength,
                            p.wave_speed, p.droop)
         self.u, self.v, quads = grid(p.columns, p.rows)
+        self.sampled = ClothGrid(self.cloth, self.u, self.v)
         n = len(self.u)
         # both sides in one draw: the back's corners in the other order, on copies of the
         # vertices whose normals are negated
@@ -205,13 +247,7 @@ class Flag(GameObject):
 
     def cloth_arrays(self, t: float) -> tuple[np.ndarray, np.ndarray]:
         """(vertices, normals) of both sides at time t, in the flag's frame, float32."""
-        n = len(self.u)
-        pos = self.cloth.position(self.u, self.v, t)
-        nrm = self.cloth.normals(self.u, self.v, t)
-        self.vertices[:n] = pos
-        self.vertices[n:] = pos
-        self.normals[:n] = nrm
-        self.normals[n:] = -nrm
+        self.sampled.fill(t, self.vertices, self.normals)
         return self.vertices, self.normals
 
     def draw(self, renderer):
@@ -232,4 +268,4 @@ class Flag(GameObject):
         renderer.pop()
 
 
-__all__ = ["Cloth", "Flag", "FlagParams", "grid"]
+__all__ = ["Cloth", "ClothGrid", "Flag", "FlagParams", "grid"]
