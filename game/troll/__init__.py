@@ -32,6 +32,7 @@ from game.api import (
 )
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
+from game.troll.flag import Flag
 from game.troll.heightmap import MAX_PNG_SIDE
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
 from game.troll.terrain import MAX_CELLS, MAX_LATTICE, MAX_SIZE, Terrain
@@ -71,7 +72,7 @@ class TrollSettings(Model):
 
 
 KINDS = {cls.kind: cls for cls in (Terrain, Avatar, Troll, Bullet, LevelCamera, Figure,
-                                    Emitter)}
+                                    Emitter, Flag)}
 
 
 def rules(world) -> str:
@@ -136,7 +137,8 @@ SPEC = GameSpec(
     sounds={"fired": "shot", "hit": "hit", "killed": "explosion"}, check=check,
     description="A troll hunt on foot: stone every troll on the terrain.",
     title="Troll hunt", levels=builtin_levels("troll"), score=score, controls=CONTROLS,
-    music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
+    music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter",
+                                  "flag"),
     limits=(("terrain side", MAX_SIZE, "m"), ("terrain cells per side", MAX_CELLS, "cells"),
             ("noise lattice per side, finest octave", MAX_LATTICE, "points"),
             ("a height-map PNG's side", MAX_PNG_SIDE, "pixels")),
