@@ -11,10 +11,10 @@ from __future__ import annotations
 
 def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
     """(section, [(what, value, unit)]) for every limit, in reading order."""
-    from game import sim
-    from game.core import assetcheck, inputs, level, schema, spline
+    from game.core import assetcheck, clock, inputs, level, levelcheck, schema, spline
     from game.editor import model as editor
     from game.md2 import format as md2
+    from game.render import context
     from game.troll import heightmap, terrain
 
     return [
@@ -30,6 +30,8 @@ def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
             ("objects", level.MAX_OBJECTS, "objects"),
             ("problems reported per file", level.MAX_ISSUES, "problems"),
         ]),
+        ("Objects of one kind (what 60 steps of a dense crowd of them take: under 10 s; "
+         "`python -m game bench hostile`)", kind_rows()),
         ("Values in levels", [
             ("any coordinate or distance", schema.LIMIT, "units"),
             ("least size, mass or time of a positive key", schema.MIN_POSITIVE, "units"),
@@ -58,6 +60,11 @@ def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
             ("MD2 frames", md2.MAX_FRAMES, "frames"),
             ("MD2 skins", md2.MAX_SKINS, "skins"),
             ("MD2 skin side", md2.MAX_SKIN_SIZE, "pixels"),
+            ("a sound, decoded at the mixer's 44.1 kHz stereo", assetcheck.MAX_SOUND_BYTES,
+             "bytes"),
+            ("what a level holds once loaded: textures with their mipmaps, height maps, "
+             "meshes, models, the game's sounds, objects and their particle buffers",
+             levelcheck.MAX_LEVEL_BYTES, "bytes"),
         ]),
         ("Input files (simulate --inputs, play --record)", [
             ("file size", inputs.MAX_FILE_BYTES, "bytes"),
@@ -65,13 +72,33 @@ def limit_rows() -> list[tuple[str, list[tuple[str, int | float, str]]]]:
             ("lines (a recording stops here, with a warning)", inputs.MAX_LINES, "lines"),
             ("different key and axis names", inputs.MAX_NAMES, "names"),
             ("one key or axis name", inputs.MAX_NAME_CHARS, "characters"),
+            ("a tick", clock.MAX_TICKS, "ticks"),
         ]),
         ("Commands", [
-            ("simulate --ticks", sim.MAX_TICKS, "ticks"),
+            ("simulate --ticks", clock.MAX_TICKS, "ticks"),
+            ("a side of --size (render, play, bench)", context.MAX_SIZE, "pixels"),
+            ("--size in all (render, play, bench)", context.MAX_FRAME_PIXELS, "pixels"),
             ("a value typed in the editor", editor.MAX_TYPED_CHARS, "characters"),
             ("editor undo steps", editor.MAX_UNDO, "edits"),
+            ("what the editor's undo and redo steps hold", editor.MAX_UNDO_BYTES, "bytes"),
         ]),
     ]
+
+
+def kind_rows() -> list[tuple[str, int, str]]:
+    """A row per kind of the built-in games that may be placed fewer times than the
+    level-wide object limit (``GameObject.max_count``)."""
+    from game.core import registry
+    from game.core.levelcheck import MAX_OBJECTS
+
+    rows = []
+    for name, entry in sorted(registry.entries().items()):
+        if entry.spec is None or entry.dist.split(" ")[0] != "retro3d":
+            continue  # other packages' games document their own kinds
+        for kind, cls in sorted(entry.spec.kinds.items()):
+            if cls.max_count < MAX_OBJECTS:
+                rows.append((f"`{kind}` in a {name} level", cls.max_count, "objects"))
+    return rows
 
 
 def number_text(value: int | float, unit: str) -> str:

@@ -6,12 +6,13 @@ OpenGL nor pygame.
 
 from __future__ import annotations
 
+from game.core.clock import MAX_TICKS
 from game.core.inputs import InputScript
 from game.core.level import load_level
 from game.core.statehash import state_hash
 from game.core.world import World
 
-MAX_TICKS = 10_000_000  # ticks; about 46 hours of game time
+__all__ = ["MAX_TICKS", "run", "simulate", "summary"]
 
 
 def run(world: World, ticks: int, script: InputScript | None = None, stop_on_end=False) -> World:

@@ -1,6 +1,9 @@
-"""validate decodes every image, mesh and model a level names, as the game would (issue 12).
+"""Every command decodes every image, mesh and model a level names, as the game would
+(issues 12 and 23).
 
-Broken OBJ, JPEG and PNG bodies once passed validate, which read PNG headers only.
+Broken OBJ, JPEG and PNG bodies once passed validate, which read PNG headers only;
+then validate decoded them, but simulate and edit, which read headers only, let a
+truncated PNG and a NaN OBJ through. Now one check path serves them all.
 """
 
 import os
@@ -52,7 +55,7 @@ def test_good_images_pass_and_broken_bodies_are_refused(tmp_path):
         (tmp_path / name).write_bytes(data)
     for name in ("body.png", "short.png", "short.jpg", "garbage.jpg"):
         assert check_file(tmp_path / name).startswith(("not a readable image", "not a JPEG")), name
-    assert check_header(tmp_path / "body.png") is None  # what a level load alone checks
+    assert check_header(tmp_path / "body.png") is None  # its header alone is fine
     # the size of a JPEG comes from its frame header, before anything decodes it
     assert check_header(tmp_path / "huge.jpg") == (
         "60000x60000 pixels, at most 8192 a side and 16777216 in all")
@@ -85,22 +88,27 @@ def test_models_go_through_our_reader(tmp_path):
 
 @pytest.mark.parametrize("ref, kind, key", [
     ("body.png", "planet", "texture"),
+    ("short.png", "planet", "texture"),  # a truncated PNG
     ("short.jpg", "planet", "texture"),
     ("nan.obj", "ship", "mesh"),
+    ("big.obj", "ship", "mesh"),  # finite as float64, not as the float32 GL is given
 ])
-def test_validate_refuses_what_the_game_could_not_draw_in_one_line(tmp_path, ref, kind, key):
+def test_every_command_refuses_what_the_game_could_not_draw_in_one_line(tmp_path, ref, kind,
+                                                                        key):
     broken = images(tmp_path)
     for name, data in broken.items():
         (tmp_path / name).write_bytes(data)
     (tmp_path / "nan.obj").write_text("v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n")
+    (tmp_path / "big.obj").write_text("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n")
     level = level_naming(tmp_path, kind, key, ref)
-    assert check_level(level)[1] == []  # a load reads headers only: simulate needs no pygame
-    proc = subprocess.run([sys.executable, "-m", "game", "validate", str(level)],
-                          capture_output=True, text=True, cwd=ROOT)
-    assert proc.returncode == 2
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and f"asset {ref!r}" in lines[0], proc.stderr  # no libpng lines
-    assert "Traceback" not in proc.stderr and "libpng" not in proc.stderr
+    issues = check_level(level)[1]  # one check path: a load decodes as validate does
+    assert len(issues) == 1 and f"asset {ref!r}" in str(issues[0]) and issues[0].line == 5
+    for args in (["validate", str(level)], ["simulate", str(level), "--ticks", "1"]):
+        proc = subprocess.run([sys.executable, "-m", "game", *args], capture_output=True,
+                              text=True, cwd=ROOT, timeout=120)
+        assert proc.returncode == 2, proc.stderr
+        assert proc.stderr.splitlines() == [f"error: {issues[0]}"]  # the same line, no libpng
+        assert "Traceback" not in proc.stderr and "overflow" not in proc.stderr
 
 
 def test_quiet_stderr_swallows_what_c_code_writes_and_restores_it(capfd):

@@ -251,8 +251,9 @@ def test_counts_grids_and_paths_are_bounded_for_any_kind():
 
 
 def test_asset_links_inside_the_level_folder_are_fine_and_outside_are_not(tmp_path):
-    one_by_one = (1).to_bytes(4, "big") * 2  # a header that a load accepts (1 x 1 pixels)
-    (tmp_path / "skin.png").write_bytes((CORPUS / "huge.png").read_bytes()[:16] + one_by_one)
+    import pygame
+
+    pygame.image.save(pygame.Surface((1, 1)), str(tmp_path / "skin.png"))  # a real image
     os.symlink(tmp_path / "skin.png", tmp_path / "alias.png")
     outside = tmp_path.parent / f"{tmp_path.name}-outside"
     outside.mkdir()

@@ -64,17 +64,21 @@ def test_simulate_bad_arguments_exit_2_with_one_line(args, fragment):
     assert "Traceback" not in proc.stderr
 
 
-def test_simulation_never_imports_gl_or_pygame():
+def test_simulation_never_imports_gl_nor_opens_a_display():
+    """The level check decodes images as the renderer will, with pygame's image module
+    (libpng; no display): that is all of pygame a simulation touches."""
     code = (
-        "import sys, json\n"
+        "import sys, json, os\n"
+        "os.environ.pop('SDL_VIDEODRIVER', None)\n"
         "import game.core.world, game.core.level, game.sim, game.core.registry\n"
         "from game.core.registry import games\n"
         "for spec in games().values(): list(spec.kinds.values())\n"
         f"for level in {[str(p) for p in sorted((ROOT / 'levels').rglob('*.toml'))]!r}:\n"
         "    game.sim.simulate(level, 30)\n"
-        "bad = sorted(m for m in sys.modules if m.split('.')[0] in ('OpenGL', 'pygame'))\n"
-        "print(json.dumps(bad))\n"
+        "bad = sorted(m for m in sys.modules if m.split('.')[0] == 'OpenGL')\n"
+        "pg = sys.modules.get('pygame')\n"
+        "print(json.dumps([bad, bool(pg and (pg.display.get_init() or pg.get_init()))]))\n"
     )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 0, proc.stderr
-    assert json.loads(proc.stdout) == []
+    assert json.loads(proc.stdout) == [[], False]

@@ -91,7 +91,7 @@ def test_png_height_map_in_a_level_puts_the_image_top_north(tmp_path):
 
 @pytest.mark.parametrize("data, fragment", [
     (b"GIF89a", "not a PNG file"),
-    (b"\x89PNG\r\n\x1a\n", "without IHDR"),
+    (b"\x89PNG\r\n\x1a\n", "without an IHDR"),
     # an IHDR chunk shorter than its 13 bytes (struct.error escaped before)
     (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 9) + b"IHDR" + struct.pack(">IIB", 4, 4, 8)
      + b"\0" * 4, "IHDR"),

@@ -39,12 +39,13 @@ def test_options_round_trip_through_the_file(tmp_path):
     assert again.volume("effects") == 0.0
 
 
-def test_a_corrupt_file_warns_once_uses_defaults_and_is_kept_until_saved(tmp_path):
+def test_a_corrupt_file_warns_once_uses_defaults_for_what_is_bad_and_is_kept_until_saved(tmp_path):
     path = tmp_path / "settings.toml"
     path.write_text('master_volume = "loud"\nshow_fps = true\n')
     warnings = []
     store = Store.load(path, warn=warnings.append)
-    assert store.settings == Settings()  # all defaults, not half of the file
+    # the default for the bad option, the rest as written (issue 23)
+    assert store.settings == Settings(show_fps=True)
     assert len(warnings) == 1 and "master_volume" in warnings[0] and str(path) in warnings[0]
     assert path.read_text().startswith('master_volume = "loud"')  # untouched by loading
     path.write_text("this is [not toml")

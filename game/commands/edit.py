@@ -25,7 +25,9 @@ def run(args: argparse.Namespace) -> int:
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
     from game.editor.model import EditorModel
 
-    model = EditorModel(args.level)  # UserError (exit 2) before any window opens
+    # UserError (exit 2) before any window opens; a window offers what an editor that
+    # stopped on an error kept (.LEVEL.toml.recover)
+    model = EditorModel(args.level, recover=not args.screenshot)
     from game.editor.app import main
 
     return main(model, args.screenshot)

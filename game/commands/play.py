@@ -52,18 +52,34 @@ def add_parser(sub) -> None:
 
 
 def check_writable(path: Path) -> None:
-    """Refuse a --record path before playing, not after: the session would be lost."""
+    """Refuse a --record path before playing, not after: the session would be lost.
+
+    The recording is saved atomically (a temporary file renamed over the target), so
+    the target must be a regular file or not exist yet (a FIFO or /dev/full would
+    pass a write test and then lose it at exit), and its folder must be writable.
+    """
     import os
+    import stat
     import tempfile
 
     from game.core.errors import UserError
 
     if path.is_dir():
         raise UserError(f"--record: {str(path)!r} is a folder, not a file name")
-    if not path.resolve().parent.is_dir():
+    try:
+        mode = os.stat(path).st_mode  # through a link, to the file a save replaces
+    except FileNotFoundError:
+        mode = None
+    except OSError as exc:
+        raise UserError(f"--record: cannot use {str(path)!r} ({exc.strerror})") from None
+    if mode is not None and not stat.S_ISREG(mode):
+        raise UserError(f"--record: {str(path)!r} is a device, a pipe or a socket; "
+                        "expected a regular file (or a new file name)")
+    folder = Path(os.path.realpath(path)).parent
+    if not folder.is_dir():
         raise UserError(f"--record: folder of {str(path)!r} does not exist")
     try:  # the save makes a temporary file beside it; try that now
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
         os.close(fd)
         os.unlink(tmp)
     except OSError as exc:
@@ -84,11 +100,12 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--record: not with --replay (the recording exists already)")
     if args.record:
         check_writable(Path(args.record))
+    replay = None
     if args.replay:
         from game.core.inputs import InputScript
 
-        InputScript.load(args.replay)  # a bad file: one line, before a window opens
+        replay = InputScript.load(args.replay)  # read once; a bad file: one line, no window
     size = parse_size(args.size)
     level = args.level if args.level or not args.replay else str(DEFAULT_LEVEL)
-    return Player(level, args.seed, args.record, size, args.fullscreen, replay=args.replay,
+    return Player(level, args.seed, args.record, size, args.fullscreen, replay=replay,
                   exit_at_end=args.exit_at_end, dev=args.dev).run()

@@ -30,7 +30,7 @@ def run(args: argparse.Namespace) -> int:
 
     bad = 0
     for path in args.paths:
-        level, issues = check_file(path, deep=True)  # every image and mesh decoded
+        level, issues = check_file(path)  # every asset decoded, as every command does
         if level is not None:
             try:
                 level.build()

@@ -173,6 +173,7 @@ def spec_of(params: BaseModel) -> EmitterSpec:
 COLUMNS = {"pos": slice(0, 3), "vel": slice(3, 6), "age": 6, "life": 7, "size0": 8,
            "size1": 9, "col0": slice(10, 14), "col1": slice(14, 18), "drag": 18, "grav": 19}
 WIDTH = 20
+PARTICLE_BYTES = WIDTH * 8 + 80  # bytes a live particle holds: its row, its drawn copies
 # the Rand parameters drawn per particle, in the order of one block of uniform draws
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 
@@ -200,8 +201,14 @@ class Emitter(GameObject):
     """
 
     kind = "emitter"
+    max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
     transparent = True
     Params = EmitterParams
+
+    @classmethod
+    def memory(cls, params) -> int:
+        """The rows of its live particles at most, and what drawing them makes."""
+        return cls.memory_bytes + params.max_particles * PARTICLE_BYTES
 
     def __init__(self, spec: EmitterSpec, position=(0, 0, 0), host=None, offset=(0, 0, 0),
                  name=None):

@@ -47,6 +47,8 @@ class Assets:
         roots = [("the level folder", level_dir), ("the game's assets", game_dir),
                  ("assets/", ASSETS_DIR if shared is None else shared)]
         self.roots = [(label, Path(p)) for label, p in roots if p is not None]
+        self._names: dict[Path, dict[str, list[str]]] = {}  # folder -> its names, listed once
+        self._subfolders: dict[Path, list[Path]] = {}  # folder -> the folders in it
 
     def __eq__(self, other) -> bool:
         return isinstance(other, Assets) and self.roots == other.roots
@@ -71,8 +73,10 @@ class Assets:
             if category is None:
                 out.append(root / ref)
                 if not suffix:
-                    out += _glob(root / ref) + (_glob_categories(root, ref) if "/" not in ref
-                                                else [])
+                    out += self._named(root / ref)
+                    if "/" not in ref:
+                        for sub in self._folders(root):
+                            out += self._named(sub / ref)
             elif suffix:
                 out.append(root / ref)
                 if "/" not in ref:
@@ -120,19 +124,31 @@ class Assets:
                  else f"{ref}.*")
         return f"no {noun} is named {ref!r} (looked for {tried} in {where})"
 
+    def _listing(self, folder: Path) -> dict[str, list[str]]:
+        """The names in ``folder`` by what comes before their first dot, sorted; listed
+        once per Assets (a level check asks for thousands of names in a few folders)."""
+        names = self._names.get(folder)
+        if names is None:
+            names = {}
+            try:
+                found = sorted(os.listdir(folder))
+            except OSError:  # missing, or not a folder
+                found = []
+            for n in found:
+                names.setdefault(n.split(".", 1)[0], []).append(n)
+            self._names[folder] = names
+        return names
 
-def _glob(path: Path) -> list[Path]:
-    if not path.parent.is_dir():
-        return []
-    return sorted(path.parent.glob(glob_escape(path.name) + ".*"))
+    def _named(self, path: Path) -> list[Path]:
+        """Files in path's folder called ``path.name`` plus any suffix (``glow.*``)."""
+        return [path.parent / n for n in self._listing(path.parent).get(path.name, [])
+                if n != path.name]
 
-
-def _glob_categories(root: Path, ref: str) -> list[Path]:
-    return sorted(root.glob(f"*/{glob_escape(ref)}.*")) if root.is_dir() else []
-
-
-def glob_escape(name: str) -> str:
-    """Names are plain (letters, digits, _ . -), so only [ would matter; be safe anyway."""
-    import re
-
-    return re.sub(r"([\[\]*?])", r"[\1]", name)
+    def _folders(self, root: Path) -> list[Path]:
+        """The category folders directly in ``root`` (``textures``, ``meshes``, ...)."""
+        found = self._subfolders.get(root)
+        if found is None:
+            names = [n for group in self._listing(root).values() for n in group]
+            found = self._subfolders[root] = [root / n for n in sorted(names)
+                                              if not n.startswith(".") and (root / n).is_dir()]
+        return found

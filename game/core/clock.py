@@ -19,6 +19,7 @@ from collections.abc import Callable
 
 TICK_RATE = 60  # ticks per second (Hz)
 DT = 1.0 / TICK_RATE  # s, the fixed simulation step
+MAX_TICKS = 10_000_000  # ticks a run or a recording may last; about 46 hours of game time
 MAX_STEPS_PER_FRAME = 15  # ticks; 0.25 s of game time at most per drawn frame
 # ticks; a time this close below a tick boundary counts as reaching it, so that float
 # rounding in a summed time source (180 frames of 1/180 s) cannot lose a tick

@@ -46,6 +46,8 @@ class GameObject:
     * ``hittable``: projectiles (kinds that list :data:`HITTABLE`) test against it.
     * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
       owner's team. None: no side, hit by everyone's shots.
+    * ``max_count``: how many of this kind one level may place, so that any level
+      within the limits simulates in bounded time (``bench hostile`` measures them).
     """
 
     kind: ClassVar[str] = "object"
@@ -56,6 +58,8 @@ class GameObject:
     Params: ClassVar[Any] = None
     hittable: ClassVar[bool] = False
     team: ClassVar[str | None] = None
+    max_count: ClassVar[int] = 10_000  # objects; the level-wide limit, MAX_OBJECTS
+    memory_bytes: ClassVar[int] = 4096  # bytes an object of the kind holds (measured)
 
     def __init__(
         self,
@@ -82,6 +86,16 @@ class GameObject:
     def from_params(cls, params, world: World) -> GameObject:
         """Build an object from its validated ``Params`` (a level-file entry)."""
         raise NotImplementedError(f"{cls.__name__} cannot be placed in a level")
+
+    @classmethod
+    def memory(cls, params) -> int:
+        """Bytes an object of these params holds, toward the level's memory budget.
+
+        ``memory_bytes`` by default; a kind that keeps buffers of its own (particles,
+        a height field) adds them here. Shared assets (textures, meshes, models) are
+        counted once per file by the level check, not here.
+        """
+        return cls.memory_bytes
 
     # -- the phases ----------------------------------------------------------------
     def control(self, dt: float) -> None:

@@ -20,7 +20,8 @@ replay uses unless ``--seed`` says otherwise, so a recording replays as it was p
 Each further line changes the key state at the start of simulation step ``tick`` (0
 is the first step): keys in ``down`` become held and count as pressed in that step,
 keys in ``up`` are released, ``axes`` set axis values that hold until changed. Ticks
-must not decrease. Blank lines and lines starting with ``#`` are ignored.
+must not decrease, nor pass ``MAX_TICKS`` (``simulate --ticks``' own limit). Blank
+lines and lines starting with ``#`` are ignored.
 
 Only ``\\n`` ends a line (a form feed or U+2028 is a character of the line); a UTF-8
 BOM at the start is skipped; numbers that are integers in the format (``version``,
@@ -41,7 +42,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from game.core.clock import TICK_RATE
+from game.core.clock import MAX_TICKS, TICK_RATE
 from game.core.errors import UserError
 
 FORMAT = "retro3d-inputs"
@@ -239,7 +240,7 @@ class InputScript:
             raise UserError(f"{at}: seed: expected a whole number >= 0")
         # tick -> (keys down, keys up, axes); names interned, so MAX_LINES changes stay
         # within some 150 MB
-        changes: dict[int, tuple[list, list, dict]] = {}
+        changes: dict[int, tuple[dict, dict, dict]] = {}
         names: dict[str, str] = {}  # every key and axis name, interned: a file has few
 
         def name_of(key, n: int, what: str) -> str:
@@ -264,28 +265,28 @@ class InputScript:
                 unknown = sorted(set(obj) - _LINE_KEYS)[0]
                 raise UserError(f"{name}:{n}: {_shown(unknown)}: unknown key")
             tick = obj.get("tick")
-            if not _whole(tick) or tick < 0:
-                raise UserError(f"{name}:{n}: tick: expected a whole number >= 0")
+            if not _whole(tick) or not 0 <= tick <= MAX_TICKS:  # simulate's own cap
+                raise UserError(f"{name}:{n}: tick: expected a whole number from 0 to "
+                                f"{MAX_TICKS}")
             if tick < last:
                 raise UserError(f"{name}:{n}: tick: {tick} comes after tick {last}")
             last = tick
-            change = []
-            for key in ("down", "up"):
+            # lines of one tick are consecutive: merged into one change, in place (each
+            # name once: a key pressed twice in a tick is pressed once), so any number of
+            # lines on one tick costs linear time
+            d, u, a = changes.get(tick) or changes.setdefault(tick, ({}, {}, {}))
+            for key, into in (("down", d), ("up", u)):
                 val = obj.get(key, ())
                 if not isinstance(val, list | tuple):
                     raise UserError(f"{name}:{n}: {key}: expected a list of key names")
-                change.append([name_of(k, n, key) for k in val])
+                into.update(dict.fromkeys(name_of(k, n, key) for k in val))
             axes = obj.get("axes", {})
             if not isinstance(axes, dict) or not all(
                 type(v) in (int, float) and -1 <= v <= 1 for v in axes.values()
             ):
                 raise UserError(f"{name}:{n}: axes: expected names mapped to numbers in [-1, 1]")
-            change.append({name_of(k, n, "axes"): v for k, v in axes.items()})
-            if tick in changes:  # lines of one tick are consecutive: merge them
-                d, u, a = changes[tick]
-                change = [d + change[0], u + change[1], {**a, **change[2]}]
-            changes[tick] = tuple(change)
-        script = cls(changes)
+            a.update({name_of(k, n, "axes"): v for k, v in axes.items()})
+        script = cls({t: (list(d), list(u), a) for t, (d, u, a) in changes.items()})
         script.seed = seed
         return script
 

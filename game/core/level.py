@@ -61,7 +61,7 @@ from game.core.levelcheck import (
 )
 from game.core.levelmsg import show, suggest
 from game.core.paths import level_path
-from game.core.schema import Model, Name
+from game.core.schema import Model, Name, Title
 from game.core.world import World
 
 MAX_FILE_BYTES = 2 * 1024 * 1024  # bytes; a level is text (10,000 objects fit)
@@ -73,7 +73,7 @@ class LevelHeader(Model):
     """The ``[level]`` table."""
 
     game: str = Field(description="The game: space or troll.", max_length=32, examples=["space"])
-    name: str = Field("", max_length=100, description="Title shown to the player.")
+    name: Title = Field("", description="Title shown to the player (printable text).")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Default random seed.")
     next: Name | None = Field(None, description="File stem of the level that follows.")
 
@@ -136,12 +136,12 @@ class Level:
         return world
 
 
-def check_text(text: str, path, deep: bool = False,
-               rules: bool = True) -> tuple[Level | None, list[Issue]]:
+def check_text(text: str, path, rules: bool = True) -> tuple[Level | None, list[Issue]]:
     """Validate level text: (the level, []) or (None, every issue found).
 
-    ``deep`` also decodes every image, mesh and model the level names, as the game
-    will (``validate`` does; a load checks their headers only). With ``rules=False``
+    Every image, mesh, model, height map and sound the level names is decoded as the
+    game will, by every command (one check path: ``validate``, ``simulate``,
+    ``render``, ``play`` and ``edit`` refuse the same files). With ``rules=False``
     the game's rules between objects (``GameSpec.check``: a troll level's one avatar)
     do not fail the level; their issues are ``level.unmet`` (the editor opens an
     unfinished level so it can be finished).
@@ -239,7 +239,7 @@ def check_text(text: str, path, deep: bool = False,
         check_chains(c, objects, names)
     if c.issues:
         return None, capped(c.issues)
-    check_values(c, Assets(Path(path).parent, spec.assets), settings, objects, deep)
+    check_values(c, Assets(Path(path).parent, spec.assets), settings, objects, spec)
     unmet: list[Issue] = []
     if not c.issues and spec.check is not None:  # the game's rules between sound objects
         rc = c
@@ -290,8 +290,8 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         return None, Issue(p, line, "", "not a text file (invalid UTF-8)")
 
 
-def check_file(path: str | os.PathLike, deep: bool = False) -> tuple[Level | None, list[Issue]]:
-    """Read and validate a level file: (level, []) or (None, issues); ``deep``: see
+def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
+    """Read and validate a level file: (level, []) or (None, issues); see
     :func:`check_text`.
 
     ``path`` may also name a shipped level (``space/level1``; ``python -m game levels``).
@@ -300,7 +300,7 @@ def check_file(path: str | os.PathLike, deep: bool = False) -> tuple[Level | Non
     text, issue = read_level_text(path)
     if issue:
         return None, [issue]
-    return check_text(text, path, deep)
+    return check_text(text, path)
 
 
 def _raise(issues: list[Issue]):

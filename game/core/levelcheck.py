@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import tomllib
 from dataclasses import dataclass
@@ -26,6 +27,7 @@ from dataclasses import dataclass
 from pydantic import ValidationError
 
 from game.core import schema
+from game.core.assetcheck import KIND_OF_CATEGORY, Checked, inspect_file, kind_of
 from game.core.assetref import check_asset
 from game.core.assets import Assets
 from game.core.errors import escape_controls
@@ -193,12 +195,60 @@ def capped(issues: list[Issue]) -> list[Issue]:
     return issues
 
 
-def check_values(c: Checker, assets: Assets, settings, objects, deep: bool) -> None:
-    """Generic checks over every validated value: assets, counts, finite numbers."""
-    total, first_count = 0, None
-    seen: dict[tuple, str | None] = {}  # (ref, category) -> problem; objects share textures
+MAX_LEVEL_BYTES = 192 * 1024 * 1024  # bytes; what a level's assets and objects may hold
+BUDGET_PARTS = {"image": "textures", "heightmap": "height maps", "mesh": "meshes",
+                "model": "models", "sound": "sounds"}
+
+
+class Budget:
+    """The bytes a level holds once loaded, by part, and where the sum passed the limit."""
+
+    def __init__(self):
+        self.parts: dict[str, int] = {}
+        self.files: set[str] = set()  # every file once, however many objects name it
+        self.over: tuple | None = None  # the loc whose bytes passed MAX_LEVEL_BYTES
+
+    @property
+    def total(self) -> int:
+        return sum(self.parts.values())
+
+    def add(self, part: str, n: int, loc: tuple) -> None:
+        self.parts[part] = self.parts.get(part, 0) + n
+        if self.over is None and self.total > MAX_LEVEL_BYTES:
+            self.over = loc
+
+    def add_files(self, held: dict[str, int], kind: str, loc: tuple) -> None:
+        for real, n in held.items():
+            if real not in self.files:
+                self.files.add(real)
+                self.add(BUDGET_PARTS.get(kind, "other files"), n, loc)
+
+    def message(self) -> str:
+        mb = 1024 * 1024
+        parts = ", ".join(f"{name} {n / mb:.0f} MB" for name, n in
+                          sorted(self.parts.items(), key=lambda kv: -kv[1]) if n >= mb)
+        return (f"the level would hold {self.total / mb:.0f} MB once loaded ({parts}); "
+                f"a level may hold at most {MAX_LEVEL_BYTES // mb} MB")
+
+
+def check_values(c: Checker, assets: Assets, settings, objects, spec) -> None:
+    """Generic checks over every validated value: assets, counts, finite numbers, the
+    count of each kind, and the memory budget of assets, sounds and objects.
+
+    Every asset is checked as the game loads it (header, then a whole decode): one
+    check path for ``validate`` and every command that loads a level. Checking stops
+    after MAX_ISSUES problems.
+    """
+    total, first_count, stopped = 0, None, False
+    seen: dict[tuple, tuple] = {}  # (ref, category) -> (problem, files); shared textures
+    budget = Budget()
     tables = [(("settings",), settings)] + [(("objects", i), p) for i, p in enumerate(objects)]
     for prefix, model in tables:
+        if len(c.issues) >= MAX_ISSUES:
+            stopped = True
+            break
+        if prefix[0] == "objects":
+            budget.add("objects", spec.kinds[model.kind].memory(model), prefix)
         for loc, value, meta in schema.walk(model):
             loc = prefix + loc
             if isinstance(value, float) and not math.isfinite(value):
@@ -211,15 +261,55 @@ def check_values(c: Checker, assets: Assets, settings, objects, deep: bool) -> N
                     total += value
                     first_count = first_count or (loc if value else None)
             elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
-                key = (value, schema.asset_category(meta))
+                category = schema.asset_category(meta)
+                key = (value, category)
                 if key not in seen:
-                    seen[key] = check_asset(value, assets, key[1], deep)
-                problem = seen[key]
+                    seen[key] = check_asset(value, assets, category)
+                problem, held = seen[key]
                 if problem:
                     c.add(loc, problem)
+                kind = KIND_OF_CATEGORY.get(category) or kind_of(value) or "image"
+                budget.add_files(held, kind, loc)
+    if stopped:
+        c.add((), f"stopped after {MAX_ISSUES} problems; fix these first")
+        return
+    check_kind_counts(c, objects, spec)
+    check_sounds(c, assets, spec, budget)
     if total > schema.MAX_TOTAL_COUNT:
         c.add(
             first_count,
             f"the level asks for {total} things in all its counts; "
             f"at most {schema.MAX_TOTAL_COUNT} together",
         )
+    if budget.over is not None and not c.issues:
+        c.add(budget.over, budget.message())
+
+
+def check_kind_counts(c: Checker, objects, spec) -> None:
+    """No kind placed more often than its ``max_count`` (what a step can carry)."""
+    counts: dict[str, list[int]] = {}
+    for i, p in enumerate(objects):
+        counts.setdefault(p.kind, []).append(i)
+    for kind, where in counts.items():
+        most = spec.kinds[kind].max_count
+        if len(where) > most:
+            c.add(("objects", where[most], "kind"),
+                  f"{len(where)} objects of kind {kind!r}, a level may place at most {most}")
+
+
+def check_sounds(c: Checker, assets: Assets, spec, budget: Budget) -> None:
+    """The game's sounds as this level finds them (its own folder first): each checked
+    and decoded, and counted in the budget, at the line that names the game."""
+    names = sorted(set(spec.sounds.values()) | {f"music_{spec.name}"})
+    for name in names:
+        path = assets.find(name, "sounds")
+        if path is None:  # a missing sound is silence, not an error
+            continue
+        try:
+            found = inspect_file(path, "sound")
+        except OSError as exc:
+            found = Checked(f"cannot read it ({exc.strerror or exc})")
+        if found.problem:
+            c.add(("level", "game"), f"the game's sound {name!r} ({path}): {found.problem}")
+        elif not name.startswith("music_"):  # music is streamed, never held whole
+            budget.add_files({os.path.realpath(path): found.bytes}, "sound", ("level", "game"))

@@ -89,13 +89,14 @@ def key_lines(text: str) -> dict[tuple, int]:
 
     Table headers map to their own line (("objects", 2) is the third ``[[objects]]``).
     Keys inside inline tables and arrays are not mapped; :func:`line_of` falls back to
-    the enclosing key.
+    the enclosing key. Lines are counted as TOML counts them: a U+2028 or U+0085 in a
+    comment or a string ends no line.
     """
     lines: dict[tuple, int] = {}
     arrays: dict[tuple, int] = {}  # array-of-tables path -> current index
     table: tuple = ()
     in_string = None
-    for n, line in enumerate(text.splitlines(), 1):
+    for n, line in enumerate(text.split("\n"), 1):  # TOML ends lines at \n only (not U+2028)
         if in_string:
             if line.count(in_string) % 2 == 1:
                 in_string = None

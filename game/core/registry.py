@@ -74,19 +74,29 @@ def load_entries(eps) -> dict[str, Entry]:
 
 def _load(ep) -> Entry:
     entry = Entry(ep.name, _dist_label(ep), ep.value)
+    # BaseException: a plugin that calls sys.exit() or raises KeyboardInterrupt while it
+    # imports or registers is broken too, and must not stop the other games
     try:
         spec = ep.load()
-    except Exception as exc:  # a plugin's import may fail any way; it must not stop the rest
-        first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
-        return _broken(entry, f"cannot import it ({type(exc).__name__}"
-                              f"{': ' + first if first else ''})")
-    problems = spec_problems(spec)
-    if not problems and spec.name != ep.name:
-        problems = [f"its spec is named {spec.name!r}; the entry point must use that name"]
+    except BaseException as exc:  # any failure of the plugin's own code
+        return _broken(entry, f"cannot import it ({_what(exc)})")
+    try:
+        problems = spec_problems(spec)
+        if not problems and spec.name != ep.name:
+            problems = [f"its spec is named {spec.name!r}; the entry point must use that name"]
+    except BaseException as exc:  # a spec whose attributes raise
+        problems = [f"its spec cannot be checked ({_what(exc)})"]
     if problems:
         more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
         return _broken(entry, problems[0] + more)
     return Entry(entry.name, entry.dist, entry.value, spec=spec)
+
+
+def _what(exc: BaseException) -> str:
+    """``KeyError: radius``: an exception's type and the first line of its text."""
+    text = str(exc).strip()
+    first = text.splitlines()[0] if text else ""
+    return f"{type(exc).__name__}{': ' + first if first else ''}"
 
 
 def _broken(entry: Entry, problem: str) -> Entry:

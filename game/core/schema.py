@@ -110,6 +110,19 @@ def _not_zero(v):
 
 
 Direction = Annotated[Vec3, AfterValidator(_not_zero)]  # any length but zero
+
+
+def check_printable(text: str) -> str:
+    """Refuse control characters (a NUL, ESC, a line break) in text shown to the player:
+    window titles, the HUD and file names take it as it is."""
+    if not text.isprintable():
+        at = next(i for i, c in enumerate(text) if not c.isprintable())
+        raise ValueError(f"control character {repr(text[at])[1:-1]} at position {at + 1}; "
+                         "text shown to the player must be printable")
+    return text
+
+
+Title = Annotated[str, Field(max_length=100), AfterValidator(check_printable)]
 Color = tuple[Unit, Unit, Unit]
 Name = Annotated[str, Field(min_length=1, max_length=64, pattern=r"^[A-Za-z0-9_\-]+$")]
 AssetRef = Annotated[

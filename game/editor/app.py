@@ -30,7 +30,7 @@ import pygame
 
 from game.core.errors import UserError
 from game.editor.camera import Camera2D
-from game.editor.model import EditorModel
+from game.editor.model import EditorModel, write_recovery
 from game.editor.tools import grid_step, run_game, snap
 from game.editor.view import (
     INSPECTOR_W,
@@ -72,6 +72,10 @@ class EditorApp(EditorView):
         self.edit_fresh = False  # the old value is shown selected: typing replaces it
         self.message = model.problem or f"{model.path}: {len(model.level.objects)} objects"
         self.message_is_error = model.problem is not None  # e.g. a troll level to finish
+        if model.recovered is not None:
+            self.message = (f"opened the unsaved edits kept in {model.recovered.name} after "
+                            "an error: Ctrl+S saves them, Ctrl+Z goes back to the file")
+            self.message_is_error = True
         self.quit_requested = False
         self.running = True
         self.mouse = (0, 0)
@@ -84,13 +88,24 @@ class EditorApp(EditorView):
         self.message, self.message_is_error = text, error
 
     def attempt(self, action, *args) -> bool:
-        """Run an edit; a refused one shows its message instead of changing anything."""
+        """Run an edit; a refused one shows its message instead of changing anything.
+
+        Any exception is a message: an edit is checked whole before it replaces the
+        level, so a failed one has changed nothing, and the unsaved work goes on.
+        """
         try:
             action(*args)
             return True
         except UserError as exc:
             self.say(str(exc), error=True)
-            return False
+        except Exception as exc:  # a bug met by one edit must not lose the others
+            from game.core.errors import escape_controls
+
+            text = str(exc).strip().split("\n")[0][:160]
+            self.say(escape_controls(f"that edit failed ({type(exc).__name__}"
+                                     f"{': ' + text if text else ''}); the level is "
+                                     "unchanged"), error=True)
+        return False
 
     def palette_rect(self, i: int) -> pygame.Rect:
         return pygame.Rect(8, 36 + i * (ROW_H + 4), PALETTE_W - 16, ROW_H)
@@ -393,7 +408,17 @@ def main(model: EditorModel, screenshot: str | None = None) -> int:
                             "--screenshot PNG works headless")
         surface = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
         pygame.display.set_caption(f"retro3d editor: {model.path}")
-        EditorApp(model, surface).run()
+        app = EditorApp(model, surface)
+        try:
+            app.run()
+        except BaseException as exc:  # unexpected: keep the unsaved work before exiting
+            kept = write_recovery(model)
+            if kept is not None:
+                print(f"error: the editor stopped ({type(exc).__name__}); the unsaved edits "
+                      f"are kept in {kept}, and the next edit of {model.path.name} opens them",
+                      file=sys.stderr)
+            raise
+        model.forget_recovery()  # offered and then saved or discarded
         return 0
     finally:
         pygame.quit()

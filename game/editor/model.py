@@ -6,16 +6,25 @@ copy's text must validate as a level (``parse_level``) before it replaces the
 current one: the editor never holds, shows or saves an invalid level, and a
 rejected edit raises the same one-line UserError the loader gives.
 
-Undo and redo keep the whole text before each edit (levels are small), so undoing
-restores the file exactly, byte for byte. A drag is one gesture: many live moves,
-one undo step.
+Undo and redo keep each edit's difference (the span of text it replaced, and what it
+replaced it with), so undoing restores the file exactly, byte for byte, and a step of
+a 2 MB level costs what the edit touched, not 2 MB; the steps kept hold at most
+``MAX_UNDO_BYTES``. A drag is one gesture: many live moves, one undo step.
+
+Nothing typed can stop the editor: a value that cannot be read or written (330 ``[``,
+an integer of 5,000 digits) is refused with one line, and the level stays as it was.
+If the editor stops on an unexpected error anyway, the app writes the unsaved text
+beside the level (:func:`recovery_path`, ``.NAME.toml.recover``) before it exits,
+and the next ``edit`` of that level opens it (see :class:`EditorModel`).
 """
 
 from __future__ import annotations
 
 import functools
 import math
+import os
 import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 
 import tomlkit
@@ -29,6 +38,7 @@ from game.core.paths import level_path
 from game.core.spline import PathParams, make_curve
 
 MAX_UNDO = 500  # edits kept for undo
+MAX_UNDO_BYTES = 100 * 1024 * 1024  # bytes; what the kept undo and redo steps hold at most
 MAX_TYPED_CHARS = 1000  # characters of one value typed in the inspector
 DIGITS = 3  # decimals kept for coordinates the editor writes (mm in metres)
 PATH_SAMPLES = 96  # points drawn per path
@@ -39,16 +49,103 @@ def _round(x: float) -> float:
     return float(round(float(x), DIGITS))
 
 
+def _shown(text: str) -> str:
+    return repr(text) if len(text) <= 40 else repr(text[:37]) + "..."
+
+
 def value_from_text(text: str):
-    """A TOML value typed by the user (``3.5``, ``[1, 2, 3]``, ``"sun"``); never eval."""
+    """A TOML value typed by the user (``3.5``, ``[1, 2, 3]``, ``"sun"``); never eval.
+
+    Anything else is a UserError: not TOML, more than one line, nested deeper than a
+    level may be (``[[[[...]]]]``), whatever the parser raises on it.
+    """
+    from game.core.levelcheck import MAX_DEPTH, shape_of
+
     text = text.strip()
-    shown = repr(text) if len(text) <= 40 else repr(text[:37]) + "..."
+    shown = _shown(text)
     if "\n" in text or len(text) > MAX_TYPED_CHARS:  # one value, one line; not "1\nx = 2"
         raise UserError(f"{shown}: expected one value on one line")
+    if max(text.count("["), text.count("{")) > MAX_DEPTH and shape_of(
+            _toml_value(text, shown))[0] > MAX_DEPTH:
+        raise UserError(f"{shown}: arrays or tables nested deeper than {MAX_DEPTH} levels")
+    return _toml_value(text, shown)
+
+
+def _toml_value(text: str, shown: str):
     try:
         return tomllib.loads(f"v = {text}")["v"]
-    except (tomllib.TOMLDecodeError, ValueError, RecursionError):  # ValueError: 5000 digits
+    except Exception:  # any error of the parser (RecursionError, 5000 digits): not a value
         raise UserError(f"{shown}: not a TOML value (numbers 3.5, text \"in quotes\")") from None
+
+
+def recovery_path(level: Path) -> Path:
+    """Where unsaved edits of ``level`` are kept after the editor stopped on an error."""
+    level = Path(level)
+    return level.with_name(f".{level.name}.recover")
+
+
+def write_recovery(model: EditorModel) -> Path | None:
+    """Keep the model's unsaved text beside its level (atomically); the path, or None
+    when there was nothing unsaved or it could not be written."""
+    if not model.dirty:
+        return None
+    path = recovery_path(model.path)
+    try:
+        atomic_write_text(path, model.text())
+    except OSError:
+        return None
+    return path
+
+
+@dataclass(frozen=True)
+class Step:
+    """One undo (or redo) step: ``text[start:start + len(new)]`` was ``old`` before it."""
+
+    start: int
+    old: str
+    new: str
+    selection: int | None
+
+    @classmethod
+    def between(cls, before: str, after: str, selection) -> Step:
+        """The step that turns ``before`` into ``after``: the span between their common
+        start and common end (an edit touches one place; found in C-speed slices)."""
+        n = min(len(before), len(after))
+        lo, hi = 0, n  # the common prefix's length, by halving
+        while lo < hi:
+            mid = (lo + hi + 1) // 2
+            if before[:mid] == after[:mid]:
+                lo = mid
+            else:
+                hi = mid - 1
+        start = lo
+        lo, hi = 0, n - start  # the common suffix's length, within what is left
+        while lo < hi:
+            mid = (lo + hi + 1) // 2
+            if before[len(before) - mid:] == after[len(after) - mid:]:
+                lo = mid
+            else:
+                hi = mid - 1
+        return cls(start, before[start:len(before) - lo], after[start:len(after) - lo],
+                   selection)
+
+    def undo(self, text: str) -> str:
+        return text[:self.start] + self.old + text[self.start + len(self.new):]
+
+    def redo(self, text: str) -> str:
+        return text[:self.start] + self.new + text[self.start + len(self.old):]
+
+    @property
+    def size(self) -> int:
+        return len(self.old) + len(self.new) + 64
+
+
+def _trim(steps: list[Step]) -> None:
+    """Drop the oldest steps past MAX_UNDO or MAX_UNDO_BYTES (the newest always stays)."""
+    del steps[:-MAX_UNDO]
+    total = sum(s.size for s in steps)
+    while len(steps) > 1 and total > MAX_UNDO_BYTES:
+        total -= steps.pop(0).size
 
 
 def _editable(text: str, path) -> Level:
@@ -82,7 +179,14 @@ class _Footprint:
 class EditorModel:
     """One level being edited: its document, validated level, selection and history."""
 
-    def __init__(self, path, text: str | None = None):
+    def __init__(self, path, text: str | None = None, recover: bool = False):
+        """Open a level (or ``text`` as if it were the file's).
+
+        With ``recover``, unsaved edits an earlier editor kept after an error
+        (:func:`recovery_path`) open as unsaved edits over the file: one undo step
+        goes back to the file as saved, and saving (or discarding) them ends the
+        recovery. ``self.recovered`` is then that copy's path.
+        """
         self.path = level_path(path)  # a file, or a shipped level's name
         if text is None:
             text, issue = read_level_text(self.path)
@@ -93,12 +197,38 @@ class EditorModel:
         self._doc = None  # parsed on first use: a screenshot never needs it
         self._text = text  # the document's text, kept with every change
         self.saved_text = text
-        self.undo_stack: list[tuple[str, int | None]] = []
-        self.redo_stack: list[tuple[str, int | None]] = []
+        self.undo_stack: list[Step] = []
+        self.redo_stack: list[Step] = []
         self.selection: int | None = None
         self._gesture: tuple[str, int | None] | None = None
+        self.recovered: Path | None = None
+        if recover:
+            self._recover()
         # (text, objects as built, why the level does not build or None)
         self._world_cache: tuple[str, list, str | None] | None = None
+
+    def _recover(self) -> None:
+        path = recovery_path(self.path)
+        if not path.is_file():
+            return
+        text, issue = read_level_text(path)
+        if issue is None and text != self._text:
+            try:
+                level = _editable(text, self.path)
+            except UserError:  # the copy no longer opens: the file as saved, the copy kept
+                return
+            self.undo_stack.append(Step.between(self._text, text, None))
+            self.level, self._text, self._doc = level, text, None
+        self.recovered = path
+
+    def forget_recovery(self) -> None:
+        """The recovered edits were saved or discarded: remove the copy."""
+        if self.recovered is not None:
+            try:
+                os.unlink(self.recovered)
+            except OSError:
+                pass
+            self.recovered = None
 
     # -- text, history -----------------------------------------------------------
     @property
@@ -147,9 +277,15 @@ class EditorModel:
         ``check(world_objects)`` may raise UserError to refuse a valid but useless edit.
         """
         before = self.text()
-        doc = tomlkit.parse(before)
-        change(doc)
-        after = tomlkit.dumps(doc)
+        try:
+            doc = tomlkit.parse(before)
+            change(doc)
+            after = tomlkit.dumps(doc)
+        except UserError:
+            raise
+        except Exception as exc:  # tomlkit on a value it cannot hold (deep nesting): refused
+            raise UserError(f"{self.path}: the edit cannot be written "
+                            f"({type(exc).__name__}); the level is unchanged") from None
         if after == before:
             return
         level = _editable(after, self.path)
@@ -159,8 +295,8 @@ class EditorModel:
         if check is not None:
             check(built)
         if self._gesture is None:
-            self.undo_stack.append((before, self.selection))
-            del self.undo_stack[:-MAX_UNDO]
+            self.undo_stack.append(Step.between(before, after, self.selection))
+            _trim(self.undo_stack)
         self.redo_stack.clear()
         self._doc, self.level, self._text = doc, level, after
         self._world_cache = (after, built, problem)  # the drawing needs this very build
@@ -172,12 +308,12 @@ class EditorModel:
     def end_gesture(self) -> None:
         start, self._gesture = self._gesture, None
         if start is not None and start[0] != self.text():
-            self.undo_stack.append(start)
-            del self.undo_stack[:-MAX_UNDO]
+            self.undo_stack.append(Step.between(start[0], self.text(), start[1]))
+            _trim(self.undo_stack)
 
     def _restore(self, text: str, selection) -> None:
-        self._doc = None
         self.level = _editable(text, self.path)
+        self._doc = None
         self._text = text
         count = len(self.level.objects)
         self.selection = selection if selection is not None and selection < count else None
@@ -185,15 +321,21 @@ class EditorModel:
     def undo(self) -> bool:
         if not self.undo_stack:
             return False
-        self.redo_stack.append((self.text(), self.selection))
-        self._restore(*self.undo_stack.pop())
+        step, now = self.undo_stack[-1], self.selection
+        self._restore(step.undo(self.text()), step.selection)
+        self.undo_stack.pop()
+        self.redo_stack.append(Step(step.start, step.old, step.new, now))
+        _trim(self.redo_stack)
         return True
 
     def redo(self) -> bool:
         if not self.redo_stack:
             return False
-        self.undo_stack.append((self.text(), self.selection))
-        self._restore(*self.redo_stack.pop())
+        step, now = self.redo_stack[-1], self.selection
+        self._restore(step.redo(self.text()), step.selection)
+        self.redo_stack.pop()
+        self.undo_stack.append(Step(step.start, step.old, step.new, now))
+        _trim(self.undo_stack)
         return True
 
     def save(self, path=None) -> Path:
@@ -209,6 +351,7 @@ class EditorModel:
             raise UserError(f"{path}: cannot save ({exc.strerror or exc})") from None
         if path == self.path:
             self.saved_text = text
+            self.forget_recovery()
         return path
 
     # -- queries -----------------------------------------------------------------

@@ -225,13 +225,17 @@ def _parse_glcmds(data: bytes, ofs: int, count: int, nxyz: int, fail) -> list[Gl
 
 
 # -- writing ----------------------------------------------------------------------------
-def check_md2_file(path: Path) -> str | None:
-    """What is wrong with an MD2 file (our reader's message without the path), or None."""
+def check_md2_file(path: Path) -> assetcheck.Checked:
+    """What is wrong with an MD2 file (our reader's message without the path), and the
+    bytes its model holds once built (``game.md2.model``: every frame's vertices, and
+    its unrolled corners and their normals)."""
     try:
-        read_md2(path)
+        md2 = read_md2(path)
     except UserError as exc:
-        return str(exc).removeprefix(f"{path}: ")
-    return None
+        return assetcheck.Checked(str(exc).removeprefix(f"{path}: "))
+    frames, corners = len(md2.frames), 3 * len(md2.tri_xyz)
+    held = frames * (md2.num_xyz * 12 + corners * 24) + corners * 8
+    return assetcheck.Checked(None, held)
 
 
 assetcheck.DECODERS["model"] = check_md2_file  # validate decodes models with this reader

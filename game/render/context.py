@@ -18,6 +18,8 @@ pygame = load_pygame()
 
 DEFAULT_SIZE = (960, 540)  # pixels
 MAX_SIZE = 8192  # pixels per side
+FRAME_BYTES_PER_PIXEL = 24  # the driver's colour and depth, the read-back, its flip, PNG rows
+MAX_FRAME_PIXELS = 8 * 1024 * 1024  # pixels; 24 B each is 192 MB, the level budget (3840x2160)
 # ``bench startup`` sets this to N: the process exits right after presenting N frames
 EXIT_AFTER_FRAMES = "RETRO3D_EXIT_AFTER_FRAMES"
 
@@ -30,6 +32,10 @@ def parse_size(text: str) -> tuple[int, int]:
         raise UserError(f"--size: expected WIDTHxHEIGHT such as 960x540, got {text!r}") from None
     if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
         raise UserError(f"--size: each side must be 1 to {MAX_SIZE} pixels, got {text!r}")
+    if w * h > MAX_FRAME_PIXELS:  # its buffers would take more memory than a level may
+        raise UserError(f"--size: {w}x{h} is {w * h} pixels, at most {MAX_FRAME_PIXELS} "
+                        f"(3840x2160 fits; each pixel takes {FRAME_BYTES_PER_PIXEL} bytes "
+                        "of buffers)")
     return w, h
 
 

@@ -104,6 +104,8 @@ class Avatar(GameObject):
     """The player's ship."""
 
     kind = "avatar"
+    max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
+    memory_bytes = 64 * 1024  # bytes: the avatar, its exhaust's particles, its shots
     interacts_with = ("planet",)
     Params = AvatarParams
     hittable = True

@@ -48,6 +48,7 @@ class Bullet(GameObject):
     """A straight-flying shot; dies on its first hit or at the end of its lifetime."""
 
     kind = "bullet"
+    max_count = 5000  # most of them a level may place: 60 steps of a crowd take under 10 s
     interacts_with = (HITTABLE,)
     transparent = True
     depth_sorted = False  # additive glow: drawn in any order

@@ -67,9 +67,15 @@ class Explosion(GameObject):
     """A burst of fading particles held in numpy arrays, one row per particle."""
 
     kind = "explosion"
+    max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
     transparent = True
     depth_sorted = False  # additive glow: drawn in any order
     Params = ExplosionParams
+
+    @classmethod
+    def memory(cls, params) -> int:
+        """The particles' state rows (float64) and what drawing them makes, per particle."""
+        return cls.memory_bytes + params.count * (N_ROWS * 8 + 48)
 
     pos = _field("pos", "(N, 3) positions, units")
     vel = _field("vel", "(N, 3) velocities, units/s")

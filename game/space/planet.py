@@ -65,6 +65,7 @@ class Planet(GameObject):
     """A sphere on a (possibly nested) circular orbit."""
 
     kind = "planet"
+    max_count = 5000  # most of them a level may place: 60 steps of a crowd take under 10 s
     Params = PlanetParams
     hittable = True  # shots stop at a planet (it takes no damage: no team, no health)
 

@@ -116,6 +116,8 @@ class Ship(GameObject):
     """An AI-flown enemy ship."""
 
     kind = "ship"
+    max_count = 300  # most of them a level may place: 60 steps of a crowd take under 10 s
+    memory_bytes = 64 * 1024  # bytes: the ship, its exhaust's particles, its shots
     interacts_with = ("planet", "avatar", "ship")
     Params = ShipParams
     hittable = True

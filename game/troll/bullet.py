@@ -42,6 +42,7 @@ class Bullet(GameObject):
     """A ballistic projectile."""
 
     kind = "bullet"
+    max_count = 5000  # most of them a level may place: 60 steps of a crowd take under 10 s
     Params = BulletParams
     interacts_with = (HITTABLE,)
 

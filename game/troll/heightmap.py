@@ -1,18 +1,19 @@
 """Height samples for the terrain: fractal value noise, Gaussian hills, grayscale PNGs.
 
-The PNG reader is a small pure-Python decoder (zlib and the five row filters) so the
-simulation never needs pygame: 8-bit, non-interlaced, grey, grey+alpha, RGB or RGBA;
-colour images use their luminance. Anything else is a UserError naming the file.
+A height map is an 8-bit, non-interlaced PNG, grey, grey+alpha, RGB or RGBA (colour
+images use their luminance), checked from its header and then decoded by libpng
+through ``pygame.image`` (no display, no window). Anything else is a UserError
+naming the file.
 """
 
 from __future__ import annotations
 
 import struct
-import zlib
 from pathlib import Path
 
 import numpy as np
 
+from game.core import assetcheck
 from game.core.errors import UserError
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -56,8 +57,38 @@ def hills(xs: np.ndarray, ys: np.ndarray, specs) -> np.ndarray:
     return out
 
 
+def png_header(data: bytes, name) -> tuple[int, int, int]:
+    """(width, height, samples per pixel) from a PNG's IHDR; UserError on any other PNG.
+
+    Read before anything decodes the image, so an oversized or unsupported file is
+    refused from its first 33 bytes.
+    """
+    if not data.startswith(PNG_SIGNATURE):
+        raise UserError(f"{name}: not a PNG file")
+    if len(data) < 33 or data[12:16] != b"IHDR":
+        raise UserError(f"{name}: PNG without an IHDR chunk first")
+    length = struct.unpack_from(">I", data, 8)[0]
+    if length != 13:
+        raise UserError(f"{name}: IHDR chunk: {length} bytes, 13 expected")
+    w, h, depth, ctype, _, _, interlace = struct.unpack_from(">IIBBBBB", data, 16)
+    if depth != 8 or ctype not in CHANNELS or interlace:
+        raise UserError(f"{name}: height map must be an 8-bit non-interlaced PNG "
+                        f"(got depth {depth}, colour type {ctype}, interlace {interlace})")
+    if not (2 <= w <= MAX_PNG_SIDE and 2 <= h <= MAX_PNG_SIDE):
+        raise UserError(f"{name}: {w}x{h} pixels, a height map may have 2 to {MAX_PNG_SIDE}")
+    return w, h, CHANNELS[ctype]
+
+
 def read_gray_png(path: str | Path) -> np.ndarray:
-    """(h, w) float64 in [0, 1], row 0 the image's top; UserError on anything unsupported."""
+    """(h, w) float64 in [0, 1], row 0 the image's top; UserError on anything unsupported.
+
+    The header is checked first (:func:`png_header`); then libpng decodes the file
+    (through ``pygame.image``, which needs no display): a 1025x1025 map takes
+    milliseconds. Grey images give their samples, colour ones their luminance.
+    """
+    import io
+    import os
+
     path = Path(path)
     try:
         data = path.read_bytes()
@@ -65,69 +96,40 @@ def read_gray_png(path: str | Path) -> np.ndarray:
         raise UserError(f"{path}: height map not found") from None
     except OSError as exc:
         raise UserError(f"{path}: cannot read height map ({exc.strerror})") from None
-    if not data.startswith(PNG_SIGNATURE):
-        raise UserError(f"{path}: not a PNG file")
-    pos, header, idat = 8, None, []
-    while pos + 8 <= len(data):
-        length, tag = struct.unpack_from(">I4s", data, pos)
-        body = data[pos + 8: pos + 8 + length]
-        if len(body) < length:
-            raise UserError(f"{path}: {tag.decode('latin-1')} chunk: truncated")
-        if tag == b"IHDR":
-            if length != 13:
-                raise UserError(f"{path}: IHDR chunk: {length} bytes, 13 expected")
-            header = struct.unpack(">IIBBBBB", body)
-        elif tag == b"IDAT":
-            idat.append(body)
-        elif tag == b"IEND":
-            break
-        pos += 12 + length
-    if header is None or not idat:
-        raise UserError(f"{path}: PNG without IHDR or IDAT")
-    w, h, depth, ctype, _, _, interlace = header
-    if depth != 8 or ctype not in CHANNELS or interlace:
-        raise UserError(f"{path}: height map must be an 8-bit non-interlaced PNG "
-                        f"(got depth {depth}, colour type {ctype}, interlace {interlace})")
-    if not (2 <= w <= MAX_PNG_SIDE and 2 <= h <= MAX_PNG_SIDE):
-        raise UserError(f"{path}: {w}x{h} pixels, a height map may have 2 to {MAX_PNG_SIDE}")
-    bpp = CHANNELS[ctype]
-    stride = w * bpp
-    try:  # inflate only what the image needs: a small IDAT can inflate to gigabytes
-        raw = zlib.decompressobj().decompress(b"".join(idat), h * (stride + 1))
-    except zlib.error:
-        raise UserError(f"{path}: IDAT: corrupt compressed data") from None
-    if len(raw) < h * (stride + 1):
-        raise UserError(f"{path}: IDAT: {len(raw)} bytes, {h * (stride + 1)} expected")
-    img = np.zeros((h, stride), np.uint8)
-    prev = np.zeros(stride, np.int32)
-    for y in range(h):
-        f = raw[y * (stride + 1)]
-        line = np.frombuffer(raw, np.uint8, stride, y * (stride + 1) + 1).astype(np.int32)
-        if f == 0:
-            cur = line
-        elif f == 2:
-            cur = (line + prev) & 255
-        elif f in (1, 3, 4):  # these depend on the pixel to the left: go pixel by pixel
-            cur = np.zeros(stride, np.int32)
-            for i in range(stride):
-                a = cur[i - bpp] if i >= bpp else 0
-                b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
-                if f == 1:
-                    pred = a
-                elif f == 3:
-                    pred = (a + b) // 2
-                else:
-                    p = a + b - c
-                    pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                    pred = a if pa <= pb and pa <= pc else (b if pb <= pc else c)
-                cur[i] = (line[i] + pred) & 255
-        else:
-            raise UserError(f"{path}: row {y}: unknown PNG filter {f}")
-        img[y] = cur
-        prev = cur
-    px = img.reshape(h, w, bpp).astype(np.float64)
+    w, h, bpp = png_header(data, path)
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
+    import pygame
+
+    from game.quiet import c_stderr_captured
+
+    try:
+        with c_stderr_captured():  # libpng prints its own warnings
+            img = pygame.image.load(io.BytesIO(data), "map.png")
+        rgb = pygame.image.tobytes(img, "RGB")
+    except (pygame.error, ValueError, MemoryError) as exc:
+        raise UserError(f"{path}: not a readable PNG ({str(exc).strip() or 'corrupt'})") \
+            from None
+    if img.get_size() != (w, h):
+        raise UserError(f"{path}: decoded {img.get_size()}, the header says {w}x{h}")
+    px = np.frombuffer(rgb, np.uint8).reshape(h, w, 3).astype(np.float64)
     if bpp >= 3:
         gray = 0.299 * px[..., 0] + 0.587 * px[..., 1] + 0.114 * px[..., 2]
     else:
         gray = px[..., 0]
     return gray / 255.0
+
+
+SAMPLE_BYTES = 64  # bytes a terrain holds per height sample: heights, normals, its chunks
+
+
+def check_heightmap_file(path: Path) -> assetcheck.Checked:
+    """What is wrong with a height map (the reader's message without the path), and the
+    bytes a terrain made from it holds."""
+    try:
+        h, w = read_gray_png(path).shape
+    except UserError as exc:
+        return assetcheck.Checked(str(exc).removeprefix(f"{path}: "))
+    return assetcheck.Checked(None, w * h * SAMPLE_BYTES)
+
+
+assetcheck.DECODERS["heightmap"] = check_heightmap_file  # every level check decodes with it

@@ -74,6 +74,15 @@ class Terrain(GameObject):
     kind = "terrain"
     Params = TerrainParams
 
+    @classmethod
+    def memory(cls, params) -> int:
+        """A noise terrain's height samples and what is made of them (a height map's
+        samples are counted with the file, by the level check)."""
+        from game.troll.heightmap import SAMPLE_BYTES
+
+        samples = 0 if params.heightmap else (params.cells + 1) ** 2
+        return cls.memory_bytes + samples * SAMPLE_BYTES
+
     def __init__(self, heights: np.ndarray, cell: float, origin=None, texture="grass",
                  texture_repeat=4.0, name=None):
         super().__init__(radius=0.0, name=name)

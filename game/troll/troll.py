@@ -182,6 +182,8 @@ class Troll(GameObject):
     """A walking MD2 monster with a state machine."""
 
     kind = "troll"
+    max_count = 2000  # most of them a level may place: 60 steps of a crowd take under 10 s
+    memory_bytes = 80 * 1024  # bytes: the troll, the smoke it gives off when it falls
     Params = TrollParams
     interacts_with = ("troll",)
     hittable = True

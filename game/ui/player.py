@@ -37,9 +37,9 @@ MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
 class Player(PlayerOptions):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
-    ``level_path`` None opens the title screen; ``replay`` names a recording to watch
-    (``game.ui.replay``). ``store`` and ``progress`` default to the user folders'
-    files (``RETRO3D_CONFIG_DIR``/``RETRO3D_DATA_DIR`` override them).
+    ``level_path`` None opens the title screen; ``replay`` is a recording to watch, a
+    path or its InputScript (``game.ui.replay``). ``store`` and ``progress`` default to
+    the user folders' files (``RETRO3D_CONFIG_DIR``/``RETRO3D_DATA_DIR`` override them).
     """
 
     def __init__(self, level_path=None, seed=None, record=None, size=(960, 540),
@@ -235,7 +235,11 @@ class Player(PlayerOptions):
         return self.carried + self.score()
 
     def set_caption(self, text: str) -> None:
-        self.pygame.display.set_caption(text)
+        """The window's title; control characters escaped (SDL refuses a NUL), cut short."""
+        from game.core.errors import escape_controls
+
+        text = escape_controls(text)
+        self.pygame.display.set_caption(text if len(text) <= 200 else text[:197] + "...")
 
     def say(self, text: str) -> None:
         self.message, self.message_until = text, self.time_source() + MESSAGE_SECONDS

@@ -18,11 +18,16 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from game.core.clock import DT, MAX_TICKS
 from game.core.paths import LEVELS_DIR
 from game.ui.paths import data_dir
 
 FILE_NAME = "progress.json"
 MAX_BYTES = 4 * 1024 * 1024  # bytes; a best score per level is some 80
+MAX_SCORE = 10**12  # points; more is no score a level gives, and would not fit the HUD
+MAX_SECONDS = MAX_TICKS * DT  # s; the longest run, about 46 hours of game time
+MAX_KEY_CHARS = 4096  # characters of a level's key (a path)
+RECORD_FIELDS = ("best_score", "best_time")
 LEVELS = LEVELS_DIR
 
 
@@ -57,8 +62,12 @@ class Progress:
 
     @classmethod
     def load(cls, path: Path | None = None, warn=None) -> Progress:
+        """The best results in the file; an unreadable file is a fresh start, a bad
+        record (a score that is no whole number in range, a time that is not finite)
+        is left out; either way one warning line, and the file stays until a save."""
         path = Path(path) if path is not None else data_dir() / FILE_NAME
         warn = warn or (lambda line: print(line, file=sys.stderr))
+        from game.core.errors import escape_controls
         from game.core.files import read_bounded
 
         try:
@@ -66,18 +75,32 @@ class Progress:
             levels = data["levels"]
             if not isinstance(levels, dict):
                 raise ValueError("levels: expected an object")
-            clean = {}
-            for key, rec in levels.items():
-                if isinstance(rec, dict):
-                    clean[str(key)] = {k: v for k, v in rec.items()
-                                       if k in ("best_score", "best_time")
-                                       and isinstance(v, int | float) and not isinstance(v, bool)}
-            return cls(path, clean)
         except FileNotFoundError:
             return cls(path)
         except (OSError, ValueError, KeyError, TypeError, RecursionError) as exc:
-            warn(f"warning: {path}: cannot read the best scores ({exc}); starting afresh")
+            text = str(exc)
+            text = text if len(text) <= 200 else text[:197] + "..."
+            warn(escape_controls(f"warning: {path}: cannot read the best scores ({text}); "
+                                 "starting afresh"))
             return cls(path)
+        clean, bad = {}, []
+        for key, rec in levels.items():
+            if not isinstance(rec, dict) or len(key) > MAX_KEY_CHARS:
+                bad.append(f"levels: {_short(key)}: expected an object of best results")
+                continue
+            good = {}
+            for field_name, value in rec.items():
+                problem = _record_problem(field_name, value)
+                if problem:
+                    bad.append(f"levels: {_short(key)}: {field_name}: {problem}")
+                elif field_name in RECORD_FIELDS:
+                    good[field_name] = value
+            clean[key] = good
+        if bad:
+            more = f" (and {len(bad) - 1} more)" if len(bad) > 1 else ""
+            warn(escape_controls(f"warning: {path}: {bad[0]}{more}; left out (the file is "
+                                 "kept until a new best is saved)"))
+        return cls(path, clean)
 
     def best(self, level_path) -> dict:
         return dict(self.levels.get(level_key(level_path), {}))
@@ -107,6 +130,28 @@ class Progress:
         return None
 
 
+def _short(key: str) -> str:
+    return repr(key) if len(key) <= 40 else repr(key[:37]) + "..."
+
+
+def _record_problem(name: str, value) -> str | None:
+    """Why a best result cannot be shown, or None (unknown fields are passed over)."""
+    if name not in RECORD_FIELDS:
+        return None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return "expected a number"
+    if name == "best_score":
+        if not isinstance(value, int) or not 0 <= value <= MAX_SCORE:
+            return f"expected a whole number from 0 to {MAX_SCORE}"
+    elif not 0 <= value <= MAX_SECONDS:  # false for nan too
+        return f"expected seconds from 0 to {MAX_SECONDS:g}"
+    return None
+
+
 def format_time(seconds: float) -> str:
-    m, s = divmod(float(seconds), 60.0)
+    """``1:05.3`` for 65.3 s; ``-:--.-`` for a time that is no finite number of seconds."""
+    seconds = float(seconds)
+    if not 0 <= seconds <= MAX_SECONDS:
+        return "-:--.-"
+    m, s = divmod(seconds, 60.0)
     return f"{int(m)}:{s:04.1f}"

@@ -21,19 +21,20 @@ BAR_COLOR = (0.7, 0.9, 1.0, 1.0)
 class Replay:
     """The replay state of a Player: the script, the clock, speed and pause."""
 
-    def __init__(self, p, path, level_path, exit_at_end=False):
+    def __init__(self, p, recording, level_path, exit_at_end=False):
+        """``recording``: an input file's path, or the InputScript already read from it
+        (``play --replay`` reads the file once, before the window opens)."""
         from game.core.inputs import InputScript, recording_ticks
         from game.core.level import load_level
 
         self.p = p
-        self.path = path
         self.level_arg = str(level_path)
         self.exit_at_end = exit_at_end
-        self.script_path = path
-        InputScript.load(path)  # a bad file is one error line before the window shows
-        level = load_level(level_path)
-        self.level = level
-        self.end = recording_ticks(InputScript.load(path))
+        if not isinstance(recording, InputScript):
+            recording = InputScript.load(recording)  # a bad file: one line, no window
+        self.recording = recording  # read once; each start replays its changes afresh
+        self.level = load_level(level_path)
+        self.end = recording_ticks(recording)
         self.speed_index = SPEEDS.index(1.0)
         self.paused = False
         self.finished = False
@@ -45,8 +46,8 @@ class Replay:
         from game.core.inputs import InputScript
         from game.ui.clocks import GameTime
 
-        self.script = InputScript.load(self.path)
-        seed = self.p.seed if self.p.seed is not None else self.script.seed
+        self.script = InputScript(self.recording.changes)  # a fresh key state
+        seed = self.p.seed if self.p.seed is not None else self.recording.seed
         self.p.seed_used = seed
         world = self.level.build(seed)
         p = self.p
@@ -56,7 +57,7 @@ class Replay:
         p.level, p.world = None, world  # no level run: the player's own keys stay off
         self.game_time = GameTime(p.time_source)
         self.clock = FixedClock(self.game_time)
-        self.finished = self.end == 0
+        self.finished = False
         self.game_time.running = self.running()
         p.set_caption(f"retro3d - replay of {self.level.header.name or self.level.path.stem}")
         p.audio.music(world.game)
@@ -92,6 +93,8 @@ class Replay:
                 break
             world.step(self.script.snapshot(world.tick))
         self.p.play_sounds(before)
+        # a recording of 0 steps (a header alone) ends at the first frame, as any other
+        # ends at its last step: the summary is printed and --exit-at-end quits
         if world.tick >= self.end and not self.finished:
             self.finished = True
             self.p.alpha = 1.0 - 1e-9

@@ -2,10 +2,12 @@
 
 Stored as ``settings.toml`` in the user config folder (:func:`game.ui.paths.config_dir`),
 written atomically (``game.core.files``). A file that cannot be read as options (not
-TOML, a value of the wrong type) gives one warning line and the defaults; it is then
-left alone until the player saves from the options menu, so a hand edit with a typo
-is not wiped by merely starting the game. Unknown keys are ignored (a newer version
-may have written them); numbers out of range are clamped.
+TOML, too big, not a file) gives one warning line and the defaults; a file with bad
+values (a wrong type, a number that is not finite or past a million, an odd key name)
+gives one warning line and the default for each bad option, the others as written.
+Either way the file is left alone until the player saves from the options menu, so
+a hand edit with a typo is not wiped by merely starting the game. Unknown keys are
+ignored (a newer version may have written them); numbers out of range are clamped.
 
 Bindings are per game and action (``[keys.space] fire = ["space", "pad 0"]``), plus
 the ``menu`` actions both games share. Key names are pygame's, gamepad buttons
@@ -86,8 +88,42 @@ class SettingsError(ValueError):
     """A settings file that is not usable; the message names the field."""
 
 
-def parse(text: str) -> Settings:
-    """Options from TOML text; SettingsError on a bad file."""
+HUGE = 1e6  # a number past this (or not finite) is not a slider pushed too far: it is bad
+MAX_KEY_NAMES = 8  # keys bound to one action
+MAX_KEY_CHARS = 32  # characters of one key name ("left shift", "pad 10")
+
+
+def _number(name: str, value, low: float, high: float) -> float:
+    """A number clamped into [low, high]; SettingsError for what is no usable number.
+
+    Compared before any float(): an integer of 400 digits would overflow it.
+    """
+    from game.core.levelmsg import show
+
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise SettingsError(f"{name}: expected a number, got {show(value)}")
+    if not -HUGE <= value <= HUGE:  # also false for nan
+        raise SettingsError(f"{name}: expected a number from {low:g} to {high:g}, "
+                            f"got {show(value)}")
+    return min(high, max(low, float(value)))
+
+
+def _key_names(where: str, names) -> list[str]:
+    if not isinstance(names, list) or len(names) > MAX_KEY_NAMES or not all(
+        isinstance(n, str) and 0 < len(n) <= MAX_KEY_CHARS and n.isprintable() for n in names
+    ):
+        raise SettingsError(f"{where}: expected up to {MAX_KEY_NAMES} key names")
+    return list(names)
+
+
+def parse(text: str, problems: list[str] | None = None) -> Settings:
+    """Options from TOML text.
+
+    Text that is not TOML raises SettingsError. A bad field (a wrong type, a number
+    that is huge or not finite, an odd key name) raises it too, unless ``problems``
+    is a list: then the field keeps its default, its problem is appended, and every
+    other field is read.
+    """
     from game.core.levelmsg import scan_keys
 
     scan = scan_keys(text, 10_000, 8, 10_000)  # tomllib itself would take gigabytes
@@ -99,36 +135,47 @@ def parse(text: str) -> Settings:
         raise SettingsError(f"not TOML ({exc})") from None
     except (RecursionError, ValueError):  # [[[[... or an integer of 5,000 digits
         raise SettingsError("not TOML (nested too deeply, or a number too long)") from None
+
+    def bad(exc: SettingsError) -> None:
+        if problems is None:
+            raise exc
+        problems.append(str(exc))
+
     s = Settings()
     for f in fields(Settings):
         if f.name not in data or f.name == "keys":
             continue
         value, default = data[f.name], getattr(s, f.name)
-        if isinstance(default, bool):
-            if not isinstance(value, bool):
-                raise SettingsError(f"{f.name}: expected true or false, got {value!r}")
-        elif isinstance(value, bool) or not isinstance(value, int | float):
-            raise SettingsError(f"{f.name}: expected a number, got {value!r}")
-        else:
-            low, high = SENSITIVITY_RANGE if f.name == "mouse_sensitivity" else (0.0, 1.0)
-            value = min(high, max(low, float(value)))
+        try:
+            if isinstance(default, bool):
+                if not isinstance(value, bool):
+                    from game.core.levelmsg import show
+
+                    raise SettingsError(f"{f.name}: expected true or false, got {show(value)}")
+            else:
+                low, high = SENSITIVITY_RANGE if f.name == "mouse_sensitivity" else (0.0, 1.0)
+                value = _number(f.name, value, low, high)
+        except SettingsError as exc:
+            bad(exc)
+            continue
         setattr(s, f.name, value)
     keys = data.get("keys", {})
     if not isinstance(keys, dict):
-        raise SettingsError("keys: expected a table of games")
+        bad(SettingsError("keys: expected a table of games"))
+        keys = {}
     for game, actions in keys.items():
         if game not in s.keys:
             continue
         if not isinstance(actions, dict):
-            raise SettingsError(f"keys.{game}: expected a table of actions")
+            bad(SettingsError(f"keys.{game}: expected a table of actions"))
+            continue
         for action, names in actions.items():
             if action not in s.keys[game]:
                 continue
-            if not isinstance(names, list) or not all(
-                isinstance(n, str) and 0 < len(n) <= 32 for n in names
-            ) or len(names) > 8:
-                raise SettingsError(f"keys.{game}.{action}: expected up to 8 key names")
-            s.keys[game][action] = list(names)
+            try:
+                s.keys[game][action] = _key_names(f"keys.{game}.{action}", names)
+            except SettingsError as exc:
+                bad(exc)
     return s
 
 
@@ -145,6 +192,7 @@ class Store:
         """Read the file; missing means defaults, bad means defaults and one warning line."""
         path = Path(path) if path is not None else config_dir() / FILE_NAME
         warn = warn or (lambda line: print(line, file=sys.stderr))
+        from game.core.errors import escape_controls
         from game.core.files import read_bounded
 
         try:
@@ -154,12 +202,21 @@ class Store:
         except (OSError, ValueError) as exc:  # ValueError: too big, a pipe, not UTF-8
             problem = f"cannot read ({exc})"
         else:
+            bad: list[str] = []
             try:
-                return cls(parse(text), path)
+                found = parse(text, bad)
             except SettingsError as exc:
                 problem = str(exc)
-        warn(f"warning: {path}: {problem}; using the default options "
-             "(the file is kept until you save the options)")
+            else:
+                if not bad:
+                    return cls(found, path)
+                more = f" (and {len(bad) - 1} more)" if len(bad) > 1 else ""
+                warn(escape_controls(f"warning: {path}: {bad[0]}{more}; using the default "
+                                     "for each bad option (the file is kept until you "
+                                     "save the options)"))
+                return cls(found, path, bad[0])
+        warn(escape_controls(f"warning: {path}: {problem}; using the default options "
+                             "(the file is kept until you save the options)"))
         return cls(Settings(), path, problem)
 
     def save(self) -> str | None:

@@ -14,6 +14,9 @@ that finish in about a minute, as a table. The cases (one module each):
 * ``trolls`` (trolls.py): N MD2 trolls on troll level 1, ms per step plus frame;
 * ``particles`` (sim.py): the explosion update against a bare numpy kernel;
 * ``startup`` (startup.py): seconds to the first presented frame of ``play``;
+* ``hostile`` (hostile.py): the worst levels and files within the limits (the most
+  objects of each kind, a Paeth height map, long recordings), each run in a process
+  of its own: seconds and peak memory against the 10 s target;
 * a level file or shipped level name (level.py): ms per step and per drawn frame.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
@@ -26,7 +29,7 @@ import argparse
 import json
 import sys
 
-CASES = ("scene", "sim", "trolls", "particles", "startup")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -69,6 +72,8 @@ def add_parser(sub) -> None:
                    help="trolls: trolls (50); particles: particles (100000)")
     p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
     p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
+    p.add_argument("--only", default=None, metavar="TEXT",
+                   help="hostile: only the inputs whose label holds TEXT (space ship, Paeth)")
     p.set_defaults(run=run)
 
 
@@ -122,6 +127,11 @@ def run_one(target: str, args, profile) -> list[dict]:
 
         return [run_particles(args.count or DEFAULTS["particle_count"],
                               args.steps or DEFAULTS["particle_steps"], profile)]
+    if target == "hostile":
+        from game.commands.bench.hostile import describe, run_hostile
+
+        return run_hostile(args.only, None if args.json else lambda r: print(describe(r),
+                                                                              flush=True))
     if target == "startup":
         from game.commands.bench.startup import run_startup
         from game.commands.play import DEFAULT_LEVEL
@@ -150,7 +160,7 @@ def run(args: argparse.Namespace) -> int:
                 results.append(result)
                 if args.json:
                     print(json.dumps(result), flush=True)
-                else:
+                elif result["case"] != "hostile":  # shown as each ran
                     print("\n".join(describe(result)), flush=True)
     if args.json and not args.targets:
         for result in results:
