@@ -59,7 +59,7 @@ from game.core.levelcheck import (
     shape_of,
     syntax_line,
 )
-from game.core.levelmsg import show, suggest
+from game.core.levelmsg import scan_keys, show, suggest
 from game.core.paths import level_path
 from game.core.schema import Model, Name, Title
 from game.core.world import World
@@ -88,6 +88,7 @@ class Level:
         self.settings = settings
         self.objects = objects  # validated Params, in file order
         self.unmet: list[Issue] = []  # the game's rules it breaks, when checked apart
+        self.stats: list | None = None  # each table's value checks (check_edit reuses them)
 
     def __eq__(self, other) -> bool:
         if not isinstance(other, Level):
@@ -228,6 +229,14 @@ def check_text(text: str, path, rules: bool = True) -> tuple[Level | None, list[
         if params.name and names[params.name] != i:
             first = f"objects[{names[params.name]}]"
             c.add(where + ("name",), f"{params.name!r} is already the name of {first}")
+    return _between_objects(c, Path(path), header, spec, settings, objects, names, rules)
+
+
+def _between_objects(c: Checker, path: Path, header: LevelHeader, spec, settings,
+                     objects: list, names: dict[str, int], rules: bool,
+                     known: list | None = None) -> tuple[Level | None, list[Issue]]:
+    """The checks after each object's own: references, chains, values and the budget
+    (``known``: see :func:`~game.core.levelcheck.check_values`), the game's rules."""
     for i, params in enumerate(objects):  # references to other objects by name
         if params is None:
             continue
@@ -239,12 +248,12 @@ def check_text(text: str, path, rules: bool = True) -> tuple[Level | None, list[
         check_chains(c, objects, names)
     if c.issues:
         return None, capped(c.issues)
-    check_values(c, Assets(Path(path).parent, spec.assets), settings, objects, spec)
+    stats = check_values(c, Assets(path.parent, spec.assets), settings, objects, spec, known)
     unmet: list[Issue] = []
     if not c.issues and spec.check is not None:  # the game's rules between sound objects
         rc = c
         if not rules:  # reported apart, on the level
-            rc = Checker(text, path)
+            rc = Checker(c.text, c.path)
             rc.lines = c.lines
         try:
             spec.check(objects, lambda loc, message: rc.add(tuple(loc), message))
@@ -254,9 +263,58 @@ def check_text(text: str, path, rules: bool = True) -> tuple[Level | None, list[
         unmet = rc.issues if not rules else []
     if c.issues:
         return None, capped(c.issues)
-    level = Level(Path(path), header, spec, settings, objects)
+    level = Level(path, header, spec, settings, objects)
     level.unmet = capped(unmet) if unmet else []
+    level.stats = stats
     return level, []
+
+
+class NotOneObject(Exception):
+    """:func:`check_edit` cannot check this change alone; check the whole text."""
+
+
+def check_edit(level: Level, index: int, chunk: str, text: str,
+               rules: bool = True) -> tuple[Level | None, list[Issue]]:
+    """What :func:`check_text` gives for ``text``, where only ``objects[index]`` of
+    ``level`` changed and ``chunk`` is its new ``[[objects]]`` table: that object is
+    checked alone, and the checks between objects run over the others' results kept
+    from before (a 10,000-object level's edit costs one object's check).
+
+    NotOneObject when the change is more than that one table's keys (another table in
+    the chunk, a new kind, dotted keys): check the whole text then.
+    """
+    scan = scan_keys(chunk, MAX_LINE_CHARS, MAX_DEPTH, MAX_KEY_PREFIXES)
+    if scan.long_line or scan.deep_key or scan.prefixes_line or level.stats is None:
+        raise NotOneObject
+    try:
+        data = tomllib.loads(chunk)
+    except (tomllib.TOMLDecodeError, ValueError, RecursionError):
+        raise NotOneObject from None
+    entries = data.get("objects")
+    if set(data) != {"objects"} or not isinstance(entries, list) or len(entries) != 1:
+        raise NotOneObject
+    entry, old = entries[0], level.objects[index]
+    depth, oversized = shape_of(data)
+    if depth > MAX_DEPTH or oversized or not isinstance(entry, dict) \
+            or entry.get("kind") != old.kind:
+        raise NotOneObject
+    c = Checker(text, level.path)
+    params = c.validate(level.spec.kinds[old.kind].Params, entry, ("objects", index))
+    if params is None:
+        return None, capped(c.issues)
+    objects = list(level.objects)
+    objects[index] = params
+    names: dict[str, int] = {}
+    for i, p in enumerate(objects):
+        if p.name:
+            names.setdefault(p.name, i)
+    if params.name and names[params.name] != index:
+        c.add(("objects", index, "name"),
+              f"{params.name!r} is already the name of objects[{names[params.name]}]")
+    known = list(level.stats)
+    known[index + 1] = None  # the settings' stats come first
+    return _between_objects(c, level.path, level.header, level.spec, level.settings, objects,
+                            names, rules, known)
 
 
 def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
@@ -303,7 +361,8 @@ def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
     return check_text(text, path)
 
 
-def _raise(issues: list[Issue]):
+def raise_issues(issues: list[Issue]):
+    """Raise the first issue as a UserError, with a count of the others."""
     more = len(issues) - 1
     suffix = f" (and {more} more; run: python -m game validate)" if more else ""
     raise UserError(f"{issues[0]}{suffix}")
@@ -315,7 +374,7 @@ def parse_level(text: str, path, rules: bool = True) -> Level:
     ``rules``: see :func:`check_text`."""
     level, issues = check_text(text, path, rules=rules)
     if issues:
-        _raise(issues)
+        raise_issues(issues)
     return level
 
 
@@ -323,7 +382,7 @@ def load_level(path: str | os.PathLike) -> Level:
     """Read and validate a level file; UserError (one line) if anything is wrong."""
     level, issues = check_file(path)
     if issues:
-        _raise(issues)
+        raise_issues(issues)
     return level
 
 
@@ -331,5 +390,5 @@ def load_level(path: str | os.PathLike) -> Level:
 # from here, where the commands, the docs and the tests look for them
 __all__ = ["MAX_ARRAY_ITEMS", "MAX_DEPTH", "MAX_FILE_BYTES", "MAX_INT_DIGITS", "MAX_ISSUES",
            "MAX_KEY_PREFIXES", "MAX_LINE_CHARS", "MAX_OBJECTS", "MAX_TABLE_KEYS", "Issue",
-           "Level", "LevelHeader", "check_file", "check_text", "load_level", "parse_level",
-           "read_level_text"]
+           "Level", "LevelHeader", "NotOneObject", "check_edit", "check_file", "check_text",
+           "load_level", "parse_level", "raise_issues", "read_level_text"]

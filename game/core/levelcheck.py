@@ -22,7 +22,7 @@ import math
 import os
 import re
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from pydantic import ValidationError
 
@@ -217,11 +217,11 @@ class Budget:
         if self.over is None and self.total > MAX_LEVEL_BYTES:
             self.over = loc
 
-    def add_files(self, held: dict[str, int], kind: str, loc: tuple) -> None:
-        for real, n in held.items():
-            if real not in self.files:
-                self.files.add(real)
-                self.add(BUDGET_PARTS.get(kind, "other files"), n, loc)
+    def add_file(self, real: str, part: str, n: int, loc: tuple) -> None:
+        """A file's bytes, the first time any table names it."""
+        if real not in self.files:
+            self.files.add(real)
+            self.add(part, n, loc)
 
     def message(self) -> str:
         mb = 1024 * 1024
@@ -231,49 +231,81 @@ class Budget:
                 f"a level may hold at most {MAX_LEVEL_BYTES // mb} MB")
 
 
-def check_values(c: Checker, assets: Assets, settings, objects, spec) -> None:
+@dataclass
+class TableStats:
+    """What the value checks found in one table, kept with the level so that an edit of
+    one object re-checks that object alone (the editor)."""
+
+    count: int = 0  # its Count keys summed
+    first_count: tuple | None = None  # where its first non-zero Count key is
+    memory: int = 0  # bytes the object holds itself (GameObject.memory)
+    files: dict = field(default_factory=dict)  # real path -> (budget part, bytes)
+
+
+def check_table(c: Checker, assets: Assets, prefix: tuple, model, spec,
+                seen: dict) -> TableStats:
+    """The generic checks of one validated table (the settings or one object)."""
+    out = TableStats()
+    if prefix[0] == "objects":
+        out.memory = spec.kinds[model.kind].memory(model)
+    for loc, value, meta in schema.walk(model):
+        loc = prefix + loc
+        if isinstance(value, float) and not math.isfinite(value):
+            c.add(loc, f"expected a finite number, got {value}")
+        elif isinstance(value, int | float) and not isinstance(value, bool):
+            b = schema.bounds(meta)
+            if not schema.within(value, b):  # a narrower Field() bound pydantic let pass
+                c.add(loc, f"expected a number {range_words(b)}, got {show(value)}")
+            if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
+                out.count += value
+                out.first_count = out.first_count or (loc if value else None)
+        elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
+            category = schema.asset_category(meta)
+            key = (value, category)
+            if key not in seen:
+                seen[key] = check_asset(value, assets, category)
+            problem, held = seen[key]
+            if problem:
+                c.add(loc, problem)
+            kind = KIND_OF_CATEGORY.get(category) or kind_of(value) or "image"
+            part = BUDGET_PARTS.get(kind, "other files")
+            for real, n in held.items():
+                out.files.setdefault(real, (part, n, loc))
+    return out
+
+
+def check_values(c: Checker, assets: Assets, settings, objects, spec,
+                 known: list | None = None) -> list[TableStats]:
     """Generic checks over every validated value: assets, counts, finite numbers, the
-    count of each kind, and the memory budget of assets, sounds and objects.
+    count of each kind, and the memory budget of assets, sounds and objects; the
+    stats of each table (settings first, then the objects).
 
     Every asset is checked as the game loads it (header, then a whole decode): one
     check path for ``validate`` and every command that loads a level. Checking stops
-    after MAX_ISSUES problems.
+    after MAX_ISSUES problems. ``known`` holds the stats of tables checked before
+    (None where a table changed): those are not checked again.
     """
-    total, first_count, stopped = 0, None, False
     seen: dict[tuple, tuple] = {}  # (ref, category) -> (problem, files); shared textures
-    budget = Budget()
     tables = [(("settings",), settings)] + [(("objects", i), p) for i, p in enumerate(objects)]
-    for prefix, model in tables:
+    stats: list[TableStats] = []
+    for k, (prefix, model) in enumerate(tables):
+        if known is not None and known[k] is not None:
+            stats.append(known[k])
+            continue
         if len(c.issues) >= MAX_ISSUES:
-            stopped = True
-            break
-        if prefix[0] == "objects":
-            budget.add("objects", spec.kinds[model.kind].memory(model), prefix)
-        for loc, value, meta in schema.walk(model):
-            loc = prefix + loc
-            if isinstance(value, float) and not math.isfinite(value):
-                c.add(loc, f"expected a finite number, got {value}")
-            elif isinstance(value, int | float) and not isinstance(value, bool):
-                b = schema.bounds(meta)
-                if not schema.within(value, b):  # a narrower Field() bound pydantic let pass
-                    c.add(loc, f"expected a number {range_words(b)}, got {show(value)}")
-                if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
-                    total += value
-                    first_count = first_count or (loc if value else None)
-            elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
-                category = schema.asset_category(meta)
-                key = (value, category)
-                if key not in seen:
-                    seen[key] = check_asset(value, assets, category)
-                problem, held = seen[key]
-                if problem:
-                    c.add(loc, problem)
-                kind = KIND_OF_CATEGORY.get(category) or kind_of(value) or "image"
-                budget.add_files(held, kind, loc)
-    if stopped:
-        c.add((), f"stopped after {MAX_ISSUES} problems; fix these first")
-        return
+            c.add((), f"stopped after {MAX_ISSUES} problems; fix these first")
+            return stats
+        stats.append(check_table(c, assets, prefix, model, spec, seen))
     check_kind_counts(c, objects, spec)
+    budget = Budget()
+    total, first_count = 0, None
+    for (prefix, _), st in zip(tables, stats, strict=True):
+        total += st.count
+        first_count = first_count or st.first_count
+        if st.memory:
+            budget.add("objects", st.memory, prefix)
+        for real, (part, n, loc) in st.files.items():
+            budget.add_file(real, part, n, loc)
     check_sounds(c, assets, spec, budget)
     if total > schema.MAX_TOTAL_COUNT:
         c.add(
@@ -283,6 +315,7 @@ def check_values(c: Checker, assets: Assets, settings, objects, spec) -> None:
         )
     if budget.over is not None and not c.issues:
         c.add(budget.over, budget.message())
+    return stats
 
 
 def check_kind_counts(c: Checker, objects, spec) -> None:
@@ -312,4 +345,4 @@ def check_sounds(c: Checker, assets: Assets, spec, budget: Budget) -> None:
         if found.problem:
             c.add(("level", "game"), f"the game's sound {name!r} ({path}): {found.problem}")
         elif not name.startswith("music_"):  # music is streamed, never held whole
-            budget.add_files({os.path.realpath(path): found.bytes}, "sound", ("level", "game"))
+            budget.add_file(os.path.realpath(path), "sounds", found.bytes, ("level", "game"))

@@ -23,6 +23,7 @@ from __future__ import annotations
 import functools
 import math
 import os
+import re
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -31,11 +32,13 @@ import tomlkit
 from pyglm import glm
 
 from game.core import schema
+from game.core.assets import Assets
 from game.core.errors import UserError
 from game.core.files import atomic_write_text
-from game.core.level import Level, parse_level, read_level_text
+from game.core.level import Level, parse_level, raise_issues, read_level_text
 from game.core.paths import level_path
 from game.core.spline import PathParams, make_curve
+from game.core.world import World
 
 MAX_UNDO = 500  # edits kept for undo
 MAX_UNDO_BYTES = 100 * 1024 * 1024  # bytes; what the kept undo and redo steps hold at most
@@ -161,6 +164,22 @@ def _editable(text: str, path) -> Level:
     return level
 
 
+_OBJECTS_HEADER = re.compile(r"^[ \t]*\[\[[ \t]*objects[ \t]*\]\]", re.MULTILINE)
+
+
+class _OneObject:
+    """Stands for the document in a change of one object: ``doc["objects"][index]`` is
+    that object's table, parsed from its own ``[[objects]]`` chunk of the text."""
+
+    def __init__(self, table, index: int):
+        self._objects = {index: table}
+
+    def __getitem__(self, key):
+        if key != "objects":
+            raise KeyError(key)
+        return self._objects
+
+
 @functools.cache
 def _fields_of_type(model: type, wanted) -> tuple[str, ...]:
     return tuple(name for name, info in model.model_fields.items()
@@ -201,6 +220,7 @@ class EditorModel:
         self.redo_stack: list[Step] = []
         self.selection: int | None = None
         self._gesture: tuple[str, int | None] | None = None
+        self._starts: list[int] | None = None  # where each [[objects]] table starts
         self.recovered: Path | None = None
         if recover:
             self._recover()
@@ -271,25 +291,35 @@ class EditorModel:
     def dirty(self) -> bool:
         return self.text() != self.saved_text
 
-    def _apply(self, change, check=None) -> None:
+    def _apply(self, change, check=None, index: int | None = None) -> None:
         """Run ``change(doc)`` on a copy; keep it only if the result validates.
 
         ``check(world_objects)`` may raise UserError to refuse a valid but useless edit.
+        ``index``: the change touches that object's table alone (``doc["objects"]
+        [index]``): then only its ``[[objects]]`` table is parsed, written and checked
+        (:func:`~game.core.level.check_edit`), so an edit of a 10,000-object level
+        costs what one object costs; anything else goes through the whole document.
         """
         before = self.text()
         try:
-            doc = tomlkit.parse(before)
-            change(doc)
-            after = tomlkit.dumps(doc)
+            found = self._one_object(change, index) if index is not None else None
+            if found is None:
+                doc = tomlkit.parse(before)
+                change(doc)
+                after = tomlkit.dumps(doc)
+                if after == before:
+                    return
+                level, built, problem = self._checked(after)
+                span = None
+            else:
+                doc, after, level, built, problem, span = found
+                if after == before:
+                    return
         except UserError:
             raise
         except Exception as exc:  # tomlkit on a value it cannot hold (deep nesting): refused
             raise UserError(f"{self.path}: the edit cannot be written "
                             f"({type(exc).__name__}); the level is unchanged") from None
-        if after == before:
-            return
-        level = _editable(after, self.path)
-        built, problem = self._build(level)  # problems between objects count too
         if problem and not self.problem:  # a level that builds is never broken by an edit
             raise UserError(problem)
         if check is not None:
@@ -298,8 +328,94 @@ class EditorModel:
             self.undo_stack.append(Step.between(before, after, self.selection))
             _trim(self.undo_stack)
         self.redo_stack.clear()
-        self._doc, self.level, self._text = doc, level, after
+        self._commit(after, level, doc, span)
         self._world_cache = (after, built, problem)  # the drawing needs this very build
+
+    def _checked(self, text: str):
+        """(level, objects as built, problem) of a whole text: validated, then built."""
+        level = _editable(text, self.path)
+        return (level, *self._build(level))
+
+    def _commit(self, text: str, level: Level, doc=None, span: int | None = None) -> None:
+        """Make ``text`` the document; ``span``: the one object table that changed."""
+        delta = len(text) - len(self._text)
+        if self._starts and span is not None:  # the later tables move by what it grew
+            self._starts = self._starts[:span + 1] + [p + delta for p in
+                                                      self._starts[span + 1:]]
+        else:
+            self._starts = None  # found again when next needed
+        self._doc, self.level, self._text = doc, level, text
+
+    # -- one object's table at a time ----------------------------------------------------
+    def _spans(self) -> list[int] | None:
+        """Where each ``[[objects]]`` table starts in the text, when the objects are
+        written as such tables (not ``objects = [...]``), one per object."""
+        if self._starts is None:
+            starts = [m.start() for m in _OBJECTS_HEADER.finditer(self._text)]
+            self._starts = starts if len(starts) == len(self.level.objects) else []
+        return self._starts or None
+
+    def _chunk(self, index: int, text: str | None = None, delta: int = 0) -> tuple[int, int]:
+        starts = self._starts
+        end = starts[index + 1] + delta if index + 1 < len(starts) else len(text or self._text)
+        return starts[index], end
+
+    def _one_object(self, change, index: int):
+        """(doc, text, level, built, problem) after ``change`` made on object ``index``'s
+        table alone, or None when that cannot be done (then the whole document is)."""
+        spans = self._spans()
+        if spans is None or not 0 <= index < len(spans):
+            return None
+        start, end = self._chunk(index)
+        chunk = self._text[start:end]
+        doc = tomlkit.parse(chunk)
+        objects = doc.get("objects")
+        if not isinstance(objects, tomlkit.items.AoT) or len(objects) != 1:
+            return None
+        change(_OneObject(objects[0], index))
+        new = tomlkit.dumps(doc)
+        after = self._text[:start] + new + self._text[end:]
+        return self._check_one(index, new, after, doc=None)
+
+    def _check_one(self, index: int, chunk: str, after: str, doc=None):
+        from game.core.level import NotOneObject, check_edit
+
+        try:
+            level, issues = check_edit(self.level, index, chunk, after, rules=False)
+        except NotOneObject:
+            return None
+        if issues:
+            raise_issues(issues)
+        if any(issue.loc != "objects" for issue in level.unmet):
+            parse_level(after, self.path)  # raises validate's own message
+        built, problem = self._build_one(level, index)
+        return doc, after, level, built, problem, index
+
+    def _build_one(self, level: Level, index: int) -> tuple[list, str | None]:
+        """The objects as built, with only ``index`` made again when nothing else can
+        depend on it (no references to or from it); else every object again."""
+        old = self._world_cache
+        if old is None or old[0] is not self._text or old[2] is not None or level.unmet:
+            return self._build(level)
+        params, before = level.objects[index], self.level.objects[index]
+        linked = any(getattr(p, key, None) is not None for p in (params, before)
+                     for key in (*getattr(p, "references", lambda: ())(),
+                                 *getattr(p, "chains", lambda: ())()))
+        named = {params.name, before.name} - {None}
+        if linked or (named and any(
+                getattr(p, key, None) in named for p in level.objects
+                for key in getattr(p, "references", lambda: ())())):
+            return self._build(level)
+        world = World(seed=level.header.seed, game=level.header.game)
+        world.spec, world.level_path = level.spec, level.path
+        world.assets = Assets(level.path.parent, level.spec.assets)
+        try:
+            obj = level.spec.kinds[params.kind].from_params(params, world)
+        except (ValueError, ArithmeticError):
+            return self._build(level)
+        built = list(old[1])
+        built[index] = obj
+        return built, None
 
     def begin_gesture(self) -> None:
         """Start a drag: the moves until :meth:`end_gesture` are one undo step."""
@@ -311,10 +427,27 @@ class EditorModel:
             self.undo_stack.append(Step.between(start[0], self.text(), start[1]))
             _trim(self.undo_stack)
 
-    def _restore(self, text: str, selection) -> None:
-        self.level = _editable(text, self.path)
-        self._doc = None
-        self._text = text
+    def _restore(self, text: str, selection, step: Step | None = None) -> None:
+        """Go to ``text`` (an undo or a redo of ``step``): when the step lies inside one
+        object's table, only that table is checked again."""
+        found = None
+        if step is not None and self._spans() is not None:
+            import bisect
+
+            i = bisect.bisect_right(self._starts, step.start) - 1
+            if i >= 0:
+                start, end = self._chunk(i)
+                old_text = self._text
+                if start <= step.start and step.start + max(len(step.old), len(step.new)) < end \
+                        and step.start > start:
+                    delta = len(text) - len(old_text)
+                    found = self._check_one(i, text[start:end + delta], text)
+        if found is None:
+            self._commit(text, _editable(text, self.path))
+        else:
+            _, _, level, built, problem, span = found
+            self._commit(text, level, None, span)
+            self._world_cache = (text, built, problem)
         count = len(self.level.objects)
         self.selection = selection if selection is not None and selection < count else None
 
@@ -322,7 +455,7 @@ class EditorModel:
         if not self.undo_stack:
             return False
         step, now = self.undo_stack[-1], self.selection
-        self._restore(step.undo(self.text()), step.selection)
+        self._restore(step.undo(self.text()), step.selection, step)
         self.undo_stack.pop()
         self.redo_stack.append(Step(step.start, step.old, step.new, now))
         _trim(self.redo_stack)
@@ -332,7 +465,7 @@ class EditorModel:
         if not self.redo_stack:
             return False
         step, now = self.redo_stack[-1], self.selection
-        self._restore(step.redo(self.text()), step.selection)
+        self._restore(step.redo(self.text()), step.selection, step)
         self.redo_stack.pop()
         self.undo_stack.append(Step(step.start, step.old, step.new, now))
         _trim(self.undo_stack)
@@ -524,7 +657,7 @@ class EditorModel:
                     f"objects[{index}]: its place is set by other keys (a parent), not position"
                 )
 
-        self._apply(change, check)
+        self._apply(change, check, index)
 
     def set_param(self, index: int, key: str, value) -> None:
         """Set one key of an object (validated like the file)."""
@@ -539,7 +672,7 @@ class EditorModel:
             else:
                 table[key] = value
 
-        self._apply(change)
+        self._apply(change, index=index)
 
     def remove_param(self, index: int, key: str) -> None:
         """Remove a key: it goes back to its default."""
@@ -549,7 +682,7 @@ class EditorModel:
             if key in table:
                 del table[key]
 
-        self._apply(change)
+        self._apply(change, index=index)
 
     # -- paths -------------------------------------------------------------------
     def add_path_key(self, index: int, field: str, x: float, y: float) -> int:
@@ -581,7 +714,7 @@ class EditorModel:
             for pos, t in keys:
                 table[field]["keys"].append(inline(pos, t))
 
-        self._apply(change)
+        self._apply(change, index=index)
         return len(self.path_of(index, field).keys) - 1
 
     def move_path_key(self, index: int, field: str, k: int, x: float, y: float) -> None:
@@ -589,7 +722,7 @@ class EditorModel:
             pos = doc["objects"][index][field]["keys"][k]["position"]
             pos[0], pos[1] = _round(x), _round(y)
 
-        self._apply(change)
+        self._apply(change, index=index)
 
     def delete_path_key(self, index: int, field: str, k: int) -> None:
         """Remove a key; a path with fewer than two keys is removed altogether."""
@@ -601,7 +734,7 @@ class EditorModel:
             else:
                 del keys[k]
 
-        self._apply(change)
+        self._apply(change, index=index)
 
     # -- view --------------------------------------------------------------------
     def bounds(self) -> tuple[float, float, float, float]:
