@@ -35,6 +35,7 @@ from pydantic import BaseModel, Field, model_validator
 from pyglm import glm
 
 from game.common.ground import height_at
+from game.core.draw import PARTICLE_BYTES
 from game.core.gameobject import GameObject
 from game.core.schema import (
     AssetRef,
@@ -173,7 +174,6 @@ def spec_of(params: BaseModel) -> EmitterSpec:
 COLUMNS = {"pos": slice(0, 3), "vel": slice(3, 6), "age": 6, "life": 7, "size0": 8,
            "size1": 9, "col0": slice(10, 14), "col1": slice(14, 18), "drag": 18, "grav": 19}
 WIDTH = 20
-PARTICLE_BYTES = WIDTH * 8 + 80  # bytes a live particle holds: its row, its drawn copies
 # the Rand parameters drawn per particle, in the order of one block of uniform draws
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 

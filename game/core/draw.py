@@ -37,6 +37,10 @@ from typing import Protocol
 
 from pyglm import glm
 
+# bytes one live particle costs a level, simulated and drawn: its state (about 170), the
+# float32 copies a frame draws from and the batched quads made of them (measured)
+PARTICLE_BYTES = 512
+
 
 @dataclass
 class View:

@@ -308,9 +308,12 @@ def check_edit(level: Level, index: int, chunk: str, text: str,
     for i, p in enumerate(objects):
         if p.name:
             names.setdefault(p.name, i)
-    if params.name and names[params.name] != index:
-        c.add(("objects", index, "name"),
-              f"{params.name!r} is already the name of objects[{names[params.name]}]")
+    twin = next((i for i, p in enumerate(objects) if p.name == params.name and i != index),
+                None) if params.name else None
+    if twin is not None:  # reported at the later of the two, as check_text does
+        first, second = sorted((twin, index))
+        c.add(("objects", second, "name"),
+              f"{params.name!r} is already the name of objects[{first}]")
     known = list(level.stats)
     known[index + 1] = None  # the settings' stats come first
     return _between_objects(c, level.path, level.header, level.spec, level.settings, objects,

@@ -105,7 +105,7 @@ class Avatar(GameObject):
 
     kind = "avatar"
     max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
-    memory_bytes = 64 * 1024  # bytes: the avatar, its exhaust's particles, its shots
+    memory_bytes = 128 * 1024  # bytes: the avatar, its exhaust's 200 particles, its shots
     interacts_with = ("planet",)
     Params = AvatarParams
     hittable = True

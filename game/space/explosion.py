@@ -24,6 +24,7 @@ import numpy as np
 from pydantic import Field
 from pyglm import glm
 
+from game.core.draw import PARTICLE_BYTES
 from game.core.gameobject import GameObject
 from game.core.schema import Count, ObjectParams, Vec3
 
@@ -74,8 +75,8 @@ class Explosion(GameObject):
 
     @classmethod
     def memory(cls, params) -> int:
-        """The particles' state rows (float64) and what drawing them makes, per particle."""
-        return cls.memory_bytes + params.count * (N_ROWS * 8 + 48)
+        """Its particles, simulated and drawn."""
+        return cls.memory_bytes + params.count * PARTICLE_BYTES
 
     pos = _field("pos", "(N, 3) positions, units")
     vel = _field("vel", "(N, 3) velocities, units/s")

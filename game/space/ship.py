@@ -117,7 +117,7 @@ class Ship(GameObject):
 
     kind = "ship"
     max_count = 300  # most of them a level may place: 60 steps of a crowd take under 10 s
-    memory_bytes = 64 * 1024  # bytes: the ship, its exhaust's particles, its shots
+    memory_bytes = 128 * 1024  # bytes: the ship, its exhaust's 200 particles, its shots
     interacts_with = ("planet", "avatar", "ship")
     Params = ShipParams
     hittable = True

@@ -182,8 +182,8 @@ class Troll(GameObject):
     """A walking MD2 monster with a state machine."""
 
     kind = "troll"
-    max_count = 2000  # most of them a level may place: 60 steps of a crowd take under 10 s
-    memory_bytes = 80 * 1024  # bytes: the troll, the smoke it gives off when it falls
+    max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
+    memory_bytes = 160 * 1024  # bytes: the troll, the 300 particles of smoke when it falls
     Params = TrollParams
     interacts_with = ("troll",)
     hittable = True

@@ -41,13 +41,15 @@ RSS_WRAPPER = (
 
 def crowd_level(game: str, kind: str, count: int | None = None) -> str:
     """The game's template level plus ``count`` objects of ``kind`` (default: as many
-    as the kind's ``max_count`` and the level's object limit allow) on a grid, every
-    count key of theirs as large as the level-wide count budget leaves."""
+    as the kind's ``max_count`` and the level's object limit allow) on a grid 3 units
+    apart, every count key of theirs as large as the level-wide count budget and the
+    memory budget leave."""
     import tomllib
 
     from game.core import registry, schema
+    from game.core.level import check_text
     from game.core.levelcheck import MAX_OBJECTS
-    from game.leveldoc import example_entry, template, toml_value
+    from game.leveldoc import example_entry, template
 
     spec = registry.get(game)
     cls = spec.kinds[kind]
@@ -65,9 +67,20 @@ def crowd_level(game: str, kind: str, count: int | None = None) -> str:
             entry[key] = value
         if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
             counts.append((key, schema.bounds(meta)))
-    for key, b in counts:  # the budget shared out: every object asks for the most it may
-        share = schema.MAX_TOTAL_COUNT // max(1, (n + len(placed)) * len(counts))
-        entry[key] = max(b.get("ge", 0), min(b.get("le", share), share))
+    share = schema.MAX_TOTAL_COUNT // max(1, (n + len(placed)) * max(1, len(counts)))
+    while True:  # the count budget shared out, then as much as the memory budget leaves
+        for key, b in counts:
+            entry[key] = max(b.get("ge", 0), min(b.get("le", share), share))
+        out = _crowd_text(text, entry, n)
+        if not counts or share <= 1 or "once loaded" not in " ".join(
+                str(i) for i in check_text(out, "crowd.toml")[1][:1]):
+            return out
+        share = share * 9 // 10
+
+
+def _crowd_text(text: str, entry: dict, n: int) -> str:
+    from game.leveldoc import toml_value
+
     side = max(1, math.ceil(math.sqrt(max(n, 1))))
     lines = [text]
     for i in range(n):
