@@ -351,12 +351,20 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         return None, Issue(p, line, "", "not a text file (invalid UTF-8)")
 
 
-def check_file(path: str | os.PathLike) -> tuple[Level | None, list[Issue]]:
+def check_file(path: str | os.PathLike, deep: bool | None = None
+               ) -> tuple[Level | None, list[Issue]]:
     """Read and validate a level file: (level, []) or (None, issues); see
     :func:`check_text`.
 
+    ``deep`` is deprecated and changes nothing: every check decodes the assets now.
+
     ``path`` may also name a shipped level (``space/level1``; ``python -m game levels``).
     """
+    if deep is not None:
+        import warnings
+
+        warnings.warn("check_file(deep=...) is deprecated: every check decodes the assets",
+                      DeprecationWarning, stacklevel=2)
     path = level_path(path)
     text, issue = read_level_text(path)
     if issue:
