@@ -537,10 +537,10 @@ def test_one_object_edits_give_what_checking_the_whole_level_gives(tmp_path):
                                f"position = [{i * 9.0}, 40.0, 0.0]\n" for i in range(30)))
     model = EditorModel(level)
     rng = random.Random(5)
-    movable = [i for i in range(len(model.level.objects)) if model.movable(i)]
-    for _ in range(25):
+    for _ in range(40):
+        movable = [i for i in range(len(model.level.objects)) if model.movable(i)]
         i = rng.choice(movable)
-        action = rng.choice(("move", "radius", "name", "undo"))
+        action = rng.choice(("move", "radius", "name", "undo", "redo", "add", "delete"))
         if action == "move":
             try:
                 model.move_to(i, rng.uniform(-50, 50), rng.uniform(-50, 50))
@@ -553,8 +553,15 @@ def test_one_object_edits_give_what_checking_the_whole_level_gives(tmp_path):
                 model.set_param_text(i, "name", rng.choice(['"extra3"', '"fresh"', "none"]))
             except Exception:
                 pass
+        elif action == "add":
+            model.add(rng.choice(("planet", "ship", "emitter")), rng.uniform(-50, 50), 3.0)
+        elif action == "delete":
+            try:
+                model.delete(rng.randrange(len(model.level.objects)))
+            except Exception:  # one another object names: refused
+                pass
         else:
-            model.undo()
+            getattr(model, action)()
         whole = parse_level(model.text(), level, rules=False)
         assert model.level == whole
         full = whole.build(setup=not whole.unmet).level_objects

@@ -273,49 +273,51 @@ class NotOneObject(Exception):
     """:func:`check_edit` cannot check this change alone; check the whole text."""
 
 
-def check_edit(level: Level, index: int, chunk: str, text: str,
-               rules: bool = True) -> tuple[Level | None, list[Issue]]:
-    """What :func:`check_text` gives for ``text``, where only ``objects[index]`` of
-    ``level`` changed and ``chunk`` is its new ``[[objects]]`` table: that object is
-    checked alone, and the checks between objects run over the others' results kept
-    from before (a 10,000-object level's edit costs one object's check).
+def check_edit(level: Level, index: int, chunk: str, text: str, rules: bool = True,
+               removed: int = 1) -> tuple[Level | None, list[Issue]]:
+    """What :func:`check_text` gives for ``text``, where the ``removed`` tables from
+    ``objects[index]`` on are replaced by ``chunk``, their new ``[[objects]]`` tables
+    (none: they were deleted; one more: one was added): those are checked alone, and
+    the checks between objects run over the other tables' results kept from before (a
+    10,000-object level's edit costs one object's check).
 
-    NotOneObject when the change is more than that one table's keys (another table in
-    the chunk, a new kind, dotted keys): check the whole text then.
+    NotOneObject when the change is more than whole ``[[objects]]`` tables (another
+    table in the chunk, dotted keys): check the whole text then.
     """
-    scan = scan_keys(chunk, MAX_LINE_CHARS, MAX_DEPTH, MAX_KEY_PREFIXES)
+    scan = scan_keys(chunk, MAX_LINE_CHARS, MAX_DEPTH, 0)  # 0: any dotted key stops it
     if scan.long_line or scan.deep_key or scan.prefixes_line or level.stats is None:
         raise NotOneObject
     try:
         data = tomllib.loads(chunk)
     except (tomllib.TOMLDecodeError, ValueError, RecursionError):
         raise NotOneObject from None
-    entries = data.get("objects")
-    if set(data) != {"objects"} or not isinstance(entries, list) or len(entries) != 1:
+    entries = data.get("objects", [])
+    if not set(data) <= {"objects"} or not isinstance(entries, list):
         raise NotOneObject
-    entry, old = entries[0], level.objects[index]
     depth, oversized = shape_of(data)
-    if depth > MAX_DEPTH or oversized or not isinstance(entry, dict) \
-            or entry.get("kind") != old.kind:
+    count = len(level.objects) - removed + len(entries)
+    if depth > MAX_DEPTH or oversized or count > MAX_OBJECTS or not all(
+            isinstance(e, dict) and e.get("kind") in level.spec.kinds for e in entries):
         raise NotOneObject
     c = Checker(text, level.path)
-    params = c.validate(level.spec.kinds[old.kind].Params, entry, ("objects", index))
-    if params is None:
+    fresh = [c.validate(level.spec.kinds[e["kind"]].Params, e, ("objects", index + k))
+             for k, e in enumerate(entries)]
+    if c.issues:
         return None, capped(c.issues)
-    objects = list(level.objects)
-    objects[index] = params
+    objects = level.objects[:index] + fresh + level.objects[index + removed:]
     names: dict[str, int] = {}
     for i, p in enumerate(objects):
         if p.name:
             names.setdefault(p.name, i)
-    twin = next((i for i, p in enumerate(objects) if p.name == params.name and i != index),
-                None) if params.name else None
-    if twin is not None:  # reported at the later of the two, as check_text does
-        first, second = sorted((twin, index))
-        c.add(("objects", second, "name"),
-              f"{params.name!r} is already the name of objects[{first}]")
-    known = list(level.stats)
-    known[index + 1] = None  # the settings' stats come first
+    for k, params in enumerate(fresh):  # a new name another object has: at the later one
+        twin = next((i for i, p in enumerate(objects)
+                     if p.name == params.name and i != index + k), None) if params.name else None
+        if twin is not None:
+            first, second = sorted((twin, index + k))
+            c.add(("objects", second, "name"),
+                  f"{params.name!r} is already the name of objects[{first}]")
+    stats = level.stats  # the settings' stats come first
+    known = stats[:index + 1] + [None] * len(fresh) + stats[index + 1 + removed:]
     return _between_objects(c, level.path, level.header, level.spec, level.settings, objects,
                             names, rules, known)
 

@@ -237,9 +237,9 @@ class TableStats:
     one object re-checks that object alone (the editor)."""
 
     count: int = 0  # its Count keys summed
-    first_count: tuple | None = None  # where its first non-zero Count key is
+    first_count: tuple | None = None  # where its first non-zero Count key is, in the table
     memory: int = 0  # bytes the object holds itself (GameObject.memory)
-    files: dict = field(default_factory=dict)  # real path -> (budget part, bytes)
+    files: dict = field(default_factory=dict)  # real path -> (budget part, bytes, key)
 
 
 def check_table(c: Checker, assets: Assets, prefix: tuple, model, spec,
@@ -248,8 +248,8 @@ def check_table(c: Checker, assets: Assets, prefix: tuple, model, spec,
     out = TableStats()
     if prefix[0] == "objects":
         out.memory = spec.kinds[model.kind].memory(model)
-    for loc, value, meta in schema.walk(model):
-        loc = prefix + loc
+    for key_loc, value, meta in schema.walk(model):  # stats keep locations in the table
+        loc = prefix + key_loc  # (the editor moves tables); issues name the whole path
         if isinstance(value, float) and not math.isfinite(value):
             c.add(loc, f"expected a finite number, got {value}")
         elif isinstance(value, int | float) and not isinstance(value, bool):
@@ -258,7 +258,7 @@ def check_table(c: Checker, assets: Assets, prefix: tuple, model, spec,
                 c.add(loc, f"expected a number {range_words(b)}, got {show(value)}")
             if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
                 out.count += value
-                out.first_count = out.first_count or (loc if value else None)
+                out.first_count = out.first_count or (key_loc if value else None)
         elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
             category = schema.asset_category(meta)
             key = (value, category)
@@ -270,7 +270,7 @@ def check_table(c: Checker, assets: Assets, prefix: tuple, model, spec,
             kind = KIND_OF_CATEGORY.get(category) or kind_of(value) or "image"
             part = BUDGET_PARTS.get(kind, "other files")
             for real, n in held.items():
-                out.files.setdefault(real, (part, n, loc))
+                out.files.setdefault(real, (part, n, key_loc))
     return out
 
 
@@ -301,11 +301,12 @@ def check_values(c: Checker, assets: Assets, settings, objects, spec,
     total, first_count = 0, None
     for (prefix, _), st in zip(tables, stats, strict=True):
         total += st.count
-        first_count = first_count or st.first_count
+        if first_count is None and st.first_count is not None:
+            first_count = prefix + st.first_count
         if st.memory:
             budget.add("objects", st.memory, prefix)
         for real, (part, n, loc) in st.files.items():
-            budget.add_file(real, part, n, loc)
+            budget.add_file(real, part, n, prefix + loc)
     check_sounds(c, assets, spec, budget)
     if total > schema.MAX_TOTAL_COUNT:
         c.add(

@@ -291,18 +291,24 @@ class EditorModel:
     def dirty(self) -> bool:
         return self.text() != self.saved_text
 
-    def _apply(self, change, check=None, index: int | None = None) -> None:
+    def _apply(self, change, check=None, index: int | None = None, how: str = "one") -> None:
         """Run ``change(doc)`` on a copy; keep it only if the result validates.
 
         ``check(world_objects)`` may raise UserError to refuse a valid but useless edit.
         ``index``: the change touches that object's table alone (``doc["objects"]
-        [index]``): then only its ``[[objects]]`` table is parsed, written and checked
-        (:func:`~game.core.level.check_edit`), so an edit of a 10,000-object level
-        costs what one object costs; anything else goes through the whole document.
+        [index]``; ``how="add"``: it appends a table after the last, ``index``;
+        ``how="delete"``: it deletes table ``index``): then only those ``[[objects]]``
+        tables are parsed, written and checked (:func:`~game.core.level.check_edit`), so
+        an edit of a 10,000-object level costs what one object costs; anything else goes
+        through the whole document.
         """
         before = self.text()
         try:
-            found = self._one_object(change, index) if index is not None else None
+            found = None
+            if index is not None and how == "delete":
+                found = self._delete_one(index)
+            elif index is not None:
+                found = self._one_object(change, index, add=how == "add")
             if found is None:
                 doc = tomlkit.parse(before)
                 change(doc)
@@ -336,17 +342,21 @@ class EditorModel:
         level = _editable(text, self.path)
         return (level, *self._build(level))
 
-    def _commit(self, text: str, level: Level, doc=None, span: int | None = None) -> None:
-        """Make ``text`` the document; ``span``: the one object table that changed."""
-        delta = len(text) - len(self._text)
-        if self._starts and span is not None:  # the later tables move by what it grew
-            self._starts = self._starts[:span + 1] + [p + delta for p in
-                                                      self._starts[span + 1:]]
+    def _commit(self, text: str, level: Level, doc=None, span=None) -> None:
+        """Make ``text`` the document; ``span``: (index, tables removed, where the new
+        tables' text starts, that text) when only those object tables changed."""
+        starts = self._starts
+        if starts and span is not None:  # the later tables move by what the span grew
+            index, removed, at, chunk = span
+            delta = len(text) - len(self._text)
+            self._starts = (starts[:index] + [at + m.start() for m in
+                                              _OBJECTS_HEADER.finditer(chunk)]
+                            + [p + delta for p in starts[index + removed:]])
         else:
             self._starts = None  # found again when next needed
         self._doc, self.level, self._text = doc, level, text
 
-    # -- one object's table at a time ----------------------------------------------------
+    # -- a few object tables at a time -------------------------------------------------------
     def _spans(self) -> list[int] | None:
         """Where each ``[[objects]]`` table starts in the text, when the objects are
         written as such tables (not ``objects = [...]``), one per object."""
@@ -355,67 +365,81 @@ class EditorModel:
             self._starts = starts if len(starts) == len(self.level.objects) else []
         return self._starts or None
 
-    def _chunk(self, index: int, text: str | None = None, delta: int = 0) -> tuple[int, int]:
+    def _chunk(self, index: int) -> tuple[int, int]:
+        """(start, end) of object ``index``'s table in the text (the last runs to the end)."""
         starts = self._starts
-        end = starts[index + 1] + delta if index + 1 < len(starts) else len(text or self._text)
-        return starts[index], end
+        return starts[index], starts[index + 1] if index + 1 < len(starts) else len(self._text)
 
-    def _one_object(self, change, index: int):
-        """(doc, text, level, built, problem) after ``change`` made on object ``index``'s
-        table alone, or None when that cannot be done (then the whole document is)."""
+    def _one_object(self, change, index: int, add: bool = False):
+        """(doc, text, level, built, problem, span) after ``change`` made on object
+        ``index``'s table alone (``add``: on the last table, to which the change appends
+        one), or None when that cannot be done (then the whole document is)."""
         spans = self._spans()
         if spans is None or not 0 <= index < len(spans):
             return None
         start, end = self._chunk(index)
-        chunk = self._text[start:end]
-        doc = tomlkit.parse(chunk)
+        doc = tomlkit.parse(self._text[start:end])
         objects = doc.get("objects")
         if not isinstance(objects, tomlkit.items.AoT) or len(objects) != 1:
             return None
-        change(_OneObject(objects[0], index))
+        change(doc if add else _OneObject(objects[0], index))
         new = tomlkit.dumps(doc)
-        after = self._text[:start] + new + self._text[end:]
-        return self._check_one(index, new, after, doc=None)
+        return self._check_span(index, 1, start, new, self._text[:start] + new
+                                + self._text[end:])
 
-    def _check_one(self, index: int, chunk: str, after: str, doc=None):
+    def _delete_one(self, index: int):
+        """As :meth:`_one_object`, for deleting object ``index``'s table."""
+        spans = self._spans()
+        if spans is None or not 0 <= index < len(spans) or len(spans) < 2:
+            return None
+        start, end = self._chunk(index)
+        return self._check_span(index, 1, start, "", self._text[:start] + self._text[end:])
+
+    def _check_span(self, index: int, removed: int, start: int, chunk: str, after: str):
+        """The level after ``removed`` tables from ``index`` became ``chunk`` (at
+        ``start`` of ``after``), checked and built by those tables alone; or None."""
         from game.core.level import NotOneObject, check_edit
 
         try:
-            level, issues = check_edit(self.level, index, chunk, after, rules=False)
+            level, issues = check_edit(self.level, index, chunk, after, rules=False,
+                                       removed=removed)
         except NotOneObject:
             return None
         if issues:
             raise_issues(issues)
         if any(issue.loc != "objects" for issue in level.unmet):
             parse_level(after, self.path)  # raises validate's own message
-        built, problem = self._build_one(level, index)
-        return doc, after, level, built, problem, index
+        added = len(level.objects) - len(self.level.objects) + removed
+        built, problem = self._build_span(level, index, removed, added)
+        return None, after, level, built, problem, (index, removed, start, chunk)
 
-    def _build_one(self, level: Level, index: int) -> tuple[list, str | None]:
-        """The objects as built, with only ``index`` made again when nothing else can
-        depend on it (no references to or from it); else every object again."""
+    def _build_span(self, level: Level, index: int, removed: int,
+                    added: int) -> tuple[list, str | None]:
+        """The objects as built, with only the ``added`` new ones made (for ``removed``
+        old ones) when nothing else can depend on them (no references to or from them);
+        else every object again."""
         old = self._world_cache
         if old is None or old[0] is not self._text or old[2] is not None or level.unmet:
             return self._build(level)
-        params, before = level.objects[index], self.level.objects[index]
-        linked = any(getattr(p, key, None) is not None for p in (params, before)
-                     for key in (*getattr(p, "references", lambda: ())(),
-                                 *getattr(p, "chains", lambda: ())()))
-        named = {params.name, before.name} - {None}
-        if linked or (named and any(
-                getattr(p, key, None) in named for p in level.objects
-                for key in getattr(p, "references", lambda: ())())):
+        fresh = level.objects[index:index + added]
+        gone = self.level.objects[index:index + removed]
+
+        def refs(p):
+            return (*getattr(p, "references", lambda: ())(), *getattr(p, "chains", lambda: ())())
+
+        named = {p.name for p in (*fresh, *gone)} - {None}
+        if any(getattr(p, key, None) is not None for p in (*fresh, *gone) for key in refs(p)) \
+                or (named and any(getattr(p, key, None) in named for p in level.objects
+                                  for key in refs(p))):
             return self._build(level)
         world = World(seed=level.header.seed, game=level.header.game)
         world.spec, world.level_path = level.spec, level.path
         world.assets = Assets(level.path.parent, level.spec.assets)
         try:
-            obj = level.spec.kinds[params.kind].from_params(params, world)
+            made = [level.spec.kinds[p.kind].from_params(p, world) for p in fresh]
         except (ValueError, ArithmeticError):
             return self._build(level)
-        built = list(old[1])
-        built[index] = obj
-        return built, None
+        return old[1][:index] + made + old[1][index + removed:], None
 
     def begin_gesture(self) -> None:
         """Start a drag: the moves until :meth:`end_gesture` are one undo step."""
@@ -437,11 +461,9 @@ class EditorModel:
             i = bisect.bisect_right(self._starts, step.start) - 1
             if i >= 0:
                 start, end = self._chunk(i)
-                old_text = self._text
-                if start <= step.start and step.start + max(len(step.old), len(step.new)) < end \
-                        and step.start > start:
-                    delta = len(text) - len(old_text)
-                    found = self._check_one(i, text[start:end + delta], text)
+                if start < step.start and step.start + max(len(step.old), len(step.new)) < end:
+                    delta = len(text) - len(self._text)
+                    found = self._check_span(i, 1, start, text[start:end + delta], text)
         if found is None:
             self._commit(text, _editable(text, self.path))
         else:
@@ -622,7 +644,8 @@ class EditorModel:
                 doc["objects"][-1].add(tomlkit.nl())  # a blank line between tables
             doc["objects"].append(table)
 
-        self._apply(change)
+        last = len(self.level.objects) - 1
+        self._apply(change, index=last if last >= 0 else None, how="add")
         self.selection = len(self.level.objects) - 1
         return self.selection
 
@@ -632,7 +655,7 @@ class EditorModel:
             if not doc["objects"]:
                 del doc["objects"]
 
-        self._apply(change)
+        self._apply(change, index=index, how="delete")
         self.selection = None
 
     def move_to(self, index: int, x: float, y: float) -> None:
