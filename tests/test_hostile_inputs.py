@@ -305,23 +305,25 @@ def test_textures_at_the_budget_render_in_bounded_memory_and_past_it_are_refused
     assert proc.returncode == 2 and "MB once loaded" in proc.line
 
 
-def emitter_level(folder: Path, particles: int) -> Path:
+def emitter_level(folder: Path, particles: int, count: int) -> Path:
     path = folder / f"emitters{particles}.toml"
     path.write_text('[level]\ngame = "space"\n' + "".join(
         f'[[objects]]\nkind = "emitter"\nposition = [{(i % 32) * 4.0}, {(i // 32) * 4.0}, 0]\n'
         f'max_particles = {particles}\nrate = {{mean = 100000.0}}\n'
-        "lifetime = {mean = 100.0}\n" for i in range(1000)))
+        "lifetime = {mean = 100.0}\n" for i in range(count)))
     return path
 
 
 def test_emitters_at_the_budget_fill_up_in_bounded_memory_and_past_it_are_refused(tmp_path):
+    from game.common.emitter import Emitter
     from game.core.draw import PARTICLE_BYTES
 
-    most = (MAX_LEVEL_BYTES // 1000 - 8192) // PARTICLE_BYTES  # per emitter, of 1000
-    proc, _ = game("render", emitter_level(tmp_path, most - 5), "--ticks", 3,
+    n = Emitter.max_count  # as many emitters as a level may have, each as full as it may be
+    most = (MAX_LEVEL_BYTES // n - Emitter.memory_bytes) // PARTICLE_BYTES
+    proc, _ = game("render", emitter_level(tmp_path, most - 5, n), "--ticks", 3,
                    "--out", tmp_path / "e.png", "--size", "320x240")
     assert proc.returncode == 0
-    proc, _ = game("validate", emitter_level(tmp_path, most + 5))
+    proc, _ = game("validate", emitter_level(tmp_path, most + 5, n))
     assert proc.returncode == 2 and "MB once loaded" in proc.line
 
 

@@ -201,7 +201,7 @@ class Emitter(GameObject):
     """
 
     kind = "emitter"
-    max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
+    max_count = 800  # most of them a level may place: 60 steps of a crowd take under 10 s
     transparent = True
     Params = EmitterParams
 

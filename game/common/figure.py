@@ -134,7 +134,7 @@ class Figure(GameObject):
     """A villager (or any tree of parts) animated by clips and IK."""
 
     kind = "figure"
-    max_count = 500  # most of them a level may place: 60 steps of a crowd take under 10 s
+    max_count = 400  # most of them a level may place: 60 steps of a crowd take under 10 s
     Params = FigureParams
 
     def __init__(self, p: FigureParams):

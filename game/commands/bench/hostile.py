@@ -144,6 +144,7 @@ def recording(lines: int, ticks: int = 1) -> str:
 def cases(folder: Path) -> list[tuple[str, list[str]]]:
     """(label, command) of every worst input, the files written into ``folder``."""
     from game.core import registry
+    from game.core.inputs import MAX_LINES
     from game.core.levelcheck import MAX_OBJECTS
 
     out = []
@@ -163,10 +164,10 @@ def cases(folder: Path) -> list[tuple[str, list[str]]]:
                       for i in range(MAX_OBJECTS - 2))
     (folder / "missing.toml").write_text('[level]\ngame = "space"\n' + missing)
     out.append((f"space {MAX_OBJECTS - 2} emitters naming missing textures",
-                ["validate", str(folder / "missing.toml")]))
+                ["simulate", str(folder / "missing.toml"), "--ticks", "1"]))
     level1 = "space/level1"
-    for n in (20_000, 250_000):
-        (folder / f"rec{n}.jsonl").write_text(recording(n, 1 if n == 20_000 else 60))
+    for n in (20_000, MAX_LINES - 1):  # the header is a line too
+        (folder / f"rec{n}.jsonl").write_text(recording(n, 1 if n == 20_000 else 3600))
         out.append((f"simulate --inputs of {n} lines",
                     ["simulate", level1, "--ticks", str(TICKS), "--inputs",
                      str(folder / f"rec{n}.jsonl")]))
