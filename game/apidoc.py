@@ -29,11 +29,12 @@ SECTIONS = [  # (title, names); every name of game.api.__all__ is in one
                     "Positive", "Seconds", "Signed", "Vec3", "TextureRef", "MeshRef",
                     "ModelRef", "SoundRef", "HeightmapRef"]),
     ("Drawing", ["Renderer", "View", "Light", "RenderSettings", "SkySphere", "Fog",
-                 "default_view", "hurt_flash"]),
+                 "default_view", "hurt_flash", "PARTICLE_BYTES"]),
     ("Physics, paths and the ground", ["euler_step", "swept_sphere", "ray_sphere",
                                        "uniform_about", "PathParams", "PathKey", "Spline",
                                        "TimedPath", "PathSteering", "de_casteljau",
-                                       "ground_height", "ground_of"]),
+                                       "ground_height", "ground_of", "read_heightmap",
+                                       "HEIGHT_SAMPLE_BYTES"]),
     ("MD2 models", ["load_model", "Md2Model", "Move", "Animator", "find_clip"]),
     ("Kinds a game may register as they are", ["Figure", "FigureParams", "Emitter",
                                                 "EmitterSpec", "UniformRange",
@@ -246,6 +247,10 @@ CONSTANTS = {
     "HITTABLE": "In `interacts_with`, every kind of the game whose class sets `hittable = True`.",
     "DT": "Seconds per simulation step.",
     "TICK_RATE": "Simulation steps per second.",
+    "PARTICLE_BYTES": "Bytes one live particle costs a level (simulated and drawn), for a "
+                      "kind's `memory(params)`.",
+    "HEIGHT_SAMPLE_BYTES": "Bytes a terrain holds per height sample (heights, normals, its "
+                           "chunks), for a kind's `memory(params)`.",
 }
 
 

@@ -259,7 +259,7 @@ def generate_docs() -> str:
     from game.core.registry import entries
 
     registry = {name: e.spec for name, e in entries().items()
-                if e.spec is not None and e.dist.split(" ")[0] == "retro3d"}
+                if e.spec is not None and e.builtin}
     out = [
         HEADER_NOTE,
         "",

@@ -9,8 +9,8 @@ from game.assetgen import heightmaps
 from game.assetgen.textures import png_bytes
 from game.core.assets import Assets
 from game.core.errors import UserError
+from game.core.heightmap import read_gray_png
 from game.core.level import load_level, parse_level
-from game.troll.heightmap import read_gray_png
 
 ROOT = Path(__file__).resolve().parents[1]
 LEVEL3 = ROOT / "levels" / "troll" / "level3.toml"

@@ -9,11 +9,11 @@ import pytest
 from pyglm import glm
 
 from game.core.errors import UserError
+from game.core.heightmap import read_gray_png
 from game.core.inputs import InputState
 from game.core.level import parse_level
 from game.core.world import World
 from game.troll.bullet import Bullet
-from game.troll.heightmap import read_gray_png
 from game.troll.terrain import Terrain
 
 FLAT = Terrain(np.zeros((11, 11), np.float32), cell=10.0)
@@ -91,7 +91,7 @@ def test_png_height_map_in_a_level_puts_the_image_top_north(tmp_path):
 
 @pytest.mark.parametrize("data, fragment", [
     (b"GIF89a", "not a PNG file"),
-    (b"\x89PNG\r\n\x1a\n", "without IHDR"),
+    (b"\x89PNG\r\n\x1a\n", "without an IHDR"),
     # an IHDR chunk shorter than its 13 bytes (struct.error escaped before)
     (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 9) + b"IHDR" + struct.pack(">IIB", 4, 4, 8)
      + b"\0" * 4, "IHDR"),

@@ -19,7 +19,8 @@ names with their signatures, and the attributes of objects and the world with un
   :class:`RenderSettings` (with :class:`SkySphere`, :class:`Fog`); :func:`hurt_flash`.
 * Physics, paths and the ground: :func:`euler_step`, :func:`swept_sphere`,
   :func:`ray_sphere`, :func:`uniform_about`; :class:`PathParams`, :class:`TimedPath`
-  (placed on a path), :class:`PathSteering` (steering toward one); :func:`ground_height`.
+  (placed on a path), :class:`PathSteering` (steering toward one); :func:`ground_height`,
+  :func:`read_heightmap` (a grayscale PNG's samples).
 * MD2 models: :func:`load_model`, :class:`Md2Model`, :class:`Move`, :class:`Animator`.
 * Stock kinds any game may register: :class:`Figure`, :class:`Emitter` (with
   :class:`EmitterSpec`, :class:`UniformRange`, :class:`UniformColor`).
@@ -44,9 +45,20 @@ from game.common.hud import hurt_flash
 from game.core.assets import Assets
 from game.core.bezier import de_casteljau
 from game.core.clock import DT, TICK_RATE
-from game.core.draw import Fog, Light, Renderer, RenderSettings, SkySphere, View, default_view
+from game.core.draw import (
+    PARTICLE_BYTES,
+    Fog,
+    Light,
+    Renderer,
+    RenderSettings,
+    SkySphere,
+    View,
+    default_view,
+)
 from game.core.errors import UserError, warn
 from game.core.gameobject import HITTABLE, GameObject
+from game.core.heightmap import SAMPLE_BYTES as HEIGHT_SAMPLE_BYTES
+from game.core.heightmap import read_gray_png as read_heightmap
 from game.core.inputs import InputState
 from game.core.physics import euler_step, ray_sphere, swept_sphere, uniform_about
 from game.core.schema import (
@@ -103,11 +115,11 @@ __all__ = [
     "Vec3", "TextureRef", "MeshRef", "ModelRef", "SoundRef", "HeightmapRef",
     # drawing
     "Renderer", "View", "Light", "RenderSettings", "SkySphere", "Fog", "default_view",
-    "hurt_flash",
+    "hurt_flash", "PARTICLE_BYTES",
     # physics, paths and the ground
     "euler_step", "swept_sphere", "ray_sphere", "uniform_about",
     "PathParams", "PathKey", "Spline", "TimedPath", "PathSteering", "de_casteljau",
-    "ground_height", "ground_of",
+    "ground_height", "ground_of", "read_heightmap", "HEIGHT_SAMPLE_BYTES",
     # MD2 models
     "load_model", "Md2Model", "Move", "Animator", "find_clip",
     # kinds any game may register as they are

@@ -36,6 +36,7 @@ from pydantic import BaseModel, Field, model_validator
 from pyglm import glm
 
 from game.common.ground import ground_height
+from game.core.draw import PARTICLE_BYTES
 from game.core.gameobject import GameObject
 from game.core.schema import (
     AssetRef,
@@ -210,8 +211,14 @@ class Emitter(GameObject):
     """
 
     kind = "emitter"
+    max_count = 800  # most of them a level may place: 60 steps of a crowd take under 10 s
     transparent = True
     Params = EmitterParams
+
+    @classmethod
+    def memory(cls, params) -> int:
+        """The rows of its live particles at most, and what drawing them makes."""
+        return cls.memory_bytes + params.max_particles * PARTICLE_BYTES
 
     def __init__(self, spec: EmitterSpec, position=(0, 0, 0), host=None, offset=(0, 0, 0),
                  name=None):

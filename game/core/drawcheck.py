@@ -133,7 +133,7 @@ def draw_issues(level, world) -> list[Issue]:
     for key, (obj, names) in asked.items():
         for category, name in names:
             if (category, name) not in problems:
-                problems[(category, name)] = check_asset(name, world.assets, category)
+                problems[(category, name)] = check_asset(name, world.assets, category)[0]
             problem = problems[(category, name)]
             if problem is None:
                 continue

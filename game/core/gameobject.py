@@ -61,6 +61,8 @@ class GameObject:
     * ``team``: a side ("player", "raiders"); a projectile never hits objects of its
       owner's team, nor does ``world.damage`` let a source hurt its own side. None: no
       side, hit by everyone's shots.
+    * ``max_count``: how many of this kind one level may place, so that any level
+      within the limits simulates in bounded time (``bench hostile`` measures them).
     * ``planar_reach``: ``reach()`` is measured in the x-y plane (walkers).
     * ``top_speed_key``: the level key that bounds how fast the object moves
       (``"max_speed"``, units/s); ``validate`` warns where a path asks for more. None:
@@ -82,6 +84,8 @@ class GameObject:
     team: ClassVar[str | None] = None
     top_speed_key: ClassVar[str | None] = None  # level key of the top speed, units/s
     path_on_ground: ClassVar[bool] = False  # a path's x, y only (path advice)
+    max_count: ClassVar[int] = 10_000  # objects; the level-wide limit, MAX_OBJECTS
+    memory_bytes: ClassVar[int] = 4096  # bytes an object of the kind holds (measured)
 
     # -- instance attributes (the table in docs/api.md is made from these lines) -------
     position: glm.vec3  # units, world frame; the kind moves it (in animate)
@@ -127,6 +131,16 @@ class GameObject:
     def from_params(cls, params, world: World) -> GameObject:
         """Build an object from its validated ``Params`` (a level-file entry)."""
         raise NotImplementedError(f"{cls.__name__} cannot be placed in a level")
+
+    @classmethod
+    def memory(cls, params) -> int:
+        """Bytes an object of these params holds, toward the level's memory budget.
+
+        ``memory_bytes`` by default; a kind that keeps buffers of its own (particles,
+        a height field) adds them here. Shared assets (textures, meshes, models) are
+        counted once per file by the level check, not here.
+        """
+        return cls.memory_bytes
 
     # -- the phases ----------------------------------------------------------------
     def control(self, dt: float) -> None:

@@ -66,9 +66,9 @@ from game.core.levelcheck import (
     shape_of,
     syntax_line,
 )
-from game.core.levelmsg import show, suggest
+from game.core.levelmsg import scan_keys, show, suggest
 from game.core.paths import level_path
-from game.core.schema import Model, Name
+from game.core.schema import Model, Name, Title
 from game.core.world import World
 
 MAX_FILE_BYTES = 2 * 1024 * 1024  # bytes; a level is text (10,000 objects fit)
@@ -81,7 +81,7 @@ class LevelHeader(Model):
 
     game: str = Field(description="The game whose kinds and rules the level uses (python -m "
                       "game games lists them).", max_length=32, examples=["space"])
-    name: str = Field("", max_length=100, description="Title shown to the player.")
+    name: Title = Field("", description="Title shown to the player (printable text).")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Default random seed.")
     next: Name | None = Field(None, description="File stem of the level that follows.")
 
@@ -96,6 +96,7 @@ class Level:
         self.settings = settings
         self.objects = objects  # validated Params, in file order
         self.unmet: list[Issue] = []  # the game's rules it breaks, when checked apart
+        self.stats: list | None = None  # each table's value checks (check_edit reuses them)
 
     def __eq__(self, other) -> bool:
         if not isinstance(other, Level):
@@ -160,12 +161,12 @@ def refusal(path, game: str, params, index: int, exc: Exception) -> UserError:
     return UserError(str(issue))
 
 
-def check_text(text: str, path, deep: bool = False,
-               rules: bool = True) -> tuple[Level | None, list[Issue]]:
+def check_text(text: str, path, rules: bool = True) -> tuple[Level | None, list[Issue]]:
     """Validate level text: (the level, []) or (None, every issue found).
 
-    ``deep`` also decodes every image, mesh and model the level names, as the game
-    will (``validate`` does; a load checks their headers only). With ``rules=False``
+    Every image, mesh, model, height map and sound the level names is decoded as the
+    game will, by every command (one check path: ``validate``, ``simulate``,
+    ``render``, ``play`` and ``edit`` refuse the same files). With ``rules=False``
     the game's rules between objects (``GameSpec.check``: a troll level's one avatar)
     do not fail the level; their issues are ``level.unmet`` (the editor opens an
     unfinished level so it can be finished).
@@ -252,6 +253,14 @@ def check_text(text: str, path, deep: bool = False,
         if params.name and names[params.name] != i:
             first = f"objects[{names[params.name]}]"
             c.add(where + ("name",), f"{params.name!r} is already the name of {first}")
+    return _between_objects(c, Path(path), header, spec, settings, objects, names, rules)
+
+
+def _between_objects(c: Checker, path: Path, header: LevelHeader, spec, settings,
+                     objects: list, names: dict[str, int], rules: bool,
+                     known: list | None = None) -> tuple[Level | None, list[Issue]]:
+    """The checks after each object's own: references, chains, values and the budget
+    (``known``: see :func:`~game.core.levelcheck.check_values`), the game's rules."""
     for i, params in enumerate(objects):  # references to other objects by name
         if params is None:
             continue
@@ -263,12 +272,12 @@ def check_text(text: str, path, deep: bool = False,
         check_chains(c, objects, names)
     if c.issues:
         return None, capped(c.issues)
-    check_values(c, Assets(Path(path).parent, spec.assets), settings, objects, deep)
+    stats = check_values(c, Assets(path.parent, spec.assets), settings, objects, spec, known)
     unmet: list[Issue] = []
     if not c.issues and spec.check is not None:  # the game's rules between sound objects
         rc = c
         if not rules:  # reported apart, on the level
-            rc = Checker(text, path)
+            rc = Checker(c.text, c.path)
             rc.lines = c.lines
         try:
             spec.check(objects, lambda loc, message: rc.add(tuple(loc), message))
@@ -280,9 +289,63 @@ def check_text(text: str, path, deep: bool = False,
         unmet = rc.issues if not rules else []
     if c.issues:
         return None, capped(c.issues)
-    level = Level(Path(path), header, spec, settings, objects)
+    level = Level(path, header, spec, settings, objects)
     level.unmet = capped(unmet) if unmet else []
+    level.stats = stats
     return level, []
+
+
+class NotOneObject(Exception):
+    """:func:`check_edit` cannot check this change alone; check the whole text."""
+
+
+def check_edit(level: Level, index: int, chunk: str, text: str, rules: bool = True,
+               removed: int = 1) -> tuple[Level | None, list[Issue]]:
+    """What :func:`check_text` gives for ``text``, where the ``removed`` tables from
+    ``objects[index]`` on are replaced by ``chunk``, their new ``[[objects]]`` tables
+    (none: they were deleted; one more: one was added): those are checked alone, and
+    the checks between objects run over the other tables' results kept from before (a
+    10,000-object level's edit costs one object's check).
+
+    NotOneObject when the change is more than whole ``[[objects]]`` tables (another
+    table in the chunk, dotted keys): check the whole text then.
+    """
+    scan = scan_keys(chunk, MAX_LINE_CHARS, MAX_DEPTH, 0)  # 0: any dotted key stops it
+    if scan.long_line or scan.deep_key or scan.prefixes_line or level.stats is None:
+        raise NotOneObject
+    try:
+        data = tomllib.loads(chunk)
+    except (tomllib.TOMLDecodeError, ValueError, RecursionError):
+        raise NotOneObject from None
+    entries = data.get("objects", [])
+    if not set(data) <= {"objects"} or not isinstance(entries, list):
+        raise NotOneObject
+    depth, oversized = shape_of(data)
+    count = len(level.objects) - removed + len(entries)
+    if depth > MAX_DEPTH or oversized or count > MAX_OBJECTS or not all(
+            isinstance(e, dict) and e.get("kind") in level.spec.kinds for e in entries):
+        raise NotOneObject
+    c = Checker(text, level.path)
+    fresh = [c.validate(level.spec.kinds[e["kind"]].Params, e, ("objects", index + k))
+             for k, e in enumerate(entries)]
+    if c.issues:
+        return None, capped(c.issues)
+    objects = level.objects[:index] + fresh + level.objects[index + removed:]
+    names: dict[str, int] = {}
+    for i, p in enumerate(objects):
+        if p.name:
+            names.setdefault(p.name, i)
+    for k, params in enumerate(fresh):  # a new name another object has: at the later one
+        twin = next((i for i, p in enumerate(objects)
+                     if p.name == params.name and i != index + k), None) if params.name else None
+        if twin is not None:
+            first, second = sorted((twin, index + k))
+            c.add(("objects", second, "name"),
+                  f"{params.name!r} is already the name of objects[{first}]")
+    stats = level.stats  # the settings' stats come first
+    known = stats[:index + 1] + [None] * len(fresh) + stats[index + 1 + removed:]
+    return _between_objects(c, level.path, level.header, level.spec, level.settings, objects,
+                            names, rules, known)
 
 
 def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
@@ -316,20 +379,29 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         return None, Issue(p, line, "", "not a text file (invalid UTF-8)")
 
 
-def check_file(path: str | os.PathLike, deep: bool = False) -> tuple[Level | None, list[Issue]]:
-    """Read and validate a level file: (level, []) or (None, issues); ``deep``: see
+def check_file(path: str | os.PathLike, deep: bool | None = None
+               ) -> tuple[Level | None, list[Issue]]:
+    """Read and validate a level file: (level, []) or (None, issues); see
     :func:`check_text`.
+
+    ``deep`` is deprecated and changes nothing: every check decodes the assets now.
 
     ``path`` may also name a shipped level (``space/level1``; ``python -m game levels``).
     """
+    if deep is not None:
+        import warnings
+
+        warnings.warn("check_file(deep=...) is deprecated: every check decodes the assets",
+                      DeprecationWarning, stacklevel=2)
     path = level_path(path)
     text, issue = read_level_text(path)
     if issue:
         return None, [issue]
-    return check_text(text, path, deep)
+    return check_text(text, path)
 
 
-def _raise(issues: list[Issue]):
+def raise_issues(issues: list[Issue]):
+    """Raise the first issue as a UserError, with a count of the others."""
     more = len(issues) - 1
     suffix = f" (and {more} more; run: python -m game validate)" if more else ""
     raise UserError(f"{issues[0]}{suffix}")
@@ -341,7 +413,7 @@ def parse_level(text: str, path, rules: bool = True) -> Level:
     ``rules``: see :func:`check_text`."""
     level, issues = check_text(text, path, rules=rules)
     if issues:
-        _raise(issues)
+        raise_issues(issues)
     return level
 
 
@@ -349,7 +421,7 @@ def load_level(path: str | os.PathLike) -> Level:
     """Read and validate a level file; UserError (one line) if anything is wrong."""
     level, issues = check_file(path)
     if issues:
-        _raise(issues)
+        raise_issues(issues)
     return level
 
 
@@ -357,5 +429,5 @@ def load_level(path: str | os.PathLike) -> Level:
 # from here, where the commands, the docs and the tests look for them
 __all__ = ["MAX_ARRAY_ITEMS", "MAX_DEPTH", "MAX_FILE_BYTES", "MAX_INT_DIGITS", "MAX_ISSUES",
            "MAX_KEY_PREFIXES", "MAX_LINE_CHARS", "MAX_OBJECTS", "MAX_TABLE_KEYS", "Issue",
-           "Level", "LevelHeader", "check_file", "check_text", "load_level", "parse_level",
-           "read_level_text"]
+           "Level", "LevelHeader", "NotOneObject", "check_edit", "check_file", "check_text",
+           "load_level", "parse_level", "raise_issues", "read_level_text"]

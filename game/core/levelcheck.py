@@ -19,13 +19,15 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import re
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from pydantic import ValidationError
 
 from game.core import schema
+from game.core.assetcheck import KIND_OF_CATEGORY, Checked, inspect_file, kind_of
 from game.core.assetref import check_asset
 from game.core.assets import Assets
 from game.core.errors import escape_controls
@@ -193,33 +195,155 @@ def capped(issues: list[Issue]) -> list[Issue]:
     return issues
 
 
-def check_values(c: Checker, assets: Assets, settings, objects, deep: bool) -> None:
-    """Generic checks over every validated value: assets, counts, finite numbers."""
-    total, first_count = 0, None
-    seen: dict[tuple, str | None] = {}  # (ref, category) -> problem; objects share textures
+MAX_LEVEL_BYTES = 192 * 1024 * 1024  # bytes; what a level's assets and objects may hold
+BUDGET_PARTS = {"image": "textures", "heightmap": "height maps", "mesh": "meshes",
+                "model": "models", "sound": "sounds"}
+
+
+class Budget:
+    """The bytes a level holds once loaded, by part, and where the sum passed the limit."""
+
+    def __init__(self):
+        self.parts: dict[str, int] = {}
+        self.files: set[str] = set()  # every file once, however many objects name it
+        self.over: tuple | None = None  # the loc whose bytes passed MAX_LEVEL_BYTES
+
+    @property
+    def total(self) -> int:
+        return sum(self.parts.values())
+
+    def add(self, part: str, n: int, loc: tuple) -> None:
+        self.parts[part] = self.parts.get(part, 0) + n
+        if self.over is None and self.total > MAX_LEVEL_BYTES:
+            self.over = loc
+
+    def add_file(self, real: str, part: str, n: int, loc: tuple) -> None:
+        """A file's bytes, the first time any table names it."""
+        if real not in self.files:
+            self.files.add(real)
+            self.add(part, n, loc)
+
+    def message(self) -> str:
+        mb = 1024 * 1024
+        parts = ", ".join(f"{name} {n / mb:.0f} MB" for name, n in
+                          sorted(self.parts.items(), key=lambda kv: -kv[1]) if n >= mb)
+        return (f"the level would hold {self.total / mb:.0f} MB once loaded ({parts}); "
+                f"a level may hold at most {MAX_LEVEL_BYTES // mb} MB")
+
+
+@dataclass
+class TableStats:
+    """What the value checks found in one table, kept with the level so that an edit of
+    one object re-checks that object alone (the editor)."""
+
+    count: int = 0  # its Count keys summed
+    first_count: tuple | None = None  # where its first non-zero Count key is, in the table
+    memory: int = 0  # bytes the object holds itself (GameObject.memory)
+    files: dict = field(default_factory=dict)  # real path -> (budget part, bytes, key)
+
+
+def check_table(c: Checker, assets: Assets, prefix: tuple, model, spec,
+                seen: dict) -> TableStats:
+    """The generic checks of one validated table (the settings or one object)."""
+    out = TableStats()
+    if prefix[0] == "objects":
+        out.memory = spec.kinds[model.kind].memory(model)
+    for key_loc, value, meta in schema.walk(model):  # stats keep locations in the table
+        loc = prefix + key_loc  # (the editor moves tables); issues name the whole path
+        if isinstance(value, float) and not math.isfinite(value):
+            c.add(loc, f"expected a finite number, got {value}")
+        elif isinstance(value, int | float) and not isinstance(value, bool):
+            b = schema.bounds(meta)
+            if not schema.within(value, b):  # a narrower Field() bound pydantic let pass
+                c.add(loc, f"expected a number {range_words(b)}, got {show(value)}")
+            if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
+                out.count += value
+                out.first_count = out.first_count or (key_loc if value else None)
+        elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
+            category = schema.asset_category(meta)
+            key = (value, category)
+            if key not in seen:
+                seen[key] = check_asset(value, assets, category)
+            problem, held = seen[key]
+            if problem:
+                c.add(loc, problem)
+            kind = KIND_OF_CATEGORY.get(category) or kind_of(value) or "image"
+            part = BUDGET_PARTS.get(kind, "other files")
+            for real, n in held.items():
+                out.files.setdefault(real, (part, n, key_loc))
+    return out
+
+
+def check_values(c: Checker, assets: Assets, settings, objects, spec,
+                 known: list | None = None) -> list[TableStats]:
+    """Generic checks over every validated value: assets, counts, finite numbers, the
+    count of each kind, and the memory budget of assets, sounds and objects; the
+    stats of each table (settings first, then the objects).
+
+    Every asset is checked as the game loads it (header, then a whole decode): one
+    check path for ``validate`` and every command that loads a level. Checking stops
+    after MAX_ISSUES problems. ``known`` holds the stats of tables checked before
+    (None where a table changed): those are not checked again.
+    """
+    seen: dict[tuple, tuple] = {}  # (ref, category) -> (problem, files); shared textures
     tables = [(("settings",), settings)] + [(("objects", i), p) for i, p in enumerate(objects)]
-    for prefix, model in tables:
-        for loc, value, meta in schema.walk(model):
-            loc = prefix + loc
-            if isinstance(value, float) and not math.isfinite(value):
-                c.add(loc, f"expected a finite number, got {value}")
-            elif isinstance(value, int | float) and not isinstance(value, bool):
-                b = schema.bounds(meta)
-                if not schema.within(value, b):  # a narrower Field() bound pydantic let pass
-                    c.add(loc, f"expected a number {range_words(b)}, got {show(value)}")
-                if isinstance(value, int) and schema.has_marker(meta, schema.COUNT):
-                    total += value
-                    first_count = first_count or (loc if value else None)
-            elif isinstance(value, str) and schema.has_marker(meta, schema.ASSET):
-                key = (value, schema.asset_category(meta))
-                if key not in seen:
-                    seen[key] = check_asset(value, assets, key[1], deep)
-                problem = seen[key]
-                if problem:
-                    c.add(loc, problem)
+    stats: list[TableStats] = []
+    for k, (prefix, model) in enumerate(tables):
+        if known is not None and known[k] is not None:
+            stats.append(known[k])
+            continue
+        if len(c.issues) >= MAX_ISSUES:
+            c.add((), f"stopped after {MAX_ISSUES} problems; fix these first")
+            return stats
+        stats.append(check_table(c, assets, prefix, model, spec, seen))
+    check_kind_counts(c, objects, spec)
+    budget = Budget()
+    total, first_count = 0, None
+    for (prefix, _), st in zip(tables, stats, strict=True):
+        total += st.count
+        if first_count is None and st.first_count is not None:
+            first_count = prefix + st.first_count
+        if st.memory:
+            budget.add("objects", st.memory, prefix)
+        for real, (part, n, loc) in st.files.items():
+            budget.add_file(real, part, n, prefix + loc)
+    check_sounds(c, assets, spec, budget)
     if total > schema.MAX_TOTAL_COUNT:
         c.add(
             first_count,
             f"the level asks for {total} things in all its counts; "
             f"at most {schema.MAX_TOTAL_COUNT} together",
         )
+    if budget.over is not None and not c.issues:
+        c.add(budget.over, budget.message())
+    return stats
+
+
+def check_kind_counts(c: Checker, objects, spec) -> None:
+    """No kind placed more often than its ``max_count`` (what a step can carry)."""
+    counts: dict[str, list[int]] = {}
+    for i, p in enumerate(objects):
+        counts.setdefault(p.kind, []).append(i)
+    for kind, where in counts.items():
+        most = spec.kinds[kind].max_count
+        if len(where) > most:
+            c.add(("objects", where[most], "kind"),
+                  f"{len(where)} objects of kind {kind!r}, a level may place at most {most}")
+
+
+def check_sounds(c: Checker, assets: Assets, spec, budget: Budget) -> None:
+    """The game's sounds as this level finds them (its own folder first): each checked
+    and decoded, and counted in the budget, at the line that names the game."""
+    names = sorted(set(spec.sounds.values()) | {f"music_{spec.name}"})
+    for name in names:
+        path = assets.find(name, "sounds")
+        if path is None:  # a missing sound is silence, not an error
+            continue
+        try:
+            found = inspect_file(path, "sound")
+        except OSError as exc:
+            found = Checked(f"cannot read it ({exc.strerror or exc})")
+        if found.problem:
+            c.add(("level", "game"), f"the game's sound {name!r} ({path}): {found.problem}")
+        elif not name.startswith("music_"):  # music is streamed, never held whole
+            budget.add_file(os.path.realpath(path), "sounds", found.bytes, ("level", "game"))

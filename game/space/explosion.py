@@ -24,7 +24,7 @@ import numpy as np
 from pydantic import Field
 from pyglm import glm
 
-from game.api import Count, GameObject, ObjectParams, Vec3
+from game.api import PARTICLE_BYTES, Count, GameObject, ObjectParams, Vec3
 
 COUNT = 160  # particles in a default explosion
 SPEED_SCALE = 12.0  # the seed's velocities and accelerations are multiplied by this
@@ -66,9 +66,15 @@ class Explosion(GameObject):
     """A burst of fading particles held in numpy arrays, one row per particle."""
 
     kind = "explosion"
+    max_count = 1000  # most of them a level may place: 60 steps of a crowd take under 10 s
     transparent = True
     depth_sorted = False  # additive glow: drawn in any order
     Params = ExplosionParams
+
+    @classmethod
+    def memory(cls, params) -> int:
+        """Its particles, simulated and drawn."""
+        return cls.memory_bytes + params.count * PARTICLE_BYTES
 
     pos = _field("pos", "(N, 3) positions, units")
     vel = _field("vel", "(N, 3) velocities, units/s")

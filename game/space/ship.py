@@ -123,6 +123,8 @@ class Ship(GameObject):
     """An AI-flown enemy ship."""
 
     kind = "ship"
+    max_count = 300  # most of them a level may place: 60 steps of a crowd take under 10 s
+    memory_bytes = 128 * 1024  # bytes: the ship, its exhaust's 200 particles, its shots
     interacts_with = ("planet", "avatar", "ship")
     Params = ShipParams
     hittable = True

@@ -33,7 +33,6 @@ from game.api import (
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
 from game.troll.flag import Flag
-from game.troll.heightmap import MAX_PNG_SIDE
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
 from game.troll.terrain import MAX_CELLS, MAX_LATTICE, MAX_SIZE, Terrain
 from game.troll.troll import Troll
@@ -140,6 +139,5 @@ SPEC = GameSpec(
     music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter",
                                   "flag"),
     limits=(("terrain side", MAX_SIZE, "m"), ("terrain cells per side", MAX_CELLS, "cells"),
-            ("noise lattice per side, finest octave", MAX_LATTICE, "points"),
-            ("a height-map PNG's side", MAX_PNG_SIDE, "pixels")),
+            ("noise lattice per side, finest octave", MAX_LATTICE, "points")),
 )

@@ -7,7 +7,7 @@ bullets read a continuous surface; ``normal(x, y)`` is the gradient's normal.
 
 The object itself is what ``renderer.terrain(field)`` takes (``game.api.Renderer``):
 ``heights``, ``origin``, ``cell``, ``normals()``, ``texture``, ``texture_repeat``.
-A PNG height map is read with the pure-Python decoder in ``heightmap.py``; the
+A PNG height map is decoded by the engine (``game.api.read_heightmap``); the
 asset resolver (``world.assets``, :class:`game.api.Assets`) finds it in the level's folder, then in
 ``assets/`` (a bare name in ``assets/heightmaps``); row 0 of the image is the north
 (+Y) edge, black is ``base`` and white ``base + png_height``; ``size`` is the side of
@@ -23,6 +23,7 @@ from pydantic import Field
 from pyglm import glm
 
 from game.api import (
+    HEIGHT_SAMPLE_BYTES,
     Finite,
     GameObject,
     HeightmapRef,
@@ -33,8 +34,9 @@ from game.api import (
     TextureRef,
     ground_height,
     ground_of,
+    read_heightmap,
 )
-from game.troll.heightmap import hills, read_gray_png, value_noise
+from game.troll.heightmap import hills, value_noise
 
 MAX_CELLS = 512  # cells per side; 513^2 samples is a 1 MB display list at most
 MAX_SIZE = 10_000.0  # m, side of the terrain square
@@ -76,6 +78,13 @@ class Terrain(GameObject):
     kind = "terrain"
     Params = TerrainParams
 
+    @classmethod
+    def memory(cls, params) -> int:
+        """A noise terrain's height samples and what is made of them (a height map's
+        samples are counted with the file, by the level check)."""
+        samples = 0 if params.heightmap else (params.cells + 1) ** 2
+        return cls.memory_bytes + samples * HEIGHT_SAMPLE_BYTES
+
     def __init__(self, heights: np.ndarray, cell: float, origin=None, texture="grass",
                  texture_repeat=4.0, name=None):
         super().__init__(radius=0.0, name=name)
@@ -95,7 +104,7 @@ class Terrain(GameObject):
     @classmethod
     def from_params(cls, p: TerrainParams, world):
         if p.heightmap:
-            img = read_gray_png(world.assets.path(p.heightmap, "heightmaps"))[::-1]  # top = +y
+            img = read_heightmap(world.assets.path(p.heightmap, "heightmaps"))[::-1]  # top = +y
             ny, nx = img.shape
             cell = p.size / (max(nx, ny) - 1)
             heights = p.base + p.png_height * img
