@@ -212,3 +212,25 @@ def test_the_games_attach_exhaust_smoke_and_dust():
     dust = [em for em in w.objects_of("emitter") if em.spec == DUST]
     assert len(dust) == 1 and dust[0].count == DUST.burst
     assert dust[0].position.z == pytest.approx(ground, abs=0.05)
+
+
+@pytest.mark.parametrize("spec", [EXHAUST, DUST, EmitterSpec(direction=(0.3, -0.2, 0.9),
+                                                            spread_deg=rand(180.0),
+                                                            inherit=0.5, drag=rand(0.0))],
+                         ids=["exhaust", "dust", "all-round"])
+def test_few_particles_made_in_python_floats_equal_the_array_code_bit_for_bit(spec, monkeypatch):
+    import game.common.emitter as emitter_module
+
+    def rows_of(small: int) -> np.ndarray:
+        monkeypatch.setattr(emitter_module, "SMALL_EMIT", small)
+        world = World(seed=9)
+        host = world.join(GameObject(position=(1.5, -2.0, 0.25), velocity=(3.0, -1.0, 0.5)))
+        host.orientation = glm.angleAxis(0.7, glm.normalize(glm.vec3(0.2, 0.3, 1.0)))
+        em = Emitter.on(host, spec, offset=(-1.0, 0.0, 0.2))
+        for n in (1, 2, 3, 1, 5):
+            em.emit(n, world.np_rng)
+        return em.rows
+
+    python_rows, array_rows = rows_of(8), rows_of(0)
+    assert python_rows.shape == (12, 20)
+    assert python_rows.tobytes() == array_rows.tobytes()

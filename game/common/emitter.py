@@ -52,6 +52,7 @@ from game.core.schema import (
 
 Z = np.array([0.0, 0.0, 1.0])
 MAX_PARTICLES = 20_000  # live particles of one emitter at most
+SMALL_EMIT = 8  # particles at most that emit() makes in Python floats, not arrays
 
 
 class Rand(Model):
@@ -173,6 +174,8 @@ def spec_of(params: BaseModel) -> EmitterSpec:
 COLUMNS = {"pos": slice(0, 3), "vel": slice(3, 6), "age": 6, "life": 7, "size0": 8,
            "size1": 9, "col0": slice(10, 14), "col1": slice(14, 18), "drag": 18, "grav": 19}
 WIDTH = 20
+_LOOK_START = [8, 10, 11, 12, 13]  # size0, col0: what look() mixes from ...
+_LOOK_END = [9, 14, 15, 16, 17]  # ... toward size1, col1
 # the Rand parameters drawn per particle, in the order of one block of uniform draws
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 
@@ -220,6 +223,10 @@ class Emitter(GameObject):
                               + list(spec.color_end.mean))
         self._var = np.array([r.variance for r in rands] + list(spec.color_start.variance)
                              + list(spec.color_end.variance))
+        self._mean_var = list(zip(self._mean.tolist(), self._var.tolist(), strict=True))
+        # x * (1 - 0 * dt) and x - 0 * dt are x, bit for bit: skip them when nothing drags
+        self._dragged = spec.drag.mean != 0.0 or spec.drag.variance != 0.0
+        self._falls = spec.gravity.mean != 0.0 or spec.gravity.variance != 0.0
         self.follow_host()
 
     def __getattr__(self, name):
@@ -273,8 +280,10 @@ class Emitter(GameObject):
         if len(self.rows):
             rows = self.rows
             vel = rows[:, 3:6]
-            vel *= (1.0 - rows[:, 18:19] * dt)  # drag
-            vel[:, 2] -= rows[:, 19] * dt  # gravity
+            if self._dragged:  # with no drag or gravity at all the update is a no-op
+                vel *= (1.0 - rows[:, 18:19] * dt)  # drag
+            if self._falls:
+                vel[:, 2] -= rows[:, 19] * dt  # gravity
             rows[:, 0:3] += vel * dt
             rows[:, 6] += dt
             live = rows[:, 6] <= rows[:, 7]
@@ -310,6 +319,10 @@ class Emitter(GameObject):
         """
         s = self.spec
         u = rng.random((n, len(self._mean) + 1))
+        if n <= SMALL_EMIT and s.radius == 0:
+            new = self._new_rows(u)
+            self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
+            return
         vals = self._mean + self._var * (2.0 * u[:, :-1] - 1.0)
         life, size0, size1, drag, grav, speed, spread = (vals[:, k] for k in range(7))
         new = np.empty((n, WIDTH))
@@ -331,15 +344,56 @@ class Emitter(GameObject):
         new[:, 19] = grav
         self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
 
+    def _new_rows(self, u: np.ndarray) -> np.ndarray:
+        """The rows :meth:`emit` makes from the draws ``u``, one particle at a time in
+        Python floats: for the usual one or two particles a step, a few dozen numpy
+        calls on length-1 arrays cost more than the arithmetic.
+
+        Every value is the same IEEE operation in the same order as the array code
+        (numpy's float64 sin and cos are the C library's, as ``math``'s are), so the
+        rows are equal bit for bit; tests/test_emitter.py compares the two.
+        """
+        a, b, c = (tuple(w) for w in basis(self.axis))
+        px, py, pz = self.position
+        inherit = self.spec.inherit
+        vx = vy = vz = 0.0
+        if inherit:
+            vx, vy, vz = (inherit * w for w in tuple(self.velocity))
+        out = []
+        two_pi = 2.0 * math.pi
+        for draw in u.tolist():
+            vals = [m + v * (2.0 * x - 1.0) for (m, v), x in zip(self._mean_var, draw,
+                                                                    strict=False)]
+            life, size0, size1, drag, grav, speed, spread = vals[:7]
+            spread = math.radians(abs(spread))
+            phi = draw[-1] * two_pi
+            sn, cs, cp, sp = math.sin(spread), math.cos(spread), math.cos(phi), math.sin(phi)
+            d = [cs * a[k] + sn * (cp * b[k] + sp * c[k]) for k in range(3)]
+            vel = [d[0] * speed, d[1] * speed, d[2] * speed]
+            if inherit:
+                vel = [vel[0] + vx, vel[1] + vy, vel[2] + vz]
+            colors = [0.0 if x < 0.0 else (1.0 if x > 1.0 else x) for x in vals[7:15]]
+            out.append([px, py, pz, *vel, 0.0, life if life > 1e-3 else 1e-3,
+                        size0 if size0 > 0.0 else 0.0, size1 if size1 > 0.0 else 0.0,
+                        *colors, drag if drag > 0.0 else 0.0, grav])
+        return np.array(out)
+
     # -- drawing -----------------------------------------------------------------------
     def look(self, alpha: float = 1.0, dt: float = 0.0):
         """(positions, sizes, colours) of the particles now, float32 for the renderer."""
-        k = np.clip(self.age / self.life, 0.0, 1.0)
-        sizes = self.size0 + (self.size1 - self.size0) * k
-        colors = self.col0 + (self.col1 - self.col0) * k[:, None]
-        positions = self.pos - self.vel * ((1.0 - alpha) * dt)
-        return (positions.astype(np.float32), sizes.astype(np.float32),
-                colors.astype(np.float32))
+        rows = self.rows
+        k = rows[:, 6] / rows[:, 7]  # age / life
+        np.clip(k, 0.0, 1.0, out=k)
+        # size and colour together: start + (end - start) * k over columns 8, 10:14 and
+        # 9, 14:18, the same sums per element as one column at a time
+        start, end = rows[:, _LOOK_START], rows[:, _LOOK_END]
+        end -= start
+        end *= k[:, None]
+        end += start
+        look = end.astype(np.float32)
+        back = (1.0 - alpha) * dt
+        positions = rows[:, 0:3] - rows[:, 3:6] * back if back else rows[:, 0:3]
+        return positions.astype(np.float32), look[:, 0], look[:, 1:5]
 
     def draw(self, renderer):
         """All live particles in one array draw."""

@@ -148,14 +148,7 @@ class World:
             if self.broad_phase:
                 self._control_pruned(dt)
             else:
-                for obj in self.objects:
-                    if not obj.alive:
-                        continue
-                    obj.control(dt)
-                    for kind in self.partners(obj):
-                        for other in self._by_kind.get(kind, ()):
-                            if other is not obj and other.alive and obj.alive:
-                                obj.interact(other)
+                self._control_all(dt)
             self._reap()
             for obj in self.objects:
                 obj.animate(dt)
@@ -177,6 +170,9 @@ class World:
         its order, minus the pairs the broad phase proves idle (game.core.broadphase)."""
         bp = BroadPhase(self)
         objects, by_kind = self.objects, self._by_kind
+        if not bp.base:  # no kind is large enough to prune: every pair, without the checks
+            self._control_all(dt)
+            return
         for i, obj in enumerate(objects):
             if not obj.alive:
                 continue
@@ -208,6 +204,23 @@ class World:
                                     obj.interact(other)
                             picks = {}  # and this querier's other kinds in full too
                             break
+
+    def _control_all(self, dt: float) -> None:
+        """The control phase visiting every pair (what the broad phase keeps when no
+        kind has enough objects to prune: no list is made, none can go stale)."""
+        by_kind, partners = self._by_kind, self.partners
+        for obj in self.objects:
+            if not obj.alive:
+                continue
+            obj.control(dt)
+            kinds = partners(obj)
+            if not kinds:
+                continue
+            interact = obj.interact
+            for kind in kinds:
+                for other in by_kind.get(kind, ()):
+                    if other is not obj and other.alive and obj.alive:
+                        interact(other)
 
     # -- queries -------------------------------------------------------------------
     def _of_kinds(self, wanted: frozenset | None) -> list[GameObject]:

@@ -91,8 +91,12 @@ class BillboardBatch:
     def add_many(self, texture: str, positions, sizes, colors, blend: str = "add") -> None:
         """Queue N billboards from world-space arrays (N,3), (N,) or scalar, (N,4) or (4,)."""
         n = len(positions)
-        sizes = np.broadcast_to(np.asarray(sizes, np.float32), (n,))
-        colors = np.broadcast_to(np.asarray(colors, np.float32), (n, 4))
+        sizes = np.asarray(sizes, np.float32)
+        if sizes.shape != (n,):
+            sizes = np.broadcast_to(sizes, (n,))
+        colors = np.asarray(colors, np.float32)
+        if colors.shape != (n, 4):
+            colors = np.broadcast_to(colors, (n, 4))
         self._arrays.setdefault((texture, blend), []).append((positions, sizes, colors))
 
     def take(self) -> dict[tuple, tuple]:

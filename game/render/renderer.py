@@ -37,7 +37,7 @@ from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
 from game.render.billboards import BillboardBatch
 from game.render.cull import frustum_planes
-from game.render.glstate import GLState, as4
+from game.render.glstate import GLState, as4, floats4
 from game.render.hud import Hud
 from game.render.md2batch import Md2Batch
 from game.render.meshes import ListCache
@@ -93,6 +93,7 @@ class GLRenderer(Primitives, ShapeMixin):
         self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
         self.draw_ms = 0.0  # time spent in the last draw_frame, ms
         self._last_frame = None
+        self._pixels = None  # glReadPixels' buffer, kept between frames
         self.init_gl()
 
     # -- set-up --------------------------------------------------------------------
@@ -124,7 +125,7 @@ class GLRenderer(Primitives, ShapeMixin):
         A name may mean another file under another resolver (a level's own texture
         named like a shared one), so cached textures and meshes are dropped.
         """
-        if assets != self.assets:
+        if assets is not self.assets and assets != self.assets:
             self.release_level()
             self.assets = self.textures.assets = assets
 
@@ -180,17 +181,18 @@ class GLRenderer(Primitives, ShapeMixin):
     # -- lights and materials ------------------------------------------------------
     def set_lights(self, lights, ambient=(0.2, 0.2, 0.2)) -> None:
         """Place up to eight lights; call with the view matrix loaded."""
-        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, as4(ambient))
-        for i in range(MAX_LIGHTS):
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, floats4(ambient))
+        for i in range(len(lights), MAX_LIGHTS):
             GL.glDisable(GL.GL_LIGHT0 + i)
         for i, light in enumerate(lights[:MAX_LIGHTS]):
             n = GL.GL_LIGHT0 + i
-            p = glm.vec3(light.position)
+            p = light.position
             w = 0.0 if light.directional else 1.0
-            GL.glLightfv(n, GL.GL_POSITION, (p.x, p.y, p.z, w))
-            GL.glLightfv(n, GL.GL_DIFFUSE, as4(light.color))
-            GL.glLightfv(n, GL.GL_SPECULAR, as4(light.color))
-            GL.glLightfv(n, GL.GL_AMBIENT, as4(light.ambient))
+            GL.glLightfv(n, GL.GL_POSITION, np.array((p[0], p[1], p[2], w), np.float32))
+            color = floats4(light.color)
+            GL.glLightfv(n, GL.GL_DIFFUSE, color)
+            GL.glLightfv(n, GL.GL_SPECULAR, color)
+            GL.glLightfv(n, GL.GL_AMBIENT, floats4(light.ambient))
             GL.glEnable(n)
 
     def _surface(self, color, emission=NO_EMISSION, specular=None) -> None:
@@ -418,7 +420,7 @@ class GLRenderer(Primitives, ShapeMixin):
             return
         GL.glEnable(GL.GL_FOG)
         GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
-        GL.glFogfv(GL.GL_FOG_COLOR, as4(fog.color))
+        GL.glFogfv(GL.GL_FOG_COLOR, floats4(fog.color))
         GL.glFogf(GL.GL_FOG_START, float(fog.start))
         GL.glFogf(GL.GL_FOG_END, float(fog.end))
 
@@ -438,9 +440,11 @@ class GLRenderer(Primitives, ShapeMixin):
         self.flush_opaque()
         w, h = self.size
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-        data = GL.glReadPixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)
-        img = np.frombuffer(data, np.uint8).reshape(h, w, 3)
-        return np.ascontiguousarray(img[::-1])  # GL's row 0 is the bottom
+        buf = self._pixels
+        if buf is None or buf.shape != (h, w, 3):
+            buf = self._pixels = np.empty((h, w, 3), np.uint8)
+        GL.glReadPixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, buf)
+        return buf[::-1].copy()  # GL's row 0 is the bottom
 
     def screenshot(self, path) -> Path:
         """Save the current frame as a PNG, atomically."""

@@ -26,12 +26,20 @@ SKY_IN_FAR = 0.9  # the sky sphere's radius is at most this fraction of the far 
 
 
 def draw_skybox(renderer, texture: str, size: float) -> None:
-    """Six faces ``<texture>_px`` ... ``_nz`` (or one texture on all six) around the eye."""
+    """Six faces ``<texture>_px`` ... ``_nz`` (or one texture on all six) around the eye.
+
+    The faces are one display list per set of texture names and size (the eye's
+    translation stays outside it), so a frame pays one glCallList, not 24 vertices
+    sent from Python.
+    """
     textures = renderer.textures
     faces = [f"{texture}_{f}" for f in SKY_FACES]
     if not all(textures.exists(f) for f in faces):
         faces = [texture] * 6
-    names = [renderer.texture_name(f, "clamp") for f in faces]
+    names = tuple(renderer.texture_name(f, "clamp") for f in faces)
+    # centred on the eye with depth writes off, its size only has to beat the far plane
+    s = min(float(size), renderer.far / 1.8)
+    lst = renderer.lists.get(("skybox", names, s), lambda: _compile_skybox(names, s))
     GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
     GL.glDisable(GL.GL_LIGHTING)
     GL.glDisable(GL.GL_FOG)
@@ -42,8 +50,14 @@ def draw_skybox(renderer, texture: str, size: float) -> None:
     GL.glPushMatrix()
     eye = renderer.eye
     GL.glTranslatef(eye.x, eye.y, eye.z)
-    # centred on the eye with depth writes off, its size only has to beat the far plane
-    s = min(float(size), renderer.far / 1.8)
+    GL.glCallList(lst)
+    GL.glPopMatrix()
+    GL.glPopAttrib()
+    renderer.state.forget()
+
+
+def _compile_skybox(names, s: float) -> None:
+    """The six faces of half-size ``s`` round the origin, each with its texture bound."""
     for (n, right, up), tex in zip(FACE_AXES, names, strict=True):
         n, right, up = glm.vec3(n), glm.vec3(right), glm.vec3(up)
         GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
@@ -53,9 +67,6 @@ def draw_skybox(renderer, texture: str, size: float) -> None:
             GL.glTexCoord2f(tu, tv)
             GL.glVertex3f(p.x, p.y, p.z)
         GL.glEnd()
-    GL.glPopMatrix()
-    GL.glPopAttrib()
-    renderer.state.forget()
 
 
 SLICES = 32  # segments around the sky sphere

@@ -117,6 +117,7 @@ class TextureCache:
         self.names: dict = {}
         self.arrays: dict[str, np.ndarray] = {}  # procedural textures by name
         self.sizes: dict[str, tuple[int, int]] = {}  # (width, height) of loaded ones
+        self._files: dict[str, bool] = {}  # name -> whether the folders hold its file
 
     def get(self, name: str, wrap="repeat", filter="mipmap") -> int:
         """The GL name of a texture file, loading it on first use."""
@@ -138,7 +139,10 @@ class TextureCache:
         """True when the texture is loaded, procedural, or its file is there."""
         if name in self.arrays or any(k[0] == name for k in self.names):
             return True
-        return self.assets.find(name, "textures") is not None
+        found = self._files.get(name)
+        if found is None:  # asked every frame (a skybox's faces): look on disk once
+            found = self._files[name] = self.assets.find(name, "textures") is not None
+        return found
 
     def add_array(self, name: str, pixels: np.ndarray) -> None:
         """Name a procedural texture: an (h, w, 3|4) uint8 array, row 0 at the BOTTOM."""
@@ -154,4 +158,4 @@ class TextureCache:
     def release(self) -> None:
         if self.names:
             GL.glDeleteTextures(list(self.names.values()))
-        self.names, self.arrays, self.sizes = {}, {}, {}
+        self.names, self.arrays, self.sizes, self._files = {}, {}, {}, {}

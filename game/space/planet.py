@@ -146,10 +146,24 @@ class Planet(GameObject):
         return centre
 
     def update_pose(self, t: float) -> None:
-        """Set angles, position and velocity for time t."""
+        """Set angles, position and velocity for time t.
+
+        The velocity is numeric: the centre 1 ms later, less the centre now, per second.
+        Both centres are summed in one walk of the chain (as :meth:`position_at` sums
+        each), since every step of every planet makes them.
+        """
         self.rev_angle, self.rot_angle = self.angles_at(t)
-        self.position = self.position_at(t)
-        self.velocity = (self.position_at(t + 1e-3) - self.position) * 1e3  # units/s, numeric
+        chain = self.lineage()
+        now = later = chain[0].base_position
+        t_later = t + 1e-3
+        cos, sin = math.cos, math.sin
+        for p in chain:
+            rev = p.phase + _turns(t, p.orbit_period)
+            now = now + glm.vec3(cos(rev), sin(rev), 0.0) * p.distance
+            rev = p.phase + _turns(t_later, p.orbit_period)
+            later = later + glm.vec3(cos(rev), sin(rev), 0.0) * p.distance
+        self.position = now
+        self.velocity = (later - now) * 1e3  # units/s
 
     def animate(self, dt):
         """Advance to the time of the next tick."""
