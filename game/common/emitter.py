@@ -212,7 +212,8 @@ class Emitter(GameObject):
         self.spec = spec
         self.host = host  # the object it rides on, or None
         self.offset = glm.vec3(offset)
-        self.axis = glm.normalize(glm.vec3(spec.direction))
+        self._direction = glm.vec3(spec.direction)  # in the host's frame when attached
+        self.axis = glm.normalize(self._direction)
         self.emitting = True
         self.elapsed = 0.0  # s since it started
         self.carry = 0.0  # particles owed to the next step
@@ -262,9 +263,10 @@ class Emitter(GameObject):
         h = self.host
         if h is None or not h.alive:
             return
-        self.position = h.position + h.orientation * self.offset
+        q = h.orientation
+        self.position = h.position + q * self.offset
         self.velocity = glm.vec3(h.velocity)
-        self.axis = glm.normalize(h.orientation * glm.vec3(self.spec.direction))
+        self.axis = glm.normalize(q * self._direction)
 
     def control(self, dt):
         if self.host is None and getattr(self, "host_name", None):

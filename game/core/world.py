@@ -6,6 +6,7 @@ import math
 import random
 from collections import Counter, deque
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 import numpy as np
 from pyglm import glm
@@ -18,6 +19,7 @@ from game.core.gameobject import HITTABLE, GameObject
 from game.core.inputs import InputState
 
 MAX_EVENTS = 10_000  # events kept in world.events (the HUD and tests read recent ones)
+NO_INPUT = InputState(axes=MappingProxyType({}))  # a step given none: nothing held, read-only
 
 
 @dataclass(frozen=True)
@@ -122,6 +124,11 @@ class World:
 
     def _reap(self) -> None:
         """Remove dead objects (and the children of dead parents)."""
+        for obj in self.objects:  # the usual case, everyone alive: one pass to see it
+            if not obj.alive or (obj.parent is not None and not obj.parent.alive):
+                break
+        else:
+            return
         changed = True
         while changed:  # a dead parent kills its children, transitively
             changed = False
@@ -139,7 +146,7 @@ class World:
     # -- the step ------------------------------------------------------------------
     def step(self, input_state: InputState | None = None) -> None:
         """Run one fixed step: control (+interact), reap, animate, reap, join, rules."""
-        self.input = input_state if input_state is not None else InputState()
+        self.input = input_state if input_state is not None else NO_INPUT
         dt = self.dt
         self._stepping = True
         try:
@@ -156,12 +163,13 @@ class World:
         finally:
             self._stepping = False
         self.tick += 1
-        pending, self._pending = self._pending, []
-        for obj in pending:
-            if obj.alive:
-                self._add(obj)
-        if any(obj.parent is not None for obj in pending):
-            self._reap()  # a parent that died this step takes the children it just joined
+        if self._pending:
+            pending, self._pending = self._pending, []
+            for obj in pending:
+                if obj.alive:
+                    self._add(obj)
+            if any(obj.parent is not None for obj in pending):
+                self._reap()  # a parent that died this step takes the children it joined
         if self.rules is not None and self.outcome == "running":
             self.outcome = self.rules(self)
 

@@ -47,6 +47,23 @@ def tup(c) -> tuple:
     return c if type(c) is tuple else tuple(float(x) for x in c)
 
 
+SPHERE_DETAIL = ((8, 6), (12, 8), (16, 10), (24, 15))  # (slices, stacks), coarsest first
+
+
+def sphere_detail(slices: int, stacks: int, radius_px: float,
+                  error_px: float) -> tuple[int, int]:
+    """The coarsest (slices, stacks) at most those asked for whose outline lies within
+    ``error_px`` pixels of a circle of ``radius_px`` pixels: a regular polygon of n
+    sides inside a circle of radius r is r (1 - cos(pi / n)) short of it, and a
+    sphere's outline has ``slices`` sides round the poles, ``2 stacks`` across them."""
+    for s, t in SPHERE_DETAIL:
+        if s >= slices and t >= stacks:
+            break
+        if radius_px * (1.0 - math.cos(math.pi / min(s, 2 * t))) <= error_px:
+            return s, t
+    return slices, stacks
+
+
 class Primitives:
     """The primitives and style of the drawing interface (mixed into GLRenderer)."""
 
@@ -80,14 +97,25 @@ class Primitives:
         slices: int = 32,
         stacks: int = 20,
     ) -> None:
-        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky)."""
+        """A textured, lit GLU sphere; ``inside`` faces it inward (a sky).
+
+        With ``sphere_error_px`` set on the renderer (None, the default, draws every
+        sphere as asked), a sphere seen from outside that is only a few pixels across
+        is drawn with fewer slices and stacks (:func:`sphere_detail`): its outline
+        then lies within that many pixels of the round one, and its triangles, which
+        a software rasteriser pays for one by one, are a fraction of the full ones.
+        """
+        if not inside:
+            if sphere_outside(self.planes(), self.model, ORIGIN, radius):
+                return
+            if self.sphere_error_px is not None:
+                slices, stacks = sphere_detail(slices, stacks, self._radius_px(radius),
+                                               self.sphere_error_px)
         key = ("sphere", slices, stacks, inside)
         lst = self.lists.names.get(key)
         if lst is None:
             lst = self.lists.get(key, lambda: unit_sphere(self.quadric, int(slices),
                                                          int(stacks), bool(inside)))
-        if not inside and sphere_outside(self.planes(), self.model, ORIGIN, radius):
-            return
         self.bind(texture)
         self._surface(color, emission)
         if inside:  # from inside, GLU's s runs right to left: flip it so panoramas read on
@@ -106,6 +134,18 @@ class Primitives:
             GL.glMatrixMode(GL.GL_TEXTURE)
             GL.glPopMatrix()
             GL.glMatrixMode(GL.GL_MODELVIEW)
+
+    def _radius_px(self, radius: float) -> float:
+        """How many pixels a sphere of ``radius`` (model units) at the model origin
+        spans from its centre on screen, at most (measured from its nearest point)."""
+        m = self.model
+        c = glm.vec3(m[3])
+        r = radius * max(glm.length(glm.vec3(m[0])), glm.length(glm.vec3(m[1])),
+                         glm.length(glm.vec3(m[2])))
+        near = glm.distance(c, self.eye) - r
+        if near <= 1e-6:
+            return math.inf
+        return r * pixels_per_radian(self.proj, self.size[1]) / near
 
     def skybox(self, texture: str, size: float) -> None:
         """A textured cube of half-size ``size`` centred on the eye, behind everything, unlit."""

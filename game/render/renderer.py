@@ -82,6 +82,10 @@ class GLRenderer(Primitives, ShapeMixin):
         self.batch = BillboardBatch()  # billboards and particles, by texture and blend
         self.md2_batch = Md2Batch()  # the opaque pass's MD2 models, drawn at its end
         self.batch_md2 = True  # False: MD2 models and terrain drawn at their call (tests)
+        # None: every sphere with the slices it asks for (the picture as authored); a
+        # number of pixels: small spheres coarser within it (Primitives.sphere), an
+        # explicit choice for speed at small sizes (Gymnasium observations)
+        self.sphere_error_px: float | None = None
         self._terrains: list[tuple] = []  # (field, model, identity, style) queued by terrain()
         self.state = GLState()
         self._filters: dict[str, str] = {}  # texture name -> filter, when not "mipmap"

@@ -14,7 +14,10 @@ that finish in about a minute, as a table. The cases (one module each):
 * ``trolls`` (trolls.py): N MD2 trolls on troll level 1, ms per step plus frame;
 * ``particles`` (sim.py): the explosion update against a bare numpy kernel;
 * ``startup`` (startup.py): seconds to the first presented frame of ``play``;
-* a level file or shipped level name (level.py): ms per step and per drawn frame.
+* a level file or shipped level name (level.py): ms per step and per drawn frame;
+* ``small`` (small.py): every shipped level's 80x60 frames (step, draw without the
+  HUD, glReadPixels) per second beside MiniWorld-Hallway-v0's steps per second;
+* ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
 ``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
@@ -26,7 +29,7 @@ import argparse
 import json
 import sys
 
-CASES = ("scene", "sim", "trolls", "particles", "startup")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "small", "step")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -52,9 +55,10 @@ def add_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
     p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
     p.add_argument("--size", default="800x600", help="viewport WxH in pixels (default 800x600)")
-    p.add_argument("--frames", type=int, help="frames to time (scene, trolls, levels; 60)")
+    p.add_argument("--frames", type=int,
+                   help="frames to time (scene, trolls, levels 60; small 300 per level)")
     p.add_argument("--steps", type=int,
-                   help="steps to time (sim 200, particles 100, levels 600)")
+                   help="steps to time (sim 200, particles 100, levels 600; step 3000 per level)")
     p.add_argument("--spheres", type=int, default=20, help="scene: spheres (20)")
     p.add_argument("--billboards", type=int, default=200, help="scene: billboards (200)")
     p.add_argument("--particles", action="store_true",
@@ -127,6 +131,11 @@ def run_one(target: str, args, profile) -> list[dict]:
         from game.commands.play import DEFAULT_LEVEL
 
         return [run_startup(args.level or str(DEFAULT_LEVEL), args.size, args.runs)]
+    if target in ("small", "step"):
+        from game.commands.bench.small import run_small, run_steps
+
+        return [run_small(args.frames, profile) if target == "small"
+                else run_steps(args.steps, profile)]
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]

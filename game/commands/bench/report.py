@@ -30,6 +30,10 @@ def describe(r: dict) -> list[str]:
                 f"({_spread(r)})",
                 f"           bare numpy kernel {k['median_ms']:.3f} ms ({_spread(k)}); "
                 f"ratio {r['ratio']:.2f}"]
+    if case in ("small", "step"):
+        from game.commands.bench.small import describe_small, describe_steps
+
+        return describe_small(r) if case == "small" else describe_steps(r)
     if case == "startup":
         return [f"startup    {r['level']}: {r['median_s']:.3f} s to the first presented frame "
                 f"({_spread(r, 's')})"]
