@@ -180,8 +180,9 @@ def plant_legs(sk: Skeleton, legs: list[list[int]], pose, origin: glm.vec3, turn
     hips go down from ``origin``.
     """
     flat = glm.vec3(origin.x, origin.y, 0.0)
-    pos, rot = sk.world(flat, turn, pose, s)
-    rest_pos, rest_rot = sk.world(glm.vec3(0.0), glm.quat(), sk.rest_pose(), s)
+    feet = tuple(leg[-1] for leg in legs)  # forward kinematics of the legs alone
+    pos, rot = sk.world(flat, turn, pose, s, only=feet)
+    rest_pos, rest_rot = sk.world(glm.vec3(0.0), glm.quat(), sk.rest_pose(), s, only=feet)
     ankles = [sk.tip(leg[-1], pos, rot, s) for leg in legs]
     rest_ankle = min(sk.tip(leg[-1], rest_pos, rest_rot, s).z for leg in legs)
     lowest = min(a.z for a in ankles)
@@ -192,7 +193,7 @@ def plant_legs(sk: Skeleton, legs: list[list[int]], pose, origin: glm.vec3, turn
     drop = min(t.z - a.z for t, a in zip(targets, ankles, strict=True))
     root = glm.vec3(origin.x, origin.y, drop)
     for leg, target in zip(legs, targets, strict=True):
-        pos, rot = sk.world(root, turn, pose, s)
+        pos, rot = sk.world(root, turn, pose, s, only=(leg[-1],))
         points = sk.chain_points(leg, pos, rot, s)
         mid = (points[0] + points[-1]) * 0.5
         bend = points[1] - mid
@@ -208,7 +209,7 @@ def reach_arm(sk: Skeleton, arm: list[int], limits: list, pose, origin: glm.vec3
     ``limits`` are the CCD's per-joint bounds, radians or None; ``pose`` is changed
     in place and returned.
     """
-    pos, rot = sk.world(origin, turn, pose, s)
+    pos, rot = sk.world(origin, turn, pose, s, only=(arm[-1],))
     points = sk.chain_points(arm, pos, rot, s)
     if len(arm) == 2:
         pole = turn * glm.vec3(-1.0, 0.0, -1.0)  # elbow back and down

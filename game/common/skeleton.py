@@ -61,8 +61,16 @@ class Skeleton:
         """Identity pose rotations: every part at rest."""
         return [glm.quat() for _ in self.parts]
 
-    def world(self, origin: glm.vec3, turn: glm.quat, pose, scale: float = 1.0):
-        """(positions, rotations) of every joint in world space."""
+    def world(self, origin: glm.vec3, turn: glm.quat, pose, scale: float = 1.0,
+              only=None):
+        """(positions, rotations) of every joint in world space.
+
+        ``only``, a tuple of part indices, limits the walk to those parts and their
+        parents (the others are None): the same sums for them, for a fraction of the
+        work when IK asks about one limb of many.
+        """
+        if only is not None:
+            return self._world_of(self._lineage(only), origin, turn, pose, scale)
         pos: list[glm.vec3] = []
         rot: list[glm.quat] = []
         for part, q in zip(self.parts, pose, strict=True):
@@ -72,6 +80,36 @@ class Skeleton:
                 ppos, prot = pos[part.parent], rot[part.parent]
             pos.append(ppos + prot * (part.joint * scale))
             rot.append(prot * part.rest * q)
+        return pos, rot
+
+    def _lineage(self, only: tuple) -> list[int]:
+        """The parts in ``only`` and all their parents, in tree order (remembered)."""
+        cache = self.__dict__.setdefault("_lineages", {})
+        found = cache.get(only)
+        if found is None:
+            keep = set()
+            for i in only:
+                while i >= 0 and i not in keep:
+                    keep.add(i)
+                    i = self.parts[i].parent
+            found = cache[only] = sorted(keep)
+        return found
+
+    def _world_of(self, indices, origin, turn, pose, scale):
+        n = len(self.parts)
+        if len(pose) != n:
+            raise ValueError(f"a pose of {len(pose)} rotations for {n} parts")
+        pos: list = [None] * n
+        rot: list = [None] * n
+        parts = self.parts
+        for i in indices:
+            part = parts[i]
+            if part.parent < 0:
+                ppos, prot = origin, turn
+            else:
+                ppos, prot = pos[part.parent], rot[part.parent]
+            pos[i] = ppos + prot * (part.joint * scale)
+            rot[i] = prot * part.rest * pose[i]
         return pos, rot
 
     def tip(self, i: int, pos, rot, scale: float = 1.0) -> glm.vec3:
@@ -93,8 +131,9 @@ class Skeleton:
                     scale: float = 1.0) -> list[glm.quat]:
         """A new pose whose chain joints lie at ``points`` (same bone lengths), tip last."""
         pose = list(pose)
+        limb = (chain[-1],)  # the chain hangs from one line of parents: walk only that
         for k, i in enumerate(chain):
-            pos, rot = self.world(origin, turn, pose, scale)
+            pos, rot = self.world(origin, turn, pose, scale, only=limb)
             end = pos[chain[k + 1]] if k + 1 < len(chain) else self.tip(i, pos, rot, scale)
             delta = rotation_between(end - pos[i], glm.vec3(points[k + 1]) - glm.vec3(points[k]))
             parent = self.parts[i].parent
