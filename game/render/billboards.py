@@ -15,7 +15,7 @@ import itertools
 import numpy as np
 from OpenGL import GL
 
-from game.render.glstate import BLEND_FUNCS
+from game.render.glstate import BLEND_FUNCS, load_matrix
 
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
 ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down
@@ -133,7 +133,7 @@ class BillboardBatch:
         GL.glEnable(GL.GL_BLEND)
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
-        GL.glLoadMatrixf(np.asarray(renderer.view, np.float32).T)
+        load_matrix(renderer.view)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glEnableClientState(GL.GL_COLOR_ARRAY)

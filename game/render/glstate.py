@@ -17,6 +17,9 @@ from __future__ import annotations
 
 import numpy as np
 from OpenGL import GL
+from OpenGL.raw.GL.VERSION.GL_1_0 import glLoadMatrixf as _load
+from OpenGL.raw.GL.VERSION.GL_1_0 import glMultMatrixf as _mult
+from pyglm import glm
 
 BLEND_FUNCS = {  # the transparent pass's modes (see RecordingRenderer.blend)
     "add": (GL.GL_SRC_ALPHA, GL.GL_ONE),
@@ -30,6 +33,18 @@ def as4(c, a=1.0) -> tuple:
         return c
     c = tuple(float(x) for x in c)
     return c if len(c) == 4 else (*c[:3], a)
+
+
+def load_matrix(m: glm.mat4) -> None:
+    """glLoadMatrixf of a glm matrix: its memory is GL's column-major order already, so
+    it goes as a pointer (a numpy copy and PyOpenGL's array checks cost more than
+    the call)."""
+    _load(glm.value_ptr(m))
+
+
+def mult_matrix(m: glm.mat4) -> None:
+    """glMultMatrixf of a glm matrix (see :func:`load_matrix`)."""
+    _mult(glm.value_ptr(m))
 
 
 def floats4(c, a=1.0) -> np.ndarray:

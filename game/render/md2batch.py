@@ -23,6 +23,7 @@ import numpy as np
 from OpenGL import GL
 
 from game.render.geometry import gl_rows
+from game.render.glstate import load_matrix
 
 CACHE = 4  # instance counts whose tiled indices and texture coordinates are kept per model
 MIN_BATCH = 8  # instances of a model below which drawing them one by one costs less
@@ -145,9 +146,9 @@ class Md2Batch:
             st.bind(texture)
             st.set_surface(*material)
             for a, b, t, model in zip(fa, fb, ts, models, strict=True):
-                GL.glLoadMatrixf(np.asarray(renderer.view * model, np.float32).T)
+                load_matrix(renderer.view * model)
                 mesh.draw(a, b, t)
-        GL.glLoadMatrixf(np.asarray(renderer.view, np.float32).T)
+        load_matrix(renderer.view)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)

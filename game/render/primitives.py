@@ -25,7 +25,7 @@ from game.render.geometry import (
     gl_rows,
     transform_rows,
 )
-from game.render.glstate import BLEND_FUNCS, as4
+from game.render.glstate import BLEND_FUNCS, as4, load_matrix
 from game.render.meshes import draw_arrays_indexed, load_obj, unit_sphere
 from game.render.sky import draw_skybox
 from game.render.terrain import lod_index, nearest_distances, pixels_per_radian, terrain_chunks
@@ -198,7 +198,7 @@ class Primitives:
         for field, model, identity, style in queued:  # as they were when it was called
             self.model, self._identity, self._style = model, identity, style
             GL.glPushMatrix()
-            GL.glLoadMatrixf(np.asarray(self.view * model, np.float32).T)
+            load_matrix(self.view * model)
             self._draw_terrain(field)
             GL.glPopMatrix()
         self.model, self._identity, self._style = saved

@@ -37,7 +37,7 @@ from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
 from game.render.billboards import BillboardBatch
 from game.render.cull import frustum_planes
-from game.render.glstate import GLState, as4, floats4
+from game.render.glstate import GLState, as4, floats4, load_matrix, mult_matrix
 from game.render.hud import Hud
 from game.render.md2batch import Md2Batch
 from game.render.meshes import ListCache
@@ -160,7 +160,7 @@ class GLRenderer(Primitives, ShapeMixin):
         self.far = float(cam.far)
         self._planes = None
         GL.glMatrixMode(GL.GL_PROJECTION)
-        GL.glLoadMatrixf(np.asarray(self.proj, np.float32).T)
+        load_matrix(self.proj)
         GL.glMatrixMode(GL.GL_MODELVIEW)
         self._load_view()
 
@@ -171,7 +171,7 @@ class GLRenderer(Primitives, ShapeMixin):
         return self._planes
 
     def _load_view(self) -> None:
-        GL.glLoadMatrixf(np.asarray(self.view, np.float32).T)
+        load_matrix(self.view)
         self.model = glm.mat4(1.0)
         self._identity = True
         self._stack.clear()
@@ -260,7 +260,7 @@ class GLRenderer(Primitives, ShapeMixin):
         m = glm.mat4_cast(q if type(q) is glm.quat else glm.quat(q))
         self.model = self.model * m
         self._identity = False
-        GL.glMultMatrixf(np.asarray(m, np.float32).T)
+        mult_matrix(m)
 
     def scale(self, s) -> None:
         """Scale the model space by a number or a vector."""
