@@ -117,3 +117,46 @@ def test_bad_bench_arguments_exit_2_with_one_line(args, fragment):
     assert proc.returncode == 2, proc.stderr
     assert fragment in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_small_frames_of_every_shipped_level_and_steps_per_second_are_reported():
+    from game.core.paths import packaged_levels
+
+    proc = bench("small", "step", "--frames", "3", "--steps", "5", "--json")
+    assert proc.returncode == 0, proc.stderr
+    small, step = (json.loads(line) for line in proc.stdout.splitlines() if line.strip())
+    names = [name for name, _ in packaged_levels()]
+    assert small["case"] == "small" and small["size"] == "80x60"
+    assert sorted(small["levels"]) == sorted(step["levels"]) == sorted(names)
+    for s in small["levels"].values():
+        figures(s)
+        figures(s["step"])
+        figures(s["draw"])
+        assert s["per_s"] == pytest.approx(1000.0 / s["median_ms"], rel=1e-2)
+        assert s["samples"] == 3
+    assert small["miniworld"] is None or len(small["miniworld"]) == 2  # installed or not
+    for s in step["levels"].values():
+        figures(s)
+        assert s["samples"] == 5
+    ref = step["levels"]["space/level1"]
+    assert step["sweep_minutes"] == pytest.approx(
+        1000 * 3600 * ref["median_ms"] / 1000 / 2 / 60, rel=1e-2)
+
+
+def test_the_small_and_step_lines_name_their_targets():
+    from game.commands.bench.report import describe
+
+    frame = {"median_ms": 2.0, "p10_ms": 1.5, "p90_ms": 3.0, "samples": 3, "per_s": 500.0,
+             "step": {"median_ms": 0.3}, "draw": {"median_ms": 1.7}}
+    mw = {"median_ms": 1.0, "p10_ms": 0.9, "p90_ms": 1.2, "samples": 9, "per_s": 1000.0}
+    small = {"case": "small", "size": "80x60", "levels": {"space/level1": frame},
+             "miniworld": [mw, mw]}
+    lines = "\n".join(describe(small))
+    assert "MiniWorld-Hallway-v0 before: 1000 steps/s" in lines
+    assert "space/level1      500 frames/s" in lines and "0.50x MiniWorld (MISSED)" in lines
+    assert "not installed" in "\n".join(describe({**small, "miniworld": None}))
+    step = {"case": "step", "levels": {"space/level1": {**frame, "per_s": 5000.0,
+                                                        "median_ms": 0.2}},
+            "sweep_minutes": 6.0}
+    lines = "\n".join(describe(step))
+    assert "target >= 4000/s ok" in lines and "6.0 min (target < 10 min ok" in lines

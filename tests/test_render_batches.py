@@ -336,3 +336,54 @@ def test_a_few_md2_models_are_drawn_one_by_one_at_the_end_of_the_pass(r, troll, 
     assert morphs == []  # too few to be worth a batch
     assert (np.abs(pictures[0] - pictures[0][0, 0]).max(axis=2) > 10).mean() > 0.02
     assert np.abs(pictures[0] - pictures[1]).max() <= 1  # the same draws, only later
+
+
+def test_a_small_sphere_is_coarser_within_its_pixel_error_and_a_near_one_is_not():
+    from game.render.primitives import sphere_detail
+
+    assert sphere_detail(32, 20, 200.0, 0.25) == (32, 20)  # near: as asked
+    assert sphere_detail(32, 20, 0.5, 0.25) == (8, 6)  # a dot: the coarsest
+    s, t = sphere_detail(32, 20, 6.0, 0.25)
+    assert (8, 6) < (s, t) < (32, 20)
+    assert 6.0 * (1 - math.cos(math.pi / min(s, 2 * t))) <= 0.25
+    assert sphere_detail(14, 10, 0.5, 0.25) == (8, 6)
+    assert sphere_detail(8, 6, 0.1, 1.0) == (8, 6)  # never finer than asked
+
+
+@pytest.mark.parametrize("distance", [0.0, 60.0])
+def test_the_sphere_level_of_detail_is_off_by_default_and_nearly_invisible_when_on(r, distance):
+    def ball(rr):
+        rr.translate((0.0, distance, 0.0))
+        rr.sphere(1.0, "terra", (1, 1, 1, 1))
+
+    world = scene(ball, eye=(0, -6, 0), target=(0, distance, 0), lights=[sun_from((0.3, -1, 0.5))],
+                  ambient=(0.3, 0.3, 0.3))
+    r.release_level()  # no sphere lists from an earlier test
+    r.draw_frame(world, 1.0, hud=False)
+    full = r.read_pixels()
+    assert ("sphere", 32, 20, False) in r.lists.names
+    assert not any(k[0] == "sphere" and k[1] < 32 for k in r.lists.names)
+    r.sphere_error_px = 0.1
+    try:
+        r.draw_frame(world, 1.0, hud=False)
+        coarse = r.read_pixels()
+    finally:
+        r.sphere_error_px = None
+    shown = (full.max(axis=-1) > 0).sum()
+    assert shown > 0
+    changed = (np.abs(full.astype(int) - coarse.astype(int)).max(axis=-1) > 24).sum()
+    if distance == 0.0:  # near: drawn as asked, the same picture
+        assert (full == coarse).all()
+    else:  # far: a few pixels of its rim at most
+        assert any(k[0] == "sphere" and k[1] < 32 for k in r.lists.names)
+        assert changed <= max(3, shown // 4)
+
+
+def test_the_skybox_is_one_display_list_per_texture_set(r):
+    world = scene(lambda rr: None, skybox="starfield")
+    r.draw_frame(world, 1.0, hud=False)
+    first = r.read_pixels()
+    boxes = [k for k in r.lists.names if k[0] == "skybox"]
+    r.draw_frame(world, 1.0, hud=False)
+    assert [k for k in r.lists.names if k[0] == "skybox"] == boxes and len(boxes) == 1
+    assert (r.read_pixels() == first).all() and first.max() > 0

@@ -8,16 +8,10 @@ stack (GL_NORMALIZE keeps the lighting right under non-uniform scales). A mixin 
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from OpenGL import GL, GLU
 from pyglm import glm
-
-from game.render.cull import sphere_outside
 from game.render.meshes import draw_arrays_indexed
-
-ORIGIN = (0.0, 0.0, 0.0)
 
 # each face: outward normal, then two edge directions whose cross product is the normal
 _FACES = [((1, 0, 0), (0, 1, 0), (0, 0, 1)), ((-1, 0, 0), (0, 0, 1), (0, 1, 0)),
@@ -60,8 +54,6 @@ class ShapeMixin:
     def box(self, size, color=(1.0, 1.0, 1.0, 1.0)) -> None:
         """A lit box centred on the origin; ``size`` its extents (a number or x, y, z), units."""
         s = glm.vec3(size)
-        if sphere_outside(self.planes(), self.model, ORIGIN, 0.5 * glm.length(s)):
-            return  # wholly off screen: its vertex work would show nothing
         lst = self.lists.names.get(("box",))
         if lst is None:
             lst = self.lists.get(("box",), lambda: draw_arrays_indexed(*unit_box_arrays()))
@@ -75,9 +67,6 @@ class ShapeMixin:
     def cylinder(self, radius: float, length: float, color=(1.0, 1.0, 1.0, 1.0),
                  slices: int = 16) -> None:
         """A lit, capped cylinder along z, centred on the origin, units."""
-        if sphere_outside(self.planes(), self.model, ORIGIN,
-                          math.hypot(float(radius), 0.5 * float(length))):
-            return
         key = ("cylinder", int(slices))
         lst = self.lists.names.get(key)
         if lst is None:

@@ -5,7 +5,7 @@
   the HUD, then ``read_pixels`` (glReadPixels of RGB uint8 into numpy). Beside them,
   MiniWorld-Hallway-v0's steps per second with 80x60 observations and random actions,
   timed in a child process (it brings its own GL context, pyglet's) before and after
-  ours, so a burst of load elsewhere shows as a gap between the two; the target is
+  ours, for as many steps as all our frames, so a burst of load elsewhere shows as a gap between the two; the target is
   MiniWorld's rate, the aim twice that (issue 21).
 * ``step``: steps per second of every shipped level with nothing drawn (no GL
   context), idle input; the target is 4,000 a second on space/level1, and from its
@@ -31,7 +31,7 @@ WARMUP = 20  # frames or steps before timing
 STEP_TARGET = 4000.0  # steps per second, space/level1 (issue 21)
 SWEEP_RUNS, SWEEP_TICKS, SWEEP_WORKERS = 1000, 3600, 2  # issue 21's sweep
 SWEEP_BUDGET = 600.0  # seconds
-MINIWORLD_STEPS = 1000  # timed MiniWorld steps per measurement
+MINIWORLD_MIN_STEPS = 50  # timed MiniWorld steps per measurement at least
 MINIWORLD_TIMEOUT = 300  # seconds for the child process
 
 MINIWORLD_SCRIPT = """
@@ -60,7 +60,7 @@ print(json.dumps({"times_ms": times}))
 """
 
 
-def miniworld(steps: int = MINIWORLD_STEPS) -> dict | None:
+def miniworld(steps: int) -> dict | None:
     """MiniWorld-Hallway-v0's step times in a child process, or None if not installed."""
     from game.commands.bench.timing import summary
 
@@ -119,8 +119,11 @@ def run_small(frames: int | None = None, profile=None) -> dict:
     from game.core.paths import packaged_levels
     from game.render.context import Context
 
+    from game.core.paths import packaged_levels as shipped
+
     frames = frames or SMALL_FRAMES
-    before = miniworld()
+    steps = max(MINIWORLD_MIN_STEPS, frames * len(shipped()))  # as many samples as ours
+    before = miniworld(steps)
     levels = {}
     ctx = Context(SMALL_SIZE, resizable=False)
     try:
@@ -129,7 +132,7 @@ def run_small(frames: int | None = None, profile=None) -> dict:
                 levels[name] = small_frames(path, frames, ctx)
     finally:
         ctx.close()
-    after = miniworld() if before is not None else None
+    after = miniworld(steps) if before is not None else None
     result = {"case": "small", "size": f"{SMALL_SIZE[0]}x{SMALL_SIZE[1]}", "levels": levels,
               "miniworld": None if before is None else [before, after]}
     first = levels[min(levels)]
