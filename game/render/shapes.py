@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 from OpenGL import GL, GLU
 from pyglm import glm
+
 from game.render.meshes import draw_arrays_indexed
 
 # each face: outward normal, then two edge directions whose cross product is the normal

@@ -5,8 +5,8 @@
   the HUD, then ``read_pixels`` (glReadPixels of RGB uint8 into numpy). Beside them,
   MiniWorld-Hallway-v0's steps per second with 80x60 observations and random actions,
   timed in a child process (it brings its own GL context, pyglet's) before and after
-  ours, for as many steps as all our frames, so a burst of load elsewhere shows as a gap between the two; the target is
-  MiniWorld's rate, the aim twice that (issue 21).
+  ours, for as many steps as all our frames, so a burst of load elsewhere shows as a
+  gap between the two; the target is MiniWorld's rate, the aim twice that (issue 21).
 * ``step``: steps per second of every shipped level with nothing drawn (no GL
   context), idle input; the target is 4,000 a second on space/level1, and from its
   step time the minutes that a sweep of 1,000 runs of 3,600 ticks takes on 2 workers
@@ -119,10 +119,9 @@ def run_small(frames: int | None = None, profile=None) -> dict:
     from game.core.paths import packaged_levels
     from game.render.context import Context
 
-    from game.core.paths import packaged_levels as shipped
-
     frames = frames or SMALL_FRAMES
-    steps = max(MINIWORLD_MIN_STEPS, frames * len(shipped()))  # as many samples as ours
+    # as many MiniWorld samples as ours, all levels together
+    steps = max(MINIWORLD_MIN_STEPS, frames * len(packaged_levels()))
     before = miniworld(steps)
     levels = {}
     ctx = Context(SMALL_SIZE, resizable=False)
