@@ -55,14 +55,22 @@ def load_pygame():
     return pygame
 
 
-def use_offscreen() -> None:
+def use_offscreen(raster_threads: int | None = None) -> None:
     """Select SDL's offscreen driver and PyOpenGL's EGL platform (no display needed).
 
     Must run before the first ``import OpenGL`` in the process; raises RuntimeError
     when OpenGL was already imported on a platform that cannot reach an EGL context,
     because drawing with client arrays would then fail far from the cause.
+
+    ``raster_threads`` sets the software rasteriser's worker threads (Mesa llvmpipe's
+    ``LP_NUM_THREADS``, read when the first context is made): 0 rasterises in the
+    calling thread, the same pixels without handing each frame to workers and waiting
+    for them, which pays for small frames (80x60 observations) and for one process
+    per core; None leaves the driver's default (a thread per core).
     """
     os.environ.update(OFFSCREEN_ENV)
+    if raster_threads is not None:
+        os.environ["LP_NUM_THREADS"] = str(max(0, int(raster_threads)))
     if "OpenGL" in sys.modules:
         import OpenGL.platform
 

@@ -72,6 +72,12 @@ def add_parser(sub) -> None:
     p.add_argument("--count", type=int,
                    help="trolls: trolls (50); particles: particles (100000)")
     p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
+    p.add_argument("--raster-threads", type=int, default=None, metavar="N",
+                   help="llvmpipe's rasteriser threads (LP_NUM_THREADS); 0: in the calling "
+                   "thread (the same pixels); default: the driver's")
+    p.add_argument("--sphere-error", type=float, default=None, metavar="PX",
+                   help="small: draw small spheres coarser within PX pixels (the renderer's "
+                   "sphere_error_px; default: every sphere as asked)")
     p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
     p.set_defaults(run=run)
 
@@ -88,11 +94,13 @@ def check(args) -> None:
                             f"{args.ships!r}") from None
 
     for name, low in (("frames", 1), ("steps", 1), ("spheres", 0), ("billboards", 0),
-                      ("ships", 0), ("count", 1), ("runs", 1)):
+                      ("ships", 0), ("count", 1), ("runs", 1), ("raster_threads", 0)):
         value = getattr(args, name)
         for v in value if isinstance(value, list) else [value]:
             if v is not None and not low <= v <= LIMIT:
                 raise UserError(f"--{name}: expected {low} to {LIMIT}, got {v}")
+    if args.sphere_error is not None and not 0.0 < args.sphere_error <= 100.0:
+        raise UserError(f"--sphere-error: expected pixels in (0, 100], got {args.sphere_error}")
     from game.core.paths import packaged_level
 
     for target in args.targets:
@@ -134,7 +142,7 @@ def run_one(target: str, args, profile) -> list[dict]:
     if target in ("small", "step"):
         from game.commands.bench.small import run_small, run_steps
 
-        return [run_small(args.frames, profile) if target == "small"
+        return [run_small(args.frames, profile, args.sphere_error) if target == "small"
                 else run_steps(args.steps, profile)]
     from game.commands.bench.level import run_level
 
@@ -148,7 +156,7 @@ def run(args: argparse.Namespace) -> int:
     from game.render import use_offscreen
 
     check(args)
-    use_offscreen()
+    use_offscreen(args.raster_threads)
     profile = Profile(args.profile)
     if not args.targets:
         results = run_suite(args, profile, None if args.json else print_table)

@@ -83,7 +83,7 @@ def miniworld(steps: int) -> dict | None:
     return out
 
 
-def small_frames(path, frames: int, context) -> dict:
+def small_frames(path, frames: int, context, sphere_error: float | None = None) -> dict:
     """Figures of one level's small frames: step + draw (no HUD) + read_pixels."""
     from game.commands.bench.timing import summary
     from game.core.level import load_level
@@ -91,6 +91,7 @@ def small_frames(path, frames: int, context) -> dict:
 
     world = load_level(path).build()
     r = GLRenderer(context.size)
+    r.sphere_error_px = sphere_error
     clock = time.perf_counter
     total, step, draw = [], [], []
     try:
@@ -114,7 +115,8 @@ def small_frames(path, frames: int, context) -> dict:
     return out
 
 
-def run_small(frames: int | None = None, profile=None) -> dict:
+def run_small(frames: int | None = None, profile=None,
+              sphere_error: float | None = None) -> dict:
     """``bench small``: every shipped level's small frames between two MiniWorld runs."""
     from game.core.paths import packaged_levels
     from game.render.context import Context
@@ -128,12 +130,14 @@ def run_small(frames: int | None = None, profile=None) -> dict:
     try:
         with profile if profile is not None else _Null():
             for name, path in packaged_levels():
-                levels[name] = small_frames(path, frames, ctx)
+                levels[name] = small_frames(path, frames, ctx, sphere_error)
     finally:
         ctx.close()
     after = miniworld(steps) if before is not None else None
     result = {"case": "small", "size": f"{SMALL_SIZE[0]}x{SMALL_SIZE[1]}", "levels": levels,
-              "miniworld": None if before is None else [before, after]}
+              "miniworld": None if before is None else [before, after],
+              "raster_threads": os.environ.get("LP_NUM_THREADS"),
+              "sphere_error_px": sphere_error}
     first = levels[min(levels)]
     result.update({k: first[k] for k in ("median_ms", "p10_ms", "p90_ms", "samples")})
     return result
@@ -171,8 +175,11 @@ class _Null:
 def describe_small(r: dict) -> list[str]:
     """The lines ``bench small`` prints: MiniWorld, then each level against it."""
     mw = r["miniworld"]
+    threads = r.get("raster_threads")
+    lod = r.get("sphere_error_px")
     lines = [f"small      frames at {r['size']} without the HUD: step + draw + glReadPixels "
-             "(RGB uint8)"]
+             f"(RGB uint8); rasteriser threads: {'the default' if threads is None else threads}"
+             f"; spheres: {'as asked' if lod is None else f'coarser within {lod:g} px'}"]
     if mw is None:
         lines.append("           MiniWorld: not installed (pip install miniworld), no "
                      "reference")
