@@ -67,3 +67,31 @@ def test_use_offscreen_refuses_when_opengl_was_imported_on_another_platform():
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           env=env, timeout=60)
     assert "refused" in proc.stdout, proc.stdout + proc.stderr
+
+
+def test_a_frame_rasterised_in_the_calling_thread_is_the_same_picture():
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, hashlib\n"
+        "from game.render import use_offscreen\n"
+        "use_offscreen(raster_threads=int(sys.argv[1]) if sys.argv[1] != '-' else None)\n"
+        "import os\n"
+        "from game.core.level import load_level\n"
+        "from game.core.paths import packaged_level\n"
+        "from game.render.context import Context\n"
+        "from game.render.renderer import GLRenderer\n"
+        "world = load_level(packaged_level('troll/level1')).build()\n"
+        "[world.step() for _ in range(30)]\n"
+        "ctx = Context((96, 72), resizable=False)\n"
+        "r = GLRenderer(ctx.size)\n"
+        "r.draw_frame(world, 1.0, hud=False)\n"
+        "print(os.environ.get('LP_NUM_THREADS'), hashlib.sha256(r.read_pixels()).hexdigest())\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "LP_NUM_THREADS"}
+    outs = [subprocess.run([sys.executable, "-c", code, arg], capture_output=True, text=True,
+                           env=env, timeout=120).stdout.split() for arg in ("0", "-")]
+    assert outs[0][0] == "0" and outs[1][0] == "None"
+    assert outs[0][1] == outs[1][1]

@@ -137,7 +137,9 @@ class TextureCache:
 
     def exists(self, name: str) -> bool:
         """True when the texture is loaded, procedural, or its file is there."""
-        if name in self.arrays or any(k[0] == name for k in self.names):
+        if name in self.arrays or self._files.get(name):
+            return True
+        if any(k[0] == name for k in self.names):
             return True
         found = self._files.get(name)
         if found is None:  # asked every frame (a skybox's faces): look on disk once
