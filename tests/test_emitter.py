@@ -214,10 +214,10 @@ def test_the_games_attach_exhaust_smoke_and_dust():
     assert dust[0].position.z == pytest.approx(ground, abs=0.05)
 
 
-@pytest.mark.parametrize("spec", [EXHAUST, DUST, EmitterSpec(direction=(0.3, -0.2, 0.9),
-                                                            spread_deg=rand(180.0),
-                                                            inherit=0.5, drag=rand(0.0))],
-                         ids=["exhaust", "dust", "all-round"])
+@pytest.mark.parametrize("spec", [EXHAUST, DUST, SMOKE, EmitterSpec(direction=(0.3, -0.2, 0.9),
+                                                                   spread_deg=rand(180.0),
+                                                                   inherit=0.5, drag=rand(0.0))],
+                         ids=["exhaust", "dust", "smoke", "all-round"])
 def test_few_particles_made_in_python_floats_equal_the_array_code_bit_for_bit(spec, monkeypatch):
     import game.common.emitter as emitter_module
 

@@ -286,9 +286,10 @@ class Emitter(GameObject):
                 vel *= (1.0 - rows[:, 18:19] * dt)  # drag
             if self._falls:
                 vel[:, 2] -= rows[:, 19] * dt  # gravity
-            rows[:, 0:3] += vel * dt
-            rows[:, 6] += dt
-            live = rows[:, 6] <= rows[:, 7]
+            pos, age = rows[:, 0:3], rows[:, 6]  # views: updated in place, no copy back
+            pos += vel * dt
+            age += dt
+            live = age <= rows[:, 7]
             if not live.all():
                 self.rows = rows[live]
         if self.host is not None and not self.host.alive:
@@ -321,8 +322,15 @@ class Emitter(GameObject):
         """
         s = self.spec
         u = rng.random((n, len(self._mean) + 1))
-        if n <= SMALL_EMIT and s.radius == 0:
-            new = self._new_rows(u)
+        if n <= SMALL_EMIT:
+            ball = None
+            if s.radius > 0:  # the same draws as below, then the same sums per particle
+                ball = []
+                for (x, y, z), c in zip(rng.normal(size=(n, 3)).tolist(),
+                                        rng.random(n).tolist(), strict=True):
+                    f = s.radius * c ** (1 / 3) / math.sqrt(x * x + y * y + z * z)
+                    ball.append((x * f, y * f, z * f))
+            new = self._new_rows(u, ball)
             self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
             return
         vals = self._mean + self._var * (2.0 * u[:, :-1] - 1.0)
@@ -346,7 +354,7 @@ class Emitter(GameObject):
         new[:, 19] = grav
         self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
 
-    def _new_rows(self, u: np.ndarray) -> np.ndarray:
+    def _new_rows(self, u: np.ndarray, ball=None) -> np.ndarray:
         """The rows :meth:`emit` makes from the draws ``u``, one particle at a time in
         Python floats: for the usual one or two particles a step, a few dozen numpy
         calls on length-1 arrays cost more than the arithmetic.
@@ -363,7 +371,7 @@ class Emitter(GameObject):
             vx, vy, vz = (inherit * w for w in tuple(self.velocity))
         out = []
         two_pi = 2.0 * math.pi
-        for draw in u.tolist():
+        for k, draw in enumerate(u.tolist()):
             vals = [m + v * (2.0 * x - 1.0) for (m, v), x in zip(self._mean_var, draw,
                                                                     strict=False)]
             life, size0, size1, drag, grav, speed, spread = vals[:7]
@@ -375,7 +383,9 @@ class Emitter(GameObject):
             if inherit:
                 vel = [vel[0] + vx, vel[1] + vy, vel[2] + vz]
             colors = [0.0 if x < 0.0 else (1.0 if x > 1.0 else x) for x in vals[7:15]]
-            out.append([px, py, pz, *vel, 0.0, life if life > 1e-3 else 1e-3,
+            at = [px, py, pz] if ball is None else [px + ball[k][0], py + ball[k][1],
+                                                    pz + ball[k][2]]
+            out.append([*at, *vel, 0.0, life if life > 1e-3 else 1e-3,
                         size0 if size0 > 0.0 else 0.0, size1 if size1 > 0.0 else 0.0,
                         *colors, drag if drag > 0.0 else 0.0, grav])
         return np.array(out)

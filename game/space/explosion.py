@@ -127,7 +127,8 @@ class Explosion(GameObject):
         if s.shape[1] == 0:
             self.kill()
             return
-        self.position = glm.vec3(*s[0:3].mean(axis=1))  # the cloud's centre
+        # the cloud's centre: mean()'s own sum and division, without its Python wrapper
+        self.position = glm.vec3(*(np.add.reduce(s[0:3], axis=1) / s.shape[1]))
 
     def draw(self, renderer):
         """All particles in one array draw, positions interpolated back by 1 - alpha."""
