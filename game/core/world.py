@@ -8,6 +8,7 @@ import warnings
 from collections import Counter, deque
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -34,6 +35,7 @@ if TYPE_CHECKING:
     from game.core.spec import GameSpec
 
 MAX_EVENTS = 10_000  # events kept in world.events (the HUD and tests read recent ones)
+NO_INPUT = InputState(axes=MappingProxyType({}))  # a step given none: nothing held, read-only
 
 
 @dataclass(frozen=True)
@@ -162,6 +164,11 @@ class World:
 
     def _reap(self) -> None:
         """Remove dead objects (and the children of dead parents)."""
+        for obj in self.objects:  # the usual case, everyone alive: one pass to see it
+            if not obj.alive or (obj.parent is not None and not obj.parent.alive):
+                break
+        else:
+            return
         changed = True
         while changed:  # a dead parent kills its children, transitively
             changed = False
@@ -179,7 +186,7 @@ class World:
     # -- the step ------------------------------------------------------------------
     def step(self, input_state: InputState | None = None) -> None:
         """Run one fixed step: control (+interact), reap, animate, reap, join, rules."""
-        self.input = input_state if input_state is not None else InputState()
+        self.input = input_state if input_state is not None else NO_INPUT
         dt = self.dt
         self._stepping = True
         try:
@@ -188,14 +195,7 @@ class World:
             if self.broad_phase:
                 self._control_pruned(dt)
             else:
-                for obj in self.objects:
-                    if not obj.alive:
-                        continue
-                    obj.control(dt)
-                    for kind in self.partners(obj):
-                        for other in self._by_kind.get(kind, ()):
-                            if other is not obj and other.alive and obj.alive:
-                                obj.interact(other)
+                self._control_all(dt)
             self._reap()
             for obj in self.objects:
                 obj.animate(dt)
@@ -203,19 +203,21 @@ class World:
         except UserError:
             raise
         except Exception as exc:  # a kind's bug: one line naming it (game.core.faults)
-            obj, phase = failed_object(exc, World.step.__code__, World._control_pruned.__code__)
+            obj, phase = failed_object(exc, World.step.__code__, World._control_pruned.__code__,
+                                       World._control_all.__code__)
             if obj is None:
                 raise
             raise object_failure(self, obj, phase, exc) from exc
         finally:
             self._stepping = False
         self.tick += 1
-        pending, self._pending = self._pending, []
-        for obj in pending:
-            if obj.alive:
-                self._add(obj)
-        if any(obj.parent is not None for obj in pending):
-            self._reap()  # a parent that died this step takes the children it just joined
+        if self._pending:
+            pending, self._pending = self._pending, []
+            for obj in pending:
+                if obj.alive:
+                    self._add(obj)
+            if any(obj.parent is not None for obj in pending):
+                self._reap()  # a parent that died this step takes the children it joined
         if self.rules is not None and self.outcome == "running":
             try:
                 self.outcome = self.rules(self)
@@ -229,6 +231,9 @@ class World:
         its order, minus the pairs the broad phase proves idle (game.core.broadphase)."""
         bp = BroadPhase(self)
         objects, by_kind = self.objects, self._by_kind
+        if not bp.base:  # no kind is large enough to prune: every pair, without the checks
+            self._control_all(dt)
+            return
         for i, obj in enumerate(objects):
             if not obj.alive:
                 continue
@@ -260,6 +265,23 @@ class World:
                                     obj.interact(other)
                             picks = {}  # and this querier's other kinds in full too
                             break
+
+    def _control_all(self, dt: float) -> None:
+        """The control phase visiting every pair (what the broad phase keeps when no
+        kind has enough objects to prune: no list is made, none can go stale)."""
+        by_kind, partners = self._by_kind, self.partners
+        for obj in self.objects:
+            if not obj.alive:
+                continue
+            obj.control(dt)
+            kinds = partners(obj)
+            if not kinds:
+                continue
+            interact = obj.interact
+            for kind in kinds:
+                for other in by_kind.get(kind, ()):
+                    if other is not obj and other.alive and obj.alive:
+                        interact(other)
 
     # -- queries -------------------------------------------------------------------
     def _of_kinds(self, wanted: frozenset | None) -> list[GameObject]:

@@ -15,7 +15,7 @@ import itertools
 import numpy as np
 from OpenGL import GL
 
-from game.render.glstate import BLEND_FUNCS
+from game.render.glstate import BLEND_FUNCS, load_matrix
 
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
 ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down
@@ -91,8 +91,12 @@ class BillboardBatch:
     def add_many(self, texture: str, positions, sizes, colors, blend: str = "add") -> None:
         """Queue N billboards from world-space arrays (N,3), (N,) or scalar, (N,4) or (4,)."""
         n = len(positions)
-        sizes = np.broadcast_to(np.asarray(sizes, np.float32), (n,))
-        colors = np.broadcast_to(np.asarray(colors, np.float32), (n, 4))
+        sizes = np.asarray(sizes, np.float32)
+        if sizes.shape != (n,):
+            sizes = np.broadcast_to(sizes, (n,))
+        colors = np.asarray(colors, np.float32)
+        if colors.shape != (n, 4):
+            colors = np.broadcast_to(colors, (n, 4))
         self._arrays.setdefault((texture, blend), []).append((positions, sizes, colors))
 
     def take(self) -> dict[tuple, tuple]:
@@ -129,7 +133,7 @@ class BillboardBatch:
         GL.glEnable(GL.GL_BLEND)
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
-        GL.glLoadMatrixf(np.asarray(renderer.view, np.float32).T)
+        load_matrix(renderer.view)
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glEnableClientState(GL.GL_COLOR_ARRAY)

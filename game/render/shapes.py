@@ -54,8 +54,10 @@ class ShapeMixin:
 
     def box(self, size, color=(1.0, 1.0, 1.0, 1.0)) -> None:
         """A lit box centred on the origin; ``size`` its extents (a number or x, y, z), units."""
-        lst = self.lists.get(("box",), lambda: draw_arrays_indexed(*unit_box_arrays()))
         s = glm.vec3(size)
+        lst = self.lists.names.get(("box",))
+        if lst is None:
+            lst = self.lists.get(("box",), lambda: draw_arrays_indexed(*unit_box_arrays()))
         self.bind(None)
         self._surface(color)
         GL.glPushMatrix()
@@ -67,7 +69,9 @@ class ShapeMixin:
                  slices: int = 16) -> None:
         """A lit, capped cylinder along z, centred on the origin, units."""
         key = ("cylinder", int(slices))
-        lst = self.lists.get(key, lambda: unit_cylinder(self.quadric, int(slices)))
+        lst = self.lists.names.get(key)
+        if lst is None:
+            lst = self.lists.get(key, lambda: unit_cylinder(self.quadric, int(slices)))
         self.bind(None)
         self._surface(color)
         GL.glPushMatrix()

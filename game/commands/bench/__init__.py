@@ -17,7 +17,10 @@ that finish in about a minute, as a table. The cases (one module each):
 * ``hostile`` (hostile.py): the worst levels and files within the limits (the most
   objects of each kind, a Paeth height map, long recordings), each run in a process
   of its own: seconds and peak memory against the 10 s target;
-* a level file or shipped level name (level.py): ms per step and per drawn frame.
+* a level file or shipped level name (level.py): ms per step and per drawn frame;
+* ``small`` (small.py): every shipped level's 80x60 frames (step, draw without the
+  HUD, glReadPixels) per second beside MiniWorld-Hallway-v0's steps per second;
+* ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
 ``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
@@ -29,7 +32,7 @@ import argparse
 import json
 import sys
 
-CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -55,9 +58,10 @@ def add_parser(sub) -> None:
     p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
     p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
     p.add_argument("--size", default="800x600", help="viewport WxH in pixels (default 800x600)")
-    p.add_argument("--frames", type=int, help="frames to time (scene, trolls, levels; 60)")
+    p.add_argument("--frames", type=int,
+                   help="frames to time (scene, trolls, levels 60; small 300 per level)")
     p.add_argument("--steps", type=int,
-                   help="steps to time (sim 200, particles 100, levels 600)")
+                   help="steps to time (sim 200, particles 100, levels 600; step 3000 per level)")
     p.add_argument("--spheres", type=int, default=20, help="scene: spheres (20)")
     p.add_argument("--billboards", type=int, default=200, help="scene: billboards (200)")
     p.add_argument("--particles", action="store_true",
@@ -71,6 +75,12 @@ def add_parser(sub) -> None:
     p.add_argument("--count", type=int,
                    help="trolls: trolls (50); particles: particles (100000)")
     p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
+    p.add_argument("--raster-threads", type=int, default=None, metavar="N",
+                   help="llvmpipe's rasteriser threads (LP_NUM_THREADS); 0: in the calling "
+                   "thread (the same pixels); default: the driver's")
+    p.add_argument("--sphere-error", type=float, default=None, metavar="PX",
+                   help="small: draw small spheres coarser within PX pixels (the renderer's "
+                   "sphere_error_px; default: every sphere as asked)")
     p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
     p.add_argument("--only", default=None, metavar="TEXT",
                    help="hostile: only the inputs whose label holds TEXT (space ship, Paeth)")
@@ -89,11 +99,13 @@ def check(args) -> None:
                             f"{args.ships!r}") from None
 
     for name, low in (("frames", 1), ("steps", 1), ("spheres", 0), ("billboards", 0),
-                      ("ships", 0), ("count", 1), ("runs", 1)):
+                      ("ships", 0), ("count", 1), ("runs", 1), ("raster_threads", 0)):
         value = getattr(args, name)
         for v in value if isinstance(value, list) else [value]:
             if v is not None and not low <= v <= LIMIT:
                 raise UserError(f"--{name}: expected {low} to {LIMIT}, got {v}")
+    if args.sphere_error is not None and not 0.0 < args.sphere_error <= 100.0:
+        raise UserError(f"--sphere-error: expected pixels in (0, 100], got {args.sphere_error}")
     from game.core.paths import packaged_level
 
     for target in args.targets:
@@ -136,6 +148,11 @@ def run_one(target: str, args, profile) -> list[dict]:
         from game.commands.bench.startup import STARTUP_LEVEL, run_startup
 
         return [run_startup(args.level or STARTUP_LEVEL, args.size, args.runs)]
+    if target in ("small", "step"):
+        from game.commands.bench.small import run_small, run_steps
+
+        return [run_small(args.frames, profile, args.sphere_error) if target == "small"
+                else run_steps(args.steps, profile)]
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]
@@ -148,7 +165,7 @@ def run(args: argparse.Namespace) -> int:
     from game.render import use_offscreen
 
     check(args)
-    use_offscreen()
+    use_offscreen(args.raster_threads)
     profile = Profile(args.profile)
     if not args.targets:
         results = run_suite(args, profile, None if args.json else print_table)
