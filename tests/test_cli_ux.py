@@ -167,7 +167,7 @@ def test_the_result_screen_is_centred_and_fits_a_narrow_window(tmp_path):
             rec = RecordingRenderer()
             p.overlay(rec)
             texts = [c[1] for c in rec.calls if c[0] == "hud_text"]
-            assert {"You won", "Next level", "Restart"} <= {t[2] for t in texts}
+            assert {"You won", "Next level", "Play again"} <= {t[2] for t in texts}
             for x, _, text, _, size in texts:
                 tw = p.text_width(text, size)
                 assert x >= 0 and x + tw <= w, (w, text)

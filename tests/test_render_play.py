@@ -108,7 +108,7 @@ def test_r_restarts_only_after_the_end_and_the_result_screen_says_so(player):
     frames(player, 5)
     assert player.world.tick == tick  # the result menu pauses the world
     assert menu.title == "Game over"
-    assert [i.text() for i in menu.items] == ["Restart", "Quit to title"]
+    assert [i.text() for i in menu.items] == ["Retry", "Quit to title"]
     assert any(line.startswith("Score 0") for line in menu.text_lines())
     rec = RecordingRenderer()
     rec.size = (96, 64)

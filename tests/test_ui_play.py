@@ -79,15 +79,17 @@ def test_the_ready_moment_holds_the_first_step_then_the_level_runs(tmp_path):
     p = open_player(SPACE / "level1.toml", tmp_path, ready=1.0)
     try:
         frames(p, 50, [key(pygame.KEYDOWN, "up")])
-        assert p.world.tick == 0  # the simulation waits while READY shows
+        # the simulation waits while READY shows, on its first step (what READY shows),
+        # taken with no key down
+        assert p.world.tick == 1 and not p.world.input.down("up")
         frames(p, 20)
-        assert 5 <= p.world.tick <= 11 and p.world.input.down("up")
+        assert 6 <= p.world.tick <= 12 and p.world.input.down("up")
     finally:
         close_player(p)
 
 
 def test_mouse_hovers_and_clicks_menu_items(title):
-    frames(title, 1)  # drawn once: the items have rectangles
+    frames(title, 3)  # drawn: the items have rectangles; the menu settled
     menu = title.menu
     x, y, w, h = menu.rects[-2]  # Options
     frames(title, 1, [ev(pygame.MOUSEMOTION, pos=(x + w / 2, y + h / 2), rel=(0, 0),

@@ -62,6 +62,14 @@ def handle(p, event) -> None:
             p.push(screens.pause(p))  # the window lost focus: pause, don't run unseen
         p.grab_mouse()
         return
+    if t == pg.MOUSEMOTION:
+        p.mouse_pos = tuple(event.pos)
+    if t in (pg.KEYDOWN, pg.MOUSEBUTTONDOWN) and not p.focused:
+        # the window gets keys and clicks, so it has the focus, whatever the focus events
+        # said: without a window manager a focus-in may never come, and a level that paused
+        # on losing the focus would stay frozen after its menu closed
+        p.focused = True
+        p.grab_mouse()
     if t == pg.JOYDEVICEADDED:
         p._add_joystick(event.device_index)
         return
@@ -113,7 +121,7 @@ def menu_event(p, event) -> None:
     pg = p.pygame
     menu = p.menu
     if event.type == pg.MOUSEMOTION:
-        menu.hover(event.pos)
+        menu.mouse_moved(event.pos, p.frames)
         return
     if event.type == pg.MOUSEBUTTONDOWN:
         if event.button == 1:

@@ -25,6 +25,8 @@ SELECTED = (1.0, 0.9, 0.35, 1.0)
 DISABLED = (0.5, 0.5, 0.5, 1.0)
 HIGHLIGHT = (1.0, 0.85, 0.3, 0.18)
 STICK_THRESHOLD = 0.6  # a stick past this counts as one press of a direction
+ARM_PIXELS = 4  # pixels the mouse must move from where it was when the menu opened
+SETTLE_FRAMES = 3  # frames after opening whose motion events only move that anchor
 
 KEYS = {
     "up": "up", "w": "up", "down": "down", "s": "down",
@@ -59,6 +61,9 @@ class Menu:
     lines: list[str] | Callable[[], list[str]] = field(default_factory=list)
     selected: int = 0
     rects: list[tuple[float, float, float, float]] = field(default_factory=list)
+    anchor: tuple[float, float] | None = None  # the mouse when it opened (pixels)
+    opened_frame: int = 0  # the play loop's frame count when it opened
+    armed: bool = False  # the mouse moved while it was open: hovering selects
 
     def __post_init__(self):
         if self.items and not self.items[self.selected].enabled:
@@ -100,6 +105,25 @@ class Menu:
             if rx <= x <= rx + rw and ry <= y <= ry + rh and self.items[i].enabled:
                 return i
         return None
+
+    def opened(self, mouse_pos, frame: int) -> None:
+        """The menu is shown now with the mouse at ``mouse_pos``: hovering waits."""
+        self.anchor = tuple(mouse_pos) if mouse_pos is not None else None
+        self.opened_frame = frame
+        self.armed = False
+
+    def mouse_moved(self, pos, frame: int) -> None:
+        """A motion event: select by hovering once the mouse really moved."""
+        if not self.armed:
+            settling = frame - self.opened_frame < SETTLE_FRAMES
+            if self.anchor is None or settling:
+                self.anchor = tuple(pos)
+                return
+            dx, dy = pos[0] - self.anchor[0], pos[1] - self.anchor[1]
+            if dx * dx + dy * dy < ARM_PIXELS * ARM_PIXELS:
+                return
+            self.armed = True
+        self.hover(pos)
 
     def hover(self, pos) -> None:
         i = self.item_at(pos)

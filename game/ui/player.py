@@ -85,6 +85,7 @@ class Player(PlayerOptions, PlayerResults):
         self.options_note = ""
         self.options_dirty = False
         self.focused = True
+        self.mouse_pos = None  # where the last mouse motion event left the cursor (pixels)
         self.ready_until = 0.0
         self.ended_at = None  # the time the level's outcome was decided
         self.carried = 0  # score of the earlier levels of this chain
@@ -113,6 +114,17 @@ class Player(PlayerOptions, PlayerResults):
         self.release_keys()
         self.menus.append(menu)
         self.grab_mouse()
+        self.opened(menu)
+
+    def opened(self, menu) -> None:
+        """A menu shows from now: it acts only on what the player chooses from here."""
+        pos = self.mouse_pos
+        if pos is None:
+            try:
+                pos = self.pygame.mouse.get_pos()
+            except self.pygame.error:
+                pos = None
+        menu.opened(pos, self.frames)
 
     def pop(self) -> None:
         if self.menus:
@@ -133,6 +145,7 @@ class Player(PlayerOptions, PlayerResults):
                 self.say(str(exc))
         self.level = None  # a backdrop only: no run, no game HUD
         self.menus = [screens.title(self)]
+        self.opened(self.menu)
         spec = screens.game_spec(self.title_game)
         self.audio.music(spec.music_track() if spec is not None else None)
         self.grab_mouse()
@@ -154,6 +167,11 @@ class Player(PlayerOptions, PlayerResults):
 
     def resume(self) -> None:
         self.menus = []
+        try:  # the window has the keyboard (a focus-in event may never have come)
+            if self.pygame.key.get_focused():
+                self.focused = True
+        except self.pygame.error:
+            pass
         self.grab_mouse()
 
     def quit(self) -> None:
@@ -188,6 +206,14 @@ class Player(PlayerOptions, PlayerResults):
         self.ended_at = None
         self.ready_until = self.time_source() + self.ready_seconds
         self.game_time.running = self.simulating()  # a run with no ready moment runs at once
+        self.alpha = 1.0 - 1e-9  # the READY frame shows the latest state as it is
+        self.first_tick = world.tick
+        if self.ready_seconds > 0:
+            # READY is the first frame: the first step runs now (no keys are down yet),
+            # so what READY shows is what play starts from, every object and particle
+            # and the camera alike; play goes on from it when READY ends
+            world.step(self.input.snapshot(world.tick))
+            self.first_tick = world.tick
         self.binder = self.make_binder()
         self.watched = watched_files(level, world.assets)
         self.set_caption(f"retro3d - {self.level_title() or 'play'}")
@@ -376,7 +402,9 @@ class Player(PlayerOptions, PlayerResults):
     def step_level(self) -> None:
         world = self.world
         before = world.tick
-        steps, self.alpha = self.clock.advance()
+        steps, alpha = self.clock.advance()
+        if steps or world.tick > self.first_tick:  # until play's first step: READY's frame
+            self.alpha = alpha
         for _ in range(steps):
             world.step(self.input.snapshot(world.tick))
         self.play_sounds(before)

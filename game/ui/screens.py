@@ -108,21 +108,27 @@ def _level_label(p, level) -> str:
 
 # -- in a level ------------------------------------------------------------------------
 def pause(p) -> Menu:
+    """Opens on Resume; whatever loses the run (Restart, Quit to title, Quit game) asks."""
+    lost = "The run is lost."
     return Menu("Paused", [
         Item("Resume", on_enter=p.resume),
-        Item("Restart", on_enter=p.restart),
+        Item("Restart", on_enter=lambda: p.push(
+            confirm(p, "Restart this level?", p.restart, lost))),
         Item("Options", on_enter=lambda: p.push(options(p))),
         Item("Quit to title", on_enter=lambda: p.push(
-            confirm(p, "Leave this level?", p.to_title, "The run is lost."))),
-        Item("Quit game", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit))),
+            confirm(p, "Leave this level?", p.to_title, lost))),
+        Item("Quit game", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit, lost))),
     ], on_back=p.resume, lines=[p.level_title()])
 
 
 def result(p, won: bool, lines: list[str]) -> Menu:
+    """Opens on Next level after a win that has one, else on Retry (Play again): the
+    run is over, so nothing here asks."""
     items = []
     if won and p.level.header.next:
         items.append(Item("Next level", on_enter=p.next_level))
-    items += [Item("Restart", on_enter=p.restart), Item("Quit to title", on_enter=p.to_title)]
+    items += [Item("Play again" if won else "Retry", on_enter=p.restart),
+              Item("Quit to title", on_enter=p.to_title)]
     return Menu("You won" if won else "Game over", items, on_back=None, lines=lines)
 
 
