@@ -12,7 +12,9 @@ size at birth and at death. A particle then lives in numpy arrays (one row each)
     age += dt                       (gone when age > lifetime)
     colour, size = mix(start, end, age / lifetime)
 
-A negative gravity makes smoke rise. ``burst`` particles leave at once when the
+A negative gravity makes smoke rise. ``prewarm`` seconds of emitting are run in the
+emitter's first step, so a fire that a level places is burning when the level starts
+(the READY frame shows it). ``burst`` particles leave at once when the
 emitter starts; after ``duration`` seconds (0: never) it stops emitting and, once its
 last particle is gone, leaves the world.
 
@@ -55,6 +57,7 @@ from game.core.schema import (
 Z = np.array([0.0, 0.0, 1.0])
 MAX_PARTICLES = 20_000  # live particles of one emitter at most
 SMALL_EMIT = 8  # particles at most that emit() makes in Python floats, not arrays
+MAX_PREWARM = 5.0  # s; 300 steps of its particles in the first step, at most
 
 
 class UniformRange(Model):
@@ -116,6 +119,9 @@ class EmitterSpec(Model):
     burst: Count = Field(0, le=MAX_PARTICLES, description="Particles emitted at once at the "
                          "start.")
     duration: Seconds = Field(0.0, description="Seconds it emits; 0: for ever.")
+    prewarm: float = Field(0.0, ge=0, le=MAX_PREWARM, description="Seconds it has "
+                           "already emitted when the level starts (a camp fire alight at "
+                           "the first frame): made step by step in its first step.")
     max_particles: Count = Field(2000, ge=1, le=MAX_PARTICLES,
                                  description="Live particles at most; more wait.")
     lifetime: UniformRange = Field(default_factory=lambda: rand(2.0, 0.5),
@@ -292,6 +298,10 @@ class Emitter(GameObject):
         if getattr(self, "on_ground", False):
             self.position.z += ground_height(self.world, self.position.x, self.position.y)
             self.on_ground = False
+        if self.spec.prewarm and self.elapsed == 0.0 and self.emitting:
+            # as if it had been emitting for prewarm seconds: the steps it would have run
+            for _ in range(round(self.spec.prewarm / dt)):
+                self.animate(dt)
 
     # -- the step ----------------------------------------------------------------------
     def animate(self, dt):

@@ -151,6 +151,8 @@ class Level:
             raise UserError(f"{self.path}: {exc}") from None
         except Exception as exc:  # the game's bug: one line naming it
             raise spec_failure(world, "setup", exc, self.spec.setup) from exc
+        for obj in world.objects:  # the start pose is the pose setup left (a frame drawn
+            obj.save_previous()    # before the first step shows it, at any alpha)
         return world
 
 
