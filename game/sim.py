@@ -43,6 +43,13 @@ def simulate(level_path: str, ticks: int, seed: int | None = None, inputs: str |
     """Load, run and summarise; raises UserError on bad input."""
     level = load_level(level_path)
     script = InputScript.load(inputs) if inputs else InputScript()
+    if inputs:
+        from game.core.errors import warn
+        from game.core.inputs import level_mismatch
+
+        mismatch = level_mismatch(script, str(level_path), level.path, str(inputs))
+        if mismatch:
+            warn(mismatch)
     world = level.build(script.seed if seed is None else seed)
     run(world, ticks, script)
     return summary(world, str(level_path), ticks)

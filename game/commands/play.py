@@ -39,8 +39,9 @@ def add_parser(sub) -> None:
     p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
     p.add_argument("--record", default=None, help="save the inputs to this file on exit")
     p.add_argument("--replay", default=None, metavar="FILE",
-                   help="watch a recording (input file) of LEVEL: Space pauses, [ and ] "
-                   "change the speed, Esc quits")
+                   help="watch a recording (input file): of the level it names, or of "
+                   "LEVEL (a warning if they differ); Space pauses, [ and ] change the "
+                   "speed, Esc quits")
     p.add_argument("--exit-at-end", action="store_true",
                    help="with --replay: quit at the recording's end and print the JSON "
                    "summary that simulate --inputs prints")
@@ -87,6 +88,28 @@ def check_writable(path: Path) -> None:
                         f"({exc.strerror})") from None
 
 
+def replay_script(args: argparse.Namespace):
+    """The recording of ``--replay``, read once (a bad file: one line, no window); LEVEL
+    defaults to the level its header names, and a LEVEL that differs warns in one line."""
+    from game.core.errors import UserError, warn
+    from game.core.inputs import InputScript, level_mismatch
+    from game.core.paths import level_path
+
+    script = InputScript.load(args.replay)
+    if not args.level:
+        if script.level is None:
+            raise UserError(f"--replay {args.replay}: the recording does not name its level "
+                            "(it is older than recordings that do); name the LEVEL it was "
+                            "made on (python -m game play LEVEL --replay FILE)")
+        args.level = script.level
+    else:
+        mismatch = level_mismatch(script, args.level, level_path(args.level),
+                                  f"--replay {args.replay}")
+        if mismatch:
+            warn(mismatch)
+    return script
+
+
 def run(args: argparse.Namespace) -> int:
     from game.core.errors import UserError
     from game.render.context import parse_size
@@ -96,18 +119,13 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
     if args.exit_at_end and not args.replay:
         raise UserError("--exit-at-end: only with --replay FILE")
-    if args.replay and not args.level:
-        raise UserError(f"--replay {args.replay}: name the LEVEL the recording was made on "
-                        "(python -m game play LEVEL --replay FILE)")
     if args.replay and args.record:
         raise UserError("--record: not with --replay (the recording exists already)")
     if args.record:
         check_writable(Path(args.record))
     replay = None
     if args.replay:
-        from game.core.inputs import InputScript
-
-        replay = InputScript.load(args.replay)  # read once; a bad file: one line, no window
+        replay = replay_script(args)
     size = parse_size(args.size)
     return Player(args.level, args.seed, args.record, size, args.fullscreen, replay=replay,
                   exit_at_end=args.exit_at_end, dev=args.dev).run()

@@ -17,6 +17,11 @@ The first line is the header; its ``tick_rate``, when given, must be the simulat
 (``game.core.clock.TICK_RATE``), since tick numbers mean times only at that rate. An
 optional ``seed`` (``play --record`` writes the one it played with) is the seed a
 replay uses unless ``--seed`` says otherwise, so a recording replays as it was played.
+Optional ``level`` and ``level_hash`` (``play --record`` writes both) name the level
+it was played on (a shipped name such as ``space/level2``, or the file's path) and
+the SHA-256 of that file's bytes (:func:`level_hash`, 16 hex digits): a replay on
+another level, or on the file changed since, warns (:func:`level_mismatch`), and
+``play --replay FILE`` without a LEVEL replays the level it names.
 Each further line changes the key state at the start of simulation step ``tick`` (0
 is the first step): keys in ``down`` become held and count as pressed in that step,
 keys in ``up`` are released, ``axes`` set axis values that hold until changed. Ticks
@@ -55,6 +60,8 @@ MAX_NAME_CHARS = 32  # characters in one key or axis name ("left shift", "move_x
 _LINE_KEYS = frozenset(("tick", "down", "up", "axes"))
 JSON_SPACE = " \t\r\n"  # what JSON calls whitespace: form feed and U+2028 are not
 AXIS_DECIMALS = 4  # decimal places an axis keeps, live and in the file alike
+MAX_LEVEL_CHARS = 4096  # characters of the header's level name (a path)
+HASH_DIGITS = 16  # hex digits of a level's content hash (64 bits of its SHA-256)
 
 
 @dataclass(frozen=True)
@@ -188,6 +195,8 @@ class InputScript:
         self.changes = changes or {}
         self.tracker = InputTracker()
         self.seed: int | None = None  # the seed the recording was played with, if known
+        self.level: str | None = None  # the level it was played on, if the header says
+        self.level_hash: str | None = None  # that level file's content hash, if known
 
     @classmethod
     def load(cls, path: str | os.PathLike) -> InputScript:
@@ -238,6 +247,15 @@ class InputScript:
         seed = header.get("seed")
         if seed is not None and not (_whole(seed) and 0 <= seed < 2**63):
             raise UserError(f"{at}: seed: expected a whole number >= 0")
+        level = header.get("level")
+        if level is not None and not (isinstance(level, str) and 0 < len(level) <= MAX_LEVEL_CHARS
+                                      and level.isprintable()):
+            raise UserError(f"{at}: level: expected a level name or path (printable text of "
+                            f"1 to {MAX_LEVEL_CHARS} characters)")
+        digest = header.get("level_hash")
+        if digest is not None and not (isinstance(digest, str)
+                                       and re.fullmatch(r"[0-9a-f]{16,64}", digest)):
+            raise UserError(f"{at}: level_hash: expected 16 to 64 lowercase hex digits")
         # tick -> (keys down, keys up, axes); names interned, so MAX_LINES changes stay
         # within some 150 MB
         changes: dict[int, tuple[dict, dict, dict]] = {}
@@ -288,6 +306,7 @@ class InputScript:
             a.update({name_of(k, n, "axes"): v for k, v in axes.items()})
         script = cls({t: (list(d), list(u), a) for t, (d, u, a) in changes.items()})
         script.seed = seed
+        script.level, script.level_hash = level, digest
         return script
 
     def snapshot(self, tick: int) -> InputState:
@@ -319,10 +338,16 @@ def recording_ticks(script: InputScript) -> int:
 class InputRecorder:
     """Writes the changes of a live session as an input file (``play --record``)."""
 
-    def __init__(self, tick_rate: int, seed: int | None = None):
+    def __init__(self, tick_rate: int, seed: int | None = None, level: str | None = None,
+                 level_hash: str | None = None):
+        """``level`` and ``level_hash`` (see :func:`level_hash`) name the level played."""
         header = {"format": FORMAT, "version": VERSION, "tick_rate": tick_rate}
         if seed is not None:
             header["seed"] = int(seed)
+        if level is not None:
+            header["level"] = str(level)
+        if level_hash is not None:
+            header["level_hash"] = str(level_hash)
         self.lines = [json.dumps(header)]
         self.full = False  # True once MAX_LINES are recorded: later changes are dropped
 
@@ -412,3 +437,48 @@ class LiveInput:
             self.recorder.record(tick, down, up, axes)
         self.tracker.apply(down, up, axes)
         return self.tracker.snapshot()
+
+
+def level_hash(path: str | os.PathLike) -> str | None:
+    """The content hash a recording keeps of its level: the first ``HASH_DIGITS`` hex
+    digits of the SHA-256 of the file's bytes (None when it cannot be read)."""
+    import hashlib
+
+    try:
+        data = Path(path).read_bytes()
+    except OSError:
+        return None
+    return hashlib.sha256(data).hexdigest()[:HASH_DIGITS]
+
+
+def level_mismatch(script: InputScript, name: str, path, where: str) -> str | None:
+    """The one warning line when ``script`` was recorded on another level than the file
+    ``path`` (named ``name`` by the user), or on that file as it was before; None when
+    it matches or the recording does not say (an old file without the header's level).
+
+    The content hash decides when the recording has one: the same bytes under another
+    name or path are the same level.
+    """
+    same = script.level is not None and _same_level(script.level, name, path)
+    if script.level_hash is not None:
+        digest = level_hash(path)
+        if digest is None or digest[:HASH_DIGITS] == script.level_hash[:HASH_DIGITS]:
+            return None
+        if same:
+            return (f"{where}: recorded on {script.level} as its file was then; the file "
+                    "has changed since, so the replay may not be the run recorded")
+    elif script.level is None or same:
+        return None
+    return (f"{where}: recorded on {script.level or 'another level'}, replayed on {name}: "
+            "the replay is not the run recorded")
+
+
+def _same_level(recorded: str, name: str, path) -> bool:
+    from game.core.paths import level_path
+
+    if recorded == name:
+        return True
+    try:
+        return level_path(recorded).resolve() == Path(path).resolve()
+    except OSError:
+        return False

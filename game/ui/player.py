@@ -10,7 +10,8 @@ Keys besides the game's and the menus': F3 FPS, F11 or Alt+Enter fullscreen, F12
 screenshot, F5 reloads the level when its file or an asset changed on disk (always
 with ``--dev``), R restarts and N opens the next level once a level has ended. A
 restart or reload starts a new recording: ``--record`` saves the last run's inputs,
-replayable from tick 0.
+replayable from tick 0, in a file per level (the next levels of a chain beside it, as
+``NAME-STEM.jsonl``), whose header names the level and its content hash.
 """
 
 from __future__ import annotations
@@ -92,6 +93,7 @@ class Player(PlayerOptions, PlayerResults):
         self.chain_scores: list[tuple[str, int]] = []
         self.world = None
         self.recorder = None
+        self.record_files: dict = {}  # level file -> where --record keeps its last run
         self.replay = None
         if replay is not None:
             from game.ui.replay import Replay
@@ -159,6 +161,7 @@ class Player(PlayerOptions, PlayerResults):
         self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
+        self.save_recording(quiet=True)  # the run left: its recording is kept
         game = self.world.game if self.world is not None else None
         self.title_game = game if game in screens.title_games() else first_game()
         self.carried, self.chain_scores = 0, []
@@ -192,12 +195,17 @@ class Player(PlayerOptions, PlayerResults):
     def start(self, level) -> None:
         """A fresh run of ``level``: a new world, recording and input, the ready moment."""
         from game.core.clock import FixedClock
-        from game.core.inputs import InputRecorder, LiveInput
+        from game.core.inputs import InputRecorder, LiveInput, level_hash
 
+        ran = self.world.tick if self.world is not None else 0
         self.show(level)
         world = self.world
-        self.recorder = (InputRecorder(round(1 / world.dt), world.seed)
-                         if self.record_path else None)
+        self.save_recording(ran, quiet=True)  # the last run of the level before, kept
+        target = self.record_file(level)
+        self.recorder = (InputRecorder(round(1 / world.dt), world.seed, recorded_name(level.path),
+                                       level_hash(level.path))
+                         if target is not None else None)
+        self.recording_to = target
         self.live = LiveInput(self.recorder)
         self.input = MouseInput(self.live)
         self.game_time = GameTime(self.time_source)
@@ -458,21 +466,55 @@ class Player(PlayerOptions, PlayerResults):
             self.close()
         return 0
 
+    def record_file(self, level) -> Path | None:
+        """Where ``--record`` keeps the last run of ``level``: the file named for the first
+        level recorded in this session, ``NAME-STEM.jsonl`` beside it for each other
+        (a chain through Next level: ``run.jsonl``, ``run-level2.jsonl``, ...)."""
+        if not self.record_path:
+            return None
+        key = level.path.resolve()
+        if key not in self.record_files:
+            base = Path(self.record_path)
+            self.record_files[key] = base if not self.record_files else base.with_name(
+                f"{base.stem}-{level.path.stem}{base.suffix}")
+        return self.record_files[key]
+
+    def save_recording(self, end_tick: int | None = None, quiet: bool = False) -> None:
+        """Write the run's recording (its level's file); a failure is one UserError line,
+        or with ``quiet`` a message on screen (play goes on)."""
+        from game.core.errors import UserError
+
+        recorder, target = self.recorder, getattr(self, "recording_to", None)
+        if recorder is None or target is None:
+            return
+        self.recorder = None
+        try:
+            recorder.save(target, end_tick=self.world.tick if end_tick is None else end_tick)
+        except OSError as exc:
+            message = f"--record: cannot write {target} ({exc.strerror})"
+            if not quiet:
+                raise UserError(message) from None
+            print(f"error: {message}", file=self.err)
+            self.say(message)
+
     def close(self) -> None:
         """Save the recording (a failure is one UserError line) and close the window."""
         from game.core.errors import UserError
 
         try:
-            if self.recorder is not None and self.record_path:
-                try:
-                    self.recorder.save(self.record_path, end_tick=self.world.tick)
-                except OSError as exc:
-                    raise UserError(f"--record: cannot write {self.record_path} "
-                                    f"({exc.strerror})") from None
+            self.save_recording()
         finally:
             self.audio.music(None)
             self.renderer.close()
             self.ctx.close()
+
+
+def recorded_name(path) -> str:
+    """How a recording names its level: the shipped name (``space/level2``), else the
+    file's absolute path."""
+    from game.core.paths import shipped_level_name
+
+    return shipped_level_name(path) or str(Path(path).resolve())
 
 
 def clock_source():

@@ -26,7 +26,7 @@ class Replay:
     def __init__(self, p, recording, level_path, exit_at_end=False):
         """``recording``: an input file's path, or the InputScript already read from it
         (``play --replay`` reads the file once, before the window opens)."""
-        from game.core.inputs import InputScript, recording_ticks
+        from game.core.inputs import InputScript, level_mismatch, recording_ticks
         from game.core.level import load_level
 
         self.p = p
@@ -36,6 +36,9 @@ class Replay:
             recording = InputScript.load(recording)  # a bad file: one line, no window
         self.recording = recording  # read once; each start replays its changes afresh
         self.level = load_level(level_path)
+        mismatch = level_mismatch(recording, self.level_arg, self.level.path, "replay")
+        if mismatch:  # play --replay warned on stderr already; the window says it too
+            p.say(mismatch)
         self.end = recording_ticks(recording)
         self.speed_index = SPEEDS.index(1.0)
         self.paused = False
