@@ -92,7 +92,7 @@ def test_f5_play_tests_the_level_as_edited_and_comes_back(app):
     app.model.set_param_text(0, "radius", "13.5")  # unsaved
     app.handle(event("KEYDOWN", key=pygame.K_F5, mod=0))
     (command, text), = seen
-    assert command[:4] == [sys.executable, "-m", "game", "play"]
+    assert command[:5] == [sys.executable, "-m", "game", "play", "--playtest"]  # no bests
     assert Path(command[-1]).parent == app.model.path.parent  # relative assets resolve
     assert text == app.model.text() and "13.5" in text  # the edited level, not the saved one
     assert not Path(command[-1]).exists()  # cleaned up after

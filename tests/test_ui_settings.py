@@ -84,12 +84,15 @@ def test_best_scores_and_times_are_kept_per_level(tmp_path):
     path = tmp_path / "data" / "progress.json"
     level = ROOT / "levels" / "space" / "level1.toml"
     prog = Progress.load(path)
+    assert prog.record(level, 500, None) == []  # a loss beats nothing
+    assert prog.best(level) == {"played": 1}
     assert prog.record(level, 300, 42.5) == ["score", "time"]
     assert prog.record(level, 200, 50.0) == []  # neither better
-    assert prog.record(level, 200, None) == []  # a loss has no time
+    assert prog.record(level, 900, None) == []  # a loss has no time and sets no best
+    assert prog.record(level, 0, 30.0) == ["time"]  # 0 points is no best score
     assert prog.save() is None
     again = Progress.load(path)
-    assert again.best(level) == {"best_score": 300, "best_time": 42.5}
+    assert again.best(level) == {"best_score": 300, "best_time": 30.0, "played": 5}
     assert level_key(level) == "space/level1.toml"
     assert json.loads(path.read_text())["levels"]["space/level1.toml"]["best_score"] == 300
     path.write_text("{broken")

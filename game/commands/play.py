@@ -47,6 +47,8 @@ def add_parser(sub) -> None:
                    "summary that simulate --inputs prints")
     p.add_argument("--dev", action="store_true",
                    help="F5 reloads the level even when no file changed")
+    p.add_argument("--playtest", action="store_true",
+                   help="a play-test (the editor's F5): runs go into no best scores")
     p.add_argument("--size", default="960x540", help="window size WxH in pixels")
     p.add_argument("--fullscreen", action="store_true", help="use the whole screen")
     p.set_defaults(run=run)
@@ -128,4 +130,4 @@ def run(args: argparse.Namespace) -> int:
         replay = replay_script(args)
     size = parse_size(args.size)
     return Player(args.level, args.seed, args.record, size, args.fullscreen, replay=replay,
-                  exit_at_end=args.exit_at_end, dev=args.dev).run()
+                  exit_at_end=args.exit_at_end, dev=args.dev, playtest=args.playtest).run()

@@ -84,6 +84,9 @@ class LevelHeader(Model):
     name: Title = Field("", description="Title shown to the player (printable text).")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Default random seed.")
     next: Name | None = Field(None, description="File stem of the level that follows.")
+    demo: bool = Field(False, description="An attract mode with no goal (no player): it "
+                       "runs until you leave; the title lists it as a demo, and the level "
+                       "sweeps and best scores leave it out.")
 
 
 class Level:

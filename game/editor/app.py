@@ -132,7 +132,8 @@ class EditorApp(EditorView):
                 f.write(self.model.text())  # next to the level: its relative assets resolve
             self.say(f"play-testing {self.model.path.name}: close the game window to return")
             self.draw()
-            code = self.run_game([sys.executable, "-m", "game", "play", name])
+            code = self.run_game([sys.executable, "-m", "game", "play", "--playtest", name])
+            take_focus()  # keys reach the editor again without a click on it
             self.say(f"back from play-testing {self.model.path.name}" if code == 0 else
                      f"the play-test ended with exit code {code}", error=code != 0)
         finally:
@@ -371,6 +372,20 @@ class EditorApp(EditorView):
             self.draw()
             pygame.display.flip()
             clock.tick(clock_fps)
+
+
+def take_focus() -> None:
+    """Raise the editor's window and give it the keyboard (SDL_RaiseWindow and
+    SDL_SetWindowInputFocus), as after a play-test's window closed: without a window
+    manager nothing else hands the focus back. Stale events of the meantime go."""
+    try:
+        from pygame._sdl2.video import Window
+
+        Window.from_display_module().focus(input_only=False)
+    except Exception:  # noqa: BLE001  (pygame._sdl2's errors are its own class; a driver
+        pass           # that cannot raise a window leaves it where it is)
+    pygame.event.clear((pygame.KEYDOWN, pygame.KEYUP, pygame.MOUSEBUTTONDOWN,
+                        pygame.MOUSEBUTTONUP))
 
 
 def save_screenshot(surface: pygame.Surface, path) -> None:

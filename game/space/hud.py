@@ -119,7 +119,8 @@ def hud(world, renderer) -> None:
         renderer.hud_text(16, 12, f"SCORE {score}", HUD_COLOR, 22)
         renderer.hud_text(16, 40, f"HEALTH {avatar.health:.0f}",
                           LOW_HEALTH_COLOR if low else HUD_COLOR, 22)
-    renderer.hud_text(16, 68, f"ENEMIES {len(ships)}", HUD_COLOR, 22)
+    if avatar is not None:  # with no player (an attract mode) there is nothing to count
+        renderer.hud_text(16, 68, f"ENEMIES {len(ships)}", HUD_COLOR, 22)
     if avatar is not None and avatar.alive and world.outcome == "running":
         target = targeted(avatar, ships)
     for ship in ships:

@@ -13,6 +13,7 @@ from game.ui.menu import command_of
 from game.ui.player import DEAD_ZONE, MARGIN, MESSAGE_COLOR, fit_text
 
 READY_COLOR = (1.0, 0.95, 0.6, 1.0)
+DEMO_LINE = "DEMO   Esc: menu"  # under a level with no goal (an attract mode)
 
 
 def axis_names(count: int) -> dict[int, tuple[str, float]]:
@@ -215,6 +216,10 @@ def draw_overlay(p, renderer) -> None:
             size = fit_text(sub, 26, w - 2 * MARGIN, p.text_width)
             renderer.hud_text((w - p.text_width(sub, size)) // 2, h // 2 + 10, sub,
                               (1, 1, 1, 1), size)
+    elif p.level is not None and p.level.header.demo and not p.menus:
+        size = fit_text(DEMO_LINE, 18, w - 2 * MARGIN, p.text_width)
+        renderer.hud_text((w - p.text_width(DEMO_LINE, size)) // 2, h - 80, DEMO_LINE,
+                          READY_COLOR, size)
     if p.message and now < p.message_until:
         size = fit_text(p.message, 20, w - 2 * MARGIN, p.text_width)
         renderer.hud_text(MARGIN, h - 50, p.message, MESSAGE_COLOR, size)

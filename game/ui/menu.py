@@ -61,6 +61,8 @@ class Menu:
     lines: list[str] | Callable[[], list[str]] = field(default_factory=list)
     selected: int = 0
     rects: list[tuple[float, float, float, float]] = field(default_factory=list)
+    on_left: Callable | None = None  # Left and Right on an item that has none of its own
+    on_right: Callable | None = None
     anchor: tuple[float, float] | None = None  # the mouse when it opened (pixels)
     opened_frame: int = 0  # the play loop's frame count when it opened
     armed: bool = False  # the mouse moved while it was open: hovering selects
@@ -94,8 +96,9 @@ class Menu:
             item = self.items[self.selected]
             if not item.enabled:
                 return
-            action = {"enter": item.on_enter or item.on_right, "left": item.on_left,
-                      "right": item.on_right}.get(cmd)
+            action = {"enter": item.on_enter or item.on_right,
+                      "left": item.on_left or self.on_left,
+                      "right": item.on_right or self.on_right}.get(cmd)
             if action is not None:
                 action()
 

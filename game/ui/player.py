@@ -40,14 +40,15 @@ class Player(PlayerOptions, PlayerResults):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
     ``level_path`` None opens the title screen; ``replay`` is a recording to watch, a
-    path or its InputScript (``game.ui.replay``). ``store`` and ``progress`` default to
+    path or its InputScript (``game.ui.replay``); ``playtest`` keeps the runs out of
+    the best scores. ``store`` and ``progress`` default to
     the user folders' files (``RETRO3D_CONFIG_DIR``/``RETRO3D_DATA_DIR`` override them).
     """
 
     def __init__(self, level_path=None, seed=None, record=None, size=(960, 540),
                  fullscreen=False, time_source=None, screenshots="screenshots",
                  max_fps=MAX_FPS, replay=None, exit_at_end=False, dev=False, store=None,
-                 progress=None, ready_seconds=READY_SECONDS, out=None):
+                 progress=None, ready_seconds=READY_SECONDS, out=None, playtest=False):
         import pygame
 
         from game.render.context import Context
@@ -61,6 +62,7 @@ class Player(PlayerOptions, PlayerResults):
         self.screenshots = Path(screenshots)
         self.max_fps = max_fps
         self.dev = dev
+        self.playtest = playtest  # a play-test (the editor's F5): no best scores kept
         self.ready_seconds = ready_seconds
         self.out = out or sys.stdout
         self.err = sys.stderr
@@ -157,8 +159,10 @@ class Player(PlayerOptions, PlayerResults):
         if self.title_game not in names:
             names.append(self.title_game)
         self.title_game = names[(names.index(self.title_game) + step) % len(names)]
+        row = self.menu.selected if self.menu is not None else 1
         self.open_title()
-        self.menu.selected = 0  # stay on the game line, to cycle on
+        if row == 0:
+            self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
         self.save_recording(quiet=True)  # the run left: its recording is kept

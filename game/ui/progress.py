@@ -1,10 +1,14 @@
 """Best scores and times per level, kept in the user data folder as JSON.
 
 ``progress.json`` in :func:`game.ui.paths.data_dir`: ``{"levels": {KEY: {"best_score":
-N, "best_time": S}}}`` where KEY is a shipped level's ``GAME/FILE`` (``space/level1.toml``,
+N, "best_time": S, "played": R}}}`` where KEY is a shipped level's ``GAME/FILE`` (``space/level1.toml``,
 ``marble/level2.toml``: the same wherever the game is installed, a checkout or
 site-packages) or, for a level elsewhere, its absolute path. ``best_time`` is the
-shortest won run in game seconds. Written atomically after every finished level; an
+shortest won run in game seconds, ``best_score`` the highest score of a won run
+(a score of 0 is no best), ``played`` how many runs of the level ended, won or lost.
+Only a win sets a best: a loss counts as played and beats nothing. Play-tests (the
+editor's F5, ``play --playtest``) and its temporary files (``.playtest-*.toml``)
+are never recorded (:func:`kept`). Written atomically after every finished level; an
 unreadable file is one warning line and a fresh start (the old file is replaced only
 when a new best is saved).
 
@@ -29,7 +33,8 @@ MAX_BYTES = 4 * 1024 * 1024  # bytes; a best score per level is some 80
 MAX_SCORE = 10**12  # points; more is no score a level gives, and would not fit the HUD
 MAX_SECONDS = MAX_TICKS * DT  # s; the longest run, about 46 hours of game time
 MAX_KEY_CHARS = 4096  # characters of a level's key (a path)
-RECORD_FIELDS = ("best_score", "best_time")
+RECORD_FIELDS = ("best_score", "best_time", "played")
+PLAYTEST_PREFIX = ".playtest-"  # the editor's temporary copies of the level it tests
 LEVELS = LEVELS_DIR  # deprecated: the title screen asks the games' specs for their levels
 
 
@@ -101,13 +106,18 @@ class Progress:
         return dict(self.levels.get(level_key(level_path), {}))
 
     def record(self, level_path, score: int, seconds: float | None) -> list[str]:
-        """Note a finished level (``seconds`` only for a win); returns what was beaten."""
+        """Note a finished level (``seconds`` only for a win, None for a loss); returns
+        what was beaten: ``"score"`` (a win's score above 0 and above the best) and
+        ``"time"``. A loss counts as played and beats nothing."""
         rec = self.levels.setdefault(level_key(level_path), {})
+        rec["played"] = min(MAX_SCORE, int(rec.get("played", 0)) + 1)
+        if seconds is None:
+            return []
         beaten = []
-        if score > rec.get("best_score", -1):
+        if score > 0 and score > rec.get("best_score", 0):
             rec["best_score"] = int(score)
             beaten.append("score")
-        if seconds is not None and seconds < rec.get("best_time", float("inf")):
+        if seconds < rec.get("best_time", float("inf")):
             rec["best_time"] = round(float(seconds), 3)
             beaten.append("time")
         return beaten
@@ -135,12 +145,18 @@ def _record_problem(name: str, value) -> str | None:
         return None
     if isinstance(value, bool) or not isinstance(value, int | float):
         return "expected a number"
-    if name == "best_score":
+    if name in ("best_score", "played"):
         if not isinstance(value, int) or not 0 <= value <= MAX_SCORE:
             return f"expected a whole number from 0 to {MAX_SCORE}"
     elif not 0 <= value <= MAX_SECONDS:  # false for nan too
         return f"expected seconds from 0 to {MAX_SECONDS:g}"
     return None
+
+
+def kept(level_path) -> bool:
+    """Whether a level's runs go into the best scores: not the editor's temporary
+    play-test copies."""
+    return not Path(level_path).name.startswith(PLAYTEST_PREFIX)
 
 
 def format_time(seconds: float) -> str:

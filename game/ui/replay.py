@@ -112,9 +112,11 @@ class Replay:
 
     def record(self, world) -> None:
         """The level ended in the replay: note its score and time as a played run's."""
-        from game.ui.progress import level_score
+        from game.ui.progress import kept, level_score
 
         self.recorded = True
+        if self.p.playtest or not kept(self.level.path):
+            return
         won = world.outcome == "won"
         self.p.progress.record(self.level.path, level_score(world), world.time if won else None)
         problem = self.p.progress.save()

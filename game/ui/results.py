@@ -8,7 +8,7 @@ bests when the outcome is decided, and opens the result or the ending menu.
 from __future__ import annotations
 
 from game.ui import screens
-from game.ui.progress import format_time, level_score
+from game.ui.progress import format_time, kept, level_score
 
 
 class PlayerResults:
@@ -26,19 +26,31 @@ class PlayerResults:
         world = self.world
         won = world.outcome == "won"
         score = self.score()
-        beaten = self.progress.record(self.level.path, score, world.time if won else None)
-        problem = self.progress.save()
-        if problem:
-            self.say(problem)
+        beaten = []
+        if self.keeps_scores():
+            beaten = self.progress.record(self.level.path, score, world.time if won else None)
+            problem = self.progress.save()
+            if problem:
+                self.say(problem)
         self.ended_at = self.time_source()
         self.end_lines = self.result_lines(won, score, beaten)
 
+    def keeps_scores(self) -> bool:
+        """Whether this run goes into the best scores: not a play-test (``--playtest``,
+        the editor's temporary copies of a level)."""
+        return not self.playtest and kept(self.level.path)
+
     def result_lines(self, won: bool, score: int, beaten: list[str]) -> list[str]:
-        best = self.progress.best(self.level.path)
-        lines = [self.level_title(), f"Score {score}   best {best.get('best_score', score)}"]
+        best = self.progress.best(self.level.path) if self.keeps_scores() else {}
+        score_line = f"Score {score}"
+        if "best_score" in best:
+            score_line += f"   best {best['best_score']}"
+        lines = [self.level_title(), score_line]
         if won:
-            lines.append(f"Time {format_time(self.world.time)}   best "
-                         f"{format_time(best.get('best_time', self.world.time))}")
+            lines.append(f"Time {format_time(self.world.time)}" + (
+                f"   best {format_time(best['best_time'])}" if "best_time" in best else ""))
+        if not self.keeps_scores():
+            lines.append("A play-test: best scores are not kept")
         if self.carried:
             lines.append(f"Total score {self.carried + score}")
         if beaten:

@@ -93,17 +93,26 @@ def title(p) -> Menu:
     items += [Item("Options", on_enter=lambda: p.push(options(p))),
               Item("Quit", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit)))]
     menu = Menu("RETRO3D", items, on_back=lambda: p.push(confirm(p, "Quit retro3d?", p.quit)),
-                lines=["Arrows or mouse to choose, Enter to start"])
+                lines=["Left/Right: game   Up/Down or mouse: level   Enter: start"],
+                on_left=lambda: p.cycle_game(-1), on_right=lambda: p.cycle_game(1))
     menu.selected = min(1, len(items) - 1)
     return menu
 
 
 def _level_label(p, level) -> str:
-    best = p.progress.best(level.path)
+    """The level's name and how the player did: its best score and time once won, "not
+    won yet" once played, "not played"; a demo (a level with no goal) says so."""
     name = level.header.name or level.path.stem
-    score = f"best {best['best_score']}" if "best_score" in best else "not played"
-    time = f"  {format_time(best['best_time'])}" if "best_time" in best else ""
-    return f"{name}   {score}{time}"
+    if level.header.demo:
+        return f"{name}   demo"
+    best = p.progress.best(level.path)
+    done = [f"best {best['best_score']}"] if "best_score" in best else []
+    done += [format_time(best["best_time"])] if "best_time" in best else []
+    if not done:
+        done = ["not won yet" if best.get("played") else "not played"]
+    if "best_score" not in best and "best_time" in best:
+        done = [f"best {done[0]}"]
+    return f"{name}   " + "  ".join(done)
 
 
 # -- in a level ------------------------------------------------------------------------
