@@ -374,6 +374,9 @@ class EditorApp(EditorView):
             clock.tick(clock_fps)
 
 
+_WINDOWS: dict = {}  # the display's window -> pygame's Window object of it
+
+
 def take_focus() -> None:
     """Raise the editor's window and give it the keyboard (SDL_RaiseWindow and
     SDL_SetWindowInputFocus), as after a play-test's window closed: without a window
@@ -381,7 +384,10 @@ def take_focus() -> None:
     try:
         from pygame._sdl2.video import Window
 
-        Window.from_display_module().focus(input_only=False)
+        key = pygame.display.get_wm_info().get("window", 0)
+        if key not in _WINDOWS:  # kept: SDL holds a pointer to it while the window lives
+            _WINDOWS[key] = Window.from_display_module()
+        _WINDOWS[key].focus(input_only=False)
     except Exception:  # noqa: BLE001  (pygame._sdl2's errors are its own class; a driver
         pass           # that cannot raise a window leaves it where it is)
     pygame.event.clear((pygame.KEYDOWN, pygame.KEYUP, pygame.MOUSEBUTTONDOWN,

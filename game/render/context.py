@@ -109,6 +109,75 @@ class Context:
         value = os.environ.get(EXIT_AFTER_FRAMES, "")
         self.exit_after = int(value) if value.isdigit() else 0
 
+    def drawable_size(self) -> tuple[int, int] | None:
+        """The window's real size in pixels as the X server has it (XGetGeometry); None
+        when that cannot be asked (offscreen, Wayland, another platform).
+
+        SDL's own idea of the size can be wrong: without a window manager a fullscreen
+        switch tells SDL 1280x800 while the X window stays 960x540.
+        """
+        x11 = None if self.offscreen else self.x11()
+        if x11 is None:
+            return None
+        return x11.size(self.x_window)
+
+    def x11(self):
+        """This window's connection to the X server (opened once, with the window's X id
+        taken once: asking pygame for it again and again has crashed), or None."""
+        if getattr(self, "_x11", False) is False:
+            self._x11 = None
+            if pygame.display.get_driver() == "x11":
+                self.x_window = pygame.display.get_wm_info().get("window") or 0
+                self._x11 = Xlib.open() if self.x_window else None
+        return self._x11
+
+    def sdl_window(self):
+        """pygame's Window object of this display (kept as long as the window: SDL holds
+        a pointer to it, and one freed while the window lives crashes the event pump), or
+        None where pygame._sdl2 is not there."""
+        if getattr(self, "_sdl_window", None) is None and not self.offscreen:
+            try:
+                from pygame._sdl2.video import Window
+
+                self._sdl_window = Window.from_display_module()
+            except Exception:  # noqa: BLE001  (pygame._sdl2's errors are its own class)
+                self._sdl_window = None
+        return getattr(self, "_sdl_window", None)
+
+    def remember_window(self) -> None:
+        """Note the window's place and size before a fullscreen switch."""
+        self.windowed = None
+        if self.offscreen:
+            return
+        window = self.sdl_window()
+        if window is not None:
+            self.windowed = (tuple(window.position), tuple(window.size))
+
+    def restore_window(self) -> None:
+        """Back from fullscreen: the window's place and size from before, when SDL kept
+        the fullscreen size (with no window manager, nobody restores it)."""
+        saved, self.windowed = getattr(self, "windowed", None), None
+        if saved is None or tuple(pygame.display.get_window_size()) == saved[1]:
+            return
+        window = self.sdl_window()
+        if window is not None:
+            window.size, window.position = saved[1], saved[0]
+
+    def place_window(self) -> None:
+        """On X11, give the window the size and place SDL gave it when nothing else did.
+
+        A fullscreen switch asks the window manager; with none (a kiosk, Xvfb) SDL
+        believes the change while the X window keeps its old size. Then the window is
+        moved and resized through Xlib, the way a window manager would.
+        """
+        want = tuple(pygame.display.get_window_size())
+        x11 = None if self.offscreen else self.x11()
+        if x11 is None or x11.size(self.x_window) in (None, want):
+            return
+        sdl = self.sdl_window()
+        x, y = sdl.position if sdl is not None else (0, 0)
+        x11.place(self.x_window, int(x), int(y), *want)
+
     def resize(self, size) -> tuple[int, int]:
         """Follow a window resize (a VIDEORESIZE event); returns the new size."""
         self.size = (max(1, int(size[0])), max(1, int(size[1])))
@@ -122,4 +191,62 @@ class Context:
             os._exit(0)  # the startup bench times up to here; nothing else is wanted
 
     def close(self) -> None:
+        x11 = getattr(self, "_x11", None)
+        if x11:
+            x11.close()
+        self._x11 = None
         pygame.display.quit()
+        self._sdl_window = None  # after the window: SDL's pointer to it goes with it
+
+
+class Xlib:
+    """The few Xlib calls a window needs when no window manager serves it (ctypes)."""
+
+    def __init__(self, lib, display):
+        self.lib, self.display = lib, display
+
+    @classmethod
+    def open(cls) -> Xlib | None:
+        import ctypes
+        import ctypes.util
+
+        name = ctypes.util.find_library("X11")
+        if not name:
+            return None
+        try:
+            lib = ctypes.CDLL(name)
+        except OSError:
+            return None
+        c = ctypes
+        lib.XOpenDisplay.restype, lib.XOpenDisplay.argtypes = c.c_void_p, [c.c_char_p]
+        lib.XGetGeometry.argtypes = [c.c_void_p, c.c_ulong, c.POINTER(c.c_ulong)] + \
+            [c.POINTER(c.c_int)] * 2 + [c.POINTER(c.c_uint)] * 4
+        lib.XMoveResizeWindow.argtypes = [c.c_void_p, c.c_ulong, c.c_int, c.c_int, c.c_uint,
+                                          c.c_uint]
+        lib.XSync.argtypes = [c.c_void_p, c.c_int]
+        lib.XCloseDisplay.argtypes = [c.c_void_p]
+        display = lib.XOpenDisplay(None)
+        return cls(lib, display) if display else None
+
+    def size(self, window) -> tuple[int, int] | None:
+        """The window's size in pixels, or None (no such window)."""
+        import ctypes as c
+
+        if not window or not self.display:
+            return None
+        root, x, y = c.c_ulong(), c.c_int(), c.c_int()
+        w, h, border, depth = c.c_uint(), c.c_uint(), c.c_uint(), c.c_uint()
+        if not self.lib.XGetGeometry(self.display, window, c.byref(root), c.byref(x),
+                                     c.byref(y), c.byref(w), c.byref(h), c.byref(border),
+                                     c.byref(depth)):
+            return None
+        return (int(w.value), int(h.value)) if w.value and h.value else None
+
+    def place(self, window, x: int, y: int, w: int, h: int) -> None:
+        self.lib.XMoveResizeWindow(self.display, window, x, y, w, h)
+        self.lib.XSync(self.display, 0)
+
+    def close(self) -> None:
+        if self.display:
+            self.lib.XCloseDisplay(self.display)
+        self.display = None

@@ -50,7 +50,7 @@ def handle(p, event) -> None:
             p.push(screens.confirm(p, "Quit retro3d?", p.quit))
         return
     if t == pg.VIDEORESIZE:
-        p.renderer.resize(p.ctx.resize(event.size))
+        p.renderer.resize(p.ctx.resize(p.ctx.drawable_size() or event.size))
         return
     if t == getattr(pg, "WINDOWSIZECHANGED", -3):  # also after a fullscreen switch
         p.follow_window()

@@ -79,23 +79,31 @@ class PlayerOptions:
     def set_fullscreen(self, on: bool) -> None:
         """F11, Alt+Enter or the option: the window keeps its GL context."""
         if on != self.is_fullscreen():
+            if on:
+                self.ctx.remember_window()
             try:
                 self.pygame.display.toggle_fullscreen()
             except self.pygame.error as exc:
                 self.say(f"fullscreen: not available here ({exc})")
                 return
             self.ctx.flags ^= self.pygame.FULLSCREEN
+            if not on:
+                self.ctx.restore_window()
+            self.ctx.place_window()  # no window manager to do it: the window itself
             self.follow_window()
         if self.store.settings.fullscreen != on:
             self.store.settings.fullscreen = on
             self.options_dirty = True
 
     def follow_window(self) -> None:
-        """Draw at the window's real size (a fullscreen switch or a size change)."""
-        try:
-            size = self.pygame.display.get_window_size()
-        except self.pygame.error:
-            return
+        """Draw at the window's real size (a fullscreen switch or a size change): the GL
+        drawable's, which SDL's idea of the window may not be (no window manager)."""
+        size = self.ctx.drawable_size()
+        if size is None:
+            try:
+                size = self.pygame.display.get_window_size()
+            except self.pygame.error:
+                return
         if size[0] > 0 and size[1] > 0 and tuple(size) != tuple(self.renderer.size):
             self.renderer.resize(self.ctx.resize(size))
 
