@@ -517,3 +517,32 @@ def test_replay_options_refuse_bad_use_in_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 3 and all(line.startswith("error: ") for line in err)
     assert "--exit-at-end" in err[0] and "none.jsonl" in err[1] and "format" in err[2]
+
+
+def test_rebinding_a_key_another_action_has_asks_to_swap_and_refuses_reserved_keys(title):
+    from game.ui import screens
+
+    keys = title.store.settings.keys["troll"]
+    title.push(screens.options(title))
+    title.push(screens.controls(title, "troll"))
+    controls = title.menu
+    row = [i.text().startswith("Throw") for i in controls.items].index(True)
+
+    def press_for_throw(name):
+        controls.selected = row
+        frames(title, 1, [key(pygame.KEYDOWN, "return")])
+        frames(title, 1, [key(pygame.KEYDOWN, name)])
+
+    press_for_throw("f5")  # the reload key (F3, F11 and F12 act before any capture)
+    assert title.menu is controls and "F5" in controls.text_lines()[0]
+    assert keys["throw"][0] == "space"  # refused: unchanged
+    press_for_throw("w")  # Walk forward's key
+    assert title.menu.title == "w is Walk forward's key: swap?" and title.menu.selected == 0
+    frames(title, 1, [key(pygame.KEYDOWN, "return")])  # No
+    assert title.menu is controls and keys["throw"][0] == "space" and "w" in keys["forward"]
+    press_for_throw("w")
+    frames(title, 1, [key(pygame.KEYDOWN, "down"), key(pygame.KEYDOWN, "return")])  # Yes
+    assert title.menu is controls
+    assert keys["throw"] == ["w", "pad 0"] and keys["forward"] == ["space", "up"]
+    press_for_throw("p")  # the menu's pause key is asked about too
+    assert title.menu.title == "p is Pause's key: swap?"

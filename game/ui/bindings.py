@@ -35,6 +35,16 @@ def rebind(names: list[str], pressed: str) -> list[str]:
     return [pressed, *[n for n in keep if n != pressed]]
 
 
+def holder(keys: dict, group: str, action: str, name: str) -> tuple[str, str] | None:
+    """(group, action) of another action that ``name`` is bound to: one of the same
+    game, or the menu's (its pause key works in play too); None when it is free."""
+    for g in (group, "menu"):
+        for other, names in keys.get(g, {}).items():
+            if (g, other) != (group, action) and name in names:
+                return g, other
+    return None
+
+
 class Binder:
     """Maps a physical key name to the avatar key names it stands for."""
 

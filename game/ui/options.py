@@ -8,7 +8,9 @@ while it steers.
 
 from __future__ import annotations
 
-from game.ui.bindings import Binder, rebind
+from game.ui.bindings import Binder, holder, is_pad, rebind
+
+RESERVED_KEYS = ("f3", "f5", "f11", "f12")  # FPS, reload, fullscreen, screenshot: never bound
 
 
 class PlayerOptions:
@@ -45,17 +47,51 @@ class PlayerOptions:
 
     def capture(self, group: str, action: str) -> None:
         self.capturing = (group, action)
+        self.controls_note = ""
 
     def captured(self, name: str | None) -> None:
-        """The key pressed while capturing (None: cancelled)."""
+        """The key pressed while capturing (None: cancelled).
+
+        A key of the play loop's own (F3, F5, F11, F12) is refused; a key that another
+        action of the same game (or the menu's pause) has asks first whether to swap:
+        that action then takes this one's old key of the same device.
+        """
+        from game.ui import screens
+
         group, action = self.capturing
         self.capturing = None
         if name is None:
             return
+        if name in RESERVED_KEYS:
+            self.controls_note = f"{name.upper()} is the play loop's own key: choose another"
+            return
+        other = holder(self.store.settings.keys, group, action, name)
+        if other is None:
+            self.bind(group, action, name)
+            return
+        label = screens.action_label(other[0], other[1])
+        mine = screens.action_label(group, action)
+        self.push(screens.confirm(
+            self, f"{name} is {label}'s key: swap?", lambda: self.swap(group, action, name,
+                                                                      other),
+            f"{label} gets {mine}'s key instead"))
+
+    def bind(self, group: str, action: str, name: str) -> None:
         keys = self.store.settings.keys[group]
         keys[action] = rebind(keys[action], name)
         self.options_dirty = True
         self.apply_options()
+
+    def swap(self, group: str, action: str, name: str, other: tuple[str, str]) -> None:
+        """``action`` takes ``name`` and the action that had it takes ``action``'s old key
+        of that device (none: it is left without that key)."""
+        keys = self.store.settings.keys
+        old = [k for k in keys[group][action] if is_pad(k) == is_pad(name) and k != name]
+        theirs = [k for k in keys[other[0]][other[1]] if k != name]
+        keys[other[0]][other[1]] = ([old[0]] if old else []) + [k for k in theirs
+                                                                 if not old or k != old[0]]
+        self.pop()  # the question
+        self.bind(group, action, name)
 
     def make_binder(self) -> Binder:
         """The level's key mapping: the player's bindings onto the names the game reads.

@@ -229,6 +229,8 @@ def controls(p, game: str) -> Menu:
             group, action = p.capturing
             return [f"Press a key or button for {action_label(group, action)} "
                     "(Esc cancels)"]
-        return ["Enter, then press the new key; a key replaces the keyboard keys,",
-                "a pad button the pad buttons"]
+        note = getattr(p, "controls_note", "")
+        return ([note] if note else []) + [
+            "Enter, then press the new key; a key replaces the keyboard keys,",
+            "a pad button the pad buttons"]
     return Menu(f"Controls: {game_title(game)}", items, on_back=p.pop, lines=lines)
