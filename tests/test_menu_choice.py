@@ -3,7 +3,6 @@ pygame event queue driven through Esc, Enter with the cursor parked on every ite
 
 from __future__ import annotations
 
-import pygame
 import pytest
 
 from game.api.tools import HeadlessPlay

@@ -186,3 +186,24 @@ def test_a_dead_troll_sinks_before_it_leaves():
     troll.draw(rec)
     (moved,) = [c[1][0] for c in rec.calls if c[0] == "translate"][:1]
     assert moved.z == pytest.approx(troll.position.z - troll.sink(), abs=1e-4)
+
+
+def test_the_throw_arc_keeps_its_dots_apart_when_looking_level():
+    from game.troll.hud import ARC_EVERY, ARC_SPACING_DEG, hud
+
+    world, avatar, troll = troll_world()
+    troll.kill()  # nothing to stop the stone: its whole flight toward the horizon
+    avatar.pitch = 0.0
+    eye = avatar.view(1.0).eye
+    rec = RecordingRenderer(eye=eye)
+    hud(world, rec)
+    dots = [c[0] for c in calls(rec, "hud_marker", "dot")]
+    assert len(dots) >= 4
+
+    def angle(a, b):
+        u, v = glm.normalize(a - eye), glm.normalize(b - eye)
+        return math.degrees(math.acos(max(-1.0, min(1.0, glm.dot(u, v)))))
+
+    assert min(angle(a, b) for a, b in zip(dots, dots[1:], strict=False)) >= ARC_SPACING_DEG - 1e-6
+    every = avatar.predict_flight().points[ARC_EVERY::ARC_EVERY]  # the dots it had before
+    assert min(angle(a, b) for a, b in zip(every, every[1:], strict=False)) < 0.5 * ARC_SPACING_DEG

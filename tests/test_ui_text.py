@@ -26,8 +26,18 @@ def centroids(render, line: str) -> np.ndarray:
 
 
 def reference(line: str, size: int) -> np.ndarray:
+    """Where the font puts each glyph, and the pairs of text.KERN closer by their amount."""
     big = pygame.font.Font(None, size * REFERENCE)
-    return centroids(lambda t: big.render(t, True, (255, 255, 255)), line) / REFERENCE
+    pairs = zip(line, line[1:], strict=False)
+    kern = np.cumsum([0.0] + [text.KERN.get(pair, 0.0) * size for pair in pairs])
+    return centroids(lambda t: big.render(t, True, (255, 255, 255)), line) / REFERENCE + kern
+
+
+def test_a_gaping_pair_is_drawn_closer(monkeypatch):
+    pygame.font.init()
+    kerned = text.render("RETRO3D", 88).get_width()
+    monkeypatch.setattr(text, "KERN", {})
+    assert kerned <= text.render("RETRO3D", 88).get_width() - 4  # no T R gap
 
 
 @pytest.mark.parametrize("line", ["HEALTH", "DESTROYED", "restart", "ENEMIES"])

@@ -398,8 +398,8 @@ class GLRenderer(Primitives, ShapeMixin):
                 spec.hud(world, self)
             if overlay is not None:
                 overlay(self)
-            if self.show_fps:
-                self.hud_text(8, self.size[1] - 24, self.fps_text(), (1, 1, 0.4, 1), 16)
+        if self.show_fps:  # on the title (no game HUD) too
+            self.hud_text(8, self.size[1] - 24, self.fps_text(), (1, 1, 0.4, 1), 16)
         self.hud.draw()
         st.forget()
         self.draw_ms = (time.perf_counter() - start) * 1000.0

@@ -61,13 +61,55 @@ def shown(text: str, size: int) -> str:
     return text[:lo] + "..."
 
 
+# pairs the default font (freesansbold) sets gaping, and how much closer they go, in ems
+# (of the font size): its kerning moves T and R apart by about 0.05 em, and at title
+# sizes the gap reads as a word break ("RET RO3D")
+KERN = {("T", "R"): -0.05}
+
+
+def _pieces(text: str) -> list[str]:
+    """``text`` cut between the pairs of :data:`KERN` (one piece when none occurs)."""
+    out, start = [], 0
+    for i in range(1, len(text)):
+        if (text[i - 1], text[i]) in KERN:
+            out.append(text[start:i])
+            start = i
+    return out + [text[start:]]
+
+
+def _layout(big, text: str, size: int) -> tuple[list[tuple[str, int]], int, int]:
+    """(piece, x) of each piece, the width and the height, in big pixels: each piece
+    where the font puts it in the whole line, moved by the pairs of KERN before it."""
+    width, height = big.size(text)
+    pieces = _pieces(text)
+    if len(pieces) == 1:
+        return [(text, 0)], width, height
+    out, start, shift = [], 0, 0
+    for k, piece in enumerate(pieces):
+        if k:
+            shift += round(KERN[(pieces[k - 1][-1], piece[0])] * size * SUPERSAMPLE)
+        out.append((piece, _pen(big, text, start) + shift))
+        start += len(piece)
+    return out, width + shift, height
+
+
+def _pen(big, text: str, i: int) -> int:
+    """Where glyph ``i`` starts in the line as the font sets it (its kerning with the
+    glyph before included), in big pixels."""
+    if i == 0:
+        return 0
+    metrics = big.metrics(text[i])[0]
+    last = max(metrics[4], metrics[1]) if metrics else 0  # the line's width ends on it
+    return big.size(text[:i + 1])[0] - last
+
+
 def _size(size) -> int:
     return min(MAX_SIZE, max(1, int(size)))
 
 
 def text_size(text: str, size: int) -> tuple[int, int]:
     """(width, height) in pixels of the surface :func:`render` makes."""
-    w, h = _big(_size(size)).size(shown(text, size))
+    _, w, h = _layout(_big(_size(size)), shown(text, size), _size(size))
     return math.ceil(w / SUPERSAMPLE), math.ceil(h / SUPERSAMPLE)
 
 
@@ -75,12 +117,15 @@ def render(text: str, size: int) -> pygame.Surface:
     """White anti-aliased text on transparent pixels (32-bit with alpha)."""
     try:
         text = shown(text, size)
-        big = _big(_size(size)).render(text, True, WHITE)
+        glyphs = [(_big(_size(size)).render(piece, True, WHITE), x)
+                  for piece, x in _layout(_big(_size(size)), text, _size(size))[0]]
     except pygame.error:  # pygame.quit() and init() since: fonts from before are dead
         font.cache_clear()
         text = shown(text, size)
-        big = _big(_size(size)).render(text, True, WHITE)
+        glyphs = [(_big(_size(size)).render(piece, True, WHITE), x)
+                  for piece, x in _layout(_big(_size(size)), text, _size(size))[0]]
     w, h = text_size(text, size)
     canvas = pygame.Surface((w * SUPERSAMPLE, h * SUPERSAMPLE), pygame.SRCALPHA, 32)
-    canvas.blit(big, (0, 0))
+    for surface, x in glyphs:
+        canvas.blit(surface, (x, 0))
     return pygame.transform.smoothscale(canvas, (w, h))

@@ -13,6 +13,10 @@ Reads the world only: nothing here changes the simulation.
 
 from __future__ import annotations
 
+import math
+
+from pyglm import glm
+
 from game.api import hurt_flash
 
 HELP = "W/S walk  A/D strafe  mouse or arrows look  Space or click throw  Esc pause"
@@ -23,7 +27,8 @@ ARC = (1.0, 1.0, 0.4, 0.85)
 WOULD_HIT = (0.4, 1.0, 0.4, 1.0)
 DANGER = (1.0, 0.3, 0.2, 1.0)
 LOW_HEALTH = 0.4  # of full health, below which it shows red
-ARC_EVERY = 3  # steps of the flight between two dots of the arc
+ARC_EVERY = 3  # steps of the flight between two dots of the arc, at least
+ARC_SPACING_DEG = 1.2  # degrees seen from the eye between two dots, at least (8 px at 540)
 CUE_TICKS = 40  # steps the hit/miss cue stays
 HURT_TICKS = 30  # steps the hurt flash fades over
 POINTS = 100  # score per troll killed
@@ -87,13 +92,38 @@ def throw_arc(avatar, renderer) -> None:
         flight = avatar.predict_flight()
         _flights.clear()  # one avatar plays at a time: keep only its latest
         _flights[id(avatar)] = (avatar, key, flight)
-    for point in flight.points[ARC_EVERY::ARC_EVERY]:
+    for point in arc_dots(flight.points, getattr(renderer, "eye", None)):
         renderer.hud_marker(point, ARC, "dot")
     if flight.troll is not None:
         renderer.hud_marker(flight.troll.hit_center(), WOULD_HIT)
         renderer.hud_marker(flight.end, WOULD_HIT, "hit")
     elif flight.end is not None:
         renderer.hud_marker(flight.end, ARC, "reticle")
+
+
+def arc_dots(points, eye) -> list:
+    """The points of the flight that get a dot: every ``ARC_EVERY``-th step, and no two
+    closer than ``ARC_SPACING_DEG`` as seen from the eye, so the dots of a flat throw
+    seen from behind (looking level, they crowd toward the landing) do not merge into
+    a bar."""
+    if eye is None:
+        return list(points[ARC_EVERY::ARC_EVERY])
+    eye = glm.vec3(eye)
+    least = math.cos(math.radians(ARC_SPACING_DEG))
+    out, last, since = [], None, 0
+    for point in points[1:]:
+        since += 1
+        if since < ARC_EVERY:
+            continue
+        off = point - eye
+        dist = glm.length(off)
+        if dist < 1e-6:
+            continue
+        ray = off / dist
+        if last is None or glm.dot(ray, last) <= least:
+            out.append(point)
+            last, since = ray, 0
+    return out
 
 
 def cue(world, renderer) -> None:

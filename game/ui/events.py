@@ -222,6 +222,7 @@ def draw_overlay(p, renderer) -> None:
                           READY_COLOR, size)
     if p.message and now < p.message_until:
         size = fit_text(p.message, 20, w - 2 * MARGIN, p.text_width)
-        renderer.hud_text(MARGIN, h - 50, p.message, MESSAGE_COLOR, size)
+        above = p.replay.band_height() if p.replay is not None else 0  # over the replay's
+        renderer.hud_text(MARGIN, h - 50 - above, p.message, MESSAGE_COLOR, size)
     if p.menu is not None:
         p.menu.draw(renderer, (w, h), p.renderer.hud_text_size)

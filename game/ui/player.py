@@ -31,6 +31,8 @@ READY_SECONDS = 1.5  # s, the "ready" moment before a level's first step
 END_SECONDS = 1.5  # s the end of a level plays on before its result menu opens
 DEAD_ZONE = 0.15  # gamepad stick values below this count as centred
 MAX_FPS = 240  # frames per second cap, so a fast machine does not spin
+IDLE_FPS = 30  # frames per second a still screen (a menu over a still world) polls at
+STILL_REDRAW = 0.5  # s; a still screen is drawn again at least this often
 MIN_TEXT = 12  # pixels, the smallest font a HUD line is shrunk to
 MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD lines
 MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
@@ -83,6 +85,7 @@ class Player(PlayerOptions, PlayerResults):
         self.running = True
         self.frames = 0
         self.menus: list = []  # the open menus, the top one last
+        self.drawn_key, self.drawn_at = None, 0.0  # what the last frame drawn showed, when
         self.stick: dict = {}  # menu stick state (see menu.command_of)
         self.capturing = None  # (group, action) waiting for a key in the controls menu
         self.options_note = ""
@@ -372,12 +375,34 @@ class Player(PlayerOptions, PlayerResults):
             self.fault(str(exc))
         self.frames += 1
         if self.max_fps:
-            self.pace.tick(self.max_fps)
+            self.pace.tick(min(self.max_fps, IDLE_FPS) if self.still() else self.max_fps)
+
+    def still(self) -> bool:
+        """Whether nothing on screen moves by itself: a menu over a world that does not
+        step (the title's backdrop, a pause), no READY, no message counting down."""
+        if self.replay is not None or not self.menus:
+            return False
+        now = self.time_source()
+        return now >= self.ready_until and not (self.message and now < self.message_until)
+
+    def screen_key(self) -> tuple:
+        """What a still screen's picture depends on besides events."""
+        menu = self.menu
+        return (id(menu), menu.selected if menu else None, len(self.menus), self.message,
+                self.capturing, tuple(self.renderer.size), self.renderer.show_fps,
+                id(self.world), self.world.tick if self.world is not None else None)
 
     def _frame(self) -> None:
-        for event in self.pygame.event.get():
+        events = self.pygame.event.get()
+        for event in events:
             self.handle(event)
             if not self.running:
+                return
+        if self.still() and not events:
+            # a still picture is not drawn again until something changes (an event, the
+            # menus) or STILL_REDRAW passed: the title used 60% of a core for nothing
+            key, now = self.screen_key(), self.time_source()
+            if key == self.drawn_key and now - self.drawn_at < STILL_REDRAW:
                 return
         if self.replay is None and self.level is not None:
             # after the events: a menu opened by this frame's Esc already holds the clock
@@ -451,6 +476,7 @@ class Player(PlayerOptions, PlayerResults):
             self.renderer.hud_info = {"score_before": self.carried, "overlay": True}
             self.renderer.draw_frame(self.world, alpha, overlay=self.overlay)
         self.ctx.swap()
+        self.drawn_key, self.drawn_at = self.screen_key(), self.time_source()
 
     def text_width(self, text: str, size: int) -> int:
         """Pixel width of a HUD line, as the HUD draws it."""
@@ -503,7 +529,6 @@ class Player(PlayerOptions, PlayerResults):
 
     def close(self) -> None:
         """Save the recording (a failure is one UserError line) and close the window."""
-        from game.core.errors import UserError
 
         try:
             self.save_recording()

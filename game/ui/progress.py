@@ -1,10 +1,10 @@
 """Best scores and times per level, kept in the user data folder as JSON.
 
 ``progress.json`` in :func:`game.ui.paths.data_dir`: ``{"levels": {KEY: {"best_score":
-N, "best_time": S, "played": R}}}`` where KEY is a shipped level's ``GAME/FILE`` (``space/level1.toml``,
-``marble/level2.toml``: the same wherever the game is installed, a checkout or
-site-packages) or, for a level elsewhere, its absolute path. ``best_time`` is the
-shortest won run in game seconds, ``best_score`` the highest score of a won run
+N, "best_time": S, "played": R}}}`` where KEY is a shipped level's ``GAME/FILE``
+(``space/level1.toml``, ``marble/level2.toml``: the same wherever the game is
+installed, a checkout or site-packages) or, for a level elsewhere, its absolute path.
+``best_time`` is the shortest won run in game seconds, ``best_score`` the highest score of a won run
 (a score of 0 is no best), ``played`` how many runs of the level ended, won or lost.
 Only a win sets a best: a loss counts as played and beats nothing. Play-tests (the
 editor's F5, ``play --playtest``) and its temporary files (``.playtest-*.toml``)

@@ -1,4 +1,4 @@
-"""Watching a recording in the window: ``play LEVEL --replay FILE``.
+"""Watching a recording in the window: ``play [LEVEL] --replay FILE``.
 
 The recording's inputs drive the level from tick 0, with the seed it was played
 with, as ``simulate --inputs FILE`` does, step for step. Keys: Space or P pauses,
@@ -18,6 +18,8 @@ import json
 
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
 BAR_COLOR = (0.7, 0.9, 1.0, 1.0)
+OVERLAY_BAND = 60  # pixels at the bottom of the window the replay's lines and bar take
+FPS_LINE = 28  # pixels the renderer's FPS line takes at the bottom-left
 
 
 class Replay:
@@ -26,14 +28,19 @@ class Replay:
     def __init__(self, p, recording, level_path, exit_at_end=False):
         """``recording``: an input file's path, or the InputScript already read from it
         (``play --replay`` reads the file once, before the window opens)."""
+        from game.core.errors import UserError
         from game.core.inputs import InputScript, level_mismatch, recording_ticks
         from game.core.level import load_level
 
         self.p = p
-        self.level_arg = str(level_path)
         self.exit_at_end = exit_at_end
         if not isinstance(recording, InputScript):
             recording = InputScript.load(recording)  # a bad file: one line, no window
+        if level_path is None:  # the level the recording names
+            if recording.level is None:
+                raise UserError("replay: the recording does not name its level; name it")
+            level_path = recording.level
+        self.level_arg = str(level_path)
         self.recording = recording  # read once; each start replays its changes afresh
         self.level = load_level(level_path)
         mismatch = level_mismatch(recording, self.level_arg, self.level.path, "replay")
@@ -132,13 +139,20 @@ class Replay:
         print(json.dumps(self.summary(), sort_keys=False), file=self.p.out, flush=True)
 
     def overlay(self, renderer) -> None:
+        """The replay's state, its keys and a progress bar at the bottom, above the FPS
+        line when it shows (the renderer draws it at the bottom-left corner)."""
         w, h = self.p.renderer.size
+        bottom = h - self.band_height() + OVERLAY_BAND
         world = self.p.world
         state = "ended" if self.finished else "paused" if self.paused else f"x{self.speed:g}"
         text = (f"REPLAY  {state}   {world.tick * world.dt:.1f} s of "
                 f"{self.end * world.dt:.1f} s")
-        renderer.hud_text(16, h - 56, text, BAR_COLOR, 20)
-        renderer.hud_text(16, h - 32, "Space pause   [ ] speed   R restart   Esc quit",
+        renderer.hud_text(16, bottom - 56, text, BAR_COLOR, 20)
+        renderer.hud_text(16, bottom - 32, "Space pause   [ ] speed   R restart   Esc quit",
                           (0.8, 0.8, 0.8, 1.0), 16)
         frac = min(1.0, world.tick / self.end) if self.end else 1.0
-        renderer.hud_rect(16, h - 10, (w - 32) * frac, 4, BAR_COLOR)
+        renderer.hud_rect(16, bottom - 10, (w - 32) * frac, 4, BAR_COLOR)
+
+    def band_height(self) -> int:
+        """Pixels the overlay takes at the bottom of the window (the FPS line's too)."""
+        return OVERLAY_BAND + (FPS_LINE if self.p.renderer.show_fps else 0)
