@@ -6,6 +6,17 @@ Drawn unlit with depth writes off: additively (GL_SRC_ALPHA, GL_ONE) by default,
 alpha-blended (GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) when queued under
 ``blend("alpha")``; alpha groups are drawn first, each sorted back to front, then the
 additive ones, whose order does not change the sum.
+
+Near the eye a particle's quad grows without bound, and a software rasteriser pays for
+every pixel of every layer: the camera inside an explosion drew 160 quads the size of
+the screen (83 M blended pixels, 245 ms a frame). So what near particles cost is
+capped by their size on screen (:func:`limit_near`): a particle is drawn at most
+``NEAR_CAP`` of the viewport's height in half-width, its alpha raised by the area it
+lost (so a cloud keeps its brightness, up to alpha 1); one that would cover the whole
+screen (``NEAR_FULL``) becomes part of one full-screen tint of its colour instead, and
+those between the two fade from the one to the other. When the capped quads of a
+group still cover more than ``FILL_BUDGET`` screens, the cap of that group shrinks
+until they do not. Particles far from the eye are drawn exactly as before.
 """
 
 from __future__ import annotations
@@ -20,6 +31,13 @@ from game.render.glstate import BLEND_FUNCS, load_matrix
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
 ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down
 CORNERS_UV = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], np.float32)
+NEAR_CAP = 0.25  # of the viewport's height: the largest half-width a particle is drawn at
+NEAR_FULL = 0.5  # of the viewport's height: a half-width this big covers the screen
+FILL_BUDGET = 0.75  # screens of pixels the capped particles of one group cover at most
+SPRITE_SIGMA = 0.35  # half-widths: a sprite's alpha falls off as exp(-r^2 / 2 sigma^2)
+# from its middle (glow.png: 0.98 at the middle, 0.6 at 0.35, 0.09 at 0.75)
+TINT_LEAST = 0.5 / 255  # a tint weaker than half a step of 8-bit colour is left out
+NEAR_DEPTH = 1e-3  # units; a particle this close in front of the eye (or behind) is skipped
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -71,10 +89,107 @@ def billboard_quads(eye, pos, sizes, colors, uv_cache: dict | None = None):
     return verts.reshape(-1, 3), tex, cols
 
 
+def _coverage(centre, half, extent: int):
+    """Per sprite, the integral over [0, extent] pixels of its Gaussian alpha along one
+    axis, cut at its quad's edges (centre -+ half)."""
+    from math import erf
+
+    erf_all = np.frompyfunc(erf, 1, 1)
+    scale = np.maximum(half, 1e-9) * SPRITE_SIGMA * np.sqrt(2.0)  # pixels
+    lo = np.maximum(0.0, centre - half)
+    hi = np.minimum(float(extent), centre + half)
+    area = (erf_all((hi - centre) / scale) - erf_all((lo - centre) / scale)).astype(float)
+    return np.where(hi > lo, area * scale * np.sqrt(np.pi) / 2.0, 0.0)
+
+
+def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int, h: int,
+               clip: float = 0.0):
+    """Near particles capped by their size on screen (see the module's docstring).
+
+    ``focal`` is pixels per unit at a depth of 1 (``proj[1][1] * h / 2``); ``forward``,
+    ``right`` and ``up`` the view's unit axes; ``clip`` the near plane's distance (a
+    sprite nearer than it is clipped away whole, as it faces the eye). Returns
+    (positions, sizes, colours, tint): the tint is (r, g, b, a) summed over the covering
+    particles' share, each weighted by its alpha and by how much of its sprite (a glow
+    falling off from its middle) the screen shows, spread over the whole screen; None
+    when no particle comes near.
+    """
+    rel = pos - eye
+    depth = rel @ forward
+    near = depth > max(NEAR_DEPTH, clip)
+    px = np.where(near, sizes * focal / np.maximum(depth, NEAR_DEPTH), 0.0)
+    cap, full = NEAR_CAP * h, NEAR_FULL * h
+    big = px > cap
+    if near.all() and not big.any():
+        return pos, sizes, colors, None
+    colors = np.array(colors, np.float32)
+    sizes = np.array(sizes, np.float32)
+    # the group's cap, lowered while its capped quads would cover more than the budget
+    capped = big & (px < full)
+    n_big = int(capped.sum())
+    small_area = float(np.sum(np.minimum(4.0 * px[~big] ** 2, w * h)))
+    room = max(FILL_BUDGET * w * h - small_area, 0.0)
+    if n_big and 4.0 * n_big * cap * cap > room:
+        cap = max(1.0, (room / (4.0 * n_big)) ** 0.5)
+    share = np.clip((px - cap) / max(full - cap, 1e-6), 0.0, 1.0)  # of it that is tint
+    share[~near] = 0.0
+    alpha = colors[:, 3]
+    # what a sprite adds to the screen: its alpha (a Gaussian from its middle, cut at its
+    # quad's edges) integrated over the part of the screen it covers, in pixels
+    scale = focal / np.maximum(depth, NEAR_DEPTH)
+    x = np.where(big, rel @ right * scale + w / 2.0, 0.0)  # pixels from the left
+    y = np.where(big, h / 2.0 - rel @ up * scale, 0.0)  # pixels from the top
+    cover = np.where(big, _coverage(x, px, w) * _coverage(y, px, h), 0.0)
+    tint = None
+    if share.any():
+        weight = alpha * share * cover / float(w * h)  # spread over the whole screen
+        tint = np.concatenate([(colors[:, :3] * weight[:, None]).sum(axis=0),
+                               [float(weight.sum())]]).astype(np.float32)
+        if float(tint[3]) < TINT_LEAST:  # less than a step of 8-bit colour: not drawn
+            tint = None
+    # a capped sprite is as bright on screen as it was: alpha times what it lost there
+    kept = np.where(big, _coverage(x, cap, w) * _coverage(y, cap, h), 1.0)
+    ratio = np.where(big, cover / np.maximum(kept, 1e-9), 1.0)
+    colors[:, 3] = np.minimum(1.0, alpha * ratio) * (1.0 - share)
+    sizes = np.where(big, sizes * cap / np.maximum(px, 1e-9), sizes).astype(np.float32)
+    keep = near & (colors[:, 3] > 0.0)
+    return pos[keep], sizes[keep], colors[keep], tint
+
+
+def draw_tint(tint, blend: str) -> None:
+    """One quad over the whole viewport in ``tint``'s colour (the matrices are set and
+    put back; the blend mode is ``blend``'s)."""
+    r, g, b, a = (float(v) for v in tint)
+    if blend == "add":
+        r, g, b, a = min(r, 1.0), min(g, 1.0), min(b, 1.0), 1.0  # the summed glow
+    else:
+        total = max(a, 1e-9)
+        r, g, b, a = r / total, g / total, b / total, min(a, 0.85)  # a veil of smoke
+    GL.glBlendFunc(*BLEND_FUNCS[blend])
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glPushMatrix()
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glPushMatrix()
+    GL.glLoadIdentity()
+    GL.glColor4f(r, g, b, a)
+    GL.glBegin(GL.GL_QUADS)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        GL.glVertex2f(x, y)
+    GL.glEnd()
+    GL.glPopMatrix()
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glPopMatrix()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+
+
 class BillboardBatch:
     """The billboards and particles queued this frame, grouped by texture and blend mode."""
 
     def __init__(self):
+        self.near_cap = True  # cap what near particles cost (False: draw them as they are)
         self._single: dict[tuple, tuple] = {}  # (texture, blend) -> (positions, sizes, colours)
         self._arrays: dict[tuple, list] = {}  # (texture, blend) -> [(pos, sizes, colors)]
         self._uv: dict[int, np.ndarray] = {}
@@ -140,8 +255,16 @@ class BillboardBatch:
         renderer.state.forget()
         renderer.state.lighting = False
         order = sorted(groups, key=lambda k: k[1] != "alpha")  # alpha first, then additive
+        tints: dict[str, np.ndarray] = {}
+        limits = self.view_limits(renderer) if self.near_cap else None
         for tex, blend in order:
             pos, sizes, colors = groups[(tex, blend)]
+            if limits is not None:
+                pos, sizes, colors, tint = limit_near(pos, sizes, colors, eye, *limits)
+                if tint is not None:
+                    tints[blend] = tints.get(blend, 0.0) + tint
+                if not len(pos):
+                    continue
             if blend == "alpha":  # back to front
                 d = pos - eye
                 far_first = np.argsort(-np.einsum("ij,ij->i", d, d), kind="stable")
@@ -156,6 +279,21 @@ class BillboardBatch:
         GL.glDisableClientState(GL.GL_COLOR_ARRAY)
         GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        for blend in sorted(tints, key=lambda b: b != "alpha"):  # the eye inside a cloud
+            draw_tint(tints[blend], blend)
         GL.glPopMatrix()
         GL.glPopAttrib()
         renderer.state.forget()
+
+    @staticmethod
+    def view_limits(renderer):
+        """(forward, right, up, focal, w, h, near) of this frame's view, for
+        :func:`limit_near`."""
+        view, proj = getattr(renderer, "view", None), getattr(renderer, "proj", None)
+        if view is None or proj is None:
+            return None
+        axes = [np.array([view[0][k], view[1][k], view[2][k]], np.float32) for k in range(3)]
+        w, h = renderer.size
+        clip = float(proj[3][2]) / (float(proj[2][2]) - 1.0)  # the near plane, units
+        return (-axes[2], axes[0], axes[1], float(proj[1][1]) * h / 2.0, int(w), int(h),
+                clip)

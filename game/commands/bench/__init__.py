@@ -20,7 +20,9 @@ that finish in about a minute, as a table. The cases (one module each):
 * a level file or shipped level name (level.py): ms per step and per drawn frame;
 * ``small`` (small.py): every shipped level's 80x60 frames (step, draw without the
   HUD, glReadPixels) per second beside MiniWorld-Hallway-v0's steps per second;
-* ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn.
+* ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn;
+* ``explosion`` (explosion.py): the eye inside the biggest explosion the games make, at
+  960x540: the frame as drawn, with the near-particle cap off, and with no explosion.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
 ``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
@@ -32,7 +34,8 @@ import argparse
 import json
 import sys
 
-CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step",
+         "explosion")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -41,7 +44,9 @@ DEFAULTS = {  # per case, for the options given as None
     "level_steps": 600,
     "troll_count": 50,
     "particle_count": 100_000,
+    "explosion_frames": 30,  # per variant and age
 }
+BENCH_SIZE = "800x600"  # the --size default (explosion: 960x540 unless --size is given)
 
 
 def add_parser(sub) -> None:
@@ -57,7 +62,8 @@ def add_parser(sub) -> None:
                    "names (space/level1)")
     p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
     p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
-    p.add_argument("--size", default="800x600", help="viewport WxH in pixels (default 800x600)")
+    p.add_argument("--size", default=BENCH_SIZE,
+                   help="viewport WxH in pixels (default 800x600; explosion 960x540)")
     p.add_argument("--frames", type=int,
                    help="frames to time (scene, trolls, levels 60; small 300 per level)")
     p.add_argument("--steps", type=int,
@@ -69,7 +75,8 @@ def add_parser(sub) -> None:
     p.add_argument("--floor", action="store_true",
                    help="scene: also draw it in raw GL in this process, and the ratio")
     p.add_argument("--shots", metavar="PREFIX",
-                   help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png")
+                   help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png; "
+                   "explosion: PREFIX-ageN-capped.png, -uncapped.png, -none.png")
     p.add_argument("--ships", default="100",
                    help="sim: AI ships (100); several, as 100,1000, alternate in one run")
     p.add_argument("--count", type=int,
@@ -148,6 +155,12 @@ def run_one(target: str, args, profile) -> list[dict]:
         from game.commands.bench.startup import STARTUP_LEVEL, run_startup
 
         return [run_startup(args.level or STARTUP_LEVEL, args.size, args.runs)]
+    if target == "explosion":
+        from game.commands.bench.explosion import DEFAULT_SIZE, run_explosion
+
+        explicit = args.size != BENCH_SIZE  # the case's own size unless --size gives one
+        return [run_explosion(parse_size(args.size if explicit else DEFAULT_SIZE),
+                              args.frames or DEFAULTS["explosion_frames"], profile, args.shots)]
     if target in ("small", "step"):
         from game.commands.bench.small import run_small, run_steps
 

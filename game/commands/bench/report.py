@@ -30,6 +30,10 @@ def describe(r: dict) -> list[str]:
                 f"({_spread(r)})",
                 f"           bare numpy kernel {k['median_ms']:.3f} ms ({_spread(k)}); "
                 f"ratio {r['ratio']:.2f}"]
+    if case == "explosion":
+        from game.commands.bench.explosion import describe_explosion
+
+        return describe_explosion(r)
     if case in ("small", "step"):
         from game.commands.bench.small import describe_small, describe_steps
 
