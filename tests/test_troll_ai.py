@@ -12,9 +12,13 @@ AI = AIParams()  # the seed's thresholds: 4, 6, 40, 60, 1, 20
 EPS = 1e-6
 
 
-def measures(dist=100.0, avatar_angle=90.0, facing_angle=0.0, swing_done=0):
+def measures(dist=100.0, avatar_angle=90.0, facing_angle=0.0, swing_done=0, alerted=0.0,
+             health_frac=1.0):
     return {"dist": dist, "avatar_angle": avatar_angle, "facing_angle": facing_angle,
-            "swing_done": swing_done}
+            "swing_done": swing_done, "alerted": alerted, "health_frac": health_frac}
+
+
+HIT = {"alerted": 1.0}  # a stone hit it within alert_time
 
 
 # (state, measures, expected next state): below, at and above each threshold
@@ -33,6 +37,14 @@ TABLE = [
     ("dont_care", measures(3, 60 - EPS), "dont_care"),
     ("dont_care", measures(3, 180.0), "chase"),
     ("dont_care", measures(4 + EPS, 180.0), "dont_care"),
+    # a hit troll goes for the thrower from any distance, or flees once badly hurt (0.34)
+    ("dont_care", measures(100, 0, **HIT), "chase"),
+    ("dont_care", measures(100, 0, **HIT, health_frac=0.34), "escape"),
+    ("dont_care", measures(100, 0, **HIT, health_frac=0.34 + EPS), "chase"),
+    ("dont_care", measures(100, 0, alerted=0.0, health_frac=0.1), "dont_care"),
+    ("chase", measures(100, 0, **HIT, health_frac=0.34), "escape"),
+    ("chase", measures(100, 0, **HIT, health_frac=0.5), "chase"),  # alerted: no calming
+    ("escape", measures(100, 0, **HIT, health_frac=0.2), "escape"),
     # Escape -> Don't care: dist > 6
     ("escape", measures(6 + EPS, 0), "dont_care"),
     ("escape", measures(6.0, 0), "escape"),
@@ -101,13 +113,19 @@ kind = "troll"
 position = [{tx}, 0.0]
 yaw_deg = {tyaw}
 health = {thealth}
-ai = {{ notice_dist = {notice}, forget_dist = 20.0, attack_dist = 1.8, hit_dist = 2.4 }}
+ai = {{ {ai} }}
 """
 
 
-def world_for(yaw=0.0, health=100.0, tx=-8.0, tyaw=0.0, thealth=3.0, notice=12.0):
+def ai_table(notice: float, alert: float) -> str:
+    return (f"notice_dist = {notice}, forget_dist = 20.0, attack_dist = 1.8, hit_dist = 2.4, "
+            f"alert_time = {alert}")
+
+
+def world_for(yaw=0.0, health=100.0, tx=-8.0, tyaw=0.0, thealth=3.0, notice=12.0,
+              alert=8.0):
     text = FLAT.format(yaw=yaw, health=health, tx=tx, tyaw=tyaw, thealth=thealth,
-                       notice=notice)
+                       ai=ai_table(notice, alert))
     return parse_level(text, "flat.toml").build()
 
 
@@ -129,7 +147,11 @@ def test_unseen_troll_chases_attacks_on_the_hit_frame_and_wins():
         run(world, 1)
         if troll.state_name == "attack":
             break
-    assert troll.state_name == "attack" and troll.anim.move.name == "attack"
+    # it squares up first (the wind-up), then swings
+    assert troll.state_name == "attack" and troll.anim.move.name == "stand"
+    assert any(e.kind == "windup" and e.data["behind"] for e in world.events)
+    run(world, round(troll.ai.windup * 60))
+    assert troll.anim.move.name == "attack"
     hits = []
     for _ in range(200):
         before = avatar.health
@@ -155,8 +177,9 @@ def test_looked_at_troll_escapes_away_from_the_avatar():
 
 
 def test_bullets_cause_pain_then_dying_then_the_troll_leaves_and_the_level_is_won():
-    # a troll that notices nothing closer than 1 m stands still to be hit
-    world = world_for(yaw=0.0, tx=9.0, tyaw=180.0, thealth=2.0, notice=1.0)
+    # a troll that notices nothing closer than 1 m, and no alert after a hit, stands
+    # still to be hit (tests/test_troll_reactions.py: a hit troll goes for the thrower)
+    world = world_for(yaw=0.0, tx=9.0, tyaw=180.0, thealth=2.0, notice=1.0, alert=0.0)
     troll, avatar = world.objects_of("troll")[0], world.objects_of("avatar")[0]
     avatar.pitch = math.radians(-6.0)  # the avatar's eye is above the troll's middle
     world.step(InputState(frozenset({"space"})))
@@ -179,7 +202,8 @@ def test_bullets_cause_pain_then_dying_then_the_troll_leaves_and_the_level_is_wo
 
 
 def test_chasing_trolls_do_not_merge_into_one():
-    text = FLAT.format(yaw=0.0, health=1000.0, tx=-8.0, tyaw=0.0, thealth=3.0, notice=12.0)
+    text = FLAT.format(yaw=0.0, health=1000.0, tx=-8.0, tyaw=0.0, thealth=3.0,
+                       ai=ai_table(12.0, 8.0))
     text += ('[[objects]]\nkind = "troll"\nposition = [-8.0, 0.3]\n'
              'ai = { notice_dist = 12.0, forget_dist = 20.0, attack_dist = 1.8 }\n')
     world = parse_level(text, "two.toml").build()

@@ -1,11 +1,12 @@
-"""Sound effects for the space shooter, synthesized with numpy, written as WAV.
+"""Sound effects of the games, synthesized with numpy, written as WAV.
 
 ``shot`` (the player's guns): a bright falling square-ish chirp; ``enemy_shot``: a
 lower, buzzing sawtooth zap, so the ear tells incoming fire from one's own; ``hit``:
 a short metallic ping with noise; ``explosion``: low-passed noise with a rumbling
-decay. The music loops are made by :mod:`game.assetgen.music`. 16-bit mono PCM at
-``RATE`` Hz, written with the standard ``wave`` module. Deterministic: the noise
-comes from a generator seeded per sound, and nothing reads the clock.
+decay; ``growl`` (a troll winding up to strike): a low rough sawtooth. The music
+loops are made by :mod:`game.assetgen.music`. 16-bit mono PCM at ``RATE`` Hz, written
+with the standard ``wave`` module. Deterministic: the noise comes from a generator
+seeded per sound, and nothing reads the clock.
 """
 
 from __future__ import annotations
@@ -73,7 +74,20 @@ def explosion() -> np.ndarray:
     return (noise * 4.0 + rumble) * env
 
 
-SOUNDS = {"shot": shot, "enemy_shot": enemy_shot, "hit": hit, "explosion": explosion}
+def growl() -> np.ndarray:
+    """A troll squaring up to strike: a low, rough growl rising 70 -> 110 Hz, 0.6 s."""
+    rng = np.random.default_rng(4)
+    t = _time(0.6)
+    freq = 70.0 + 40.0 * (t / t[-1]) + 6.0 * np.sin(2 * np.pi * 9.0 * t)  # Hz, with a wobble
+    phase = np.cumsum(freq) / RATE  # cycles
+    saw = 2.0 * (phase - np.floor(phase + 0.5))
+    rough = _lowpass(rng.uniform(-1.0, 1.0, len(t)), 0.05) * 3.0
+    env = np.minimum(t / 0.05, 1.0) * np.minimum((t[-1] - t) / 0.12, 1.0)
+    return _lowpass(saw + rough, 0.12) * env
+
+
+SOUNDS = {"shot": shot, "enemy_shot": enemy_shot, "hit": hit, "explosion": explosion,
+          "growl": growl}
 
 
 def wav_bytes(samples: np.ndarray) -> bytes:

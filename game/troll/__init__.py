@@ -133,7 +133,8 @@ CONTROLS = Controls(
 
 SPEC = GameSpec(
     name="troll", kinds=KINDS, settings=TrollSettings, setup=setup, hud=hud,
-    sounds={"fired": "shot", "hit": "hit", "killed": "explosion"}, check=check,
+    sounds={"fired": "shot", "hit": "hit", "killed": "explosion", "windup": "growl"},
+    check=check,
     description="A troll hunt on foot: stone every troll on the terrain.",
     title="Troll hunt", levels=builtin_levels("troll"), score=score, controls=CONTROLS,
     music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter",

@@ -23,6 +23,12 @@ class AIParams(Model):
     attack_dist: float = Field(1.0, gt=0, le=1e4, description="Closer than this: attack, m.")
     attack_angle: float = Field(20.0, ge=0, le=180, description="Facing within this: attack.")
     hit_dist: float = Field(1.8, gt=0, le=1e4, description="The swing reaches this far, m.")
+    alert_time: float = Field(8.0, ge=0, le=600, description="After a hit it goes for the "
+                              "avatar from any distance for this long, s.")
+    flee_health: float = Field(0.34, ge=0, le=1, description="A hit that leaves it this "
+                               "much of its health or less makes it flee, not chase.")
+    windup: float = Field(0.6, ge=0, le=10, description="It squares up this long before the "
+                          "first swing of an attack (the swing's hit frame comes after), s.")
 
     @model_validator(mode="after")
     def _forget_beyond_notice(self):
@@ -43,15 +49,23 @@ STATES = {
     "dying": ("death", "none"),
 }
 # (from, to, conditions): every condition (measure, op, threshold name or number) holds.
+# ``alerted`` is 1 for alert_time after a stone hit it (0 with no avatar left), and
+# ``health_frac`` its health over its start health: a hit troll goes for the thrower from
+# any distance, or flees once it is badly hurt, and calms only when the alert is over.
 TRANSITIONS = (
+    ("dont_care", "escape", (("alerted", ">", 0.5), ("health_frac", "<=", "flee_health"))),
+    ("dont_care", "chase", (("alerted", ">", 0.5),)),
     ("dont_care", "escape", (("dist", "<", "notice_dist"), ("avatar_angle", "<", "escape_angle"))),
     ("dont_care", "chase", (("dist", "<", "notice_dist"), ("avatar_angle", ">", "chase_angle"))),
-    ("escape", "dont_care", (("dist", ">", "forget_dist"),)),
-    ("chase", "dont_care", (("dist", ">", "forget_dist"),)),
+    ("escape", "dont_care", (("dist", ">", "forget_dist"), ("alerted", "<", 0.5))),
+    ("chase", "escape", (("alerted", ">", 0.5), ("health_frac", "<=", "flee_health"))),
+    ("chase", "dont_care", (("dist", ">", "forget_dist"), ("alerted", "<", 0.5))),
     ("chase", "attack", (("dist", "<", "attack_dist"), ("facing_angle", "<", "attack_angle"))),
     ("attack", "chase", (("swing_done", ">", 0.5), ("dist", ">=", "attack_dist"))),
 )
-OPS = {"<": lambda a, b: a < b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b}
+OPS = {"<": lambda a, b: a < b, ">": lambda a, b: a > b, ">=": lambda a, b: a >= b,
+       "<=": lambda a, b: a <= b}
+CALM = {"alerted": 0.0, "health_frac": 1.0}  # the measures an unhurt troll has
 
 
 def next_state(state: str, measures: dict, ai: AIParams) -> str:
@@ -59,7 +73,8 @@ def next_state(state: str, measures: dict, ai: AIParams) -> str:
     for src, dst, conditions in TRANSITIONS:
         if src != state:
             continue
-        if all(OPS[op](measures[m], getattr(ai, t) if isinstance(t, str) else t)
+        if all(OPS[op](measures[m] if m in measures else CALM[m],
+                       getattr(ai, t) if isinstance(t, str) else t)
                for m, op, t in conditions):
             return dst
     return state

@@ -6,7 +6,8 @@
   a green bracket on the troll it would hit.
 * "HIT" or "miss" under the aim when a stone lands; a red flash with a wedge toward
   the troll that struck, and the health in red below ``LOW_HEALTH``.
-* Trolls that chase or attack are bracketed (edge arrows when behind you).
+* Trolls that chase or attack are bracketed (edge arrows when behind you); "BEHIND
+  YOU!" while one winds up, swings or closes in where you are not looking.
 
 Reads the world only: nothing here changes the simulation.
 """
@@ -32,6 +33,8 @@ ARC_SPACING_DEG = 1.2  # degrees seen from the eye between two dots, at least (8
 CUE_TICKS = 40  # steps the hit/miss cue stays
 HURT_TICKS = 30  # steps the hurt flash fades over
 POINTS = 100  # score per troll killed
+WARN_REACHES = 2.5  # a chasing troll this many swing reaches away behind you is a warning
+BEHIND_DEG = 90.0  # degrees off the avatar's heading beyond which a troll is behind it
 
 
 def hud(world, renderer) -> None:
@@ -54,6 +57,10 @@ def hud(world, renderer) -> None:
     for t in trolls:
         if t.state_name in ("chase", "attack"):
             renderer.hud_marker(t.hit_center(), DANGER)
+    if running and avatars and not avatars[0].dead and any(behind(t) for t in trolls):
+        w, h = renderer.size
+        text = "BEHIND YOU!"
+        renderer.hud_text(w // 2 - 70, h // 2 - 90, text, DANGER, 30)
     cue(world, renderer)
     if world.time < HELP_SECONDS and running:
         renderer.hud_text(16, 110, HELP, (1.0, 1.0, 0.8, 1.0), 16)
@@ -63,6 +70,16 @@ def hud(world, renderer) -> None:
         elif world.outcome == "lost":
             renderer.hud_text(16, 140, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0),
                               36)
+
+
+def behind(troll) -> bool:
+    """A troll about to strike from where the avatar is not looking: winding up or
+    swinging behind it, or closing in behind it within a few reaches."""
+    if troll.state_name not in ("chase", "attack"):
+        return False
+    m = troll.measures()
+    near = troll.state_name == "attack" or m["dist"] < WARN_REACHES * troll.ai.hit_dist
+    return near and m["avatar_angle"] > BEHIND_DEG
 
 
 def score(world) -> int:

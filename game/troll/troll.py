@@ -15,6 +15,13 @@ thresholds of ``AIParams``, which a level overrides per troll
 The slide's "Chase -> Attack: avatar_angle < 20" is read as the troll facing its
 target (``facing_angle``): a troll swings at what is in front of it. A bullet hit that
 leaves health plays the pain clip (no steering meanwhile); the last hit starts dying.
+
+A hit troll reacts from any distance: for ``alert_time`` after a stone it goes for the
+avatar (or flees, once at or below ``flee_health`` of its health), so there is no
+sniping from beyond its notice distance. An attack starts with a wind-up: the troll
+squares up for ``windup`` seconds (the stand clip, turned to its target; a ``windup``
+event, which the HUD and the sounds announce) before its first swing, whose hit frame
+comes after; so a blow from behind leaves the player over a second to react.
 A dead avatar counts as infinitely far away. The avatar keeps trolls out of its body,
 so the attack distance in use is at least where the bodies touch (troll radius +
 avatar radius + ``REACH_PAD``): the seed's 1 m is less than that at the default radii.
@@ -67,6 +74,7 @@ Z = glm.vec3(0.0, 0.0, 1.0)
 PATROL_CATCH_UP = 1.0  # s; off its path a patrolling troll closes the gap over about this
 WALKING = 0.05  # m/s; a patrol slower than this stands (stand clip, heading kept)
 REACH_PAD = 0.1  # m; a troll attacks from at least this far beyond touching its target
+BEHIND_DEG = 90.0  # degrees off the avatar's heading beyond which a troll is behind it
 SINK_DEPTH = 1.6  # m (at size 1) a corpse sinks into the ground before it leaves
 
 
@@ -196,6 +204,8 @@ class Troll(GameObject):
         self.in_pain = False
         self.swing = 0  # 1 when an attack swing has just ended
         self.corpse_timer = -1.0  # s left lying dead; -1 while the death still plays
+        self.alert = 0.0  # s left going for the avatar after a hit, from any distance
+        self.windup_left = 0.0  # s left squaring up before an attack's first swing
         self.moves = {}
         level = level or where
         for key, clip in move_clips(p, model, where, level).items():
@@ -248,7 +258,13 @@ class Troll(GameObject):
 
     def pain_done(self):
         self.in_pain = False
-        self.anim.move = self.moves[STATES[self.state_name][0]]
+        self.anim.move = self.state_move()
+
+    def state_move(self) -> Move:
+        """The move the state plays: its own, or standing while an attack winds up."""
+        if self.state_name == "attack" and self.windup_left > 0.0:
+            return self.moves["stand"]
+        return self.moves[STATES[self.state_name][0]]
 
     def death_done(self):
         self.corpse_timer = self.p.corpse_time
@@ -275,10 +291,13 @@ class Troll(GameObject):
         t = self.target
         if t is None or not t.alive or getattr(t, "health", 1.0) <= 0.0:
             return {"dist": math.inf, "avatar_angle": 180.0, "facing_angle": 180.0,
-                    "swing_done": self.swing}
+                    "swing_done": self.swing, "alerted": 0.0,
+                    "health_frac": self.health / self.p.health}
         dx, dy = self.position.x - t.position.x, self.position.y - t.position.y
         return {"dist": math.hypot(dx, dy), "avatar_angle": angle_between(t.yaw, dx, dy),
-                "facing_angle": angle_between(self.yaw, -dx, -dy), "swing_done": self.swing}
+                "facing_angle": angle_between(self.yaw, -dx, -dy), "swing_done": self.swing,
+                "alerted": 1.0 if self.alert > 0.0 else 0.0,
+                "health_frac": self.health / self.p.health}
 
     def thresholds(self) -> AIParams:
         """The level's thresholds, with attack_dist at least where the bodies touch.
@@ -303,13 +322,22 @@ class Troll(GameObject):
         self.state_name = state
         if state == "dying":
             self.in_pain = False
+            self.windup_left = 0.0
             Emitter.on(self, SMOKE, offset=(0.0, 0.0, 0.3 * self.p.size))  # smoke off the body
+        elif state == "attack":
+            self.windup_left = self.ai.windup
+            if self.windup_left > 0.0:
+                m = self.measures()  # the avatar looking away from it: a blow from behind
+                self.world.emit("windup", id=self.id, seconds=self.windup_left,
+                                behind=m["avatar_angle"] > BEHIND_DEG)
         if not self.in_pain:
-            self.anim.move = self.moves[STATES[state][0]]
+            self.anim.move = self.state_move()
 
     def pain(self, amount: float, source, cause: str) -> None:
-        """A stone's hit that leaves health (``world.damage``): the pain clip."""
+        """A stone's hit that leaves health (``world.damage``): the pain clip, and the
+        troll is alerted (it goes for the avatar, or flees, from any distance)."""
         self.in_pain = True
+        self.alert = self.ai.alert_time
         self.anim.move = self.moves["pain"]
 
     def die(self, source, cause: str) -> None:
@@ -325,10 +353,15 @@ class Troll(GameObject):
                     self.world.emit("removed", what="troll", id=self.id)
                     self.kill()
             return
+        self.alert = max(0.0, self.alert - dt)
         m = self.measures()
         ai = self.thresholds()
         self.set_state(next_state(self.state_name, m, ai))
         self.swing = 0
+        if self.windup_left > 0.0:  # squaring up, turned to the target; then the swing
+            self.windup_left = max(0.0, self.windup_left - dt)
+            if self.windup_left == 0.0 and self.state_name == "attack" and not self.in_pain:
+                self.anim.move = self.moves["attack"]
         steer = "none" if self.in_pain else STATES[self.state_name][1]
         speed, desired, walk = 0.0, self.yaw, None
         if steer == "idle" and self.patrol is not None:
@@ -410,7 +443,8 @@ class Troll(GameObject):
     def state(self):
         s = super().state()
         s.update(ai=self.state_name, health=self.health, yaw=self.yaw, pain=self.in_pain,
-                 corpse=self.corpse_timer, swing=self.swing, anim=self.anim.state())
+                 corpse=self.corpse_timer, swing=self.swing, anim=self.anim.state(),
+                 alert=self.alert, windup=self.windup_left)
         return s
 
 
