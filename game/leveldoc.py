@@ -257,8 +257,8 @@ def generate_docs() -> str:
     """
     from game.core.registry import entries
 
-    registry = {name: e.spec for name, e in entries().items()
-                if e.spec is not None and e.dist.split(" ")[0] == "retro3d"}
+    registry = {name: e.spec for name, e in entries().items()  # the games of game/ itself
+                if e.spec is not None and e.value.startswith("game.")}
     out = [
         HEADER_NOTE,
         "",

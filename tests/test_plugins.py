@@ -58,7 +58,7 @@ def test_the_built_in_games_register_through_entry_points_like_any_plugin():
     found = registry.entries()
     assert {"space", "troll"} <= set(found)
     for name in ("space", "troll"):
-        assert found[name].dist.startswith("retro3d ") and found[name].problem is None
+        assert found[name].dist.startswith("retro3d-engine ") and found[name].problem is None
         assert found[name].value == f"game.{name}:SPEC"
 
 
@@ -70,8 +70,8 @@ def test_games_lists_an_installed_plugin_with_its_package_and_kinds(tmp_path):
     assert "rocks  (rocksgame 1.0, tests.plugin_games:SPEC)" in out
     assert "  Rocks to break." in out
     assert "  rock    A rock that breaks after a few hits." in out
-    assert any(line.startswith("space  (retro3d ") for line in out)
-    assert any(line.startswith("troll  (retro3d ") for line in out)
+    assert any(line.startswith("space  (retro3d-engine ") for line in out)
+    assert any(line.startswith("troll  (retro3d-engine ") for line in out)
     level = tmp_path / "rocks.toml"
     level.write_text(ROCKS_LEVEL)
     proc = cli(site, "validate", str(level))
@@ -86,7 +86,7 @@ def test_a_broken_plugin_stops_only_the_levels_that_need_it(tmp_path):
     assert proc.returncode == 0
     assert "broken  (brokengame 0.1, no_such_module_xyz:SPEC)" in proc.stdout
     assert "  broken: cannot import it (ModuleNotFoundError: No module named" in proc.stdout
-    assert "space  (retro3d " in proc.stdout
+    assert "space  (retro3d-engine " in proc.stdout
     level = tmp_path / "b.toml"
     level.write_text('[level]\ngame = "broken"\n')
     proc = cli(site, "validate", str(level))
@@ -106,7 +106,7 @@ def test_two_packages_with_one_game_name_break_that_name_only(tmp_path):
     assert proc.returncode == 2
     assert "the name 'troll' is registered twice: by " in proc.stderr
     assert "dupe 0.2 (tests.plugin_games:SPEC)" in proc.stderr
-    assert "retro3d 0.1.0 (game.troll:SPEC)" in proc.stderr
+    assert "retro3d-engine 0.1.0 (game.troll:SPEC)" in proc.stderr
     proc = cli(site, "validate", str(ROOT / "levels/space/level1.toml"))
     assert proc.returncode == 0, proc.stderr
 
@@ -129,6 +129,16 @@ def test_a_broken_entry_point_is_one_problem_naming_it_and_the_rest_load(value, 
 def test_one_package_seen_twice_on_the_path_is_one_registration():
     found = registry.load_entries([ep("rocks", "tests.plugin_games:SPEC")] * 2)
     assert found["rocks"].problem is None
+
+
+def test_metadata_left_under_the_old_distribution_name_breaks_nothing(tmp_path):
+    # a checkout installed as "retro3d" before keeps a retro3d.egg-info at its top
+    site = fake_site(tmp_path, {"retro3d-0.1.0": "space = game.space:SPEC\n"
+                                                 "troll = game.troll:SPEC"})
+    proc = cli(site, "validate", str(ROOT / "levels/troll/level1.toml"))
+    assert proc.returncode == 0 and "registered twice" not in proc.stderr, proc.stderr
+    proc = cli(site, "docs", "--check")
+    assert proc.returncode == 0, proc.stderr
 
 
 def test_an_unknown_game_names_the_choices_and_a_level_never_imports_a_module(tmp_path):

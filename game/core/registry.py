@@ -22,6 +22,7 @@ import importlib.metadata as md
 from contextlib import contextmanager
 from dataclasses import dataclass
 
+from game import DISTRIBUTION
 from game.core.errors import UserError
 from game.core.levelmsg import suggest
 from game.core.spec import GameSpec, spec_problems
@@ -59,8 +60,14 @@ def load_entries(eps) -> dict[str, Entry]:
     seen: dict[str, list] = {}
     for ep in eps:
         same = seen.setdefault(ep.name, [])
-        if not any(e.value == ep.value and _dist_label(e) == _dist_label(ep) for e in same):
-            same.append(ep)  # one package found twice on sys.path is one registration
+        # One object named twice is one registration: a package found twice on sys.path,
+        # or its metadata left behind under an older distribution name (a checkout's
+        # retro3d.egg-info from before the engine was retro3d-engine; that one is named).
+        twin = next((i for i, e in enumerate(same) if e.value == ep.value), None)
+        if twin is None:
+            same.append(ep)
+        elif _dist_label(ep).split(" ")[0] == DISTRIBUTION:
+            same[twin] = ep
     out = {}
     for name, group in sorted(seen.items()):
         if len(group) > 1:
@@ -121,7 +128,8 @@ def unknown_message(name: str) -> str:
     known = entries()
     if not known:
         return (f"unknown game {name!r}: no game is installed (the entry-point group "
-                f"{GROUP} is empty; reinstall retro3d: pip install -e .)")
+                f"{GROUP} is empty; reinstall {DISTRIBUTION}: pip install -e . in its "
+                "checkout)")
     return f"unknown game {name!r}{suggest(name, known)}"
 
 
