@@ -53,13 +53,11 @@ def resolve_level(ref: str | os.PathLike, base: str | os.PathLike | None = None)
         if not path.is_file():
             raise UserError(f"{path}: level file not found")
         return path
-    from game.core.paths import packaged_level, packaged_levels
+    from game.core.paths import packaged_level, unknown_level
 
     path = packaged_level(text)  # the names `python -m game levels` lists
     if path is None:
-        known = ", ".join(name for name, _ in packaged_levels())
-        raise UserError(f"{text!r}: not a level file (*.toml) nor a packaged level name "
-                        f"(python -m game levels lists them: {known})")
+        raise UserError(f"{text}: {unknown_level(text)}")
     return path
 
 

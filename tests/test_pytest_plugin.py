@@ -68,8 +68,9 @@ def test_until_stops_early_and_level_names_resolve():
     run = LevelRun.load(LEVEL).step(500, until=lambda w: w.tick >= 7)
     assert run.tick == 7
     assert resolve_level("troll/level1") == ROOT / "levels" / "troll" / "level1.toml"
-    with pytest.raises(UserError, match="nor a packaged level name .*space/level1"):
-        resolve_level("space/nope")
+    with pytest.raises(UserError, match="space/levl1: no such level file or level name "
+                       r"\(did you mean 'space/level1'\?\)"):
+        resolve_level("space/levl1")
     with pytest.raises(UserError, match="nope.toml: level file not found"):
         resolve_level("nope.toml", ROOT)
 

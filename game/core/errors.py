@@ -8,6 +8,20 @@ level cannot clear or recolour the screen and a newline cannot split the line.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
+
+
+def program() -> str:
+    """The command the user ran, for usage lines and hints: ``retro3d`` or ``python -m game``.
+
+    Read from ``sys.argv[0]``: the console script (pip's or pipx's ``retro3d``, or
+    ``retro3d.exe``) is ``retro3d``; ``python -m game``, and any other program that calls
+    in (pytest, a script of yours), is ``python -m game``, which works wherever the
+    package can be imported.
+    """
+    name = Path(sys.argv[0]).name if sys.argv and sys.argv[0] else ""
+    return "retro3d" if name.removesuffix(".exe") in ("retro3d", "retro3d-script.py") \
+        else "python -m game"
 
 
 def escape_controls(text: str) -> str:

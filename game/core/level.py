@@ -41,7 +41,7 @@ from pydantic import Field
 
 from game.core import registry
 from game.core.assets import Assets
-from game.core.errors import UserError
+from game.core.errors import UserError, program
 from game.core.levelcheck import (
     MAX_ARRAY_ITEMS,
     MAX_DEPTH,
@@ -60,7 +60,7 @@ from game.core.levelcheck import (
     syntax_line,
 )
 from game.core.levelmsg import show, suggest
-from game.core.paths import level_path
+from game.core.paths import level_path, unknown_level
 from game.core.schema import Model, Name
 from game.core.world import World
 
@@ -275,8 +275,7 @@ def read_level_text(path: Path) -> tuple[str | None, Issue | None]:
         if len(raw) > MAX_FILE_BYTES:
             return None, Issue(p, None, "", f"over {MAX_FILE_BYTES} bytes, too large for a level")
     except FileNotFoundError:
-        hint = "" if path.suffix else " (shipped levels are listed by: python -m game levels)"
-        return None, Issue(p, None, "", f"level file not found{hint}")
+        return None, Issue(p, None, "", unknown_level(p))
     except OSError as exc:
         return None, Issue(p, None, "", f"cannot read level file ({exc.strerror})")
     if not raw.strip():
@@ -305,7 +304,7 @@ def check_file(path: str | os.PathLike, deep: bool = False) -> tuple[Level | Non
 
 def _raise(issues: list[Issue]):
     more = len(issues) - 1
-    suffix = f" (and {more} more; run: python -m game validate)" if more else ""
+    suffix = f" (and {more} more; run: {program()} validate)" if more else ""
     raise UserError(f"{issues[0]}{suffix}")
 
 

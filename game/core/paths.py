@@ -24,6 +24,16 @@ def data_dir(name: str) -> Path:
 
 ASSETS_DIR = data_dir("assets")  # textures/, meshes/, models/, sounds/
 LEVELS_DIR = data_dir("levels")  # one folder per game, TOML level files inside
+# The source tree the package runs from (a clone, an unpacked sdist, an editable install),
+# or None for an installed wheel, whose folder (site-packages) is no place to write into.
+CHECKOUT = (_CHECKOUT if not (resources.files("game") / "_data").is_dir()
+            and (_CHECKOUT / "pyproject.toml").is_file() else None)
+
+
+def output_dir(name: str) -> Path:
+    """Where a command writes ``name`` (``"docs"``, ``"assets"``) without ``--out``: the
+    checkout's own folder, or (installed from a wheel) that folder under the current one."""
+    return CHECKOUT / name if CHECKOUT is not None else Path(name)
 
 
 def packaged_level(ref: str) -> Path | None:
@@ -54,3 +64,34 @@ def packaged_levels() -> list[tuple[str, Path]]:
         for path in sorted(LEVELS_DIR.glob("*/*.toml")):
             found.append((f"{path.parent.name}/{path.stem}", path))
     return found
+
+
+def level_names() -> list[str]:
+    """Every level name a LEVEL argument accepts, sorted (``space/flyby``, ...)."""
+    return [name for name, _ in packaged_levels()]
+
+
+def unknown_level(ref: str) -> str:
+    """Why ``ref`` is neither a level file nor a level name, with the closest one.
+
+    A name (``space/levl1``) is matched against :func:`level_names`; a file name
+    (``levels/space/levl1.toml``) against the files in its folder.
+    """
+    import difflib
+
+    from game.core.errors import program
+
+    path = Path(ref)
+    if path.suffix:
+        folder = path.parent
+        known = sorted(p.name for p in folder.glob("*.toml")) if folder.is_dir() else []
+        words, hint, word = "level file not found", "", path.name
+    else:
+        known = level_names()
+        words, hint = "no such level file or level name", f"{program()} levels lists the names"
+        word = str(ref).replace("\\", "/")
+    # 0.75: a letter or two off a name of 12 (space/levl1); "space/nope" is no level3
+    close = difflib.get_close_matches(word, known, n=1, cutoff=0.75)
+    if close:
+        hint = f"did you mean {str(path.with_name(close[0]) if path.suffix else close[0])!r}?"
+    return f"{words} ({hint})" if hint else words
