@@ -211,8 +211,8 @@ def test_play_is_the_default_for_options_and_level_files_but_not_for_typos(monke
     assert seen[-1].level is None and seen[-1].record == "r.jsonl"
     assert main([str(troll), "--seed", "3"]) == 0
     assert Path(seen[-1].level) == troll and seen[-1].seed == 3
-    with pytest.raises(SystemExit) as exc:
-        main(["simulte", "x.toml"])
-    assert exc.value.code == 2 and "invalid choice: 'simulte'" in capsys.readouterr().err
+    assert main(["simulte", "x.toml"]) == 2
+    assert capsys.readouterr().err == ("error: unknown command 'simulte' (did you mean "
+                                       "'simulate'?); try: python -m game --help\n")
     assert len(seen) == 2
 

@@ -6,9 +6,9 @@ import argparse
 import importlib
 from pathlib import Path
 
-from game.core.paths import ASSETS_DIR
+from game.core.paths import output_dir
 
-ASSETS = ASSETS_DIR
+ASSETS = output_dir("assets")  # the checkout's assets/, else assets/ under the current folder
 
 # The explicit list of generator modules under game.assetgen, run in this order.
 GENERATORS = ["textures", "meshes", "sounds", "music", "troll", "heightmaps"]
@@ -29,10 +29,13 @@ def add_parser(sub) -> None:
         "assets",
         help="regenerate the generated assets under assets/",
         description="Run every generator in game/assetgen (deterministic: the same bytes "
-        "every time) and write its files under assets/ (or --out).",
+        "every time) and write its files under --out: by default the checkout's assets/, "
+        "or (installed from a wheel) assets/ under the current folder, never the installed "
+        "package's own copy.",
     )
-    p.add_argument("--out", default=str(ASSETS), help="assets folder (default: the repo's)")
-    p.add_argument("--only", action="append", choices=GENERATORS, help="run only this one")
+    p.add_argument("--out", default=str(ASSETS), metavar="DIR", help="the assets folder")
+    p.add_argument("--only", action="append", choices=GENERATORS, metavar="NAME",
+                   help=f"run only this generator ({', '.join(GENERATORS)}); repeatable")
     p.set_defaults(run=run)
 
 

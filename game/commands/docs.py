@@ -1,14 +1,22 @@
-"""``docs``: write docs/levels.md and docs/api.md from the code (or check they are current)."""
+"""``docs``: write docs/levels.md and docs/api.md from the code (or check they are current).
+
+In a checkout they go into its ``docs/`` folder; installed from a wheel, into ``docs/``
+under the current folder (never into site-packages), unless ``--out`` says where.
+"""
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]  # the checkout the docs live in
-DOCS = ROOT / "docs" / "levels.md"
-IMAGES = ROOT / "docs" / "images"
-API_DOCS = DOCS.with_name("api.md")
+from game.core.paths import CHECKOUT, output_dir
+
+DOCS_DIR = output_dir("docs")  # the checkout's docs/, else docs/ under the current folder
+DOCS = DOCS_DIR / "levels.md"
+IMAGES = DOCS_DIR / "images"
+API_DOCS = DOCS_DIR / "api.md"
+WHERE = ("the checkout's docs/" if CHECKOUT is not None
+         else "docs/ under the current folder (an installed package has no docs folder)")
 
 
 def add_parser(sub) -> None:
@@ -17,17 +25,20 @@ def add_parser(sub) -> None:
         help="write docs/levels.md from the level schema and docs/api.md from game.api",
         description="Generate the level-file reference (every key with type, unit, range, "
         "default and description, and an example per object kind) from the pydantic models, "
-        "and the reference of the public API (game.api) from its code.",
+        "and the reference of the public API (game.api) from its code. Without --out and "
+        f"--api-out they are written into (or, with --check, compared with) {WHERE}.",
     )
-    p.add_argument("--out", default=str(DOCS), help="where to write (default: docs/levels.md)")
-    p.add_argument("--api-out", default=str(API_DOCS),
-                   help="where to write the API reference (default: docs/api.md)")
-    p.add_argument("--check", action="store_true", help="exit 2 if the file is not current")
+    p.add_argument("--out", default=str(DOCS), metavar="FILE",
+                   help="the level-file reference to write")
+    p.add_argument("--api-out", default=str(API_DOCS), metavar="FILE",
+                   help="the API reference to write")
+    p.add_argument("--check", action="store_true",
+                   help="write nothing; exit 2 unless both files are current")
     p.add_argument("--images", action="store_true",
                    help="also render every shipped level, the editor and a contact sheet "
-                   "into docs/images/ (offscreen, deterministic; takes a minute)")
+                   "into --images-out (offscreen, deterministic; takes a minute)")
     p.add_argument("--images-out", default=str(IMAGES), metavar="DIR",
-                   help="folder for --images (default: docs/images)")
+                   help="folder for --images")
     p.set_defaults(run=run)
 
 
@@ -41,18 +52,21 @@ def run(args: argparse.Namespace) -> int:
     if args.images and not args.check:
         from game.docimages import write_images
 
-        write_images(Path(args.images_out), ROOT)
+        write_images(Path(args.images_out), CHECKOUT or Path.cwd())
     return 0
 
 
 def write_or_check(text: str, out: Path, check: bool) -> None:
-    from game.core.errors import UserError
+    from game.core.errors import UserError, program
     from game.core.files import atomic_write_text
 
     if check:
-        current = out.read_text(encoding="utf-8") if out.is_file() else ""
-        if current != text:
-            raise UserError(f"{out}: out of date; run: python -m game docs")
+        if not out.is_file():
+            raise UserError(f"{out}: no such file to compare the generated text with ("
+                            f"--check reads {WHERE}, or --out; write it with: {program()} "
+                            "docs)")
+        if out.read_text(encoding="utf-8") != text:
+            raise UserError(f"{out}: out of date; run: {program()} docs")
         print(f"{out}: current")
         return
     try:

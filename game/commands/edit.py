@@ -13,7 +13,8 @@ def add_parser(sub) -> None:
         "objects, edit numbers and spline paths, undo and redo, save (atomic, comments kept). "
         "An invalid level is refused with the same message as validate.",
     )
-    p.add_argument("level", help="level file (TOML); make one with new-level")
+    p.add_argument("level", metavar="LEVEL",
+                   help="level file (TOML) or level name; make one with new-level")
     p.add_argument("--screenshot", metavar="PNG", default=None,
                    help="draw one frame into PNG and exit (no window)")
     p.set_defaults(run=run)

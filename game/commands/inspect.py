@@ -14,7 +14,7 @@ def add_parser(sub) -> None:
         "skin_height, skins, num_vertices, num_st, num_tris, num_glcmds, num_frames, frames, "
         "clips (name -> [first, last]) and bbox (frame 0, file coordinates).",
     )
-    p.add_argument("file", help="an MD2 model file")
+    p.add_argument("file", metavar="MD2", help="an MD2 model file")
     p.set_defaults(run=run)
 
 

@@ -15,7 +15,8 @@ def add_parser(sub) -> None:
         "and one example object of each kind; it validates as written.",
     )
     p.add_argument("path", metavar="PATH", help="the level file to create (.toml)")
-    p.add_argument("--game", required=True, help="space or troll")
+    p.add_argument("--game", required=True, metavar="GAME",
+                   help="the game the level is for (`games` lists them: space, troll, ...)")
     p.add_argument("--force", action="store_true", help="overwrite an existing file")
     p.set_defaults(run=run)
 

@@ -8,11 +8,12 @@ loop, the menus, the options, the best scores and the replay live in ``game.ui``
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
+from game.commands import integer
 from game.core.paths import LEVELS_DIR
 
 DEFAULT_LEVEL = LEVELS_DIR / "space" / "level1.toml"
+DEFAULT_REPLAY_LEVEL = "space/level1"  # --replay without LEVEL: by name, as simulate takes it
 
 
 def __getattr__(name: str):
@@ -33,48 +34,33 @@ def add_parser(sub) -> None:
         "gamepad's Start pauses; F3 shows FPS, F11 or Alt+Enter toggles fullscreen, F12 "
         "saves a screenshot, F5 reloads a level whose file changed.",
     )
-    p.add_argument("level", nargs="?", default=None,
-                   help="level file (TOML) or shipped level name (space/level1); "
+    p.add_argument("level", nargs="?", default=None, metavar="LEVEL",
+                   help="level file (TOML) or level name (space/level1); "
                    "none: the title screen")
-    p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
-    p.add_argument("--record", default=None, help="save the inputs to this file on exit")
+    p.add_argument("--seed", type=integer, default=None, metavar="SEED",
+                   help="random seed (default: the level's)")
+    p.add_argument("--record", default=None, metavar="FILE",
+                   help="save the inputs to this file on exit")
     p.add_argument("--replay", default=None, metavar="FILE",
-                   help="watch a recording (input file) of LEVEL (default: the first "
-                   "space level): Space pauses, [ and ] change the speed, Esc quits")
+                   help="watch a recording (input file) of LEVEL (default LEVEL: "
+                   f"{DEFAULT_REPLAY_LEVEL}): Space pauses, [ and ] change the speed, Esc quits")
     p.add_argument("--exit-at-end", action="store_true",
                    help="with --replay: quit at the recording's end and print the JSON "
                    "summary that simulate --inputs prints")
     p.add_argument("--dev", action="store_true",
                    help="F5 reloads the level even when no file changed")
-    p.add_argument("--size", default="960x540", help="window size WxH in pixels")
+    p.add_argument("--size", default="960x540", metavar="WxH", help="window size in pixels")
     p.add_argument("--fullscreen", action="store_true", help="use the whole screen")
     p.set_defaults(run=run)
 
 
-def check_writable(path: Path) -> None:
-    """Refuse a --record path before playing, not after: the session would be lost."""
-    import os
-    import tempfile
-
-    from game.core.errors import UserError
-
-    if path.is_dir():
-        raise UserError(f"--record: {str(path)!r} is a folder, not a file name")
-    if not path.resolve().parent.is_dir():
-        raise UserError(f"--record: folder of {str(path)!r} does not exist")
-    try:  # the save makes a temporary file beside it; try that now
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        os.close(fd)
-        os.unlink(tmp)
-    except OSError as exc:
-        raise UserError(f"--record: cannot write into the folder of {str(path)!r} "
-                        f"({exc.strerror})") from None
-
-
 def run(args: argparse.Namespace) -> int:
     from game.core.errors import UserError
+    from game.core.files import check_writable
+    from game.core.level import load_level
     from game.render.context import parse_size
     from game.ui.player import Player
+    from game.ui.signals import StopSignals
 
     if args.seed is not None and not 0 <= args.seed < 2**63:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
@@ -82,13 +68,17 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--exit-at-end: only with --replay FILE")
     if args.replay and args.record:
         raise UserError("--record: not with --replay (the recording exists already)")
-    if args.record:
-        check_writable(Path(args.record))
+    if args.record:  # refused before playing, not after: the session would be lost
+        check_writable(args.record, "--record")
     if args.replay:
         from game.core.inputs import InputScript
 
         InputScript.load(args.replay)  # a bad file: one line, before a window opens
     size = parse_size(args.size)
-    level = args.level if args.level or not args.replay else str(DEFAULT_LEVEL)
-    return Player(level, args.seed, args.record, size, args.fullscreen, replay=args.replay,
-                  exit_at_end=args.exit_at_end, dev=args.dev).run()
+    level = args.level if args.level or not args.replay else DEFAULT_REPLAY_LEVEL
+    if level is not None:
+        load_level(level)  # a mistyped name or a bad file: one line, before a window opens
+    with StopSignals() as stop:  # from before the window opens: SDL then leaves them to us
+        player = Player(level, args.seed, args.record, size, args.fullscreen,
+                        replay=args.replay, exit_at_end=args.exit_at_end, dev=args.dev)
+        return player.run(stop=stop)

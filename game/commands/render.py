@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from game.commands import integer
+
 
 def add_parser(sub) -> None:
     p = sub.add_parser(
@@ -12,13 +14,16 @@ def add_parser(sub) -> None:
         description="Simulate LEVEL for N ticks (as `simulate` does), then draw that frame "
         "on an offscreen EGL context and write it to FILE.png atomically.",
     )
-    p.add_argument("level", help="level file (TOML) or shipped level name (space/level1)")
-    p.add_argument("--out", required=True, help="PNG file to write")
-    p.add_argument("--ticks", type=int, default=0, help="simulation steps before the frame")
-    p.add_argument("--seed", type=int, default=None,
+    p.add_argument("level", metavar="LEVEL",
+                   help="level file (TOML) or level name (space/level1)")
+    p.add_argument("--out", required=True, metavar="PNG", help="the PNG file to write")
+    p.add_argument("--ticks", type=integer, default=0, metavar="N",
+                   help="simulation steps before the frame")
+    p.add_argument("--seed", type=integer, default=None, metavar="SEED",
                    help="random seed (default: the input file's, else the level's)")
-    p.add_argument("--inputs", default=None, help="input file (JSON lines) to replay")
-    p.add_argument("--size", default="960x540", help="image size WxH in pixels")
+    p.add_argument("--inputs", default=None, metavar="FILE",
+                   help="input file (JSON lines) to replay")
+    p.add_argument("--size", default="960x540", metavar="WxH", help="image size in pixels")
     p.add_argument("--no-hud", action="store_true", help="leave out the HUD overlay")
     p.set_defaults(run=run)
 

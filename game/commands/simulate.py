@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import argparse
-import json
+
+from game.commands import integer
 
 
 def add_parser(sub) -> None:
@@ -11,23 +12,32 @@ def add_parser(sub) -> None:
         "simulate",
         help="run a level headlessly and print a JSON summary",
         description="Run LEVEL for N ticks without a window or GL, then print one JSON object "
-        "with level, seed, ticks, sim_time, objects, events, outcome and state_hash.",
+        "with level, seed, ticks, sim_time, objects, events, outcome and state_hash. "
+        "`play LEVEL --replay FILE --exit-at-end` prints the same line as "
+        "`simulate LEVEL --inputs FILE`.",
     )
-    p.add_argument("level", help="level file (TOML) or shipped level name (space/level1)")
-    p.add_argument("--ticks", type=int, required=True, help="simulation steps to run")
-    p.add_argument("--seed", type=int, default=None,
+    p.add_argument("level", metavar="LEVEL",
+                   help="level file (TOML) or level name (space/level1)")
+    p.add_argument("--ticks", type=integer, default=None, metavar="N",
+                   help="simulation steps to run (required without --inputs; default with it: "
+                   "the recording's length)")
+    p.add_argument("--seed", type=integer, default=None, metavar="SEED",
                    help="random seed (default: the input file's, else the level's)")
-    p.add_argument("--inputs", default=None, help="input file (JSON lines) to replay")
+    p.add_argument("--inputs", default=None, metavar="FILE",
+                   help="input file (JSON lines) to replay")
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from game.core.errors import UserError
-    from game.sim import MAX_TICKS, simulate
+    from game.sim import MAX_TICKS, simulate, summary_line
 
-    if not 0 <= args.ticks <= MAX_TICKS:
+    if args.ticks is None and not args.inputs:
+        raise UserError("--ticks: required without --inputs (with it, the default is the "
+                        "recording's length)")
+    if args.ticks is not None and not 0 <= args.ticks <= MAX_TICKS:
         raise UserError(f"--ticks: expected 0 to {MAX_TICKS}, got {args.ticks}")
     if args.seed is not None and not 0 <= args.seed < 2**63:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
-    print(json.dumps(simulate(args.level, args.ticks, args.seed, args.inputs), sort_keys=False))
+    print(summary_line(simulate(args.level, args.ticks, args.seed, args.inputs)))
     return 0

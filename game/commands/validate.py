@@ -17,8 +17,8 @@ def add_parser(sub) -> None:
         "file in the same folder, and warns (exit code unchanged) where a path asks an "
         "object for more than its top speed. Exit 2 if any file is invalid, else 0.",
     )
-    p.add_argument("paths", nargs="+", metavar="PATH",
-                   help="level files (TOML) or shipped level names")
+    p.add_argument("paths", nargs="+", metavar="LEVEL",
+                   help="level files (TOML) or level names")
     p.add_argument("-q", "--quiet", action="store_true", help="print only the problems")
     p.set_defaults(run=run)
 

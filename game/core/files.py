@@ -95,6 +95,27 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
+def check_writable(path: str | os.PathLike, option: str) -> None:
+    """Refuse a file ``option`` (``--record``) will write at the end, before the work
+    that makes it: a UserError naming the option if ``path`` cannot be saved there."""
+    import tempfile
+
+    from game.core.errors import UserError
+
+    path = Path(path)
+    if path.is_dir():
+        raise UserError(f"{option}: {str(path)!r} is a folder, not a file name")
+    if not path.resolve().parent.is_dir():
+        raise UserError(f"{option}: folder of {str(path)!r} does not exist")
+    try:  # the save makes a temporary file beside it; try that now
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise UserError(f"{option}: cannot write into the folder of {str(path)!r} "
+                        f"({exc.strerror})") from None
+
+
 def _remove_stale_temporaries(target: Path) -> None:
     """Delete ``.NAME.*.tmp`` files of ``target`` left by saves that were killed.
 

@@ -26,7 +26,10 @@ import argparse
 import json
 import sys
 
+from game.commands import integer
+
 CASES = ("scene", "sim", "trolls", "particles", "startup")
+STARTUP_LEVEL = "space/level1"  # the level ``startup`` times without --level
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -47,28 +50,32 @@ def add_parser(sub) -> None:
         "all of them at the target sizes, as a table (about a minute).",
     )
     p.add_argument("targets", nargs="*", metavar="CASE|LEVEL",
-                   help=f"cases ({', '.join(CASES)}), level files (TOML) or shipped level "
-                   "names (space/level1)")
+                   help=f"cases ({', '.join(CASES)}), level files (TOML) or level "
+                   "names (space/level1); none: all cases, as a table")
     p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
     p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
-    p.add_argument("--size", default="800x600", help="viewport WxH in pixels (default 800x600)")
-    p.add_argument("--frames", type=int, help="frames to time (scene, trolls, levels; 60)")
-    p.add_argument("--steps", type=int,
-                   help="steps to time (sim 200, particles 100, levels 600)")
-    p.add_argument("--spheres", type=int, default=20, help="scene: spheres (20)")
-    p.add_argument("--billboards", type=int, default=200, help="scene: billboards (200)")
+    p.add_argument("--size", default="800x600", metavar="WxH", help="viewport in pixels")
+    p.add_argument("--frames", type=integer, metavar="N",
+                   help="frames to time (default: 60; scene, trolls, levels)")
+    p.add_argument("--steps", type=integer, metavar="N",
+                   help="steps to time (default: sim 200, particles 100, levels 600)")
+    p.add_argument("--spheres", type=integer, default=20, metavar="N", help="scene: spheres")
+    p.add_argument("--billboards", type=integer, default=200, metavar="N",
+                   help="scene: billboards")
     p.add_argument("--particles", action="store_true",
                    help="scene: the billboards as one particle array, not one object each")
     p.add_argument("--floor", action="store_true",
                    help="scene: also draw it in raw GL in this process, and the ratio")
     p.add_argument("--shots", metavar="PREFIX",
                    help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png")
-    p.add_argument("--ships", default="100",
-                   help="sim: AI ships (100); several, as 100,1000, alternate in one run")
-    p.add_argument("--count", type=int,
-                   help="trolls: trolls (50); particles: particles (100000)")
-    p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
-    p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
+    p.add_argument("--ships", default="100", metavar="N[,M...]",
+                   help="sim: AI ships; several, as 100,1000, alternate in one run")
+    p.add_argument("--count", type=integer, metavar="N",
+                   help="trolls: trolls (default: 50); particles: particles (default: 100000)")
+    p.add_argument("--runs", type=integer, default=5, metavar="N",
+                   help="startup: timed processes")
+    p.add_argument("--level", default=None, metavar="LEVEL",
+                   help=f"startup: the level play opens (default: {STARTUP_LEVEL})")
     p.set_defaults(run=run)
 
 
@@ -89,13 +96,27 @@ def check(args) -> None:
         for v in value if isinstance(value, list) else [value]:
             if v is not None and not low <= v <= LIMIT:
                 raise UserError(f"--{name}: expected {low} to {LIMIT}, got {v}")
-    from game.core.paths import packaged_level
+    from game.core.files import check_writable
+    from game.core.level import load_level
+    from game.core.levelmsg import suggest
+    from game.core.paths import level_names
+    from game.render.context import parse_size
 
+    parse_size(args.size)
+    if args.profile:
+        check_writable(args.profile, "--profile")
+    if args.shots:
+        check_writable(f"{args.shots}-project.png", "--shots")
     for target in args.targets:
-        if target not in CASES and not target.endswith(".toml") and not packaged_level(target):
-            raise UserError(f"bench: unknown case {target!r}; expected one of "
-                            f"{', '.join(CASES)}, a level file (.toml) or a shipped level "
-                            "name (space/level1)")
+        if target in CASES:
+            continue
+        if not (target.endswith(".toml") or "/" in target or "\\" in target):
+            raise UserError(f"bench: unknown case {target!r}"
+                            f"{suggest(target, [*CASES, *level_names()])}; expected a case "
+                            f"({', '.join(CASES)}), a level file (.toml) or a level name")
+        load_level(target)  # a missing or broken level: one line, before anything runs
+    if args.level:
+        load_level(args.level)
 
 
 def run_one(target: str, args, profile) -> list[dict]:
@@ -124,9 +145,7 @@ def run_one(target: str, args, profile) -> list[dict]:
                               args.steps or DEFAULTS["particle_steps"], profile)]
     if target == "startup":
         from game.commands.bench.startup import run_startup
-        from game.commands.play import DEFAULT_LEVEL
-
-        return [run_startup(args.level or str(DEFAULT_LEVEL), args.size, args.runs)]
+        return [run_startup(args.level or STARTUP_LEVEL, args.size, args.runs)]
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]
