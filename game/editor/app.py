@@ -77,7 +77,9 @@ class EditorApp(EditorView):
         self.mouse = (0, 0)
         self._param_rows: list[tuple[pygame.Rect, str]] = []
         self.snapping = False
-        self.run_game = run_game  # how F5 starts the game (tests replace it)
+        self.stop = None  # the StopSignals of the window's loop (main sets it)
+        # how F5 starts the game (tests replace it); a signal reaches that game too
+        self.run_game = lambda command: run_game(command, self.stop)
 
     # -- helpers -----------------------------------------------------------------
     def say(self, text: str, error: bool = False) -> None:
@@ -345,9 +347,11 @@ class EditorApp(EditorView):
         return out
 
     # -- the loop ----------------------------------------------------------------
-    def run(self, clock_fps: int = 60) -> None:
+    def run(self, clock_fps: int = 60, stop=None) -> None:
+        """The loop until quit, or until SIGTERM or SIGINT came (``stop``, a
+        :class:`~game.ui.signals.StopSignals`): then it ends at once, without asking."""
         clock = pygame.time.Clock()
-        while self.running:
+        while self.running and (stop is None or stop.signum is None):
             for event in pygame.event.get():
                 self.handle(event)
             self.draw()
@@ -385,15 +389,20 @@ def main(model: EditorModel, screenshot: str | None = None) -> int:
             app.draw()
             save_screenshot(surface, screenshot)
             return 0
-        pygame.init()
-        if (os.environ.get("SDL_VIDEODRIVER") != "offscreen"
-                and pygame.display.get_driver() in ("offscreen", "dummy")):
-            # SDL fell back to no screen: the window would run where nobody sees it
-            raise UserError("no display to open the editor on (DISPLAY is not set); "
-                            "--screenshot PNG works headless")
-        surface = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
-        pygame.display.set_caption(f"retro3d editor: {model.path}")
-        EditorApp(model, surface).run()
-        return 0
+        from game.render.context import start_display
+        from game.ui.signals import StopSignals
+
+        with StopSignals() as stop:  # before SDL starts: SDL then leaves them to us
+            start_display(hint="--screenshot PNG works headless")  # fails as play's does
+            pygame.init()
+            surface = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
+            pygame.display.set_caption(f"retro3d editor: {model.path}", "retro3d")
+            app = EditorApp(model, surface)
+            app.stop = stop
+            app.run(stop=stop)
+            if stop.signum is not None and model.dirty:
+                print(f"note: {model.path}: unsaved changes not saved ({stop.name()} ended "
+                      "the editor)", file=sys.stderr)
+        return stop.exit_code()
     finally:
         pygame.quit()

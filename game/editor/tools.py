@@ -46,9 +46,15 @@ def place_labels(boxes, sizes) -> list:
     return out
 
 
-def run_game(command: list[str]) -> int:
-    """Run the game as its own process (its GL window beside this 2D one); wait for it."""
+def run_game(command: list[str], stop=None) -> int:
+    """Run the game as its own process (its GL window beside this 2D one); wait for it.
+
+    ``stop`` (a :class:`~game.ui.signals.StopSignals`) passes a SIGTERM or SIGINT the
+    editor gets on to the game, so that both end."""
     try:
-        return subprocess.run(command, check=False).returncode
+        with subprocess.Popen(command) as proc:
+            if stop is not None:
+                stop.forward(proc)
+            return proc.wait()
     except OSError:
         return 127

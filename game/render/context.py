@@ -43,7 +43,7 @@ def match_sdl_to_pyopengl(environ) -> None:
 HEADLESS_HINT = "`render` works headless"
 
 
-def choose_window_driver(environ, platform: str = sys.platform) -> None:
+def choose_window_driver(environ, platform: str = sys.platform, hint=HEADLESS_HINT) -> None:
     """Before SDL starts a window on Linux: refuse when there is no display at all,
     and go straight to X11 when only DISPLAY is set.
 
@@ -56,35 +56,56 @@ def choose_window_driver(environ, platform: str = sys.platform) -> None:
         return
     if not environ.get("DISPLAY"):
         raise UserError("no display to open a window on (neither DISPLAY nor WAYLAND_DISPLAY "
-                        f"is set); {HEADLESS_HINT}")
+                        f"is set); {hint}")
     environ["SDL_VIDEODRIVER"] = "x11"
 
 
-def display_failure(environ, exc) -> str:
+def display_failure(environ, exc, hint: str = HEADLESS_HINT) -> str:
     """Our one line for SDL refusing to start the display."""
     display = environ.get("DISPLAY")
     if environ.get("SDL_VIDEODRIVER") == "x11" and display:
         return f"cannot reach the X display {display!r} (DISPLAY is set, but no X server " \
-               f"answers there); {HEADLESS_HINT}"
-    return f"cannot open a display ({exc}); {HEADLESS_HINT}"
+               f"answers there); {hint}"
+    return f"cannot open a display ({exc}); {hint}"
+
+
+def name_the_window(environ) -> None:
+    """Make the window's class ``retro3d`` (X11 WM_CLASS, Wayland app id), whatever the
+    program is called: pygame would take ``sys.argv[0]``, ``__main__.py`` under
+    ``python -m game``. A class the player set in the environment is kept."""
+    environ.setdefault("SDL_VIDEO_X11_WMCLASS", "retro3d")
+    environ.setdefault("SDL_VIDEO_WAYLAND_WMCLASS", "retro3d")
+
+
+def start_display(hint: str = HEADLESS_HINT) -> bool:
+    """Start SDL's display for a window: True if offscreen (``SDL_VIDEODRIVER=offscreen``).
+
+    No display, one nobody answers on, or SDL falling back to no screen at all (a
+    window nobody would see) is a UserError of one line ending in ``hint``, the way
+    to work without a display; SDL's own lines on stderr are kept off the terminal.
+    ``play`` and ``edit`` both start their windows here, so they fail alike.
+    """
+    offscreen = os.environ.get("SDL_VIDEODRIVER") == "offscreen"
+    name_the_window(os.environ)
+    if not offscreen:
+        match_sdl_to_pyopengl(os.environ)
+        choose_window_driver(os.environ, hint=hint)
+    try:
+        with c_stderr_captured():  # SDL's own lines; ours says what went wrong
+            pygame.display.init()
+    except pygame.error as exc:
+        raise UserError(display_failure(os.environ, exc, hint)) from None
+    if not offscreen and pygame.display.get_driver() in ("offscreen", "dummy"):
+        pygame.display.quit()  # SDL fell back to no screen: a window nobody sees
+        raise UserError(f"no display to open a window on; {hint}")
+    return offscreen
 
 
 class Context:
     """Owns the pygame display surface that carries the GL context."""
 
     def __init__(self, size=DEFAULT_SIZE, title="retro3d", fullscreen=False, resizable=True):
-        self.offscreen = os.environ.get("SDL_VIDEODRIVER") == "offscreen"
-        if not self.offscreen:
-            match_sdl_to_pyopengl(os.environ)
-            choose_window_driver(os.environ)
-        try:
-            with c_stderr_captured():  # SDL's own lines; ours says what went wrong
-                pygame.display.init()
-        except pygame.error as exc:
-            raise UserError(display_failure(os.environ, exc)) from None
-        if not self.offscreen and pygame.display.get_driver() in ("offscreen", "dummy"):
-            pygame.display.quit()  # SDL fell back to no screen: a window nobody sees
-            raise UserError(f"no display to open a window on; {HEADLESS_HINT}")
+        self.offscreen = start_display()
         pygame.display.gl_set_attribute(pygame.GL_DEPTH_SIZE, 24)
         pygame.display.gl_set_attribute(pygame.GL_DOUBLEBUFFER, 1)
         self.flags = pygame.OPENGL | pygame.DOUBLEBUF

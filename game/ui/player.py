@@ -403,13 +403,30 @@ class Player(PlayerOptions):
 
         draw_overlay(self, renderer)
 
-    def run(self, max_frames: int | None = None) -> int:
-        try:
-            while self.running and (max_frames is None or self.frames < max_frames):
-                self.frame()
-        finally:
-            self.close()
-        return 0
+    def run(self, max_frames: int | None = None, stop=None) -> int:
+        """The loop until quit (or ``max_frames``); the exit code (see game.ui.signals).
+
+        SIGTERM and SIGINT end it as quitting does, without the dialog: changed
+        settings are saved, the recording written and the window closed; ``stop`` is
+        the :class:`~game.ui.signals.StopSignals` entered before the window opened.
+        """
+        from game.ui.signals import StopSignals
+
+        stop = stop or StopSignals()
+        with stop:
+            try:
+                while (self.running and stop.signum is None
+                       and (max_frames is None or self.frames < max_frames)):
+                    self.frame()
+                if stop.signum is not None and self.options_dirty:
+                    from game.core.errors import warn
+
+                    problem = self.store.save()  # the options menu was open: keep its changes
+                    if problem:
+                        warn(problem)
+            finally:
+                self.close()
+        return stop.exit_code()
 
     def close(self) -> None:
         """Save the recording (a failure is one UserError line) and close the window."""
