@@ -6,7 +6,9 @@ OpenGL nor pygame.
 
 from __future__ import annotations
 
-from game.core.inputs import InputScript
+import json
+
+from game.core.inputs import InputScript, recording_ticks
 from game.core.level import load_level
 from game.core.statehash import state_hash
 from game.core.world import World
@@ -38,10 +40,22 @@ def summary(world: World, level: str, ticks: int) -> dict:
     }
 
 
-def simulate(level_path: str, ticks: int, seed: int | None = None, inputs: str | None = None):
-    """Load, run and summarise; raises UserError on bad input."""
+def summary_line(summary: dict) -> str:
+    """The line ``simulate`` prints for a :func:`summary` (``play --replay FILE
+    --exit-at-end`` prints it too, so the two compare byte for byte)."""
+    return json.dumps(summary, sort_keys=False)
+
+
+def simulate(level_path: str, ticks: int | None, seed: int | None = None,
+             inputs: str | None = None):
+    """Load, run and summarise; raises UserError on bad input.
+
+    ``ticks`` None: as many as the input file covers (what ``play --replay`` shows).
+    """
     level = load_level(level_path)
     script = InputScript.load(inputs) if inputs else InputScript()
+    if ticks is None:
+        ticks = recording_ticks(script)
     world = level.build(script.seed if seed is None else seed)
     run(world, ticks, script)
     return summary(world, str(level_path), ticks)

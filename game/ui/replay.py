@@ -12,8 +12,6 @@ and pause only change how fast the steps come).
 
 from __future__ import annotations
 
-import json
-
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
 BAR_COLOR = (0.7, 0.9, 1.0, 1.0)
 
@@ -105,7 +103,9 @@ class Replay:
         return summary(self.p.world, self.level_arg, self.end)
 
     def print_summary(self) -> None:
-        print(json.dumps(self.summary(), sort_keys=False), file=self.p.out, flush=True)
+        from game.sim import summary_line
+
+        print(summary_line(self.summary()), file=self.p.out, flush=True)
 
     def overlay(self, renderer) -> None:
         w, h = self.p.renderer.size
