@@ -1,5 +1,5 @@
 """``python -m game``: the command-line entry point."""
 
-from game.cli import main
+from game.cli import console
 
-raise SystemExit(main())
+console()

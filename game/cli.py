@@ -91,6 +91,21 @@ def means_play(argv: list[str], commands) -> bool:
     return first.endswith(".toml") or "/" in first or "\\" in first or os.path.exists(first)
 
 
+def console() -> None:
+    """The program (``retro3d``, ``python -m game``): :func:`main`, then the exit.
+
+    The exit skips the interpreter's last garbage collection over every object, which
+    frees nothing a dying process needs (files are closed and saved by then) and took
+    0.7 of the 1.0 s between a window's last frame and the process's end (measured on
+    this 2-core machine under load): a SIGTERM must end ``play`` within a second.
+    """
+    import gc
+
+    code = main()
+    gc.freeze()  # everything alive now is left to the exit, not traced once more
+    sys.exit(code)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Parse, dispatch, and turn a UserError into one line on stderr and exit 2."""
     from game.core.errors import UserError

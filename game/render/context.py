@@ -69,11 +69,17 @@ def display_failure(environ, exc, hint: str = HEADLESS_HINT) -> str:
     return f"cannot open a display ({exc}); {hint}"
 
 
-def name_the_window(environ) -> None:
+def name_the_window(environ, argv0: str | None = None) -> None:
     """Make the window's class ``retro3d`` (X11 WM_CLASS, Wayland app id), whatever the
-    program is called: pygame would take ``sys.argv[0]``, ``__main__.py`` under
-    ``python -m game``. A class the player set in the environment is kept."""
-    environ.setdefault("SDL_VIDEO_X11_WMCLASS", "retro3d")
+    program is called, before the display starts.
+
+    pygame's import sets ``SDL_VIDEO_X11_WMCLASS`` to the program's file name when it
+    is unset: ``__main__.py`` under ``python -m game``. That value is replaced; a class
+    the player chose in the environment is kept.
+    """
+    argv0 = sys.argv[0] if argv0 is None and sys.argv else argv0 or ""
+    if environ.get("SDL_VIDEO_X11_WMCLASS", os.path.basename(argv0)) == os.path.basename(argv0):
+        environ["SDL_VIDEO_X11_WMCLASS"] = "retro3d"
     environ.setdefault("SDL_VIDEO_WAYLAND_WMCLASS", "retro3d")
 
 
@@ -130,6 +136,13 @@ class Context:
         return self.size
 
     def swap(self) -> None:
+        """Present the frame. Offscreen, flush it too: a pbuffer's swap is no flush, so
+        Mesa queued every frame's drawing (about 0.8 MB a frame in a level) until the
+        context closed, which then took seconds to rasterise them all at once."""
+        if self.offscreen:
+            from OpenGL import GL
+
+            GL.glFlush()
         pygame.display.flip()
         self.presented += 1
         if self.exit_after and self.presented >= self.exit_after:
