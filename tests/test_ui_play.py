@@ -232,16 +232,19 @@ def test_a_replay_with_exit_at_end_prints_what_simulate_prints(tmp_path, monkeyp
         return fake.now
 
     monkeypatch.setattr(player_mod, "clock_source", lambda: ticking)
-    out = io.StringIO()
-    monkeypatch.setattr("sys.stdout", out)
-    assert main(["play", level, "--replay", str(rec), "--exit-at-end", "--size", "64x48"]) == 0
-    watched = json.loads(out.getvalue().strip().splitlines()[-1])
-    out.truncate(0)
-    out.seek(0)
-    assert main(["simulate", level, "--ticks", str(ticks), "--inputs", str(rec)]) == 0
-    simulated = json.loads(out.getvalue())
-    assert watched == simulated and watched["ticks"] == ticks
-    assert watched["events"].get("fired", 0) >= 2
+
+    def printed(*args) -> str:
+        out = io.StringIO()
+        monkeypatch.setattr("sys.stdout", out)
+        assert main(list(args)) == 0
+        return out.getvalue()
+
+    watched = printed("play", level, "--replay", str(rec), "--exit-at-end", "--size", "64x48")
+    assert watched == printed("simulate", level, "--inputs", str(rec))  # byte for byte
+    assert watched == printed("simulate", level, "--ticks", str(ticks), "--inputs", str(rec))
+    summary = json.loads(watched)
+    assert summary["ticks"] == ticks and summary["level"] == level
+    assert summary["events"].get("fired", 0) >= 2
 
 
 def test_replay_keys_pause_and_change_speed(tmp_path):

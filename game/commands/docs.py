@@ -15,8 +15,7 @@ DOCS_DIR = output_dir("docs")  # the checkout's docs/, else docs/ under the curr
 DOCS = DOCS_DIR / "levels.md"
 IMAGES = DOCS_DIR / "images"
 API_DOCS = DOCS_DIR / "api.md"
-WHERE = ("the checkout's docs/" if CHECKOUT is not None
-         else "docs/ under the current folder (an installed package has no docs folder)")
+WHERE = "the checkout's docs/" if CHECKOUT is not None else "docs/ under the current folder"
 
 
 def add_parser(sub) -> None:
@@ -26,7 +25,9 @@ def add_parser(sub) -> None:
         description="Generate the level-file reference (every key with type, unit, range, "
         "default and description, and an example per object kind) from the pydantic models, "
         "and the reference of the public API (game.api) from its code. Without --out and "
-        f"--api-out they are written into (or, with --check, compared with) {WHERE}.",
+        f"--api-out they are written into (or, with --check, compared with) {WHERE}"
+        + ("" if CHECKOUT is not None else ": an installed package has no docs folder, and "
+           "its own folder is never written into") + ".",
     )
     p.add_argument("--out", default=str(DOCS), metavar="FILE",
                    help="the level-file reference to write")
@@ -62,9 +63,8 @@ def write_or_check(text: str, out: Path, check: bool) -> None:
 
     if check:
         if not out.is_file():
-            raise UserError(f"{out}: no such file to compare the generated text with ("
-                            f"--check reads {WHERE}, or --out; write it with: {program()} "
-                            "docs)")
+            raise UserError(f"{out}: not found, so nothing to compare with (--check reads "
+                            f"{WHERE} or --out; write them with: {program()} docs)")
         if out.read_text(encoding="utf-8") != text:
             raise UserError(f"{out}: out of date; run: {program()} docs")
         print(f"{out}: current")
