@@ -16,7 +16,5 @@ The simulation (``game.core`` and the game-object kinds in ``game.space`` and
 import os as _os
 
 __version__ = "0.1.0"  # the one version number (pyproject.toml reads it from here)
-DISTRIBUTION = "retro3d-engine"  # the name pip installs this package by (PyPI's "retro3d" is
-# another project); the import package is `game`, the command `retro3d`
 
 _os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # pygame's banner is not our output

@@ -59,8 +59,9 @@ class Parser(argparse.ArgumentParser):
 
 
 def build_parser() -> argparse.ArgumentParser:
-    from game import DISTRIBUTION, __version__
+    from game import __version__
     from game.core.errors import program
+    from game.core.paths import DISTRIBUTION
 
     prog = program()
     parser = Parser(

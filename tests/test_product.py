@@ -15,9 +15,9 @@ from pathlib import Path
 
 import pytest
 
-from game import DISTRIBUTION, __version__
+from game import __version__
 from game.cli import build_parser, main
-from game.core.paths import LEVELS_DIR
+from game.core.paths import DISTRIBUTION, LEVELS_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = Path(sys.executable).with_name("retro3d")  # the console script beside this Python
@@ -163,6 +163,17 @@ def test_without_a_checkout_docs_and_assets_default_to_the_current_folder(monkey
     assert paths.output_dir("docs") == Path("docs")  # relative: under the current folder
     monkeypatch.setattr(paths, "CHECKOUT", ROOT)
     assert paths.output_dir("assets") == ROOT / "assets"
+
+
+def test_a_shipped_level_inside_an_installed_package_is_not_edited_in_place(
+        monkeypatch, capsys):
+    import game.core.paths as paths
+
+    monkeypatch.setattr(paths, "CHECKOUT", None)  # as if installed from a wheel
+    monkeypatch.setattr("game.editor.app.main", lambda *a: pytest.fail("the editor opened"))
+    code, _, err = run_cli(capsys, "edit", "space/level1")
+    assert code == 2 and "space/level1: a level of the installed package" in one_error_line(err)
+    assert "edit a copy instead: copy it to level1.toml here" in err
 
 
 def test_docs_check_against_a_missing_file_says_what_it_compares_with(tmp_path, capsys):

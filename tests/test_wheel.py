@@ -108,6 +108,14 @@ def test_each_mistake_is_exactly_one_stderr_line_with_exit_2(venv, home, args, w
     assert words in proc.stderr
 
 
+def test_a_shipped_level_is_not_edited_inside_site_packages(venv, home, site_packages):
+    proc = retro3d(venv, home, "edit", "space/level1")
+    assert proc.returncode == 2 and len(proc.stderr.splitlines()) == 1
+    assert f"a level of the installed package ({site_packages}" in proc.stderr
+    shot = retro3d(venv, home, "edit", "space/level1", "--screenshot", "e.png")  # reading: fine
+    assert shot.returncode == 0 and (home / "e.png").is_file(), shot.stderr
+
+
 @pytest.mark.parametrize("sig, code", [(signal.SIGTERM, 0), (signal.SIGINT, 130)])
 def test_a_signal_ends_play_within_a_second(venv, home, sig, code):
     got, cpu, wall, out, err = signalled(str(venv / "bin" / "python"), PLAY,

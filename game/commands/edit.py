@@ -24,7 +24,14 @@ def run(args: argparse.Namespace) -> int:
     import os
 
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")  # no banner on stdout
+    from game.core.errors import UserError
+    from game.core.paths import in_installed_package, level_path
     from game.editor.model import EditorModel
+
+    path = level_path(args.level)
+    if not args.screenshot and in_installed_package(path):  # saves and F5 write beside it
+        raise UserError(f"{args.level}: a level of the installed package ({path}); edit a "
+                        f"copy instead: copy it to {path.name} here and run edit {path.name}")
 
     model = EditorModel(args.level)  # UserError (exit 2) before any window opens
     from game.editor.app import main

@@ -12,6 +12,9 @@ from importlib import resources
 from pathlib import Path
 
 _CHECKOUT = Path(__file__).resolve().parents[2]  # the repository root in a checkout
+# The name pip installs this package by (PyPI's "retro3d" is another project); the
+# import package is `game`, the command `retro3d`.
+DISTRIBUTION = "retro3d-engine"
 
 
 def data_dir(name: str) -> Path:
@@ -28,6 +31,15 @@ LEVELS_DIR = data_dir("levels")  # one folder per game, TOML level files inside
 # or None for an installed wheel, whose folder (site-packages) is no place to write into.
 CHECKOUT = (_CHECKOUT if not (resources.files("game") / "_data").is_dir()
             and (_CHECKOUT / "pyproject.toml").is_file() else None)
+
+
+def in_installed_package(path) -> bool:
+    """Whether ``path`` lies inside this package installed from a wheel (site-packages:
+    the package, its shipped levels and assets), where nothing is ever written; a
+    shipped level there is read, never edited."""
+    path = Path(path).resolve()
+    return CHECKOUT is None and any(path.is_relative_to(root.resolve())
+                                    for root in (_CHECKOUT / "game", LEVELS_DIR, ASSETS_DIR))
 
 
 def output_dir(name: str) -> Path:

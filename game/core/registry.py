@@ -22,9 +22,9 @@ import importlib.metadata as md
 from contextlib import contextmanager
 from dataclasses import dataclass
 
-from game import DISTRIBUTION
 from game.core.errors import UserError
 from game.core.levelmsg import suggest
+from game.core.paths import DISTRIBUTION
 from game.core.spec import GameSpec, spec_problems
 
 GROUP = "retro3d.games"
