@@ -140,3 +140,25 @@ def test_the_editor_forwards_a_signal_to_the_play_test_it_waits_for():
         code = run_game(child, stop)
     assert code == -signal.SIGTERM and stop.signum == signal.SIGTERM
     assert time.perf_counter() - started < 30  # not the child's 60 s
+
+
+def test_sigterm_ends_the_editor_and_says_its_unsaved_changes_were_not_saved(
+        tmp_path, capsys, monkeypatch):
+    from game.editor import app
+    from game.editor.model import EditorModel
+
+    level = tmp_path / "l.toml"
+    level.write_text(SPACE1.read_text())
+    model = EditorModel(level)
+    model.move_to(0, 12.0, 3.0)
+    drawn = app.EditorApp.draw
+
+    def draw_then_signal(self):
+        drawn(self)
+        os.kill(os.getpid(), signal.SIGTERM)  # a real signal to this very process
+
+    monkeypatch.setattr(app.EditorApp, "draw", draw_then_signal)
+    assert app.main(model) == 0
+    assert capsys.readouterr().err == (f"note: {level}: unsaved changes not saved (SIGTERM "
+                                       "ended the editor)\n")
+    assert level.read_text() == SPACE1.read_text() and model.dirty  # the file as it was
