@@ -127,7 +127,22 @@ def first_message(path: Path) -> str:
     """The message load_level would raise (checks, then a trial build)."""
     with pytest.raises(UserError) as info:
         load_level(path).build()
-    return str(info.value).replace(f"{CORPUS}/", "")
+    return str(info.value).replace(f"{path.parent}/", "")
+
+
+def corpus_file(name: str, tmp_path: Path) -> Path:
+    """The corpus file ``name``; asset_symlink.toml in a folder of its own beside the link
+    it needs, made here: an sdist (and git on some systems) keeps no symbolic links."""
+    if name != "asset_symlink.toml":
+        return CORPUS / name
+    outside = tmp_path / "elsewhere" / "secret.png"
+    outside.parent.mkdir()
+    outside.write_bytes((CORPUS / "fake.png").read_bytes())
+    level = tmp_path / "level"
+    level.mkdir()
+    shutil.copy(CORPUS / name, level / name)
+    os.symlink(outside, level / "escape.png")
+    return level / name
 
 
 def test_the_corpus_is_large_and_every_file_has_its_message():
@@ -137,8 +152,8 @@ def test_the_corpus_is_large_and_every_file_has_its_message():
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_each_broken_file_gives_its_one_line_message(name):
-    message = first_message(CORPUS / name)
+def test_each_broken_file_gives_its_one_line_message(name, tmp_path):
+    message = first_message(corpus_file(name, tmp_path))
     assert message.split(" (and ")[0] == EXPECTED[name]
     assert "\n" not in message and "Traceback" not in message
 
