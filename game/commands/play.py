@@ -10,9 +10,7 @@ from __future__ import annotations
 import argparse
 
 from game.commands import integer
-from game.core.paths import LEVELS_DIR
 
-DEFAULT_LEVEL = LEVELS_DIR / "space" / "level1.toml"
 DEFAULT_REPLAY_LEVEL = "space/level1"  # --replay without LEVEL: by name, as simulate takes it
 
 
