@@ -396,7 +396,7 @@ def main(model: EditorModel, screenshot: str | None = None) -> int:
             start_display(hint="--screenshot PNG works headless")  # fails as play's does
             pygame.init()
             surface = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
-            pygame.display.set_caption(f"retro3d editor: {model.path}", "retro3d")
+            pygame.display.set_caption(f"retro3d editor: {model.path}")
             app = EditorApp(model, surface)
             app.stop = stop
             app.run(stop=stop)
