@@ -71,6 +71,31 @@ class FakeTime:
 TICK = 1 / 60  # s, one simulation step
 
 
+def command_output(monkeypatch):
+    """A function that runs the command line in-process and returns what it printed,
+    with play's wall clock moving a frame per call (a replay runs as fast as it draws)."""
+    import io
+
+    import game.ui.player as player_mod
+    from game.cli import main
+
+    fake = FakeTime()
+
+    def ticking():
+        fake.now += TICK
+        return fake.now
+
+    monkeypatch.setattr(player_mod, "clock_source", lambda: ticking)
+
+    def printed(*args) -> str:
+        out = io.StringIO()
+        monkeypatch.setattr("sys.stdout", out)
+        assert main([str(a) for a in args]) == 0
+        return out.getvalue()
+
+    return printed
+
+
 def open_player(level_src, tmp_path, name: str = "level.toml", ready: float = 0.0,
                 size=(96, 64)):
     """The real play loop on a copy of ``level_src``, offscreen, with a fake clock.

@@ -4,7 +4,6 @@ only where it should, and the README tells the truth about its name and its leve
 from __future__ import annotations
 
 import argparse
-import io
 import json
 import os
 import re
@@ -186,23 +185,9 @@ def test_docs_check_against_a_missing_file_says_what_it_compares_with(tmp_path, 
 
 # -- replay == simulate ----------------------------------------------------------------------
 def test_a_replay_without_level_prints_what_simulate_of_the_default_level_prints(monkeypatch):
-    import game.ui.player as player_mod
-    from tests.render_util import TICK, FakeTime
+    from tests.render_util import command_output
 
-    fake = FakeTime()
-
-    def ticking():  # each call moves the clock a frame on: the replay runs as fast as it draws
-        fake.now += TICK
-        return fake.now
-
-    monkeypatch.setattr(player_mod, "clock_source", lambda: ticking)
-
-    def printed(*args) -> str:
-        out = io.StringIO()
-        monkeypatch.setattr("sys.stdout", out)
-        assert main(list(args)) == 0
-        return out.getvalue()
-
+    printed = command_output(monkeypatch)
     watched = printed("play", "--replay", str(WIN), "--exit-at-end", "--size", "64x48")
     assert watched == printed("simulate", "space/level1", "--inputs", str(WIN))
     assert json.loads(watched)["level"] == "space/level1"

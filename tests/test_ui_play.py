@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import json
 import os
 import shutil
@@ -11,7 +10,7 @@ from pathlib import Path
 import pygame
 import pytest
 
-from tests.render_util import TICK, FakeTime, close_player, frames, key, open_player
+from tests.render_util import FakeTime, close_player, frames, key, open_player
 
 ROOT = Path(__file__).resolve().parents[1]
 SPACE = ROOT / "levels" / "space"
@@ -214,8 +213,7 @@ def test_mouse_look_turns_the_troll_hunter_and_replays_identically(tmp_path, mon
 
 def test_a_replay_with_exit_at_end_prints_what_simulate_prints(tmp_path, monkeypatch):
     """`play --replay FILE --exit-at-end` under the offscreen driver == `simulate --inputs`."""
-    import game.ui.player as player_mod
-    from game.cli import main
+    from tests.render_util import command_output
 
     p = open_player(SPACE / "level1.toml", tmp_path, "level1.toml")
     frames(p, 20, [key(pygame.KEYDOWN, "up"), key(pygame.KEYDOWN, "space")])
@@ -225,20 +223,7 @@ def test_a_replay_with_exit_at_end_prints_what_simulate_prints(tmp_path, monkeyp
     rec = tmp_path / "rec.jsonl"
     level = str(tmp_path / "level1.toml")
 
-    fake = FakeTime()
-
-    def ticking():  # each call moves the clock a frame on: the replay runs as fast as it draws
-        fake.now += TICK
-        return fake.now
-
-    monkeypatch.setattr(player_mod, "clock_source", lambda: ticking)
-
-    def printed(*args) -> str:
-        out = io.StringIO()
-        monkeypatch.setattr("sys.stdout", out)
-        assert main(list(args)) == 0
-        return out.getvalue()
-
+    printed = command_output(monkeypatch)
     watched = printed("play", level, "--replay", str(rec), "--exit-at-end", "--size", "64x48")
     assert watched == printed("simulate", level, "--inputs", str(rec))  # byte for byte
     assert watched == printed("simulate", level, "--ticks", str(ticks), "--inputs", str(rec))
