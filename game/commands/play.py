@@ -8,7 +8,8 @@ loop, the menus, the options, the best scores and the replay live in ``game.ui``
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
+
+from game.commands import integer
 
 
 def __getattr__(name: str):
@@ -33,11 +34,13 @@ def add_parser(sub) -> None:
         "gamepad's Start pauses; F3 shows FPS, F11 or Alt+Enter toggles fullscreen, F12 "
         "saves a screenshot, F5 reloads a level whose file changed.",
     )
-    p.add_argument("level", nargs="?", default=None,
-                   help="level file (TOML) or shipped level name (space/level1); "
+    p.add_argument("level", nargs="?", default=None, metavar="LEVEL",
+                   help="level file (TOML) or level name (space/level1); "
                    "none: the title screen")
-    p.add_argument("--seed", type=int, default=None, help="random seed (default: the level's)")
-    p.add_argument("--record", default=None, help="save the inputs to this file on exit")
+    p.add_argument("--seed", type=integer, default=None, metavar="SEED",
+                   help="random seed (default: the level's)")
+    p.add_argument("--record", default=None, metavar="FILE",
+                   help="save the inputs to this file on exit")
     p.add_argument("--replay", default=None, metavar="FILE",
                    help="watch a recording (input file) of LEVEL: Space pauses, [ and ] "
                    "change the speed, Esc quits")
@@ -46,51 +49,18 @@ def add_parser(sub) -> None:
                    "summary that simulate --inputs prints")
     p.add_argument("--dev", action="store_true",
                    help="F5 reloads the level even when no file changed")
-    p.add_argument("--size", default="960x540", help="window size WxH in pixels")
+    p.add_argument("--size", default="960x540", metavar="WxH", help="window size in pixels")
     p.add_argument("--fullscreen", action="store_true", help="use the whole screen")
     p.set_defaults(run=run)
 
 
-def check_writable(path: Path) -> None:
-    """Refuse a --record path before playing, not after: the session would be lost.
-
-    The recording is saved atomically (a temporary file renamed over the target), so
-    the target must be a regular file or not exist yet (a FIFO or /dev/full would
-    pass a write test and then lose it at exit), and its folder must be writable.
-    """
-    import os
-    import stat
-    import tempfile
-
-    from game.core.errors import UserError
-
-    if path.is_dir():
-        raise UserError(f"--record: {str(path)!r} is a folder, not a file name")
-    try:
-        mode = os.stat(path).st_mode  # through a link, to the file a save replaces
-    except FileNotFoundError:
-        mode = None
-    except OSError as exc:
-        raise UserError(f"--record: cannot use {str(path)!r} ({exc.strerror})") from None
-    if mode is not None and not stat.S_ISREG(mode):
-        raise UserError(f"--record: {str(path)!r} is a device, a pipe or a socket; "
-                        "expected a regular file (or a new file name)")
-    folder = Path(os.path.realpath(path)).parent
-    if not folder.is_dir():
-        raise UserError(f"--record: folder of {str(path)!r} does not exist")
-    try:  # the save makes a temporary file beside it; try that now
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-        os.close(fd)
-        os.unlink(tmp)
-    except OSError as exc:
-        raise UserError(f"--record: cannot write into the folder of {str(path)!r} "
-                        f"({exc.strerror})") from None
-
-
 def run(args: argparse.Namespace) -> int:
-    from game.core.errors import UserError
+    from game.core.errors import UserError, program
+    from game.core.files import check_writable
+    from game.core.level import load_level
     from game.render.context import parse_size
     from game.ui.player import Player
+    from game.ui.signals import StopSignals
 
     if args.seed is not None and not 0 <= args.seed < 2**63:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
@@ -98,16 +68,20 @@ def run(args: argparse.Namespace) -> int:
         raise UserError("--exit-at-end: only with --replay FILE")
     if args.replay and not args.level:
         raise UserError(f"--replay {args.replay}: name the LEVEL the recording was made on "
-                        "(python -m game play LEVEL --replay FILE)")
+                        f"({program()} play LEVEL --replay FILE)")
     if args.replay and args.record:
         raise UserError("--record: not with --replay (the recording exists already)")
-    if args.record:
-        check_writable(Path(args.record))
+    if args.record:  # refused before playing, not after: the session would be lost
+        check_writable(args.record, "--record")
     replay = None
     if args.replay:
         from game.core.inputs import InputScript
 
         replay = InputScript.load(args.replay)  # read once; a bad file: one line, no window
     size = parse_size(args.size)
-    return Player(args.level, args.seed, args.record, size, args.fullscreen, replay=replay,
-                  exit_at_end=args.exit_at_end, dev=args.dev).run()
+    if args.level is not None:
+        load_level(args.level)  # a mistyped name or a bad file: one line, before a window opens
+    with StopSignals() as stop:  # from before the window opens: SDL then leaves them to us
+        player = Player(args.level, args.seed, args.record, size, args.fullscreen,
+                        replay=replay, exit_at_end=args.exit_at_end, dev=args.dev)
+        return player.run(stop=stop)

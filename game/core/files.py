@@ -95,6 +95,43 @@ def atomic_write_text(path: str | os.PathLike, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
+def check_writable(path: str | os.PathLike, option: str) -> None:
+    """Refuse a file ``option`` (``--record``) will write at the end, before the work
+    that makes it: a UserError naming the option if ``path`` cannot be saved there.
+
+    Saves are atomic (a temporary file renamed over the target), so the target must be
+    a regular file or not exist yet (a FIFO or /dev/full would pass a write test and
+    then lose the file at exit), and its folder must take a new file.
+    """
+    import stat
+    import tempfile
+
+    from game.core.errors import UserError
+
+    path = Path(path)
+    if path.is_dir():
+        raise UserError(f"{option}: {str(path)!r} is a folder, not a file name")
+    try:
+        mode = os.stat(path).st_mode  # through a link, to the file a save replaces
+    except FileNotFoundError:
+        mode = None
+    except OSError as exc:
+        raise UserError(f"{option}: cannot use {str(path)!r} ({exc.strerror})") from None
+    if mode is not None and not stat.S_ISREG(mode):
+        raise UserError(f"{option}: {str(path)!r} is a device, a pipe or a socket; "
+                        "expected a regular file (or a new file name)")
+    folder = Path(os.path.realpath(path)).parent
+    if not folder.is_dir():
+        raise UserError(f"{option}: folder of {str(path)!r} does not exist")
+    try:  # the save makes a temporary file beside it; try that now
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise UserError(f"{option}: cannot write into the folder of {str(path)!r} "
+                        f"({exc.strerror})") from None
+
+
 def _remove_stale_temporaries(target: Path) -> None:
     """Delete ``.NAME.*.tmp`` files of ``target`` left by saves that were killed.
 

@@ -17,6 +17,9 @@ from importlib import resources
 from pathlib import Path
 
 _CHECKOUT = Path(__file__).resolve().parents[2]  # the repository root in a checkout
+# The name pip installs this package by (PyPI's "retro3d" is another project); the
+# import package is `game`, the command `retro3d`.
+DISTRIBUTION = "retro3d-engine"
 
 
 def data_dir(name: str) -> Path:
@@ -29,6 +32,25 @@ def data_dir(name: str) -> Path:
 
 ASSETS_DIR = data_dir("assets")  # textures/, meshes/, models/, sounds/
 LEVELS_DIR = data_dir("levels")  # one folder per game, TOML level files inside
+# The source tree the package runs from (a clone, an unpacked sdist, an editable install),
+# or None for an installed wheel, whose folder (site-packages) is no place to write into.
+CHECKOUT = (_CHECKOUT if not (resources.files("game") / "_data").is_dir()
+            and (_CHECKOUT / "pyproject.toml").is_file() else None)
+
+
+def in_installed_package(path) -> bool:
+    """Whether ``path`` lies inside this package installed from a wheel (site-packages:
+    the package, its shipped levels and assets), where nothing is ever written; a
+    shipped level there is read, never edited."""
+    path = Path(path).resolve()
+    return CHECKOUT is None and any(path.is_relative_to(root.resolve())
+                                    for root in (_CHECKOUT / "game", LEVELS_DIR, ASSETS_DIR))
+
+
+def output_dir(name: str) -> Path:
+    """Where a command writes ``name`` (``"docs"``, ``"assets"``) without ``--out``: the
+    checkout's own folder, or (installed from a wheel) that folder under the current one."""
+    return CHECKOUT / name if CHECKOUT is not None else Path(name)
 
 
 def game_level_dirs() -> dict[str, Path]:
@@ -102,3 +124,34 @@ def shipped_level_name(path) -> str | None:
         if len(rel.parts) == 1 and rel.suffix == ".toml":
             return f"{game}/{rel.stem}"
     return None
+
+
+def level_names() -> list[str]:
+    """Every level name a LEVEL argument accepts, sorted (``space/flyby``, ...)."""
+    return [name for name, _ in packaged_levels()]
+
+
+def unknown_level(ref: str) -> str:
+    """Why ``ref`` is neither a level file nor a level name, with the closest one.
+
+    A name (``space/levl1``) is matched against :func:`level_names`; a file name
+    (``levels/space/levl1.toml``) against the files in its folder.
+    """
+    import difflib
+
+    from game.core.errors import program
+
+    path = Path(ref)
+    if path.suffix:
+        folder = path.parent
+        known = sorted(p.name for p in folder.glob("*.toml")) if folder.is_dir() else []
+        words, hint, word = "level file not found", "", path.name
+    else:
+        known = level_names()
+        words, hint = "no such level file or level name", f"{program()} levels lists the names"
+        word = str(ref).replace("\\", "/")
+    # 0.75: a letter or two off a name of 12 (space/levl1); "space/nope" is no level3
+    close = difflib.get_close_matches(word, known, n=1, cutoff=0.75)
+    if close:
+        hint = f"did you mean {str(path.with_name(close[0]) if path.suffix else close[0])!r}?"
+    return f"{words} ({hint})" if hint else words

@@ -14,8 +14,6 @@ as when it was played.
 
 from __future__ import annotations
 
-import json
-
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
 BAR_COLOR = (0.7, 0.9, 1.0, 1.0)
 
@@ -124,7 +122,9 @@ class Replay:
         return summary(self.p.world, self.level_arg, self.end)
 
     def print_summary(self) -> None:
-        print(json.dumps(self.summary(), sort_keys=False), file=self.p.out, flush=True)
+        from game.sim import summary_line
+
+        print(summary_line(self.summary()), file=self.p.out, flush=True)
 
     def overlay(self, renderer) -> None:
         w, h = self.p.renderer.size
