@@ -19,6 +19,10 @@ internal and may change. ``docs/api.md`` lists these names with their signatures
 * Running levels (tools, tests): :func:`load_level`, :func:`run`, :func:`state_hash`,
   :class:`InputState`, :class:`InputScript`, :func:`registered`, :func:`games`;
   :class:`Assets`, the one resolver of asset names (``world.assets``).
+* Bots and headless runs at scale: a game's ``GameSpec.bots`` (``factory(seed) ->
+  policy``, ``policy(world) -> InputState``) and its ``GameSpec.observation`` (an
+  :class:`Observation`); :func:`make_bot`, :func:`bot_names` and :class:`BotDriver`
+  run them (``python -m game sweep``, ``game.gym``).
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ from game.common.figure import Figure, FigureParams
 from game.common.follow import PathTracker
 from game.core.assets import Assets
 from game.core.bezier import de_casteljau
+from game.core.bots import BotDriver, bot_names, make_bot
 from game.core.clock import DT, TICK_RATE
 from game.core.draw import (
     Fog,
@@ -70,7 +75,7 @@ from game.core.schema import (
     Unit,
     Vec3,
 )
-from game.core.spec import Action, Controls, GameSpec
+from game.core.spec import Action, Controls, GameSpec, Observation
 from game.core.spline import PathFollower, PathKey, PathParams, Spline
 from game.core.statehash import state_hash
 from game.core.world import Event, World
@@ -96,4 +101,6 @@ __all__ = [
     # running levels
     "Level", "load_level", "parse_level", "check_file", "run", "state_hash", "InputState",
     "InputScript", "games", "registered", "Assets",
+    # bots and headless runs at scale
+    "Observation", "BotDriver", "bot_names", "make_bot",
 ]

@@ -73,6 +73,37 @@ class Controls:
 
 
 @dataclass(frozen=True)
+class Observation:
+    """What a game's ``state`` observation holds: named vectors of floats off the world.
+
+    ``fields`` maps each name to ``(size, low, high)``: how many floats it has and the
+    bounds every one of them stays within (``-inf``/``inf`` for none; a Gymnasium
+    ``Box`` is made of each). ``read(world)`` returns ``{name: float or sequence of
+    size floats}`` for every field, from the world alone (it must not change it).
+    """
+
+    fields: dict[str, tuple[int, float, float]]  # name -> (size, low, high)
+    read: Callable  # read(world) -> {name: float | sequence of floats}
+
+
+def _viewer_state(world) -> dict:
+    """The default observation: what the view follows (or zeros), and the tick."""
+    v = world.viewer
+    pos = tuple(getattr(v, "position", (0.0, 0.0, 0.0)))[:3]
+    vel = tuple(getattr(v, "velocity", (0.0, 0.0, 0.0)))[:3]
+    return {"position": pos, "velocity": vel, "tick": float(world.tick)}
+
+
+INF = float("inf")
+DEFAULT_OBSERVATION = Observation(
+    fields={"position": (3, -INF, INF), "velocity": (3, -INF, INF), "tick": (1, 0.0, INF)},
+    read=_viewer_state,
+)
+MAX_OBSERVATION = 4096  # floats in one observation field
+RESERVED_FIELDS = ("rgb",)  # obs="both" puts the picture beside the fields under this name
+
+
+@dataclass(frozen=True)
 class GameSpec:
     """What a game contributes.
 
@@ -105,6 +136,20 @@ class GameSpec:
       default keys, the gamepad and mouse axes the kinds read, how the mouse turns.
     * ``music``: the sound name of the game's music; None looks for ``music_<name>``.
     * ``palette``: the kinds the level editor offers to add, in order; None: every kind.
+
+    What headless runs at scale read (``game.core.bots``, ``python -m game sweep``,
+    ``game.gym``):
+
+    * ``bots``: bot name -> factory, the game's own bots (a ``pilot`` that plays its
+      levels well, say). ``factory(seed) -> policy`` and ``policy(world) ->
+      InputState`` (the keys to hold and the axes, only the controls' ``keys[0]`` and
+      ``axes``), deterministic in the seed and the worlds shown; see
+      :mod:`game.core.bots`. Every game also has the engine's ``idle`` and ``random``
+      without declaring them (a game may not reuse those two names).
+    * ``observation``: the ``state`` observation of a Gymnasium environment, an
+      :class:`Observation` (named float vectors read off the world); None: the
+      default, :data:`DEFAULT_OBSERVATION` (the viewer's position and velocity, the
+      tick), which works for any game.
     """
 
     name: str  # [level] game = "name"; the entry point's name
@@ -122,6 +167,8 @@ class GameSpec:
     controls: Controls = field(default_factory=Controls)  # the player's inputs
     music: str | None = None  # sound name of the music; None: "music_<name>" if it exists
     palette: tuple[str, ...] | None = None  # kinds the editor offers; None: every kind
+    bots: dict[str, Callable] = field(default_factory=dict)  # name -> factory(seed) -> policy
+    observation: Observation | None = None  # the gym `state` observation; None: the default
 
     def display_title(self) -> str:
         """What menus call the game."""
@@ -130,6 +177,10 @@ class GameSpec:
     def level_score(self, world) -> int:
         """The score of ``world`` by the game's ``score`` hook (0 without one)."""
         return int(self.score(world)) if self.score is not None else 0
+
+    def state_observation(self) -> Observation:
+        """The game's ``state`` observation, or the default one."""
+        return self.observation if self.observation is not None else DEFAULT_OBSERVATION
 
 
 def spec_problems(spec) -> list[str]:
@@ -170,6 +221,49 @@ def spec_problems(spec) -> list[str]:
         else:
             out += [f"palette names {k!r}, not a kind of this game{suggest(k, spec.kinds)}"
                     for k in spec.palette if k not in spec.kinds]
+    out += _bots_problems(spec.bots)
+    if spec.observation is not None:
+        out += _observation_problems(spec.observation)
+    return out
+
+
+def _bots_problems(bots) -> list[str]:
+    from game.core.bots import ENGINE_BOTS
+
+    if not isinstance(bots, dict):
+        return [f"bots: expected a dict of bot name -> factory, got {type(bots).__name__}"]
+    out = []
+    for name, factory in bots.items():
+        if not isinstance(name, str) or not NAME.match(name):
+            out.append(f"bots: {name!r}: expected a lower-case name (letters, digits, _)")
+        elif name in ENGINE_BOTS:
+            out.append(f"bots: {name!r} is the engine's bot, every game has it already")
+        elif not callable(factory):
+            out.append(f"bots: {name!r}: expected a factory(seed) -> policy, got "
+                       f"{type(factory).__name__}")
+    return out
+
+
+def _observation_problems(obs) -> list[str]:
+    if not isinstance(obs, Observation):
+        return [f"observation: expected a game.api.Observation, got {type(obs).__name__}"]
+    out = [] if callable(obs.read) else ["observation.read: expected a function read(world)"]
+    if not isinstance(obs.fields, dict) or not obs.fields:
+        return out + ["observation.fields: expected a dict of name -> (size, low, high)"]
+    for name, entry in obs.fields.items():
+        where = f"observation field {name!r}"
+        if not isinstance(name, str) or not NAME.match(name) or name in RESERVED_FIELDS:
+            out.append(f"{where}: expected a lower-case name other than "
+                       f"{', '.join(RESERVED_FIELDS)}")
+            continue
+        ok = isinstance(entry, tuple) and len(entry) == 3
+        size, low, high = entry if ok else (None, None, None)
+        if not (ok and isinstance(size, int) and not isinstance(size, bool)
+                and 1 <= size <= MAX_OBSERVATION and all(
+                    isinstance(b, int | float) and not isinstance(b, bool) for b in (low, high))
+                and low < high):
+            out.append(f"{where}: expected (size 1 to {MAX_OBSERVATION}, low, high) with "
+                       "low < high")
     return out
 
 

@@ -22,6 +22,7 @@ from game.space.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.space.bullet import Bullet
 from game.space.explosion import Explosion
 from game.space.hud import hud
+from game.space.pilot import OBSERVATION, pilot
 from game.space.planet import Planet, PlanetParams
 from game.space.ship import Ship
 
@@ -121,4 +122,5 @@ SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, 
                 description="A space shooter: destroy every raider ship.",
                 title="Space shooter", levels=LEVELS_DIR / "space", score=score,
                 controls=CONTROLS, music="music_space",
-                palette=("avatar", "ship", "planet", "camera", "figure", "emitter"))
+                palette=("avatar", "ship", "planet", "camera", "figure", "emitter"),
+                bots={"pilot": pilot}, observation=OBSERVATION)

@@ -20,6 +20,7 @@ from game.core.spec import Action, Controls, GameSpec
 from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
+from game.troll.pilot import OBSERVATION, pilot
 from game.troll.terrain import Terrain, ground_height
 from game.troll.troll import Troll
 
@@ -123,4 +124,5 @@ SPEC = GameSpec(
     description="A troll hunt on foot: stone every troll on the terrain.",
     title="Troll hunt", levels=LEVELS_DIR / "troll", score=score, controls=CONTROLS,
     music="music_troll", palette=("avatar", "troll", "terrain", "camera", "figure", "emitter"),
+    bots={"pilot": pilot}, observation=OBSERVATION,
 )
