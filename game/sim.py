@@ -38,9 +38,26 @@ def summary(world: World, level: str, ticks: int) -> dict:
     }
 
 
-def simulate(level_path: str, ticks: int, seed: int | None = None, inputs: str | None = None):
-    """Load, run and summarise; raises UserError on bad input."""
+def simulate(level_path: str, ticks: int, seed: int | None = None, inputs: str | None = None,
+             bot: str | None = None, record: str | None = None):
+    """Load, run and summarise; raises UserError on bad input.
+
+    With ``bot`` the game's bot of that name plays (seeded with the run's seed) instead
+    of an input file; ``record`` then saves what it pressed as an input file.
+    """
     level = load_level(level_path)
+    if bot is not None:
+        from game.core.bots import BotDriver, make_bot
+        from game.core.clock import TICK_RATE
+        from game.core.inputs import InputRecorder
+
+        world = level.build(seed)
+        policy = make_bot(level.spec, bot, world.seed)
+        recorder = InputRecorder(TICK_RATE, world.seed) if record else None
+        BotDriver(world, policy, recorder, bot).run(ticks, stop_at_end=False)
+        if recorder is not None:
+            recorder.save(record, end_tick=world.tick)
+        return {**summary(world, str(level_path), ticks), "bot": bot}
     script = InputScript.load(inputs) if inputs else InputScript()
     world = level.build(script.seed if seed is None else seed)
     run(world, ticks, script)

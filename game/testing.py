@@ -165,6 +165,19 @@ class LevelRun:
             self.world.step(self._tracker.snapshot())
         return self
 
+    def play(self, bot: str, max_ticks: int, stop_at_end: bool = True) -> LevelRun:
+        """Let the game's bot ``bot`` (``pilot``, ``idle``, ``random``...) play, seeded
+        with this run's seed, for at most ``max_ticks`` steps or until the level ends.
+
+        Its inputs are recorded with the others, so :meth:`save_inputs` writes them.
+        """
+        from game.core.bots import BotDriver, make_bot
+
+        policy = make_bot(self.level.spec, bot, self.seed)
+        BotDriver(self.world, policy, self._recorder, bot, self._tracker).run(
+            max_ticks, stop_at_end)
+        return self
+
     def run_until_end(self, max_ticks: int) -> LevelRun:
         """Step until the game is won or lost, at most ``max_ticks`` steps."""
         return self.step(max_ticks, until=lambda w: w.outcome != "running")

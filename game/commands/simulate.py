@@ -18,6 +18,12 @@ def add_parser(sub) -> None:
     p.add_argument("--seed", type=int, default=None,
                    help="random seed (default: the input file's, else the level's)")
     p.add_argument("--inputs", default=None, help="input file (JSON lines) to replay")
+    p.add_argument("--bot", default=None, metavar="NAME",
+                   help="let a bot of the level's game play (idle, random, or the game's own "
+                   "such as pilot), seeded with the run's seed")
+    p.add_argument("--record", default=None, metavar="FILE",
+                   help="with --bot: save what the bot pressed as an input file "
+                   "(play --replay FILE shows it)")
     p.set_defaults(run=run)
 
 
@@ -29,5 +35,10 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--ticks: expected 0 to {MAX_TICKS}, got {args.ticks}")
     if args.seed is not None and not 0 <= args.seed < 2**63:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
-    print(json.dumps(simulate(args.level, args.ticks, args.seed, args.inputs), sort_keys=False))
+    if args.bot is not None and args.inputs is not None:
+        raise UserError("--bot and --inputs: give one of them (a bot plays instead of a file)")
+    if args.record is not None and args.bot is None:
+        raise UserError("--record: needs --bot (play --record records a player)")
+    result = simulate(args.level, args.ticks, args.seed, args.inputs, args.bot, args.record)
+    print(json.dumps(result, sort_keys=False))
     return 0

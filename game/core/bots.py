@@ -101,7 +101,8 @@ class BotDriver:
     """Steps a world with a policy's inputs, checked against the game's controls."""
 
     def __init__(self, world, policy: Callable, recorder: InputRecorder | None = None,
-                 name: str = "bot"):
+                 name: str = "bot", tracker: InputTracker | None = None):
+        """``tracker`` carries on from the key state of an earlier run (a LevelRun's)."""
         self.world = world
         self.policy = policy
         self.recorder = recorder
@@ -109,7 +110,7 @@ class BotDriver:
         controls = world.spec.controls if world.spec is not None else None
         self.keys = frozenset(a.keys[0] for a in controls.actions) if controls else frozenset()
         self.axes = frozenset(controls.axes) if controls else frozenset()
-        self.tracker = InputTracker()
+        self.tracker = tracker if tracker is not None else InputTracker()
 
     def snapshot(self) -> InputState:
         """Ask the policy, check its answer, and turn it into this tick's snapshot."""

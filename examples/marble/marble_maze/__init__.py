@@ -17,13 +17,24 @@ from pathlib import Path
 from pydantic import Field
 from pyglm import glm
 
-from game.api import Color, Direction, GameSpec, Light, Model, RenderSettings, Seconds
+from game.api import (
+    Action,
+    Color,
+    Controls,
+    Direction,
+    GameSpec,
+    Light,
+    Model,
+    RenderSettings,
+    Seconds,
+)
 from marble_maze.bumper import Bumper
 from marble_maze.floor import Floor
 from marble_maze.gem import Gem
 from marble_maze.goal import Goal
 from marble_maze.hole import Hole
 from marble_maze.marble import Marble
+from marble_maze.pilot import OBSERVATION, pilot
 from marble_maze.wall import Wall
 
 ASSETS = Path(__file__).resolve().parent / "assets"  # textures/, meshes/, sounds/
@@ -126,4 +137,10 @@ SPEC = GameSpec(
     assets=ASSETS,
     check=check,
     description="Tilt the board to roll a marble past holes to the goal.",
+    controls=Controls(actions=(Action("tilt_up", "Tilt up", ("up", "w")),
+                               Action("tilt_down", "Tilt down", ("down", "s")),
+                               Action("tilt_left", "Tilt left", ("left", "a")),
+                               Action("tilt_right", "Tilt right", ("right", "d"))),
+                      axes=("move_x", "move_y")),
+    bots={"pilot": pilot}, observation=OBSERVATION,
 )

@@ -9,7 +9,6 @@ import sys
 from pathlib import Path
 
 import pytest
-from autopilot import LEVEL1, fly
 
 LEVELS = Path(__file__).resolve().parents[1] / "levels"
 ENV = {**os.environ, "SDL_VIDEODRIVER": "offscreen", "PYOPENGL_PLATFORM": "egl",
@@ -46,8 +45,7 @@ def test_validate_passes_both_levels_and_names_a_broken_one(tmp_path):
 
 def test_simulate_replays_a_winning_run_to_the_hash_the_plugin_saw(retro3d, tmp_path):
     run = retro3d.load("../levels/level1.toml")
-    fly(run, LEVEL1)
-    run.step(2)
+    run.play("pilot", 60 * 90)
     assert run.outcome == "won"
     inputs = run.save_inputs(tmp_path / "win.jsonl")
     proc = game("simulate", LEVELS / "level1.toml", "--ticks", run.tick, "--inputs", inputs)

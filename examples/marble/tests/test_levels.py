@@ -3,17 +3,14 @@
 from __future__ import annotations
 
 import pytest
-from autopilot import LEVEL1, LEVEL2, fly
-
-LEVELS = {"level1": LEVEL1, "level2": LEVEL2}
+LEVELS = ("level1", "level2")
 
 
-@pytest.mark.parametrize("name", sorted(LEVELS))
+@pytest.mark.parametrize("name", LEVELS)
 def test_the_level_can_be_won_and_the_win_is_golden(retro3d, name, tmp_path):
     run = retro3d.load(f"../levels/{name}.toml")
     gems = len(run.objects("gem"))
-    fly(run, LEVELS[name])
-    run.step(2)  # the rules decide after the step that reached the goal
+    run.play("pilot", 60 * 90)  # the game's own bot, declared by its spec
     assert run.outcome == "won", f"stuck at {run.find('player').position} after {run.tick}"
     assert run.event_counts["collected"] == gems and not run.objects("gem")
     marble = run.find("player")
