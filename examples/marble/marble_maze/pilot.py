@@ -109,7 +109,8 @@ class Board:
         too (the marble strays from the line a little)."""
         length = math.hypot(q[0] - p[0], q[1] - p[1])
         steps = max(1, int(length / LOOK))
-        nx, ny = ((p[1] - q[1]) / length * SIDE, (q[0] - p[0]) / length * SIDE) if length else (0, 0)
+        side = SIDE / length if length else 0.0
+        nx, ny = (p[1] - q[1]) * side, (q[0] - p[0]) * side
         for k in range(1, steps):
             x, y = p[0] + (q[0] - p[0]) * k / steps, p[1] + (q[1] - p[1]) * k / steps
             if not (self.clear(x, y) and self.clear(x + nx, y + ny) and self.clear(x - nx, y - ny)):
