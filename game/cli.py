@@ -10,6 +10,7 @@ HELP = ("-h", "--help")
 
 # The explicit list of subcommand modules under game.commands, in help order.
 COMMANDS = ["simulate", "play", "render", "bench", "assets", "inspect"]
+COMMANDS += ["sweep"]  # bots over seeds, at scale
 COMMANDS += ["levels", "validate", "new_level", "docs", "edit"]  # levels and the editor
 COMMANDS += ["games"]  # the installed games (plugins)
 
