@@ -14,7 +14,8 @@ that finish in about a minute, as a table. The cases (one module each):
 * ``trolls`` (trolls.py): N MD2 trolls on troll level 1, ms per step plus frame;
 * ``particles`` (sim.py): the explosion update against a bare numpy kernel;
 * ``startup`` (startup.py): seconds to the first presented frame of ``play``;
-* a level file or shipped level name (level.py): ms per step and per drawn frame.
+* a level file or shipped level name (level.py): ms per step and per drawn frame;
+* ``gym`` (gym.py): Gymnasium environment steps per second, beside MiniWorld's.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
 ``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
@@ -26,7 +27,7 @@ import argparse
 import json
 import sys
 
-CASES = ("scene", "sim", "trolls", "particles", "startup")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "gym")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -68,7 +69,9 @@ def add_parser(sub) -> None:
     p.add_argument("--count", type=int,
                    help="trolls: trolls (50); particles: particles (100000)")
     p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
-    p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
+    p.add_argument("--level", default=None, action="append",
+                   help="startup: the level play opens (its default); gym: a level to "
+                   "measure (again for more; default space/level1 and troll/level1)")
     p.set_defaults(run=run)
 
 
@@ -126,7 +129,11 @@ def run_one(target: str, args, profile) -> list[dict]:
         from game.commands.bench.startup import run_startup
         from game.commands.play import DEFAULT_LEVEL
 
-        return [run_startup(args.level or str(DEFAULT_LEVEL), args.size, args.runs)]
+        return [run_startup((args.level or [str(DEFAULT_LEVEL)])[0], args.size, args.runs)]
+    if target == "gym":
+        from game.commands.bench.gym import run_gym
+
+        return run_gym(args.level, args.steps)
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]

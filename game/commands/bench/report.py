@@ -11,6 +11,10 @@ def _spread(s: dict, unit: str = "ms") -> str:
 def describe(r: dict) -> list[str]:
     """The human-readable lines of one case's result."""
     case = r["case"]
+    if case == "gym":
+        from game.commands.bench.gym import describe as gym_line
+
+        return [gym_line(r)]
     if case == "scene":
         what = "one particle array" if r["particles"] else "one object each"
         lines = [f"scene      {r['spheres']} spheres, {r['billboards']} billboards ({what}) at "
