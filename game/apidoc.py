@@ -33,6 +33,7 @@ SECTIONS = [  # (title, names); every name of game.api.__all__ is in one
     ("Running levels", ["Level", "load_level", "parse_level", "check_file", "run",
                         "state_hash", "InputState", "InputScript", "games", "registered",
                         "Assets"]),
+    ("Bots and headless runs at scale", ["Observation", "BotDriver", "bot_names", "make_bot"]),
 ]
 
 INTRO = """\
