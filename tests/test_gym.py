@@ -176,3 +176,32 @@ def test_the_training_loop_of_the_docs_runs():
                          timeout=300, check=True).stdout
     last = out.strip().splitlines()[-1]
     assert re.fullmatch(r"\d+ episodes, mean return -?\d+\.\d", last), out
+
+
+def test_bench_gym_prints_steps_per_second_of_every_case_and_miniworlds_or_why_not():
+    import json
+    import subprocess
+    import sys
+
+    proc = subprocess.run([sys.executable, "-m", "game", "bench", "gym", "--level",
+                           "space/level1", "--steps", "4", "--json"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    rows = [json.loads(line) for line in proc.stdout.splitlines()]
+    mini, ours = rows[0], rows[1:]
+    assert mini["env"] == "MiniWorld-Hallway-v0"
+    assert "missing" in mini or mini["steps_per_s"] > 0
+    cases = {(r["obs"], r["frame_skip"], r["envs"]) for r in ours}
+    assert cases == {(o, f, n) for o in ("rgb", "state") for f in (1, 4) for n in (1, 2)}
+    assert all(r["env"] == "space/level1" and r["steps_per_s"] > 0 for r in ours)
+    assert all(("vs" in r) == ("missing" not in mini and r["obs"] == "rgb"
+                               and r["frame_skip"] == 1) for r in ours)
+
+
+def test_the_headless_modules_name_no_game():
+    from tests.test_layers import game_packages, offenders, within
+
+    games = game_packages()
+    for package in ("sweep", "gym"):
+        assert offenders(package, lambda m: not within(m, games)) == []
+    assert offenders("sweep", lambda m: not m.startswith("game.render")) == []
