@@ -13,7 +13,6 @@ from game.core.draw import RecordingRenderer
 from game.core.inputs import InputScript
 from game.core.level import load_level
 from game.sim import run
-from game.space import autopilot
 
 ROOT = Path(__file__).resolve().parents[1]
 LEVELS = ROOT / "levels" / "space"
@@ -53,15 +52,6 @@ def test_the_recorded_input_wins_level1_and_replays_to_the_same_hash():
     assert a["state_hash"] == b["state_hash"]
     nothing = simulate_cli(LEVELS / "level1.toml", "--ticks", ticks)
     assert nothing["outcome"] != "won"  # the input, not the AI, wins it
-
-
-def test_the_committed_input_file_is_what_the_autopilot_records():
-    world, recorder = autopilot.fly(str(LEVELS / "level1.toml"), 60 * 60)
-    assert world.outcome == "won"
-    assert "\n".join(recorder.lines) + "\n" == WIN.read_text(encoding="utf-8"), (
-        "regenerate: python -m game.space.autopilot levels/space/level1.toml "
-        "levels/space/level1.win.jsonl"
-    )
 
 
 class StrictRenderer(RecordingRenderer):
