@@ -7,7 +7,6 @@ and the PNG is written atomically.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 from game.core.errors import UserError
@@ -64,16 +63,18 @@ def plot(rows: list[dict], out: str | os.PathLike, title: str = "") -> Path:
     n = sum(e["runs"] for e in table)
     fig.suptitle(title or f"sweep: {n} runs", fontsize="medium")
     fig.tight_layout()
+    import io
+
+    from game.core.files import atomic_write_bytes
+
     out = Path(out)
-    fd, tmp = tempfile.mkstemp(suffix=".png", prefix=f".{out.name}.", dir=out.parent or ".")
-    os.close(fd)
+    buf = io.BytesIO()
     try:
-        fig.savefig(tmp, dpi=110)
-        os.replace(tmp, out)
-    except OSError as exc:
-        raise UserError(f"{out}: cannot write the plot ({exc.strerror})") from None
+        fig.savefig(buf, format="png", dpi=110)
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    try:
+        atomic_write_bytes(out, buf.getvalue())
+    except OSError as exc:
+        raise UserError(f"{out}: cannot write the plot ({exc.strerror})") from None
     return out
