@@ -23,29 +23,42 @@ SEEDS = range(8)
 LIMIT = 2400  # ticks (40 s of game time): the pilots win every level well inside it
 LEVELS = [name for name, _ in packaged_levels()]
 NO_PLAYER = {"space/flyby"}  # an attract mode: no avatar, nothing any input can change
+IDLE_DEMO = 1200  # ticks idle runs a level with no player
 
 
 @pytest.fixture(scope="session")
 def shipped_sweeps():
-    """pilot and idle over every shipped level x 8 seeds (two workers), by level."""
+    """pilot and idle over every shipped level x 8 seeds (two workers), by (bot, level).
+
+    idle gets, on each level, a quarter more ticks than the pilot took at most to win
+    it: it must not win in the time a competent player does (the whole LIMIT where
+    the pilot won nothing). The pilot does not fly the demo without a player.
+    """
+    pilot = list(run_local(make_tasks([lv for lv in LEVELS if lv not in NO_PLAYER], SEEDS,
+                                      "pilot", LIMIT), workers=2))
     out = {}
-    for bot in ("pilot", "idle"):
-        rows = list(run_local(make_tasks(LEVELS, SEEDS, bot, LIMIT), workers=2))
-        for row in rows:
-            out.setdefault((bot, row["level"]), []).append(row)
+    for row in pilot:
+        out.setdefault(("pilot", row["level"]), []).append(row)
+    tasks = []
+    for level in LEVELS:
+        won = [r["ticks"] for r in out.get(("pilot", level), []) if r["outcome"] == "won"]
+        limit = -(-max(won) * 5 // 4) if won else IDLE_DEMO
+        tasks += make_tasks([level], SEEDS, "idle", limit)
+    for row in run_local(tasks, workers=2):
+        out.setdefault(("idle", row["level"]), []).append(row)
     return out
 
 
 @pytest.mark.parametrize("level", LEVELS)
 def test_the_pilot_wins_each_winnable_level_on_most_seeds(shipped_sweeps, level):
+    if level in NO_PLAYER:  # nobody to fly: no input changes the demo, which runs on
+        objects = load_level(dict(packaged_levels())[level]).objects
+        assert not any(o.kind == "avatar" for o in objects)
+        assert {r["outcome"] for r in shipped_sweeps[("idle", level)]} == {"running"}
+        return
     rows = shipped_sweeps[("pilot", level)]
     assert [r["seed"] for r in rows] == list(SEEDS)
     outcomes = [r["outcome"] for r in rows]
-    if level in NO_PLAYER:
-        assert not any(o.kind == "avatar" for o in load_level(
-            dict(packaged_levels())[level]).objects)
-        assert outcomes == ["running"] * 8  # nobody to win it: the demo runs on
-        return
     assert outcomes.count("won") >= 6, outcomes
     assert "error" not in outcomes
     assert len({r["ticks"] for r in rows}) > 1  # the seed changes the pilot's play

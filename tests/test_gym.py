@@ -43,10 +43,9 @@ def test_the_rgb_observation_is_the_level_right_side_up():
     assert sky[2] > ground[2] + 20  # blue sky on top, grass below
     assert len({tuple(p) for p in frame.reshape(-1, 3)}) > 100  # a picture, not a fill
     assert np.array_equal(env.render(), frame)
-    big = RetroEnv("troll/level1", obs="rgb", size=(160, 120))  # one context, made larger
+    big = RetroEnv("troll/level1", obs="rgb", size=(160, 120))  # the context made anew
     assert big.reset(seed=0)[0].shape == (120, 160, 3)
-    again = env.reset(seed=0)[0].astype(int)  # on the new context: the same picture
-    assert np.abs(again - frame).max() <= 1 and (again != frame).any(-1).mean() < 0.01
+    assert np.array_equal(env.reset(seed=0)[0], frame)  # and again: the same picture
 
 
 def test_actions_rewards_and_the_ends_of_an_episode():
@@ -188,9 +187,11 @@ def test_bench_gym_prints_steps_per_second_of_every_case_and_miniworlds_or_why_n
                           capture_output=True, text=True, timeout=600)
     assert proc.returncode == 0, proc.stderr
     rows = [json.loads(line) for line in proc.stdout.splitlines()]
-    mini, ours = rows[0], rows[1:]
-    assert mini["env"] == "MiniWorld-Hallway-v0"
-    assert "missing" in mini or mini["steps_per_s"] > 0
+    minis = [r for r in rows if r["env"] == "MiniWorld-Hallway-v0"]
+    ours = [r for r in rows if r not in minis]
+    assert rows[:len(minis)] == minis and minis  # measured first, or said why not
+    mini = minis[0]
+    assert "missing" in mini or [r["envs"] for r in minis] == [1, 2]
     cases = {(r["obs"], r["frame_skip"], r["envs"]) for r in ours}
     assert cases == {(o, f, n) for o in ("rgb", "state") for f in (1, 4) for n in (1, 2)}
     assert all(r["env"] == "space/level1" and r["steps_per_s"] > 0 for r in ours)

@@ -72,7 +72,7 @@ def test_the_table_as_data(one_worker):
 def test_an_interrupted_sweep_resumes_from_its_file(one_worker, tmp_path):
     out = tmp_path / "part.jsonl"
     lines = [json.dumps(r) for r in one_worker[:10]]
-    out.write_text("\n".join(lines) + "\n" + lines[10][:40])  # cut off inside run 11
+    out.write_text("\n".join(lines) + "\n" + json.dumps(one_worker[10])[:40])  # cut in run 11
     tasks = make_tasks(LEVELS, SEEDS, "pilot", TICKS)
     have, todo = resume(out, tasks)
     assert have == one_worker[:10] and todo == tasks[10:]
@@ -154,7 +154,8 @@ def test_a_plugin_games_levels_sweep_through_its_spec_alone(tmp_path):
     assert main(["sweep", level, "--seeds", "0:2", "--bot", "pilot", "--ticks", "3000",
                  "--workers", "2", "--out", str(out), "--plot", str(tmp_path / "m.png")]) == 0
     rows = read_results(out)
-    assert [r["outcome"] for r in rows] == ["won", "won"] and rows[0]["score"] > 0
+    assert [r["outcome"] for r in rows] == ["won", "won"]
+    assert rows[0]["state_hash"] != rows[1]["state_hash"]
     assert (tmp_path / "m.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

@@ -155,9 +155,3 @@ class BotDriver:
             self.step()
         return self.world
 
-
-def play_bot(world, spec_bot: str, seed: int, ticks: int, recorder=None,
-             stop_at_end: bool = True):
-    """Run bot ``spec_bot`` of the world's game on ``world`` for up to ``ticks`` steps."""
-    policy = make_bot(world.spec, spec_bot, seed)
-    return BotDriver(world, policy, recorder, spec_bot).run(ticks, stop_at_end)

@@ -2,9 +2,12 @@
 
 The first environment that needs a picture makes the context (SDL's offscreen driver
 with EGL, :func:`game.render.use_offscreen`) and a :class:`GLRenderer`; every later
-one in the process shares them. A frame is drawn as ``render`` draws one (the
-renderer as it is) into the bottom-left ``w x h`` of the surface, read back with
-glReadPixels and turned right side up: an ``(h, w, 3)`` uint8 array, row 0 at the top.
+one in the process shares them. The surface is always the size of the frame asked
+for (another size makes the context again: the rasteriser's results depend a little
+on the surface's size, and a frame must depend only on the world and its size), so
+keep to one size per process. A frame is drawn as ``render`` draws one (the renderer
+as it is), read back with glReadPixels and turned right side up: an ``(h, w, 3)``
+uint8 array, row 0 at the top.
 
 Nothing here is imported until a picture is asked for, so ``obs="state"`` never
 loads OpenGL.
@@ -22,7 +25,7 @@ _HOST = None  # the process's FrameHost
 
 
 class FrameHost:
-    """The process's GL context and renderer, as large as the largest frame asked for."""
+    """The process's GL context and renderer, for frames of one size."""
 
     def __init__(self, size: tuple[int, int]):
         from game.render import use_offscreen
@@ -34,16 +37,20 @@ class FrameHost:
         self.pid = os.getpid()
         self.ctx = Context(size, title="retro3d gym", resizable=False)
         self.renderer = GLRenderer(self.ctx.size)
-        self.capacity = self.ctx.size
+        self.size = self.ctx.size
 
-    def fits(self, size) -> bool:
-        return size[0] <= self.capacity[0] and size[1] <= self.capacity[1]
+    def current(self) -> bool:
+        """Whether its context is still the process's display (other code in the process,
+        a test's own render, may have closed it or made another)."""
+        from game.render import load_pygame
+
+        display = load_pygame().display
+        return (self.pid == os.getpid() and display.get_init()
+                and display.get_surface() is self.ctx.surface)
 
     def frame(self, world, size: tuple[int, int], hud: bool = False) -> np.ndarray:
         """Draw ``world`` at ``size`` and return its pixels, (h, w, 3) uint8, top row first."""
         r = self.renderer
-        if r.size != tuple(size):
-            r.resize(size)
         r.draw_frame(world, ALPHA, hud=hud)
         return r.read_pixels()
 
@@ -57,13 +64,13 @@ class FrameHost:
 
 
 def host(size: tuple[int, int]) -> FrameHost:
-    """The process's frame host, made (or made larger) for frames of ``size``."""
+    """The process's frame host, made (again) for frames of ``size``."""
     global _HOST
-    if _HOST is not None and (_HOST.pid != os.getpid() or not _HOST.fits(size)):
-        if _HOST.pid == os.getpid():
-            _HOST.close()
-            size = (max(size[0], _HOST.capacity[0]), max(size[1], _HOST.capacity[1]))
-        _HOST = None  # a forked child cannot use its parent's context: a new one
+    if _HOST is not None and not _HOST.current():
+        _HOST = None  # gone (or a forked child's copy of its parent's): a new one
+    if _HOST is not None and _HOST.size != tuple(size):
+        _HOST.close()
+        _HOST = None
     if _HOST is None:
         _HOST = FrameHost(size)
     return _HOST

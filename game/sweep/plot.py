@@ -52,8 +52,8 @@ def plot(rows: list[dict], out: str | os.PathLike, title: str = "") -> Path:
             if not secs:
                 continue
             at = y + (0.15 if outcome == "won" else -0.15)
-            right.boxplot([secs], positions=[at], vert=False, widths=0.22, showfliers=False,
-                          manage_ticks=False, medianprops={"color": "black"})
+            right.boxplot([secs], positions=[at], orientation="horizontal", widths=0.22,
+                          showfliers=False, manage_ticks=False, medianprops={"color": "black"})
             jitter = [at + 0.08 * (((i * 7919) % 11) / 10 - 0.5) for i in range(len(secs))]
             right.scatter(secs, jitter, s=9, color=COLORS[outcome], alpha=0.7, zorder=3)
     left.set_ylim(-0.6, len(levels) - 0.4)
