@@ -19,6 +19,15 @@ from tests.test_sweep import marble_level
 SHIPPED = [name for name, _ in packaged_levels()]
 
 
+@pytest.fixture(scope="module", autouse=True)
+def gl_context_closed_after():
+    """The module's environments share one GL context; close it for the next module's."""
+    yield
+    from game.gym import frames
+
+    frames.close()
+
+
 def test_every_shipped_level_is_registered():
     ids = set(game.gym.ENV_IDS)
     assert {f"retro3d/{n.replace('/', '-')}" for n in SHIPPED} <= ids
@@ -46,6 +55,11 @@ def test_the_rgb_observation_is_the_level_right_side_up():
     big = RetroEnv("troll/level1", obs="rgb", size=(160, 120))  # the context made anew
     assert big.reset(seed=0)[0].shape == (120, 160, 3)
     assert np.array_equal(env.reset(seed=0)[0], frame)  # and again: the same picture
+    big.close()
+    env.close()
+    from game.gym import frames
+
+    assert frames._HOST is None  # the last one to close let the context go
 
 
 def test_actions_rewards_and_the_ends_of_an_episode():

@@ -112,7 +112,7 @@ class RetroEnv(gym.Env):
         if self.obs_mode != "state":
             from game.gym.frames import host
 
-            host(self.size).forget()  # a new world: the last one's GL names go
+            host(self.size, self).forget()  # a new world: the last one's GL names go
         return self._observe(), {**self._info(), "state_hash": self.state_hash()}
 
     def step(self, action):
@@ -143,6 +143,14 @@ class RetroEnv(gym.Env):
             return None
         return self._frame()
 
+    def close(self):
+        """Let go of the process's GL context (the last environment to close frees it)."""
+        if self.obs_mode != "state" or self.render_mode is not None:
+            from game.gym.frames import release
+
+            release(self)
+        super().close()
+
     def state_hash(self) -> str:
         """The state hash of the world now (what ``simulate`` prints)."""
         from game.core.statehash import state_hash
@@ -166,7 +174,7 @@ class RetroEnv(gym.Env):
     def _frame(self) -> np.ndarray:
         from game.gym.frames import host
 
-        return host(self.size).frame(self.world, self.size, self.hud)
+        return host(self.size, self).frame(self.world, self.size, self.hud)
 
     def _fields(self) -> dict:
         values = self._observation.read(self.world)

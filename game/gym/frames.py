@@ -22,6 +22,7 @@ import numpy as np
 ALPHA = 1.0 - 1e-9  # the frame shows the world as the last step left it
 
 _HOST = None  # the process's FrameHost
+_USERS: set[int] = set()  # ids of the environments drawing with it
 
 
 class FrameHost:
@@ -63,9 +64,12 @@ class FrameHost:
         self.ctx.close()
 
 
-def host(size: tuple[int, int]) -> FrameHost:
-    """The process's frame host, made (again) for frames of ``size``."""
+def host(size: tuple[int, int], user: object = None) -> FrameHost:
+    """The process's frame host, made (again) for frames of ``size``; ``user`` (an
+    environment) keeps it open until it calls :func:`release`."""
     global _HOST
+    if user is not None:
+        _USERS.add(id(user))
     if _HOST is not None and not _HOST.current():
         _HOST = None  # gone (or a forked child's copy of its parent's): a new one
     if _HOST is not None and _HOST.size != tuple(size):
@@ -74,3 +78,18 @@ def host(size: tuple[int, int]) -> FrameHost:
     if _HOST is None:
         _HOST = FrameHost(size)
     return _HOST
+
+
+def release(user: object) -> None:
+    """``user`` draws no more; the last one closes the context (its GL names go too)."""
+    _USERS.discard(id(user))
+    if not _USERS:
+        close()
+
+
+def close() -> None:
+    """Close the process's context now, if it has one."""
+    global _HOST
+    if _HOST is not None and _HOST.current():
+        _HOST.close()
+    _HOST = None
