@@ -139,7 +139,7 @@ def test_every_value_has_a_metavar_of_one_style_and_every_default_shows(capsys):
                 continue
             where = f"{name} {'/'.join(action.option_strings) or action.dest}"
             # LEVEL, FILE, N, WxH, CASE|LEVEL: what the value is, never the option's name
-            assert re.fullmatch(r"[A-Z][A-Z0-9|,.\[\]]*|WxH", action.metavar or ""), where
+            assert re.fullmatch(r"[A-Z][A-Z0-9|,.:\[\]]*|WxH", action.metavar or ""), where
             if action.default is not None and action.default is not False:
                 shown = sub._get_formatter()._get_help_string(action)
                 assert "default" in shown, where

@@ -34,6 +34,7 @@ from game.troll.avatar import DEFAULT_KEYS, MOUSE_TURN, Avatar
 from game.troll.bullet import Bullet
 from game.troll.flag import Flag
 from game.troll.hud import HELP, HELP_SECONDS, hud, score  # noqa: F401  (HELP: the key help)
+from game.troll.pilot import OBSERVATION, pilot
 from game.troll.terrain import MAX_CELLS, MAX_LATTICE, MAX_SIZE, Terrain
 from game.troll.troll import Troll
 
@@ -140,4 +141,5 @@ SPEC = GameSpec(
                                   "flag"),
     limits=(("terrain side", MAX_SIZE, "m"), ("terrain cells per side", MAX_CELLS, "cells"),
             ("noise lattice per side, finest octave", MAX_LATTICE, "points")),
+    bots={"pilot": pilot}, observation=OBSERVATION,
 )

@@ -38,6 +38,7 @@ from marble_maze.gem import Gem
 from marble_maze.goal import Goal
 from marble_maze.hole import Hole
 from marble_maze.marble import Marble
+from marble_maze.pilot import OBSERVATION, pilot
 from marble_maze.wall import Wall
 
 ASSETS = Path(__file__).resolve().parent / "assets"  # textures/, meshes/, sounds/
@@ -170,4 +171,6 @@ SPEC = GameSpec(
     controls=CONTROLS,
     music="theme",  # marble_maze/assets/sounds/theme.wav, made by assetgen.py
     palette=("marble", "floor", "wall", "hole", "gem", "goal", "bumper"),
+    bots={"pilot": pilot},
+    observation=OBSERVATION,
 )

@@ -21,6 +21,7 @@ that finish in about a minute, as a table. The cases (one module each):
 * ``small`` (small.py): every shipped level's 80x60 frames (step, draw without the
   HUD, glReadPixels) per second beside MiniWorld-Hallway-v0's steps per second;
 * ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn.
+* ``gym`` (gym.py): Gymnasium environment steps per second, beside MiniWorld's.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
 ``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
@@ -35,7 +36,7 @@ import sys
 from game.commands import integer
 from game.commands.bench.startup import STARTUP_LEVEL
 
-CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step", "gym")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -88,8 +89,9 @@ def add_parser(sub) -> None:
     p.add_argument("--sphere-error", type=float, default=None, metavar="PX",
                    help="small: draw small spheres coarser within PX pixels (the renderer's "
                    "sphere_error_px; default: every sphere as asked)")
-    p.add_argument("--level", default=None, metavar="LEVEL",
-                   help=f"startup: the level play opens (default: {STARTUP_LEVEL})")
+    p.add_argument("--level", default=None, action="append", metavar="LEVEL",
+                   help=f"startup: the level play opens (default: {STARTUP_LEVEL}); gym: a "
+                   "level to measure (again for more; default space/level1 and troll/level1)")
     p.add_argument("--only", default=None, metavar="TEXT",
                    help="hostile: only the inputs whose label holds TEXT (space ship, Paeth)")
     p.set_defaults(run=run)
@@ -133,8 +135,8 @@ def check(args) -> None:
                             f"{suggest(target, [*CASES, *level_names()])}; expected a case "
                             f"({', '.join(CASES)}), a level file (.toml) or a level name")
         load_level(target)  # a missing or broken level: one line, before anything runs
-    if args.level:
-        load_level(args.level)
+    for level in args.level or ():
+        load_level(level)
 
 
 def run_one(target: str, args, profile) -> list[dict]:
@@ -169,12 +171,16 @@ def run_one(target: str, args, profile) -> list[dict]:
     if target == "startup":
         from game.commands.bench.startup import run_startup
 
-        return [run_startup(args.level or STARTUP_LEVEL, args.size, args.runs)]
+        return [run_startup((args.level or [STARTUP_LEVEL])[0], args.size, args.runs)]
     if target in ("small", "step"):
         from game.commands.bench.small import run_small, run_steps
 
         return [run_small(args.frames, profile, args.sphere_error) if target == "small"
                 else run_steps(args.steps, profile)]
+    if target == "gym":
+        from game.commands.bench.gym import run_gym
+
+        return run_gym(args.level, args.steps)
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]
