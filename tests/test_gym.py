@@ -13,7 +13,6 @@ from gymnasium.utils.env_checker import check_env
 
 import game.gym
 from game.core.paths import packaged_levels
-from game.core.registry import games
 from game.gym import DiscreteActions, RetroEnv
 from tests.test_sweep import marble_level
 
@@ -152,14 +151,15 @@ def test_the_same_seed_and_actions_give_the_same_episode_in_other_processes():
     assert hash_other != hash_here
 
 
-def test_a_plugin_games_level_is_an_environment_through_its_spec_alone():
-    env = RetroEnv(marble_level("level2"), obs="both", axes=True, render_mode="rgb_array")
+def test_a_plugin_games_level_is_an_environment_through_its_spec_alone(marble_game):
+    env = RetroEnv(marble_level(marble_game, "level2"), obs="both", axes=True,
+                   render_mode="rgb_array")
     with warnings.catch_warnings():
         warnings.filterwarnings("ignore", ".*A Box observation space")
         check_env(env)
     obs, _ = env.reset(seed=0)
     assert set(obs) >= {"rgb", "position", "gem", "lives"} and obs["lives"][0] == 5
-    assert env.action_names == [a.name for a in games()["marble"].controls.actions]
+    assert env.action_names == [a.name for a in marble_game.controls.actions]
     assert env.action_names == ["up", "down", "left", "right"]
 
 

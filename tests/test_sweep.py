@@ -11,7 +11,7 @@ import pytest
 from game.cli import main
 from game.core.errors import UserError
 from game.core.inputs import InputState
-from game.core.registry import games, registered
+from game.core.registry import registered
 from game.sweep import level_table, make_tasks, read_results, resume, run_local
 from tests.fakegame import SPEC as FAKE
 
@@ -137,19 +137,15 @@ def test_a_bad_level_stops_the_sweep_before_it_starts(tmp_path, capsys):
         make_tasks(["space/nothing"], [0], "idle")
 
 
-def marble_level(name: str) -> str:
-    """A marble level file: from its spec's levels folder, or the example's checkout."""
+def marble_level(spec, name: str) -> str:
+    """A level file of the marble example, from its spec's levels folder."""
     from pathlib import Path
 
-    spec = games()["marble"]
-    if spec.levels is not None:
-        return str(Path(spec.levels) / f"{name}.toml")
-    return str(Path(__file__).resolve().parents[1] / "examples" / "marble" / "levels"
-               / f"{name}.toml")
+    return str(Path(spec.levels) / f"{name}.toml")
 
 
-def test_a_plugin_games_levels_sweep_through_its_spec_alone(tmp_path):
-    level = marble_level("level1")
+def test_a_plugin_games_levels_sweep_through_its_spec_alone(marble_game, tmp_path):
+    level = marble_level(marble_game, "level1")
     out = tmp_path / "m.jsonl"
     assert main(["sweep", level, "--seeds", "0:2", "--bot", "pilot", "--ticks", "3000",
                  "--workers", "2", "--out", str(out), "--plot", str(tmp_path / "m.png")]) == 0
