@@ -55,13 +55,11 @@ def resolve_level(ref: str | os.PathLike, base: str | os.PathLike | None = None)
         if not path.is_file():
             raise UserError(f"{path}: level file not found")
         return path
-    from game.core.paths import packaged_level, packaged_levels
+    from game.core.paths import packaged_level, unknown_level
 
     path = packaged_level(text)  # the names `python -m game levels` lists
     if path is None:
-        known = ", ".join(name for name, _ in packaged_levels())
-        raise UserError(f"{text!r}: not a level file (*.toml) nor a packaged level name "
-                        f"(python -m game levels lists them: {known})")
+        raise UserError(f"{text}: {unknown_level(text)}")
     return path
 
 
@@ -165,6 +163,19 @@ class LevelRun:
             self._tracker.apply(down, up, axes)
             self._recorder.record(tick, down, up, axes)
             self.world.step(self._tracker.snapshot())
+        return self
+
+    def play(self, bot: str, max_ticks: int, stop_at_end: bool = True) -> LevelRun:
+        """Let the game's bot ``bot`` (``pilot``, ``idle``, ``random``...) play, seeded
+        with this run's seed, for at most ``max_ticks`` steps or until the level ends.
+
+        Its inputs are recorded with the others, so :meth:`save_inputs` writes them.
+        """
+        from game.core.bots import BotDriver, make_bot
+
+        policy = make_bot(self.level.spec, bot, self.seed)
+        BotDriver(self.world, policy, self._recorder, bot, self._tracker).run(
+            max_ticks, stop_at_end)
         return self
 
     def run_until_end(self, max_ticks: int) -> LevelRun:

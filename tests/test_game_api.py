@@ -375,7 +375,7 @@ def test_hurt_flash_fades_over_its_steps_after_world_damage():
 
 def test_importing_the_games_warns_of_no_deprecated_name():
     code = ("import warnings; warnings.simplefilter('error', DeprecationWarning)\n"
-            "import game.space, game.troll, game.space.autopilot\n"
+            "import game.space, game.troll, game.space.pilot, game.troll.pilot\n"
             "from game.api.tools import load_level, run_ticks\n"
             "for lv in ('space/level1', 'troll/level1'):\n"
             "    run_ticks(load_level('levels/' + lv + '.toml').build(0), 30)\n")

@@ -266,7 +266,7 @@ def test_a_plugin_that_exits_on_import_breaks_only_itself(tmp_path, raised):
     kind = raised.split("(")[0]
     assert proc.returncode == 0 and "quitter  (quitter 1.0, quitter_plugin:SPEC)" in proc.stdout
     assert f"  broken: cannot import it ({kind}" in proc.stdout
-    assert "space  (retro3d " in proc.stdout
+    assert "space  (retro3d-engine " in proc.stdout
     proc, _ = game("simulate", LEVEL1, "--ticks", 3, env=env)
     assert proc.returncode == 0
     level = tmp_path / "q.toml"
@@ -485,7 +485,7 @@ def test_an_unexpected_error_keeps_a_recovery_copy_that_the_next_edit_opens(tmp_
     level.write_text(saved)
     model = EditorModel(level, recover=True)
 
-    def crash(self, clock_fps=60):
+    def crash(self, clock_fps=60, stop=None):
         self.model.move_to([p.kind for p in model.level.objects].index("ship"), 5.0, 6.0)
         raise RuntimeError("a bug")
 

@@ -11,7 +11,9 @@ names with their signatures, and the attributes of objects and the world with un
   damage path), :class:`Event`, :data:`HITTABLE`, :class:`InputState` (``world.input``),
   :class:`Assets` (``world.assets``); the step, in order: ``control(dt)`` +
   ``interact(other)``, then ``animate(dt)``; ``draw(renderer)`` per frame.
-* A game: :class:`GameSpec`, :class:`Controls`, :class:`Action`; the stock ``camera``
+* A game: :class:`GameSpec`, :class:`Controls`, :class:`Action`, :class:`Observation`
+  (what a headless agent sees of the world; ``GameSpec.bots`` are ``factory(seed) ->
+  policy`` with ``policy(world) -> InputState``); the stock ``camera``
   kind :class:`LevelCamera` with :func:`take_view` and :func:`check_cameras`.
 * Level keys: :class:`ObjectParams` (base of a kind's ``Params``), :class:`Model`
   (base of a settings table), and the range-checked types ``Finite``, ``Positive``, ...
@@ -85,7 +87,7 @@ from game.core.schema import (
     TextureRef,
     Vec3,
 )
-from game.core.spec import Action, Controls, GameSpec
+from game.core.spec import Action, Controls, GameSpec, Observation
 from game.core.spline import PathKey, PathParams, Spline, TimedPath
 from game.core.world import Event, World
 from game.md2 import Animator, Md2Model, Move, load_model
@@ -107,7 +109,7 @@ __all__ = [
     # objects and the world
     "GameObject", "World", "Event", "HITTABLE", "DT", "TICK_RATE", "InputState", "Assets",
     # a game
-    "GameSpec", "Action", "Controls", "LevelCamera", "CameraParams", "take_view",
+    "GameSpec", "Action", "Controls", "Observation", "LevelCamera", "CameraParams", "take_view",
     "check_cameras", "builtin_levels", "UserError", "warn",
     # level keys
     "Model", "ObjectParams", "AssetRef", "Color", "Coord", "Count", "Degrees", "Direction",

@@ -451,6 +451,14 @@ def level_hash(path: str | os.PathLike) -> str | None:
     return hashlib.sha256(data).hexdigest()[:HASH_DIGITS]
 
 
+def recorded_name(path) -> str:
+    """How a recording names its level: the shipped name (``space/level2``), else the
+    file's absolute path."""
+    from game.core.paths import shipped_level_name
+
+    return shipped_level_name(path) or str(Path(path).resolve())
+
+
 def level_mismatch(script: InputScript, name: str, path, where: str) -> str | None:
     """The one warning line when ``script`` was recorded on another level than the file
     ``path`` (named ``name`` by the user), or on that file as it was before; None when

@@ -32,6 +32,7 @@ from game.space.bullet import Bullet
 from game.space.effects import EXHAUST
 from game.space.explosion import Explosion
 from game.space.hud import hud
+from game.space.pilot import OBSERVATION, pilot
 from game.space.planet import Planet, PlanetParams
 from game.space.ship import Ship
 
@@ -131,4 +132,5 @@ SPEC = GameSpec(name="space", kinds=KINDS, settings=SpaceSettings, setup=setup, 
                 description="A space shooter: destroy every raider ship.",
                 title="Space shooter", levels=builtin_levels("space"), score=score,
                 controls=CONTROLS, music="music_space",
-                palette=("avatar", "ship", "planet", "camera", "figure", "emitter"))
+                palette=("avatar", "ship", "planet", "camera", "figure", "emitter"),
+                bots={"pilot": pilot}, observation=OBSERVATION)

@@ -202,7 +202,7 @@ class Player(PlayerOptions, PlayerResults):
     def start(self, level) -> None:
         """A fresh run of ``level``: a new world, recording and input, the ready moment."""
         from game.core.clock import FixedClock
-        from game.core.inputs import InputRecorder, LiveInput, level_hash
+        from game.core.inputs import InputRecorder, LiveInput, level_hash, recorded_name
 
         ran = self.world.tick if self.world is not None else 0
         self.show(level)
@@ -488,13 +488,30 @@ class Player(PlayerOptions, PlayerResults):
 
         draw_overlay(self, renderer)
 
-    def run(self, max_frames: int | None = None) -> int:
-        try:
-            while self.running and (max_frames is None or self.frames < max_frames):
-                self.frame()
-        finally:
-            self.close()
-        return 0
+    def run(self, max_frames: int | None = None, stop=None) -> int:
+        """The loop until quit (or ``max_frames``); the exit code (see game.ui.signals).
+
+        SIGTERM and SIGINT end it as quitting does, without the dialog: changed
+        settings are saved, the recording written and the window closed; ``stop`` is
+        the :class:`~game.ui.signals.StopSignals` entered before the window opened.
+        """
+        from game.ui.signals import StopSignals
+
+        stop = stop or StopSignals()
+        with stop:
+            try:
+                while (self.running and stop.signum is None
+                       and (max_frames is None or self.frames < max_frames)):
+                    self.frame()
+                if stop.signum is not None and self.options_dirty:
+                    from game.core.errors import warn
+
+                    problem = self.store.save()  # the options menu was open: keep its changes
+                    if problem:
+                        warn(problem)
+            finally:
+                self.close()
+        return stop.exit_code()
 
     def record_file(self, level) -> Path | None:
         """Where ``--record`` keeps the last run of ``level``: the file named for the first
@@ -536,14 +553,6 @@ class Player(PlayerOptions, PlayerResults):
             self.audio.music(None)
             self.renderer.close()
             self.ctx.close()
-
-
-def recorded_name(path) -> str:
-    """How a recording names its level: the shipped name (``space/level2``), else the
-    file's absolute path."""
-    from game.core.paths import shipped_level_name
-
-    return shipped_level_name(path) or str(Path(path).resolve())
 
 
 def clock_source():

@@ -14,8 +14,6 @@ as when it was played.
 
 from __future__ import annotations
 
-import json
-
 SPEEDS = (0.25, 0.5, 1.0, 2.0, 4.0)
 BAR_COLOR = (0.7, 0.9, 1.0, 1.0)
 OVERLAY_BAND = 60  # pixels at the bottom of the window the replay's lines and bar take
@@ -136,7 +134,9 @@ class Replay:
         return summary(self.p.world, self.level_arg, self.end)
 
     def print_summary(self) -> None:
-        print(json.dumps(self.summary(), sort_keys=False), file=self.p.out, flush=True)
+        from game.sim import summary_line
+
+        print(summary_line(self.summary()), file=self.p.out, flush=True)
 
     def overlay(self, renderer) -> None:
         """The replay's state, its keys and a progress bar at the bottom, above the FPS

@@ -20,7 +20,8 @@ that finish in about a minute, as a table. The cases (one module each):
 * a level file or shipped level name (level.py): ms per step and per drawn frame;
 * ``small`` (small.py): every shipped level's 80x60 frames (step, draw without the
   HUD, glReadPixels) per second beside MiniWorld-Hallway-v0's steps per second;
-* ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn;
+* ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn.
+* ``gym`` (gym.py): Gymnasium environment steps per second, beside MiniWorld's.
 * ``explosion`` (explosion.py): the eye inside the biggest explosion the games make, at
   960x540: the frame as drawn, with the near-particle cap off, and with no explosion.
 
@@ -34,7 +35,10 @@ import argparse
 import json
 import sys
 
-CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step",
+from game.commands import integer
+from game.commands.bench.startup import STARTUP_LEVEL
+
+CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step", "gym",
          "explosion")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
@@ -58,18 +62,21 @@ def add_parser(sub) -> None:
         "all of them at the target sizes, as a table (about a minute).",
     )
     p.add_argument("targets", nargs="*", metavar="CASE|LEVEL",
-                   help=f"cases ({', '.join(CASES)}), level files (TOML) or shipped level "
-                   "names (space/level1)")
+                   help=f"cases ({', '.join(CASES)}), level files (TOML) or level "
+                   "names (space/level1); none: all cases, as a table")
     p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
     p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
-    p.add_argument("--size", default=BENCH_SIZE,
-                   help="viewport WxH in pixels (default 800x600; explosion 960x540)")
-    p.add_argument("--frames", type=int,
-                   help="frames to time (scene, trolls, levels 60; small 300 per level)")
-    p.add_argument("--steps", type=int,
-                   help="steps to time (sim 200, particles 100, levels 600; step 3000 per level)")
-    p.add_argument("--spheres", type=int, default=20, help="scene: spheres (20)")
-    p.add_argument("--billboards", type=int, default=200, help="scene: billboards (200)")
+    p.add_argument("--size", default=BENCH_SIZE, metavar="WxH",
+                   help="viewport in pixels (default: 800x600; explosion: 960x540)")
+    p.add_argument("--frames", type=integer, metavar="N",
+                   help="frames to time (default: 60; scene, trolls, levels; small: 300 per "
+                   "level)")
+    p.add_argument("--steps", type=integer, metavar="N",
+                   help="steps to time (default: sim 200, particles 100, levels 600; step: "
+                   "3000 per level)")
+    p.add_argument("--spheres", type=integer, default=20, metavar="N", help="scene: spheres")
+    p.add_argument("--billboards", type=integer, default=200, metavar="N",
+                   help="scene: billboards")
     p.add_argument("--particles", action="store_true",
                    help="scene: the billboards as one particle array, not one object each")
     p.add_argument("--floor", action="store_true",
@@ -77,18 +84,21 @@ def add_parser(sub) -> None:
     p.add_argument("--shots", metavar="PREFIX",
                    help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png; "
                    "explosion: PREFIX-ageN-capped.png, -uncapped.png, -none.png")
-    p.add_argument("--ships", default="100",
-                   help="sim: AI ships (100); several, as 100,1000, alternate in one run")
-    p.add_argument("--count", type=int,
-                   help="trolls: trolls (50); particles: particles (100000)")
-    p.add_argument("--runs", type=int, default=5, help="startup: timed processes (5)")
+    p.add_argument("--ships", default="100", metavar="N[,M...]",
+                   help="sim: AI ships; several, as 100,1000, alternate in one run")
+    p.add_argument("--count", type=integer, metavar="N",
+                   help="trolls: trolls (default: 50); particles: particles (default: 100000)")
+    p.add_argument("--runs", type=integer, default=5, metavar="N",
+                   help="startup: timed processes")
     p.add_argument("--raster-threads", type=int, default=None, metavar="N",
                    help="llvmpipe's rasteriser threads (LP_NUM_THREADS); 0: in the calling "
                    "thread (the same pixels); default: the driver's")
     p.add_argument("--sphere-error", type=float, default=None, metavar="PX",
                    help="small: draw small spheres coarser within PX pixels (the renderer's "
                    "sphere_error_px; default: every sphere as asked)")
-    p.add_argument("--level", default=None, help="startup: the level play opens (its default)")
+    p.add_argument("--level", default=None, action="append", metavar="LEVEL",
+                   help=f"startup: the level play opens (default: {STARTUP_LEVEL}); gym: a "
+                   "level to measure (again for more; default space/level1 and troll/level1)")
     p.add_argument("--only", default=None, metavar="TEXT",
                    help="hostile: only the inputs whose label holds TEXT (space ship, Paeth)")
     p.set_defaults(run=run)
@@ -113,13 +123,27 @@ def check(args) -> None:
                 raise UserError(f"--{name}: expected {low} to {LIMIT}, got {v}")
     if args.sphere_error is not None and not 0.0 < args.sphere_error <= 100.0:
         raise UserError(f"--sphere-error: expected pixels in (0, 100], got {args.sphere_error}")
-    from game.core.paths import packaged_level
+    from game.core.files import check_writable
+    from game.core.level import load_level
+    from game.core.levelmsg import suggest
+    from game.core.paths import level_names
+    from game.render.context import parse_size
 
+    parse_size(args.size)
+    if args.profile:
+        check_writable(args.profile, "--profile")
+    if args.shots:
+        check_writable(f"{args.shots}-project.png", "--shots")
     for target in args.targets:
-        if target not in CASES and not target.endswith(".toml") and not packaged_level(target):
-            raise UserError(f"bench: unknown case {target!r}; expected one of "
-                            f"{', '.join(CASES)}, a level file (.toml) or a shipped level "
-                            "name (space/level1)")
+        if target in CASES:
+            continue
+        if not (target.endswith(".toml") or "/" in target or "\\" in target):
+            raise UserError(f"bench: unknown case {target!r}"
+                            f"{suggest(target, [*CASES, *level_names()])}; expected a case "
+                            f"({', '.join(CASES)}), a level file (.toml) or a level name")
+        load_level(target)  # a missing or broken level: one line, before anything runs
+    for level in args.level or ():
+        load_level(level)
 
 
 def run_one(target: str, args, profile) -> list[dict]:
@@ -152,9 +176,9 @@ def run_one(target: str, args, profile) -> list[dict]:
         return run_hostile(args.only, None if args.json else lambda r: print(describe(r),
                                                                               flush=True))
     if target == "startup":
-        from game.commands.bench.startup import STARTUP_LEVEL, run_startup
+        from game.commands.bench.startup import run_startup
 
-        return [run_startup(args.level or STARTUP_LEVEL, args.size, args.runs)]
+        return [run_startup((args.level or [STARTUP_LEVEL])[0], args.size, args.runs)]
     if target == "explosion":
         from game.commands.bench.explosion import DEFAULT_SIZE, run_explosion
 
@@ -166,6 +190,10 @@ def run_one(target: str, args, profile) -> list[dict]:
 
         return [run_small(args.frames, profile, args.sphere_error) if target == "small"
                 else run_steps(args.steps, profile)]
+    if target == "gym":
+        from game.commands.bench.gym import run_gym
+
+        return run_gym(args.level, args.steps)
     from game.commands.bench.level import run_level
 
     return [run_level(target, args.steps or DEFAULTS["level_steps"], frames, size, profile)]

@@ -1,0 +1,95 @@
+"""The pictures of ``obs="rgb"``: one offscreen GL context per process, read back as uint8.
+
+The first environment that needs a picture makes the context (SDL's offscreen driver
+with EGL, :func:`game.render.use_offscreen`) and a :class:`GLRenderer`; every later
+one in the process shares them. The surface is always the size of the frame asked
+for (another size makes the context again: the rasteriser's results depend a little
+on the surface's size, and a frame must depend only on the world and its size), so
+keep to one size per process. A frame is drawn as ``render`` draws one (the renderer
+as it is), read back with glReadPixels and turned right side up: an ``(h, w, 3)``
+uint8 array, row 0 at the top.
+
+Nothing here is imported until a picture is asked for, so ``obs="state"`` never
+loads OpenGL.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+ALPHA = 1.0 - 1e-9  # the frame shows the world as the last step left it
+
+_HOST = None  # the process's FrameHost
+_USERS: set[int] = set()  # ids of the environments drawing with it
+
+
+class FrameHost:
+    """The process's GL context and renderer, for frames of one size."""
+
+    def __init__(self, size: tuple[int, int]):
+        from game.render import use_offscreen
+
+        use_offscreen()
+        from game.render.context import Context
+        from game.render.renderer import GLRenderer
+
+        self.pid = os.getpid()
+        self.ctx = Context(size, title="retro3d gym", resizable=False)
+        self.renderer = GLRenderer(self.ctx.size)
+        self.size = self.ctx.size
+
+    def current(self) -> bool:
+        """Whether its context is still the process's display (other code in the process,
+        a test's own render, may have closed it or made another)."""
+        from game.render import load_pygame
+
+        display = load_pygame().display
+        return (self.pid == os.getpid() and display.get_init()
+                and display.get_surface() is self.ctx.surface)
+
+    def frame(self, world, size: tuple[int, int], hud: bool = False) -> np.ndarray:
+        """Draw ``world`` at ``size`` and return its pixels, (h, w, 3) uint8, top row first."""
+        r = self.renderer
+        r.draw_frame(world, ALPHA, hud=hud)
+        return r.read_pixels()
+
+    def forget(self) -> None:
+        """Free the textures and display lists of the level drawn so far (a new world)."""
+        self.renderer.release_level()
+
+    def close(self) -> None:
+        self.renderer.close()
+        self.ctx.close()
+
+
+def host(size: tuple[int, int], user: object = None) -> FrameHost:
+    """The process's frame host, made (again) for frames of ``size``; ``user`` (an
+    environment) keeps it open until it calls :func:`release`."""
+    global _HOST
+    if user is not None:
+        _USERS.add(id(user))
+    if _HOST is not None and not _HOST.current():
+        _HOST = None  # gone (or a forked child's copy of its parent's): a new one
+    if _HOST is not None and _HOST.size != tuple(size):
+        _HOST.close()
+        _HOST = None
+    if _HOST is None:
+        _HOST = FrameHost(size)
+    return _HOST
+
+
+def release(user: object) -> None:
+    """``user`` draws no more; the last one closes the context (its GL names go too)."""
+    _USERS.discard(id(user))
+    if not _USERS:
+        close()
+
+
+def close() -> None:
+    """Close the process's context now, if it has one."""
+    global _HOST
+    if _HOST is not None and _HOST.current():
+        _HOST.close()
+    _HOST = None
