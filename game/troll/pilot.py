@@ -4,17 +4,19 @@ The pilot plays with the inputs a player has (the spec's controls): the gamepad'
 sticks to walk (``move_x``, ``move_y``) and to turn and look (``look_x``, ``look_y``),
 and the throw key. It hunts the nearest troll (one that chases it first), and:
 
-* keeps just beyond the troll's ``notice_dist``, where a troll that does not care
-  stays standing, and backs away from one that chases it; it steers clear of the
-  other trolls' notice distance, so none sees its back;
+* walks to a throwing distance of its target (a stone alerts a troll from any
+  distance, so there is nowhere to snipe from safely), holds its ground while a hit
+  troll runs at it and backs off only when it comes within a few metres of its reach,
+  or when one squares up for a swing (the wind-up is the warning); it follows one that
+  flees, and steers clear of the other trolls' notice distance, so none sees its back;
 * turns toward where the troll will be when the stone arrives (a lead for the
   flight time) and looks up or down to the pitch of the ballistic arc that lands
   there (the low of the two solutions of the throw's range equation);
 * throws when the aim is within its tolerance and its stone is ready.
 
 Its seed sets its style, drawn once per run: how many ticks it holds a decision (a
-reaction time), how far beyond the notice distance it stands, and how fine its aim
-must be before it throws.
+reaction time), how far from its target it throws, how much room it keeps from a
+charging troll, and how fine its aim must be before it throws.
 """
 
 from __future__ import annotations
@@ -27,7 +29,9 @@ from pyglm import glm
 from game.api import InputState, Observation
 
 THROW_KEY = "space"  # keys[0] of the spec's "throw" action
-STANDOFF = (1.0, 3.5)  # m beyond a troll's notice_dist where the pilot stands (seeded)
+STANDOFF = (1.0, 3.5)  # m beyond a calm troll's notice_dist where the pilot throws from
+THROW_DIST = (11.0, 16.0)  # m from a fleeing troll it closes to (seeded)
+ROOM = (4.0, 7.0)  # m beyond a charging troll's reach where it starts to back off (seeded)
 RING = 2.5  # m; the band of distances it is content to throw from
 CLEAR = 2.5  # m beyond another troll's notice_dist it keeps away from
 STONE_CAP = 3.0  # s; the longest flight the aim solves for
@@ -39,7 +43,9 @@ class Style:
     def __init__(self, seed: int):
         rng = random.Random(f"troll pilot {int(seed)}")
         self.react = rng.randint(1, 3)  # ticks a decision is held
-        self.standoff = rng.uniform(*STANDOFF)  # m beyond notice_dist
+        self.standoff = rng.uniform(*STANDOFF)  # m beyond a calm troll's notice_dist
+        self.throw_dist = rng.uniform(*THROW_DIST)  # m from a fleeing troll
+        self.room = rng.uniform(*ROOM)  # m beyond a charging troll's reach it keeps
         self.yaw_tol = math.radians(rng.uniform(0.6, 1.4))  # rad of yaw error it throws at
         self.pitch_tol = math.radians(rng.uniform(0.3, 0.8))  # rad of pitch error
 
@@ -98,17 +104,22 @@ def choose(world, style: Style) -> InputState:
     turn_step = math.radians(p.turn_rate_deg) * dt * style.react
     look_step = math.radians(p.look_rate_deg) * dt * style.react
     axes = {"look_x": _clamp(-yaw_err / turn_step), "look_y": _clamp(pitch_err / look_step)}
-    # walking: hold the ring beyond the target's notice distance, clear of the others
+    # walking: just beyond a calm troll's notice distance (it stays put for the first
+    # stone), holding its ground while a hit troll charges until it comes within some
+    # room of its reach or squares up, and after one that flees
     dist = math.hypot(target.position.x - me.position.x, target.position.y - me.position.y)
-    want = target.ai.notice_dist + style.standoff
     toward = glm.vec2(target.position.x - me.position.x, target.position.y - me.position.y)
     toward = toward / max(dist, 1e-6)
+    reach = max(target.ai.attack_dist, target.ai.hit_dist, target.radius + me.radius)
+    want = {"escape": style.throw_dist}.get(target.state_name,
+                                             target.ai.notice_dist + style.standoff)
     move = glm.vec2(0.0)
-    if target.state_name in ("chase", "attack"):
-        move -= toward  # back off while throwing: it runs slower than the pilot walks
+    if target.state_name == "attack" or (target.state_name == "chase"
+                                          and dist < reach + style.room):
+        move -= toward  # out of its reach: it runs slower than the pilot walks
     elif dist > want + RING or elevation is None:
         move += toward
-    elif dist < want:
+    elif dist < want and target.state_name == "dont_care":
         move -= toward
     for other in trolls:
         if other is target:
