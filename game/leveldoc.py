@@ -18,6 +18,7 @@ from pydantic_core import PydanticUndefined
 from game.core import schema
 from game.core.level import MAX_FILE_BYTES, MAX_OBJECTS, LevelHeader
 from game.core.paths import game_level_files
+from game.difficulty import difficulty_markdown
 from game.core.spline import PathParams
 from game.limits import limits_markdown
 from game.pathdoc import path_timing_markdown
@@ -335,6 +336,7 @@ def generate_docs() -> str:
         _nested_models(spec.settings, nested)
         out += [f"## Game `{game_name}`", "", f"Set `game = \"{game_name}\"` in `[level]`.", ""]
         out += level_pictures(game_name)
+        out += difficulty_markdown(game_name, level_titles(game_name))
         out += ["### `[settings]`", "", first_line(spec.settings.__doc__), ""]
         out += key_table(spec.settings) + [""]
         out += [f"### Object kinds of `{game_name}`", ""]
@@ -400,19 +402,27 @@ def generate_docs() -> str:
 TEMPLATE_SPACING = 40.0  # units between the template's objects along +X
 
 
-def level_pictures(game: str) -> list[str]:
-    """Markdown pictures of the game's shipped levels (``docs --images`` makes them)."""
+def level_titles(game: str) -> dict[str, str]:
+    """``GAME/NAME`` -> the ``[level] name`` of each of the game's shipped levels ("" if none)."""
     import tomllib
 
-    lines = []
+    out = {}
     for path in game_level_files(game):
         try:
             title = tomllib.loads(path.read_text(encoding="utf-8-sig"))["level"].get("name", "")
         except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError, KeyError, AttributeError):
             title = ""
-        name = f"{game}/{path.stem}"
+        out[f"{game}/{path.stem}"] = title if isinstance(title, str) else ""
+    return out
+
+
+def level_pictures(game: str) -> list[str]:
+    """Markdown pictures of the game's shipped levels (``docs --images`` makes them)."""
+    lines = []
+    for name, title in level_titles(game).items():
+        stem = name.split("/", 1)[1]
         label = f"{name}: {title}" if title else name
-        lines.append(f'<img src="images/{game}-{path.stem}.png" width="390" alt="{label}" '
+        lines.append(f'<img src="images/{game}-{stem}.png" width="390" alt="{label}" '
                      f'title="{label}">')
     return ["Its shipped levels (`python -m game docs --images` renders them):", "",
             *lines, ""] if lines else []

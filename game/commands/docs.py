@@ -40,6 +40,12 @@ def add_parser(sub) -> None:
                    "into --images-out (offscreen, deterministic; takes a minute)")
     p.add_argument("--images-out", default=str(IMAGES), metavar="DIR",
                    help="folder for --images")
+    p.add_argument("--measure", nargs="*", metavar="LEVEL", default=None,
+                   help="first measure each shipped level's difficulty (or the LEVELs "
+                   "named): its pilot bot on 64 seeds, idle on 8, into "
+                   "levels/difficulty.jsonl, which docs/levels.md shows (minutes)")
+    p.add_argument("--workers", type=int, default=None, metavar="K",
+                   help="processes for --measure (default: every core)")
     p.set_defaults(run=run)
 
 
@@ -47,6 +53,17 @@ def run(args: argparse.Namespace) -> int:
     from game.apidoc import generate_api_docs
     from game.leveldoc import generate_docs
 
+    from game.core.errors import UserError
+    from game.difficulty import measure, stale_levels
+    from game.sweep import default_workers
+
+    if args.measure is not None and not args.check:
+        measure(args.measure or None, args.workers or default_workers())
+    stale = stale_levels()
+    if stale and args.check:
+        raise UserError(stale[0] + (f" (and {len(stale) - 1} more)" if len(stale) > 1 else ""))
+    for line in stale:
+        print(f"warning: {line}")
     for text, out in ((generate_docs(), Path(args.out)),
                       (generate_api_docs(), Path(args.api_out))):
         write_or_check(text, out, args.check)
