@@ -18,8 +18,8 @@ from pydantic_core import PydanticUndefined
 from game.core import schema
 from game.core.level import MAX_FILE_BYTES, MAX_OBJECTS, LevelHeader
 from game.core.paths import game_level_files
-from game.difficulty import difficulty_markdown
 from game.core.spline import PathParams
+from game.difficulty import difficulty_markdown
 from game.limits import limits_markdown
 from game.pathdoc import path_timing_markdown
 

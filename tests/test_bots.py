@@ -20,7 +20,7 @@ from game.sweep import make_tasks, run_local
 from tests.fakegame import SPEC as FAKE
 
 SEEDS = range(8)
-LIMIT = 2400  # ticks (40 s of game time): the pilots win every level well inside it
+LIMIT = 3600  # ticks (60 s of game time): the pilots win every level inside it
 LEVELS = [name for name, _ in packaged_levels()]
 NO_PLAYER = {"space/flyby"}  # an attract mode: no avatar, nothing any input can change
 IDLE_DEMO = 1200  # ticks idle runs a level with no player

@@ -51,22 +51,21 @@ def add_parser(sub) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from game.apidoc import generate_api_docs
-    from game.leveldoc import generate_docs
-
     from game.core.errors import UserError
     from game.difficulty import measure, stale_levels
+    from game.leveldoc import generate_docs
     from game.sweep import default_workers
 
     if args.measure is not None and not args.check:
         measure(args.measure or None, args.workers or default_workers())
-    stale = stale_levels()
+    for text, out in ((generate_docs(), Path(args.out)),
+                      (generate_api_docs(), Path(args.api_out))):
+        write_or_check(text, out, args.check)
+    stale = stale_levels()  # the files are what the measurement says; is it still true?
     if stale and args.check:
         raise UserError(stale[0] + (f" (and {len(stale) - 1} more)" if len(stale) > 1 else ""))
     for line in stale:
         print(f"warning: {line}")
-    for text, out in ((generate_docs(), Path(args.out)),
-                      (generate_api_docs(), Path(args.api_out))):
-        write_or_check(text, out, args.check)
     if args.images and not args.check:
         from game.docimages import write_images
 
