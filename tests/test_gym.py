@@ -224,3 +224,36 @@ def test_the_headless_modules_name_no_game():
     for package in ("sweep", "gym"):
         assert offenders(package, lambda m: not within(m, games)) == []
     assert offenders("sweep", lambda m: not m.startswith("game.render")) == []
+
+
+@pytest.mark.parametrize("stem, expected", [
+    ("level1", "retro3d/moon-level1"),
+    ("v2", "retro3d/moon-v2-v0"),  # else Gymnasium reads "moon", version 2
+    ("boss-v10", "retro3d/moon-boss-v10-v0"),
+    ("my level!", "retro3d/moon-my_level_"),
+    ("a.b", "retro3d/moon-a.b"),
+])
+def test_every_level_file_name_gives_an_id_gymnasium_reads_back_whole(stem, expected):
+    from gymnasium.envs.registration import parse_env_id
+
+    assert game.gym.env_id("moon", stem) == expected
+    namespace, name, version = parse_env_id(expected)
+    assert namespace == "retro3d" and version in (None, 0)
+    assert name.startswith("moon-")
+
+
+def test_level_files_whose_ids_collide_give_one_environment_and_a_warning(
+        tmp_path, monkeypatch, capsys):
+    from types import SimpleNamespace
+
+    import game.core.registry as registry
+
+    for stem in ("a b", "a_b", "v1"):
+        (tmp_path / f"{stem}.toml").write_text("")
+    spec = SimpleNamespace(name="moon", levels=str(tmp_path))
+    monkeypatch.setattr(registry, "games", lambda: {"moon": spec})
+    found = game.gym.shipped_levels()
+    assert found == [("retro3d/moon-a_b", tmp_path / "a b.toml"),
+                     ("retro3d/moon-v1-v0", tmp_path / "v1.toml")]
+    assert "a_b.toml: no Gymnasium environment (its id retro3d/moon-a_b is a b.toml's)" \
+        in capsys.readouterr().err

@@ -17,6 +17,7 @@ options and spaces are described in :mod:`game.gym.env`; the environments run in
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import gymnasium as gym
@@ -27,16 +28,40 @@ from game.gym.wrappers import DiscreteActions
 NAMESPACE = "retro3d"
 
 
+def env_id(game: str, stem: str) -> str:
+    """The environment id of a game's level file ``stem``: ``retro3d/<game>-<stem>``.
+
+    Gymnasium's ids allow letters, digits, ``_ : . -`` and read a final ``-vN`` as a
+    version, so other characters become ``_`` and a name that would end in a version
+    (a level ``v2``: ``retro3d/space-v2``) gets an explicit ``-v0``
+    (``retro3d/space-v2-v0``); every file a game ships then is an environment.
+    """
+    name = re.sub(r"[^\w:.-]", "_", f"{game}-{stem}", flags=re.ASCII)
+    if re.search(r"-v\d+$", name):
+        name += "-v0"
+    return f"{NAMESPACE}/{name}"
+
+
 def shipped_levels() -> list[tuple[str, Path]]:
-    """(environment id, level file) of every level every working installed game ships."""
+    """(environment id, level file) of every level every working installed game ships.
+
+    Two files whose ids come out the same (``a b.toml`` and ``a_b.toml``): the first
+    by name keeps it and the other is left out, with a warning.
+    """
+    from game.core.errors import warn
     from game.core.registry import games
 
-    out = []
+    out, taken = [], {}
     for spec in games().values():
         if spec.levels is None:
             continue
         for path in sorted(Path(spec.levels).glob("*.toml")):
-            out.append((f"{NAMESPACE}/{spec.name}-{path.stem}", path))
+            env = env_id(spec.name, path.stem)
+            if env in taken:
+                warn(f"{path}: no Gymnasium environment (its id {env} is {taken[env].name}'s)")
+                continue
+            taken[env] = path
+            out.append((env, path))
     return out
 
 
@@ -53,5 +78,5 @@ def register_levels() -> list[str]:
 
 ENV_IDS = register_levels()
 
-__all__ = ["ENV_IDS", "NAMESPACE", "DiscreteActions", "RetroEnv", "register_levels",
+__all__ = ["ENV_IDS", "NAMESPACE", "DiscreteActions", "RetroEnv", "env_id", "register_levels",
            "shipped_levels"]
