@@ -190,8 +190,9 @@ def test_a_replay_without_level_asks_for_it_in_one_line():
                           capture_output=True, text=True, cwd=ROOT, timeout=120)
     assert proc.returncode == 2 and proc.stdout == ""
     assert proc.stderr.splitlines() == [
-        f"error: --replay {WIN}: name the LEVEL the recording was made on "
-        "(python -m game play LEVEL --replay FILE)"]
+        f"error: --replay {WIN}: the recording does not name its level (it is older than "
+        "recordings that do); name the LEVEL it was made on (python -m game play LEVEL "
+        "--replay FILE)"]
 
 
 # -- the window --------------------------------------------------------------------------

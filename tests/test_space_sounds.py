@@ -12,7 +12,8 @@ from .test_space_levels import ROOT
 def test_generate_writes_valid_deterministic_wavs(tmp_path):
     paths = sounds.generate(tmp_path / "a")
     again = sounds.generate(tmp_path / "b")
-    assert [p.name for p in paths] == ["shot.wav", "enemy_shot.wav", "hit.wav", "explosion.wav"]
+    assert [p.name for p in paths] == ["shot.wav", "enemy_shot.wav", "hit.wav", "explosion.wav",
+                                       "growl.wav"]
     for p, q in zip(paths, again, strict=True):
         assert p.read_bytes() == q.read_bytes()
         with wave.open(str(p)) as w:

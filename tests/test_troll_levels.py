@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from game.core.bots import make_bot
 from game.core.draw import RecordingRenderer
 from game.core.errors import UserError
 from game.core.inputs import InputState
@@ -53,9 +54,11 @@ def bot(world) -> InputState:
 
 @pytest.mark.parametrize("path", LEVELS, ids=[p.stem for p in LEVELS])
 def test_a_player_can_win_every_level(path):
-    world = load_level(path).build()
+    level = load_level(path)
+    world = level.build(0)
+    policy = make_bot(level.spec, "pilot", 0)  # the game's pilot: stones are counted now
     for _ in range(60 * 90):
-        world.step(bot(world))
+        world.step(policy(world))
         if world.outcome != "running":
             break
     assert world.outcome == "won"
