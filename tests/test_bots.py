@@ -59,7 +59,7 @@ def test_the_pilot_wins_each_winnable_level_on_most_seeds(shipped_sweeps, level)
     rows = shipped_sweeps[("pilot", level)]
     assert [r["seed"] for r in rows] == list(SEEDS)
     outcomes = [r["outcome"] for r in rows]
-    assert outcomes.count("won") >= 5, outcomes  # the level 3s are won on about 3 in 4
+    assert outcomes.count("won") >= 6, outcomes  # the level 3s are won on 7 in 8 (64 seeds)
     assert "error" not in outcomes
     assert len({r["ticks"] for r in rows}) > 1  # the seed changes the pilot's play
 
