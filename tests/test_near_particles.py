@@ -70,6 +70,42 @@ def test_the_capped_quads_of_a_group_cover_at_most_the_budget():
     assert (4 * px ** 2).sum() <= bb.FILL_BUDGET * W * H * 1.01
 
 
+def test_many_middling_sprites_none_above_the_cap_are_lowered_to_the_budget_too():
+    # the eye inside a cloud: 300 sprites of 40 to 120 px half-width, each under the cap,
+    # together about 12 screens; one level for all brings them under the budget
+    rng = np.random.default_rng(5)
+    n = 300
+    depth = rng.uniform(8.0, 12.0, n)
+    want_px = rng.uniform(40.0, 120.0, n)
+    pos, sizes, colors = cloud(depth, want_px * depth / FOCAL)
+    pos[:, 1:] = rng.uniform(-2.0, 2.0, (n, 2))
+    assert (want_px < bb.NEAR_CAP * H).all()
+    assert (4 * want_px ** 2).sum() > 10 * W * H
+    p, s, c, tint = bb.limit_near(pos, sizes, colors, EYE, *AXES)
+    px = s * FOCAL / p[:, 0]
+    assert (4 * px ** 2).sum() == pytest.approx(bb.FILL_BUDGET * W * H, rel=0.01)
+    assert px.max() - px.min() < 1e-3 * px.max()  # all of them held at the one level
+    # the light is kept (alpha times the glow's pixels on screen): what the lowered
+    # sprites lost is in their raised alpha and in the tint
+    def light(p, px, alpha):
+        x = p @ RIGHT * FOCAL / p[:, 0] + W / 2
+        y = H / 2 - p @ UP * FOCAL / p[:, 0]
+        return float((alpha * bb._coverage(x, px, W) * bb._coverage(y, px, H)).sum())
+
+    before = light(pos, want_px, colors[:, 3])
+    after = light(p, px, c[:, 3]) + float(tint[3]) * W * H
+    assert after == pytest.approx(before, rel=1e-3)
+    assert (c[:, 3] > colors[0, 3]).all()  # each sprite brighter, up to alpha 1
+
+
+def test_the_fill_level_keeps_sprites_below_it_whole():
+    px = np.array([10.0, 20.0, 200.0, 300.0])
+    budget = 4 * (10.0 ** 2 + 20.0 ** 2 + 2 * 50.0 ** 2)  # the two big ones at 50 px
+    assert bb.fill_cap(px, 135.0, budget) == pytest.approx(50.0)
+    assert bb.fill_cap(px, 135.0, 1e12) == 135.0  # within the budget: the plain cap
+    assert bb.fill_cap(px[:0], 135.0, 1.0) == 135.0
+
+
 @pytest.fixture(scope="module")
 def renderer():
     from tests.render_util import offscreen_renderer

@@ -12,11 +12,13 @@ every pixel of every layer: the camera inside an explosion drew 160 quads the si
 the screen (83 M blended pixels, 245 ms a frame). So what near particles cost is
 capped by their size on screen (:func:`limit_near`): a particle is drawn at most
 ``NEAR_CAP`` of the viewport's height in half-width, its alpha raised by the area it
-lost (so a cloud keeps its brightness, up to alpha 1); one that would cover the whole
-screen (``NEAR_FULL``) becomes part of one full-screen tint of its colour instead, and
-those between the two fade from the one to the other. When the capped quads of a
-group still cover more than ``FILL_BUDGET`` screens, the cap of that group shrinks
-until they do not. Particles far from the eye are drawn exactly as before.
+lost, so a cloud keeps its light; one that would cover the whole screen
+(``NEAR_FULL``) becomes part of one full-screen tint of its colour instead, and those
+between the two fade from the one to the other (what alpha 1 cannot carry joins the
+tint too). When a group's quads, capped,
+still cover more than ``FILL_BUDGET`` screens (the eye inside a cloud sees dozens of
+middling ones), the group's cap is lowered to the one level at which they do not
+(:func:`fill_cap`). Particles far from the eye are drawn exactly as before.
 """
 
 from __future__ import annotations
@@ -102,6 +104,24 @@ def _coverage(centre, half, extent: int):
     return np.where(hi > lo, area * scale * np.sqrt(np.pi) / 2.0, 0.0)
 
 
+def fill_cap(px: np.ndarray, cap: float, budget: float) -> float:
+    """The largest half-width (pixels, at most ``cap``) at which quads of half-widths
+    ``min(px, c)`` cover at most ``budget`` pixels: one level for the whole group, as
+    water fills a basin, so many middling sprites are lowered with the few big ones
+    (the eye inside a cloud sees dozens, none of them above the cap alone)."""
+    if px.size == 0 or 4.0 * float(np.sum(np.minimum(px, cap) ** 2)) <= budget:
+        return cap
+    vals = np.sort(px.astype(np.float64))
+    n = vals.size
+    k = np.arange(1, n + 1)  # the k largest are held at the level c
+    below = np.concatenate(([0.0], np.cumsum(vals * vals)))[n - k]  # the rest, whole
+    level = np.sqrt(np.maximum(budget / 4.0 - below, 0.0) / k)
+    lower = np.where(k < n, vals[np.maximum(n - k - 1, 0)], 0.0)
+    fits = (level <= vals[n - k]) & (level >= lower)
+    c = float(level[np.argmax(fits)]) if fits.any() else 1.0
+    return max(1.0, min(cap, c))
+
+
 def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int, h: int,
                clip: float = 0.0):
     """Near particles capped by their size on screen (see the module's docstring).
@@ -109,28 +129,22 @@ def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int
     ``focal`` is pixels per unit at a depth of 1 (``proj[1][1] * h / 2``); ``forward``,
     ``right`` and ``up`` the view's unit axes; ``clip`` the near plane's distance (a
     sprite nearer than it is clipped away whole, as it faces the eye). Returns
-    (positions, sizes, colours, tint): the tint is (r, g, b, a) summed over the covering
-    particles' share, each weighted by its alpha and by how much of its sprite (a glow
-    falling off from its middle) the screen shows, spread over the whole screen; None
-    when no particle comes near.
+    (positions, sizes, colours, tint): the tint is (r, g, b, a), the light the capped
+    particles could not keep at their new size (their share, and what alpha 1 could not
+    carry), each weighted by how much of its sprite (a glow falling off from its middle)
+    the screen showed, spread over the whole screen; None when no particle comes near.
     """
     rel = pos - eye
     depth = rel @ forward
     near = depth > max(NEAR_DEPTH, clip)
     px = np.where(near, sizes * focal / np.maximum(depth, NEAR_DEPTH), 0.0)
-    cap, full = NEAR_CAP * h, NEAR_FULL * h
-    big = px > cap
+    full = NEAR_FULL * h
+    cap = fill_cap(px[near & (px < full)], NEAR_CAP * h, FILL_BUDGET * w * h)
+    big = near & (px > cap)
     if near.all() and not big.any():
         return pos, sizes, colors, None
     colors = np.array(colors, np.float32)
     sizes = np.array(sizes, np.float32)
-    # the group's cap, lowered while its capped quads would cover more than the budget
-    capped = big & (px < full)
-    n_big = int(capped.sum())
-    small_area = float(np.sum(np.minimum(4.0 * px[~big] ** 2, w * h)))
-    room = max(FILL_BUDGET * w * h - small_area, 0.0)
-    if n_big and 4.0 * n_big * cap * cap > room:
-        cap = max(1.0, (room / (4.0 * n_big)) ** 0.5)
     share = np.clip((px - cap) / max(full - cap, 1e-6), 0.0, 1.0)  # of it that is tint
     share[~near] = 0.0
     alpha = colors[:, 3]
@@ -140,17 +154,21 @@ def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int
     x = np.where(big, rel @ right * scale + w / 2.0, 0.0)  # pixels from the left
     y = np.where(big, h / 2.0 - rel @ up * scale, 0.0)  # pixels from the top
     cover = np.where(big, _coverage(x, px, w) * _coverage(y, px, h), 0.0)
+    # a capped sprite keeps its light on screen (alpha times the pixels it covers): as
+    # much as alpha 1 can carry at its new size, the rest (its share and what alpha 1
+    # could not carry) spread over the whole screen as the tint
+    kept = np.where(big, _coverage(x, cap, w) * _coverage(y, cap, h), 1.0)
+    light = alpha * np.where(big, cover, kept)
+    drawn = np.minimum(1.0, (1.0 - share) * light / np.maximum(kept, 1e-9))
+    lost = np.where(big, np.maximum(light - drawn * kept, 0.0), 0.0)
     tint = None
-    if share.any():
-        weight = alpha * share * cover / float(w * h)  # spread over the whole screen
+    if lost.any():
+        weight = lost / float(w * h)
         tint = np.concatenate([(colors[:, :3] * weight[:, None]).sum(axis=0),
                                [float(weight.sum())]]).astype(np.float32)
         if float(tint[3]) < TINT_LEAST:  # less than a step of 8-bit colour: not drawn
             tint = None
-    # a capped sprite is as bright on screen as it was: alpha times what it lost there
-    kept = np.where(big, _coverage(x, cap, w) * _coverage(y, cap, h), 1.0)
-    ratio = np.where(big, cover / np.maximum(kept, 1e-9), 1.0)
-    colors[:, 3] = np.minimum(1.0, alpha * ratio) * (1.0 - share)
+    colors[:, 3] = np.where(big, drawn, alpha)
     sizes = np.where(big, sizes * cap / np.maximum(px, 1e-9), sizes).astype(np.float32)
     keep = near & (colors[:, 3] > 0.0)
     return pos[keep], sizes[keep], colors[keep], tint
