@@ -59,16 +59,24 @@ def simulate(level_path: str, ticks: int | None, seed: int | None = None,
     if bot is not None:
         from game.core.bots import BotDriver, make_bot
         from game.core.clock import TICK_RATE
-        from game.core.inputs import InputRecorder
+        from game.core.inputs import InputRecorder, level_hash, recorded_name
 
         world = level.build(seed)
         policy = make_bot(level.spec, bot, world.seed)
-        recorder = InputRecorder(TICK_RATE, world.seed) if record else None
+        recorder = (InputRecorder(TICK_RATE, world.seed, recorded_name(level.path),
+                                  level_hash(level.path)) if record else None)
         BotDriver(world, policy, recorder, bot).run(ticks, stop_at_end=False)
         if recorder is not None:
             recorder.save(record, end_tick=world.tick)
         return {**summary(world, str(level_path), ticks), "bot": bot}
     script = InputScript.load(inputs) if inputs else InputScript()
+    if inputs:
+        from game.core.errors import warn
+        from game.core.inputs import level_mismatch
+
+        mismatch = level_mismatch(script, str(level_path), level.path, str(inputs))
+        if mismatch:
+            warn(mismatch)
     if ticks is None:
         ticks = recording_ticks(script)
     world = level.build(script.seed if seed is None else seed)

@@ -42,20 +42,45 @@ def add_parser(sub) -> None:
     p.add_argument("--record", default=None, metavar="FILE",
                    help="save the inputs to this file on exit")
     p.add_argument("--replay", default=None, metavar="FILE",
-                   help="watch a recording (input file) of LEVEL: Space pauses, [ and ] "
-                   "change the speed, Esc quits")
+                   help="watch a recording (input file): of the level it names, or of "
+                   "LEVEL (a warning if they differ); Space pauses, [ and ] change the "
+                   "speed, Esc quits")
     p.add_argument("--exit-at-end", action="store_true",
                    help="with --replay: quit at the recording's end and print the JSON "
                    "summary that simulate --inputs prints")
     p.add_argument("--dev", action="store_true",
                    help="F5 reloads the level even when no file changed")
+    p.add_argument("--playtest", action="store_true",
+                   help="a play-test (the editor's F5): runs go into no best scores")
     p.add_argument("--size", default="960x540", metavar="WxH", help="window size in pixels")
     p.add_argument("--fullscreen", action="store_true", help="use the whole screen")
     p.set_defaults(run=run)
 
 
+def replay_script(args: argparse.Namespace):
+    """The recording of ``--replay``, read once (a bad file: one line, no window); LEVEL
+    defaults to the level its header names, and a LEVEL that differs warns in one line."""
+    from game.core.errors import UserError, program, warn
+    from game.core.inputs import InputScript, level_mismatch
+    from game.core.paths import level_path
+
+    script = InputScript.load(args.replay)
+    if not args.level:
+        if script.level is None:
+            raise UserError(f"--replay {args.replay}: the recording does not name its level "
+                            "(it is older than recordings that do); name the LEVEL it was "
+                            f"made on ({program()} play LEVEL --replay FILE)")
+        args.level = script.level
+    else:
+        mismatch = level_mismatch(script, args.level, level_path(args.level),
+                                  f"--replay {args.replay}")
+        if mismatch:
+            warn(mismatch)
+    return script
+
+
 def run(args: argparse.Namespace) -> int:
-    from game.core.errors import UserError, program
+    from game.core.errors import UserError
     from game.core.files import check_writable
     from game.core.level import load_level
     from game.render.context import parse_size
@@ -66,22 +91,18 @@ def run(args: argparse.Namespace) -> int:
         raise UserError(f"--seed: expected 0 to 2^63-1, got {args.seed}")
     if args.exit_at_end and not args.replay:
         raise UserError("--exit-at-end: only with --replay FILE")
-    if args.replay and not args.level:
-        raise UserError(f"--replay {args.replay}: name the LEVEL the recording was made on "
-                        f"({program()} play LEVEL --replay FILE)")
     if args.replay and args.record:
         raise UserError("--record: not with --replay (the recording exists already)")
     if args.record:  # refused before playing, not after: the session would be lost
         check_writable(args.record, "--record")
     replay = None
     if args.replay:
-        from game.core.inputs import InputScript
-
-        replay = InputScript.load(args.replay)  # read once; a bad file: one line, no window
+        replay = replay_script(args)
     size = parse_size(args.size)
     if args.level is not None:
         load_level(args.level)  # a mistyped name or a bad file: one line, before a window opens
     with StopSignals() as stop:  # from before the window opens: SDL then leaves them to us
         player = Player(args.level, args.seed, args.record, size, args.fullscreen,
-                        replay=replay, exit_at_end=args.exit_at_end, dev=args.dev)
+                        replay=replay, exit_at_end=args.exit_at_end, dev=args.dev,
+                        playtest=args.playtest)
         return player.run(stop=stop)

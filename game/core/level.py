@@ -84,6 +84,9 @@ class LevelHeader(Model):
     name: Title = Field("", description="Title shown to the player (printable text).")
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Default random seed.")
     next: Name | None = Field(None, description="File stem of the level that follows.")
+    demo: bool = Field(False, description="An attract mode with no goal (no player): it "
+                       "runs until you leave; the title lists it as a demo, and the level "
+                       "sweeps and best scores leave it out.")
 
 
 class Level:
@@ -151,6 +154,8 @@ class Level:
             raise UserError(f"{self.path}: {exc}") from None
         except Exception as exc:  # the game's bug: one line naming it
             raise spec_failure(world, "setup", exc, self.spec.setup) from exc
+        for obj in world.objects:  # the start pose is the pose setup left (a frame drawn
+            obj.save_previous()    # before the first step shows it, at any alpha)
         return world
 
 

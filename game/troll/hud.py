@@ -6,12 +6,17 @@
   a green bracket on the troll it would hit.
 * "HIT" or "miss" under the aim when a stone lands; a red flash with a wedge toward
   the troll that struck, and the health in red below ``LOW_HEALTH``.
-* Trolls that chase or attack are bracketed (edge arrows when behind you).
+* Trolls that chase or attack are bracketed (edge arrows when behind you); "BEHIND
+  YOU!" while one winds up, swings or closes in where you are not looking.
 
 Reads the world only: nothing here changes the simulation.
 """
 
 from __future__ import annotations
+
+import math
+
+from pyglm import glm
 
 from game.api import hurt_flash
 
@@ -23,10 +28,13 @@ ARC = (1.0, 1.0, 0.4, 0.85)
 WOULD_HIT = (0.4, 1.0, 0.4, 1.0)
 DANGER = (1.0, 0.3, 0.2, 1.0)
 LOW_HEALTH = 0.4  # of full health, below which it shows red
-ARC_EVERY = 3  # steps of the flight between two dots of the arc
+ARC_EVERY = 3  # steps of the flight between two dots of the arc, at least
+ARC_SPACING_DEG = 1.2  # degrees seen from the eye between two dots, at least (8 px at 540)
 CUE_TICKS = 40  # steps the hit/miss cue stays
 HURT_TICKS = 30  # steps the hurt flash fades over
 POINTS = 100  # score per troll killed
+WARN_REACHES = 2.5  # a chasing troll this many swing reaches away behind you is a warning
+BEHIND_DEG = 90.0  # degrees off the avatar's heading beyond which a troll is behind it
 
 
 def hud(world, renderer) -> None:
@@ -49,6 +57,10 @@ def hud(world, renderer) -> None:
     for t in trolls:
         if t.state_name in ("chase", "attack"):
             renderer.hud_marker(t.hit_center(), DANGER)
+    if running and avatars and not avatars[0].dead and any(behind(t) for t in trolls):
+        w, h = renderer.size
+        text = "BEHIND YOU!"
+        renderer.hud_text(w // 2 - 70, h // 2 - 90, text, DANGER, 30)
     cue(world, renderer)
     if world.time < HELP_SECONDS and running:
         renderer.hud_text(16, 110, HELP, (1.0, 1.0, 0.8, 1.0), 16)
@@ -58,6 +70,16 @@ def hud(world, renderer) -> None:
         elif world.outcome == "lost":
             renderer.hud_text(16, 140, "The trolls got you: you lose.", (1.0, 0.4, 0.3, 1.0),
                               36)
+
+
+def behind(troll) -> bool:
+    """A troll about to strike from where the avatar is not looking: winding up or
+    swinging behind it, or closing in behind it within a few reaches."""
+    if troll.state_name not in ("chase", "attack"):
+        return False
+    m = troll.measures()
+    near = troll.state_name == "attack" or m["dist"] < WARN_REACHES * troll.ai.hit_dist
+    return near and m["avatar_angle"] > BEHIND_DEG
 
 
 def score(world) -> int:
@@ -87,13 +109,38 @@ def throw_arc(avatar, renderer) -> None:
         flight = avatar.predict_flight()
         _flights.clear()  # one avatar plays at a time: keep only its latest
         _flights[id(avatar)] = (avatar, key, flight)
-    for point in flight.points[ARC_EVERY::ARC_EVERY]:
+    for point in arc_dots(flight.points, getattr(renderer, "eye", None)):
         renderer.hud_marker(point, ARC, "dot")
     if flight.troll is not None:
         renderer.hud_marker(flight.troll.hit_center(), WOULD_HIT)
         renderer.hud_marker(flight.end, WOULD_HIT, "hit")
     elif flight.end is not None:
         renderer.hud_marker(flight.end, ARC, "reticle")
+
+
+def arc_dots(points, eye) -> list:
+    """The points of the flight that get a dot: every ``ARC_EVERY``-th step, and no two
+    closer than ``ARC_SPACING_DEG`` as seen from the eye, so the dots of a flat throw
+    seen from behind (looking level, they crowd toward the landing) do not merge into
+    a bar."""
+    if eye is None:
+        return list(points[ARC_EVERY::ARC_EVERY])
+    eye = glm.vec3(eye)
+    least = math.cos(math.radians(ARC_SPACING_DEG))
+    out, last, since = [], None, 0
+    for point in points[1:]:
+        since += 1
+        if since < ARC_EVERY:
+            continue
+        off = point - eye
+        dist = glm.length(off)
+        if dist < 1e-6:
+            continue
+        ray = off / dist
+        if last is None or glm.dot(ray, last) <= least:
+            out.append(point)
+            last, since = ray, 0
+    return out
 
 
 def cue(world, renderer) -> None:

@@ -13,6 +13,7 @@ from game.ui.menu import command_of
 from game.ui.player import DEAD_ZONE, MARGIN, MESSAGE_COLOR, fit_text
 
 READY_COLOR = (1.0, 0.95, 0.6, 1.0)
+DEMO_LINE = "DEMO   Esc: menu"  # under a level with no goal (an attract mode)
 
 
 def axis_names(count: int) -> dict[int, tuple[str, float]]:
@@ -49,7 +50,7 @@ def handle(p, event) -> None:
             p.push(screens.confirm(p, "Quit retro3d?", p.quit))
         return
     if t == pg.VIDEORESIZE:
-        p.renderer.resize(p.ctx.resize(event.size))
+        p.renderer.resize(p.ctx.resize(p.ctx.drawable_size() or event.size))
         return
     if t == getattr(pg, "WINDOWSIZECHANGED", -3):  # also after a fullscreen switch
         p.follow_window()
@@ -62,6 +63,14 @@ def handle(p, event) -> None:
             p.push(screens.pause(p))  # the window lost focus: pause, don't run unseen
         p.grab_mouse()
         return
+    if t == pg.MOUSEMOTION:
+        p.mouse_pos = tuple(event.pos)
+    if t in (pg.KEYDOWN, pg.MOUSEBUTTONDOWN) and not p.focused:
+        # the window gets keys and clicks, so it has the focus, whatever the focus events
+        # said: without a window manager a focus-in may never come, and a level that paused
+        # on losing the focus would stay frozen after its menu closed
+        p.focused = True
+        p.grab_mouse()
     if t == pg.JOYDEVICEADDED:
         p._add_joystick(event.device_index)
         return
@@ -113,7 +122,7 @@ def menu_event(p, event) -> None:
     pg = p.pygame
     menu = p.menu
     if event.type == pg.MOUSEMOTION:
-        menu.hover(event.pos)
+        menu.mouse_moved(event.pos, p.frames)
         return
     if event.type == pg.MOUSEBUTTONDOWN:
         if event.button == 1:
@@ -207,8 +216,13 @@ def draw_overlay(p, renderer) -> None:
             size = fit_text(sub, 26, w - 2 * MARGIN, p.text_width)
             renderer.hud_text((w - p.text_width(sub, size)) // 2, h // 2 + 10, sub,
                               (1, 1, 1, 1), size)
+    elif p.level is not None and p.level.header.demo and not p.menus:
+        size = fit_text(DEMO_LINE, 18, w - 2 * MARGIN, p.text_width)
+        renderer.hud_text((w - p.text_width(DEMO_LINE, size)) // 2, h - 80, DEMO_LINE,
+                          READY_COLOR, size)
     if p.message and now < p.message_until:
         size = fit_text(p.message, 20, w - 2 * MARGIN, p.text_width)
-        renderer.hud_text(MARGIN, h - 50, p.message, MESSAGE_COLOR, size)
+        above = p.replay.band_height() if p.replay is not None else 0  # over the replay's
+        renderer.hud_text(MARGIN, h - 50 - above, p.message, MESSAGE_COLOR, size)
     if p.menu is not None:
         p.menu.draw(renderer, (w, h), p.renderer.hud_text_size)

@@ -10,7 +10,8 @@ Keys besides the game's and the menus': F3 FPS, F11 or Alt+Enter fullscreen, F12
 screenshot, F5 reloads the level when its file or an asset changed on disk (always
 with ``--dev``), R restarts and N opens the next level once a level has ended. A
 restart or reload starts a new recording: ``--record`` saves the last run's inputs,
-replayable from tick 0.
+replayable from tick 0, in a file per level (the next levels of a chain beside it, as
+``NAME-STEM.jsonl``), whose header names the level and its content hash.
 """
 
 from __future__ import annotations
@@ -30,6 +31,8 @@ READY_SECONDS = 1.5  # s, the "ready" moment before a level's first step
 END_SECONDS = 1.5  # s the end of a level plays on before its result menu opens
 DEAD_ZONE = 0.15  # gamepad stick values below this count as centred
 MAX_FPS = 240  # frames per second cap, so a fast machine does not spin
+IDLE_FPS = 30  # frames per second a still screen (a menu over a still world) polls at
+STILL_REDRAW = 0.5  # s; a still screen is drawn again at least this often
 MIN_TEXT = 12  # pixels, the smallest font a HUD line is shrunk to
 MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD lines
 MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
@@ -39,14 +42,15 @@ class Player(PlayerOptions, PlayerResults):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
     ``level_path`` None opens the title screen; ``replay`` is a recording to watch, a
-    path or its InputScript (``game.ui.replay``). ``store`` and ``progress`` default to
+    path or its InputScript (``game.ui.replay``); ``playtest`` keeps the runs out of
+    the best scores. ``store`` and ``progress`` default to
     the user folders' files (``RETRO3D_CONFIG_DIR``/``RETRO3D_DATA_DIR`` override them).
     """
 
     def __init__(self, level_path=None, seed=None, record=None, size=(960, 540),
                  fullscreen=False, time_source=None, screenshots="screenshots",
                  max_fps=MAX_FPS, replay=None, exit_at_end=False, dev=False, store=None,
-                 progress=None, ready_seconds=READY_SECONDS, out=None):
+                 progress=None, ready_seconds=READY_SECONDS, out=None, playtest=False):
         import pygame
 
         from game.render.context import Context
@@ -60,6 +64,7 @@ class Player(PlayerOptions, PlayerResults):
         self.screenshots = Path(screenshots)
         self.max_fps = max_fps
         self.dev = dev
+        self.playtest = playtest  # a play-test (the editor's F5): no best scores kept
         self.ready_seconds = ready_seconds
         self.out = out or sys.stdout
         self.err = sys.stderr
@@ -80,17 +85,20 @@ class Player(PlayerOptions, PlayerResults):
         self.running = True
         self.frames = 0
         self.menus: list = []  # the open menus, the top one last
+        self.drawn_key, self.drawn_at = None, 0.0  # what the last frame drawn showed, when
         self.stick: dict = {}  # menu stick state (see menu.command_of)
         self.capturing = None  # (group, action) waiting for a key in the controls menu
         self.options_note = ""
         self.options_dirty = False
         self.focused = True
+        self.mouse_pos = None  # where the last mouse motion event left the cursor (pixels)
         self.ready_until = 0.0
         self.ended_at = None  # the time the level's outcome was decided
         self.carried = 0  # score of the earlier levels of this chain
         self.chain_scores: list[tuple[str, int]] = []
         self.world = None
         self.recorder = None
+        self.record_files: dict = {}  # level file -> where --record keeps its last run
         self.replay = None
         if replay is not None:
             from game.ui.replay import Replay
@@ -113,6 +121,17 @@ class Player(PlayerOptions, PlayerResults):
         self.release_keys()
         self.menus.append(menu)
         self.grab_mouse()
+        self.opened(menu)
+
+    def opened(self, menu) -> None:
+        """A menu shows from now: it acts only on what the player chooses from here."""
+        pos = self.mouse_pos
+        if pos is None:
+            try:
+                pos = self.pygame.mouse.get_pos()
+            except self.pygame.error:
+                pos = None
+        menu.opened(pos, self.frames)
 
     def pop(self) -> None:
         if self.menus:
@@ -133,6 +152,7 @@ class Player(PlayerOptions, PlayerResults):
                 self.say(str(exc))
         self.level = None  # a backdrop only: no run, no game HUD
         self.menus = [screens.title(self)]
+        self.opened(self.menu)
         spec = screens.game_spec(self.title_game)
         self.audio.music(spec.music_track() if spec is not None else None)
         self.grab_mouse()
@@ -142,10 +162,13 @@ class Player(PlayerOptions, PlayerResults):
         if self.title_game not in names:
             names.append(self.title_game)
         self.title_game = names[(names.index(self.title_game) + step) % len(names)]
+        row = self.menu.selected if self.menu is not None else 1
         self.open_title()
-        self.menu.selected = 0  # stay on the game line, to cycle on
+        if row == 0:
+            self.menu.selected = 0  # stay on the game line, to cycle on
 
     def to_title(self) -> None:
+        self.save_recording(quiet=True)  # the run left: its recording is kept
         game = self.world.game if self.world is not None else None
         self.title_game = game if game in screens.title_games() else first_game()
         self.carried, self.chain_scores = 0, []
@@ -154,6 +177,11 @@ class Player(PlayerOptions, PlayerResults):
 
     def resume(self) -> None:
         self.menus = []
+        try:  # the window has the keyboard (a focus-in event may never have come)
+            if self.pygame.key.get_focused():
+                self.focused = True
+        except self.pygame.error:
+            pass
         self.grab_mouse()
 
     def quit(self) -> None:
@@ -174,12 +202,17 @@ class Player(PlayerOptions, PlayerResults):
     def start(self, level) -> None:
         """A fresh run of ``level``: a new world, recording and input, the ready moment."""
         from game.core.clock import FixedClock
-        from game.core.inputs import InputRecorder, LiveInput
+        from game.core.inputs import InputRecorder, LiveInput, level_hash, recorded_name
 
+        ran = self.world.tick if self.world is not None else 0
         self.show(level)
         world = self.world
-        self.recorder = (InputRecorder(round(1 / world.dt), world.seed)
-                         if self.record_path else None)
+        self.save_recording(ran, quiet=True)  # the last run of the level before, kept
+        target = self.record_file(level)
+        self.recorder = (InputRecorder(round(1 / world.dt), world.seed, recorded_name(level.path),
+                                       level_hash(level.path))
+                         if target is not None else None)
+        self.recording_to = target
         self.live = LiveInput(self.recorder)
         self.input = MouseInput(self.live)
         self.game_time = GameTime(self.time_source)
@@ -188,6 +221,14 @@ class Player(PlayerOptions, PlayerResults):
         self.ended_at = None
         self.ready_until = self.time_source() + self.ready_seconds
         self.game_time.running = self.simulating()  # a run with no ready moment runs at once
+        self.alpha = 1.0 - 1e-9  # the READY frame shows the latest state as it is
+        self.first_tick = world.tick
+        if self.ready_seconds > 0:
+            # READY is the first frame: the first step runs now (no keys are down yet),
+            # so what READY shows is what play starts from, every object and particle
+            # and the camera alike; play goes on from it when READY ends
+            world.step(self.input.snapshot(world.tick))
+            self.first_tick = world.tick
         self.binder = self.make_binder()
         self.watched = watched_files(level, world.assets)
         self.set_caption(f"retro3d - {self.level_title() or 'play'}")
@@ -334,12 +375,34 @@ class Player(PlayerOptions, PlayerResults):
             self.fault(str(exc))
         self.frames += 1
         if self.max_fps:
-            self.pace.tick(self.max_fps)
+            self.pace.tick(min(self.max_fps, IDLE_FPS) if self.still() else self.max_fps)
+
+    def still(self) -> bool:
+        """Whether nothing on screen moves by itself: a menu over a world that does not
+        step (the title's backdrop, a pause), no READY, no message counting down."""
+        if self.replay is not None or not self.menus:
+            return False
+        now = self.time_source()
+        return now >= self.ready_until and not (self.message and now < self.message_until)
+
+    def screen_key(self) -> tuple:
+        """What a still screen's picture depends on besides events."""
+        menu = self.menu
+        return (id(menu), menu.selected if menu else None, len(self.menus), self.message,
+                self.capturing, tuple(self.renderer.size), self.renderer.show_fps,
+                id(self.world), self.world.tick if self.world is not None else None)
 
     def _frame(self) -> None:
-        for event in self.pygame.event.get():
+        events = self.pygame.event.get()
+        for event in events:
             self.handle(event)
             if not self.running:
+                return
+        if self.still() and not events:
+            # a still picture is not drawn again until something changes (an event, the
+            # menus) or STILL_REDRAW passed: the title used 60% of a core for nothing
+            key, now = self.screen_key(), self.time_source()
+            if key == self.drawn_key and now - self.drawn_at < STILL_REDRAW:
                 return
         if self.replay is None and self.level is not None:
             # after the events: a menu opened by this frame's Esc already holds the clock
@@ -376,7 +439,9 @@ class Player(PlayerOptions, PlayerResults):
     def step_level(self) -> None:
         world = self.world
         before = world.tick
-        steps, self.alpha = self.clock.advance()
+        steps, alpha = self.clock.advance()
+        if steps or world.tick > self.first_tick:  # until play's first step: READY's frame
+            self.alpha = alpha
         for _ in range(steps):
             world.step(self.input.snapshot(world.tick))
         self.play_sounds(before)
@@ -411,6 +476,7 @@ class Player(PlayerOptions, PlayerResults):
             self.renderer.hud_info = {"score_before": self.carried, "overlay": True}
             self.renderer.draw_frame(self.world, alpha, overlay=self.overlay)
         self.ctx.swap()
+        self.drawn_key, self.drawn_at = self.screen_key(), self.time_source()
 
     def text_width(self, text: str, size: int) -> int:
         """Pixel width of a HUD line, as the HUD draws it."""
@@ -447,17 +513,42 @@ class Player(PlayerOptions, PlayerResults):
                 self.close()
         return stop.exit_code()
 
-    def close(self) -> None:
-        """Save the recording (a failure is one UserError line) and close the window."""
+    def record_file(self, level) -> Path | None:
+        """Where ``--record`` keeps the last run of ``level``: the file named for the first
+        level recorded in this session, ``NAME-STEM.jsonl`` beside it for each other
+        (a chain through Next level: ``run.jsonl``, ``run-level2.jsonl``, ...)."""
+        if not self.record_path:
+            return None
+        key = level.path.resolve()
+        if key not in self.record_files:
+            base = Path(self.record_path)
+            self.record_files[key] = base if not self.record_files else base.with_name(
+                f"{base.stem}-{level.path.stem}{base.suffix}")
+        return self.record_files[key]
+
+    def save_recording(self, end_tick: int | None = None, quiet: bool = False) -> None:
+        """Write the run's recording (its level's file); a failure is one UserError line,
+        or with ``quiet`` a message on screen (play goes on)."""
         from game.core.errors import UserError
 
+        recorder, target = self.recorder, getattr(self, "recording_to", None)
+        if recorder is None or target is None:
+            return
+        self.recorder = None
         try:
-            if self.recorder is not None and self.record_path:
-                try:
-                    self.recorder.save(self.record_path, end_tick=self.world.tick)
-                except OSError as exc:
-                    raise UserError(f"--record: cannot write {self.record_path} "
-                                    f"({exc.strerror})") from None
+            recorder.save(target, end_tick=self.world.tick if end_tick is None else end_tick)
+        except OSError as exc:
+            message = f"--record: cannot write {target} ({exc.strerror})"
+            if not quiet:
+                raise UserError(message) from None
+            print(f"error: {message}", file=self.err)
+            self.say(message)
+
+    def close(self) -> None:
+        """Save the recording (a failure is one UserError line) and close the window."""
+
+        try:
+            self.save_recording()
         finally:
             self.audio.music(None)
             self.renderer.close()

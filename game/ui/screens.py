@@ -93,36 +93,51 @@ def title(p) -> Menu:
     items += [Item("Options", on_enter=lambda: p.push(options(p))),
               Item("Quit", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit)))]
     menu = Menu("RETRO3D", items, on_back=lambda: p.push(confirm(p, "Quit retro3d?", p.quit)),
-                lines=["Arrows or mouse to choose, Enter to start"])
+                lines=["Left/Right: game   Up/Down or mouse: level   Enter: start"],
+                on_left=lambda: p.cycle_game(-1), on_right=lambda: p.cycle_game(1))
     menu.selected = min(1, len(items) - 1)
     return menu
 
 
 def _level_label(p, level) -> str:
-    best = p.progress.best(level.path)
+    """The level's name and how the player did: its best score and time once won, "not
+    won yet" once played, "not played"; a demo (a level with no goal) says so."""
     name = level.header.name or level.path.stem
-    score = f"best {best['best_score']}" if "best_score" in best else "not played"
-    time = f"  {format_time(best['best_time'])}" if "best_time" in best else ""
-    return f"{name}   {score}{time}"
+    if level.header.demo:
+        return f"{name}   demo"
+    best = p.progress.best(level.path)
+    done = [f"best {best['best_score']}"] if "best_score" in best else []
+    done += [format_time(best["best_time"])] if "best_time" in best else []
+    if not done:
+        done = ["not won yet" if best.get("played") else "not played"]
+    if "best_score" not in best and "best_time" in best:
+        done = [f"best {done[0]}"]
+    return f"{name}   " + "  ".join(done)
 
 
 # -- in a level ------------------------------------------------------------------------
 def pause(p) -> Menu:
+    """Opens on Resume; whatever loses the run (Restart, Quit to title, Quit game) asks."""
+    lost = "The run is lost."
     return Menu("Paused", [
         Item("Resume", on_enter=p.resume),
-        Item("Restart", on_enter=p.restart),
+        Item("Restart", on_enter=lambda: p.push(
+            confirm(p, "Restart this level?", p.restart, lost))),
         Item("Options", on_enter=lambda: p.push(options(p))),
         Item("Quit to title", on_enter=lambda: p.push(
-            confirm(p, "Leave this level?", p.to_title, "The run is lost."))),
-        Item("Quit game", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit))),
+            confirm(p, "Leave this level?", p.to_title, lost))),
+        Item("Quit game", on_enter=lambda: p.push(confirm(p, "Quit retro3d?", p.quit, lost))),
     ], on_back=p.resume, lines=[p.level_title()])
 
 
 def result(p, won: bool, lines: list[str]) -> Menu:
+    """Opens on Next level after a win that has one, else on Retry (Play again): the
+    run is over, so nothing here asks."""
     items = []
     if won and p.level.header.next:
         items.append(Item("Next level", on_enter=p.next_level))
-    items += [Item("Restart", on_enter=p.restart), Item("Quit to title", on_enter=p.to_title)]
+    items += [Item("Play again" if won else "Retry", on_enter=p.restart),
+              Item("Quit to title", on_enter=p.to_title)]
     return Menu("You won" if won else "Game over", items, on_back=None, lines=lines)
 
 
@@ -214,6 +229,8 @@ def controls(p, game: str) -> Menu:
             group, action = p.capturing
             return [f"Press a key or button for {action_label(group, action)} "
                     "(Esc cancels)"]
-        return ["Enter, then press the new key; a key replaces the keyboard keys,",
-                "a pad button the pad buttons"]
+        note = getattr(p, "controls_note", "")
+        return ([note] if note else []) + [
+            "Enter, then press the new key; a key replaces the keyboard keys,",
+            "a pad button the pad buttons"]
     return Menu(f"Controls: {game_title(game)}", items, on_back=p.pop, lines=lines)

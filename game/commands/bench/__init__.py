@@ -22,6 +22,8 @@ that finish in about a minute, as a table. The cases (one module each):
   HUD, glReadPixels) per second beside MiniWorld-Hallway-v0's steps per second;
 * ``step`` (small.py): every shipped level's simulation steps per second, nothing drawn.
 * ``gym`` (gym.py): Gymnasium environment steps per second, beside MiniWorld's.
+* ``explosion`` (explosion.py): the eye inside the biggest explosion the games make, at
+  960x540: the frame as drawn, with the near-particle cap off, and with no explosion.
 
 The options apply to every case that has them (``--count`` to trolls and particles,
 ``--frames`` to scene, trolls and levels, ``--steps`` to sim, particles and levels).
@@ -36,7 +38,8 @@ import sys
 from game.commands import integer
 from game.commands.bench.startup import STARTUP_LEVEL
 
-CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step", "gym")
+CASES = ("scene", "sim", "trolls", "particles", "startup", "hostile", "small", "step", "gym",
+         "explosion")
 LIMIT = 10_000_000  # the largest count any option takes
 DEFAULTS = {  # per case, for the options given as None
     "frames": 60,  # scene, trolls, levels
@@ -45,7 +48,9 @@ DEFAULTS = {  # per case, for the options given as None
     "level_steps": 600,
     "troll_count": 50,
     "particle_count": 100_000,
+    "explosion_frames": 30,  # per variant and age
 }
+BENCH_SIZE = "800x600"  # the --size default (explosion: 960x540 unless --size is given)
 
 
 def add_parser(sub) -> None:
@@ -61,7 +66,8 @@ def add_parser(sub) -> None:
                    "names (space/level1); none: all cases, as a table")
     p.add_argument("--json", action="store_true", help="one JSON object per case, per line")
     p.add_argument("--profile", metavar="FILE", help="write a cProfile dump of the timed parts")
-    p.add_argument("--size", default="800x600", metavar="WxH", help="viewport in pixels")
+    p.add_argument("--size", default=BENCH_SIZE, metavar="WxH",
+                   help="viewport in pixels (default: 800x600; explosion: 960x540)")
     p.add_argument("--frames", type=integer, metavar="N",
                    help="frames to time (default: 60; scene, trolls, levels; small: 300 per "
                    "level)")
@@ -76,7 +82,8 @@ def add_parser(sub) -> None:
     p.add_argument("--floor", action="store_true",
                    help="scene: also draw it in raw GL in this process, and the ratio")
     p.add_argument("--shots", metavar="PREFIX",
-                   help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png")
+                   help="scene: save the last frames as PREFIX-project.png, PREFIX-floor.png; "
+                   "explosion: PREFIX-ageN-capped.png, -uncapped.png, -none.png")
     p.add_argument("--ships", default="100", metavar="N[,M...]",
                    help="sim: AI ships; several, as 100,1000, alternate in one run")
     p.add_argument("--count", type=integer, metavar="N",
@@ -172,6 +179,12 @@ def run_one(target: str, args, profile) -> list[dict]:
         from game.commands.bench.startup import run_startup
 
         return [run_startup((args.level or [STARTUP_LEVEL])[0], args.size, args.runs)]
+    if target == "explosion":
+        from game.commands.bench.explosion import DEFAULT_SIZE, run_explosion
+
+        explicit = args.size != BENCH_SIZE  # the case's own size unless --size gives one
+        return [run_explosion(parse_size(args.size if explicit else DEFAULT_SIZE),
+                              args.frames or DEFAULTS["explosion_frames"], profile, args.shots)]
     if target in ("small", "step"):
         from game.commands.bench.small import run_small, run_steps
 
