@@ -62,6 +62,24 @@ def test_the_rgb_observation_is_the_level_right_side_up():
     assert frames._HOST is None  # the last one to close let the context go
 
 
+def test_rgb_frames_draw_small_spheres_coarser_unless_asked_not_to():
+    from game.gym import frames
+
+    coarse = RetroEnv("space/level1", obs="rgb")  # the default sphere_error_px
+    frame, _ = coarse.reset(seed=0)
+    lists = frames.host((80, 60)).renderer.lists.names
+    slices = {k[1] for k in lists if k[0] == "sphere" and not k[3]}
+    exact = RetroEnv("space/level1", obs="rgb", sphere_error_px=None)
+    authored, _ = exact.reset(seed=0)
+    lists = frames.host((80, 60)).renderer.lists.names
+    assert min(slices) < min(k[1] for k in lists if k[0] == "sphere" and not k[3])
+    diff = np.abs(frame.astype(int) - authored.astype(int)).max(axis=-1)
+    assert 0 < np.count_nonzero(diff) < 0.05 * diff.size  # the rims of the small planets
+    assert np.count_nonzero(diff > 8) < 0.01 * diff.size
+    exact.close()
+    coarse.close()
+
+
 def test_actions_rewards_and_the_ends_of_an_episode():
     env = RetroEnv("space/level1", obs="state", frame_skip=4, max_ticks=40, win_bonus=7.0)
     assert env.action_space == gym.spaces.MultiBinary(8)
@@ -114,7 +132,8 @@ def test_axes_and_the_discrete_wrapper():
 
 def test_bad_options_are_refused():
     for kwargs, message in (({"obs": "pixels"}, "obs"), ({"size": (0, 5)}, "size"),
-                            ({"frame_skip": 0}, "frame_skip"), ({"axes": ("tilt",)}, "tilt")):
+                            ({"frame_skip": 0}, "frame_skip"), ({"axes": ("tilt",)}, "tilt"),
+                            ({"sphere_error_px": 0.0}, "sphere_error_px")):
         with pytest.raises(ValueError, match=message):
             RetroEnv("space/level1", **kwargs)
 

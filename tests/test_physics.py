@@ -87,3 +87,18 @@ def test_rand_stays_in_range_and_uses_given_rng():
     assert all(1.0 <= x <= 3.0 for x in xs)
     assert xs == [rand(r2, 2.0, 1.0) for _ in range(1000)]
     assert min(xs) < 1.1 and max(xs) > 2.9
+
+
+def test_swept_sphere_is_the_ray_against_the_summed_sphere_bit_for_bit():
+    import random
+
+    rng = random.Random(5)
+    hits = 0
+    for _ in range(3000):
+        p1, v1, p2, v2 = (glm.vec3(*(rng.uniform(-4, 4) for _ in range(3))) for _ in range(4))
+        r1, r2, dt = rng.uniform(0, 1), rng.uniform(0, 1), rng.choice([1 / 60, 0.5, 2.0])
+        t = ray_sphere(p1 - p2, v1 - v2, glm.vec3(0.0), r1 + r2)
+        want = None if t is None or t > dt else t
+        assert swept_sphere(p1, v1, r1, p2, v2, r2, dt) == want
+        hits += want is not None and want > 0.0
+    assert hits > 10  # the cases include hits inside the step, not only misses

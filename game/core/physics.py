@@ -43,10 +43,26 @@ def swept_sphere(
     velocity v1 - v2 is a ray against a sphere of radius r1 + r2 at the origin; it is
     a collision when the ray's t is below dt. No speed tunnels through a target.
     """
-    t = ray_sphere(p1 - p2, v1 - v2, glm.vec3(0.0), r1 + r2)
-    if t is None or t > dt:
+    # ray_sphere(p1 - p2, v1 - v2, origin, r1 + r2) written out: the same operations in
+    # the same order (x - 0 is x), without a call and two vectors per pair of objects
+    # (a bullet sweeps against every target, every step)
+    oc = p1 - p2
+    radius = r1 + r2
+    c = glm.dot(oc, oc) - radius * radius
+    if c <= 0.0:
+        return 0.0
+    d = v1 - v2
+    a = glm.dot(d, d)
+    if a < EPSILON:
         return None
-    return t
+    b = glm.dot(oc, d)
+    if b >= 0.0:
+        return None
+    disc = b * b - a * c
+    if disc < 0.0:
+        return None
+    t = (-b - math.sqrt(disc)) / a
+    return None if t > dt else t
 
 
 def euler_step(position: glm.vec3, velocity: glm.vec3, acceleration: glm.vec3, dt: float):

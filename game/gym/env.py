@@ -18,6 +18,13 @@
   actions give the same observations. ``info`` has ``tick``, ``outcome`` and
   ``score``, and the world's ``state_hash`` after a reset and at the end of an
   episode (``state_hash()`` gives it at any time; it costs a hash of every object).
+* ``sphere_error_px`` (pixels, default :data:`SPHERE_ERROR_PX`): in ``rgb`` frames a
+  sphere a few pixels across is drawn with fewer slices and stacks, its outline
+  within that many pixels of the round one (``GLRenderer.sphere_error_px``). At 80x60
+  that is about a quarter of a space level's frame; the picture differs from
+  ``render``'s in a few rim pixels of each small sphere and the shading inside it
+  (about 90 of space level 1's 4,800 pixels, 10 to 20 of them by more than 8 of 255).
+  None draws every sphere as authored.
 
 The simulation never imports OpenGL: ``obs="state"`` runs without a GL context.
 """
@@ -36,6 +43,7 @@ OBS_MODES = ("rgb", "state", "both")
 DEFAULT_SIZE = (80, 60)  # pixels, w x h
 DEFAULT_MAX_TICKS = 3 * 60 * 60  # ticks: three minutes of game time
 MAX_SEED = 2**31 - 1  # seeds drawn when reset() is given none
+SPHERE_ERROR_PX = 0.25  # px: how far a coarser small sphere's outline may stray
 
 
 def _box(size: int, low: float, high: float) -> spaces.Box:
@@ -50,7 +58,8 @@ class RetroEnv(gym.Env):
     def __init__(self, level: str, obs: str = "rgb", size=DEFAULT_SIZE, frame_skip: int = 1,
                  max_ticks: int = DEFAULT_MAX_TICKS, win_bonus: float = 100.0,
                  loss_penalty: float = 100.0, axes=False, hud: bool = False,
-                 render_mode: str | None = None):
+                 render_mode: str | None = None,
+                 sphere_error_px: float | None = SPHERE_ERROR_PX):
         from game.core.level import load_level
         from game.core.paths import level_path
 
@@ -63,6 +72,10 @@ class RetroEnv(gym.Env):
             raise ValueError(f"size: expected (w, h) of 1 to 4096 pixels, got {size!r}")
         if int(frame_skip) < 1 or int(max_ticks) < 1:
             raise ValueError("frame_skip and max_ticks: expected 1 or more")
+        if sphere_error_px is not None and not 0.0 < float(sphere_error_px) <= 100.0:
+            raise ValueError(f"sphere_error_px: expected None or pixels in (0, 100], "
+                             f"got {sphere_error_px!r}")
+        self.sphere_error_px = None if sphere_error_px is None else float(sphere_error_px)
         self.level = load_level(level_path(level))
         self.spec_game = self.level.spec  # the GameSpec (``spec`` is Gymnasium's EnvSpec)
         self.obs_mode, self.size, self.hud = obs, (w, h), bool(hud)
@@ -174,7 +187,8 @@ class RetroEnv(gym.Env):
     def _frame(self) -> np.ndarray:
         from game.gym.frames import host
 
-        return host(self.size, self).frame(self.world, self.size, self.hud)
+        return host(self.size, self).frame(self.world, self.size, self.hud,
+                                           self.sphere_error_px)
 
     def _fields(self) -> dict:
         values = self._observation.read(self.world)

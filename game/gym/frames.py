@@ -49,9 +49,12 @@ class FrameHost:
         return (self.pid == os.getpid() and display.get_init()
                 and display.get_surface() is self.ctx.surface)
 
-    def frame(self, world, size: tuple[int, int], hud: bool = False) -> np.ndarray:
-        """Draw ``world`` at ``size`` and return its pixels, (h, w, 3) uint8, top row first."""
+    def frame(self, world, size: tuple[int, int], hud: bool = False,
+              sphere_error_px: float | None = None) -> np.ndarray:
+        """Draw ``world`` at ``size`` and return its pixels, (h, w, 3) uint8, top row first
+        (small spheres coarser within ``sphere_error_px``, GLRenderer's option)."""
         r = self.renderer
+        r.sphere_error_px = sphere_error_px
         r.draw_frame(world, ALPHA, hud=hud)
         return r.read_pixels()
 
