@@ -342,12 +342,13 @@ def test_a_small_sphere_is_coarser_within_its_pixel_error_and_a_near_one_is_not(
     from game.render.primitives import sphere_detail
 
     assert sphere_detail(32, 20, 200.0, 0.25) == (32, 20)  # near: as asked
-    assert sphere_detail(32, 20, 0.5, 0.25) == (8, 6)  # a dot: the coarsest
+    assert sphere_detail(32, 20, 0.5, 0.25) == (6, 4)  # a dot: the coarsest
     s, t = sphere_detail(32, 20, 6.0, 0.25)
-    assert (8, 6) < (s, t) < (32, 20)
+    assert (6, 4) < (s, t) < (32, 20)
     assert 6.0 * (1 - math.cos(math.pi / min(s, 2 * t))) <= 0.25
-    assert sphere_detail(14, 10, 0.5, 0.25) == (8, 6)
-    assert sphere_detail(8, 6, 0.1, 1.0) == (8, 6)  # never finer than asked
+    assert sphere_detail(14, 10, 0.5, 0.25) == (6, 4)
+    assert sphere_detail(8, 6, 3.0, 0.25) == (8, 6)  # never finer than asked
+    assert sphere_detail(32, 20, 6.0, None) == (32, 20)  # None: as asked
 
 
 @pytest.mark.parametrize("distance", [0.0, 60.0])
@@ -387,3 +388,33 @@ def test_the_skybox_is_one_display_list_per_texture_set(r):
     r.draw_frame(world, 1.0, hud=False)
     assert [k for k in r.lists.names if k[0] == "skybox"] == boxes and len(boxes) == 1
     assert (r.read_pixels() == first).all() and first.max() > 0
+
+
+def test_a_figures_solids_batched_are_the_picture_of_drawing_them_one_by_one(r):
+    from game.core.level import load_level
+    from game.core.paths import level_path
+
+    def solids(rr):  # the shape batch's kinds, under scales, turns and styles
+        for k, x in enumerate((-2.0, 0.0, 2.0)):
+            rr.push()
+            rr.translate((x, 0.0, 0.0))
+            rr.rotate(0.4 * k + 0.3, (0.2, 1.0, 0.5))
+            rr.box((0.8, 0.5, 1.1), (0.9, 0.3, 0.2, 1.0))
+            rr.translate((0.0, 0.0, 1.0))
+            rr.scale((1.0, 0.6, 1.0))
+            rr.cylinder(0.3, 0.9, (0.2, 0.8, 0.3, 1.0))
+            rr.translate((0.0, 0.0, -2.0))
+            rr.sphere(0.45, None, (0.3, 0.4, 0.9, 1.0), slices=14, stacks=10,
+                      emission=(0.1 * k, 0.0, 0.0))
+            rr.pop()
+
+    world = scene(solids, eye=(0, -7, 1), lights=[sun_from((0.3, -1, 0.5))],
+                  ambient=(0.2, 0.2, 0.2))
+    queued, at_once = queued_and_at_once(r, world)
+    assert (np.abs(queued - queued[0, 0]).max(axis=2) > 10).mean() > 0.05  # solids drawn
+    assert np.abs(queued - at_once).max() <= 1
+    assert (queued != at_once).any(axis=2).mean() < 0.001
+    villager = load_level(level_path("troll/level1")).build(0)  # a figure of 17 parts
+    villager.step()
+    queued, at_once = queued_and_at_once(r, villager)
+    assert np.abs(queued - at_once).max() <= 1

@@ -27,6 +27,7 @@ from game.render.glstate import load_matrix
 
 CACHE = 4  # instance counts whose tiled indices and texture coordinates are kept per model
 MIN_BATCH = 8  # instances of a model below which drawing them one by one costs less
+_NEXT, _AFTER = np.array([1, 2, 0]), np.array([2, 0, 1])  # i + 1 and i + 2, mod 3
 
 
 def normal_rows(lin: np.ndarray) -> np.ndarray:
@@ -37,9 +38,12 @@ def normal_rows(lin: np.ndarray) -> np.ndarray:
     round for a mirroring matrix; unlike the inverse it is defined for every matrix
     (a model scaled to nothing gets zero normals, as it has no surface to light).
     """
-    r0, r1, r2 = lin[:, 0], lin[:, 1], lin[:, 2]
-    cof = np.stack([np.cross(r1, r2), np.cross(r2, r0), np.cross(r0, r1)], axis=1)
-    det = np.einsum("ij,ij->i", r0, cof[:, 0])
+    # row i is row i+1 x row i+2 (indices mod 3), all rows at once: the products
+    # np.cross forms, with a few whole-array operations instead of its per-call set-up
+    a, b = lin[:, _NEXT], lin[:, _AFTER]
+    cof = a[:, :, _NEXT] * b[:, :, _AFTER]
+    cof -= a[:, :, _AFTER] * b[:, :, _NEXT]
+    det = np.einsum("ij,ij->i", lin[:, 0], cof[:, 0])
     cof[det < 0.0] *= -1.0
     return np.ascontiguousarray(cof)
 

@@ -18,6 +18,7 @@ from OpenGL import GL
 from pyglm import glm
 
 from game.render.cull import boxes_visible, sphere_outside
+from game.render.detail import sky_detail, sphere_detail
 from game.render.geometry import (
     KeyframeMesh,
     checked_arrays,
@@ -25,7 +26,7 @@ from game.render.geometry import (
     gl_rows,
     transform_rows,
 )
-from game.render.glstate import BLEND_FUNCS, as4, load_matrix
+from game.render.glstate import BLEND_FUNCS, as4
 from game.render.meshes import draw_arrays_indexed, load_obj, unit_sphere
 from game.render.sky import draw_skybox
 from game.render.terrain import lod_index, nearest_distances, pixels_per_radian, terrain_chunks
@@ -45,23 +46,6 @@ def bounding_sphere(points: np.ndarray) -> tuple[tuple[float, float, float], flo
 def tup(c) -> tuple:
     """A colour or vector as a tuple (a tuple stays the same object: it is compared)."""
     return c if type(c) is tuple else tuple(float(x) for x in c)
-
-
-SPHERE_DETAIL = ((8, 6), (12, 8), (16, 10), (24, 15))  # (slices, stacks), coarsest first
-
-
-def sphere_detail(slices: int, stacks: int, radius_px: float,
-                  error_px: float) -> tuple[int, int]:
-    """The coarsest (slices, stacks) at most those asked for whose outline lies within
-    ``error_px`` pixels of a circle of ``radius_px`` pixels: a regular polygon of n
-    sides inside a circle of radius r is r (1 - cos(pi / n)) short of it, and a
-    sphere's outline has ``slices`` sides round the poles, ``2 stacks`` across them."""
-    for s, t in SPHERE_DETAIL:
-        if s >= slices and t >= stacks:
-            break
-        if radius_px * (1.0 - math.cos(math.pi / min(s, 2 * t))) <= error_px:
-            return s, t
-    return slices, stacks
 
 
 class Primitives:
@@ -85,6 +69,7 @@ class Primitives:
             skin = self._mesh_tex[name] = skin if self.textures.exists(skin) else None
         self.bind(skin)
         self._surface(color)
+        self.load_model()
         GL.glCallList(lst)
 
     def sphere(
@@ -99,18 +84,25 @@ class Primitives:
     ) -> None:
         """A textured, lit GLU sphere; ``inside`` faces it inward (a sky).
 
-        With ``sphere_error_px`` set on the renderer (None, the default, draws every
-        sphere as asked), a sphere seen from outside that is only a few pixels across
-        is drawn with fewer slices and stacks (:func:`sphere_detail`): its outline
-        then lies within that many pixels of the round one, and its triangles, which
-        a software rasteriser pays for one by one, are a fraction of the full ones.
+        Its slices and stacks are the fewest that keep its picture within the
+        renderer's ``sphere_error_px`` of the one asked for (:mod:`game.render.detail`):
+        a sphere a few pixels across is a fraction of the triangles. An untextured
+        sphere seen from outside (a figure's head) goes to the shape batch in the
+        opaque pass (:mod:`game.render.shapebatch`).
         """
-        if not inside:
+        m = self.model if radius == 1.0 else glm.scale(self.model, glm.vec3(radius))
+        if inside:  # seen from its centre: its facets' texture slide is the error
+            ppr = pixels_per_radian(self.proj, self.size[1])
+            slices = sky_detail(slices, ppr, self.sphere_error_px)
+            stacks = max(2, sky_detail(2 * stacks, ppr, self.sphere_error_px) // 2)
+        else:
             if sphere_outside(self.planes(), self.model, ORIGIN, radius):
                 return
-            if self.sphere_error_px is not None:
-                slices, stacks = sphere_detail(slices, stacks, self._radius_px(radius),
-                                               self.sphere_error_px)
+            if texture is None and self.queue_shape("sphere", (int(slices), int(stacks)), m,
+                                                    color, tup(emission)):
+                return
+            slices, stacks = sphere_detail(slices, stacks, self._radius_px(1.0, m),
+                                           self.sphere_error_px)
         key = ("sphere", slices, stacks, inside)
         lst = self.lists.names.get(key)
         if lst is None:
@@ -123,25 +115,21 @@ class Primitives:
             GL.glPushMatrix()
             GL.glScalef(-1.0, 1.0, 1.0)
             GL.glMatrixMode(GL.GL_MODELVIEW)
-        if radius == 1.0:
-            GL.glCallList(lst)
-        else:
-            GL.glPushMatrix()
-            GL.glScalef(radius, radius, radius)
-            GL.glCallList(lst)
-            GL.glPopMatrix()
+        self.load_model(m)
+        GL.glCallList(lst)
         if inside:
             GL.glMatrixMode(GL.GL_TEXTURE)
             GL.glPopMatrix()
             GL.glMatrixMode(GL.GL_MODELVIEW)
 
-    def _radius_px(self, radius: float) -> float:
-        """How many pixels a sphere of ``radius`` (model units) at the model origin
-        spans from its centre on screen, at most (measured from its nearest point)."""
-        m = self.model
+    def _radius_px(self, radius: float, m: glm.mat4 | None = None) -> float:
+        """How many pixels a sphere of ``radius`` (model units) at the origin of matrix
+        ``m`` (the model matrix) spans from its centre on screen, at most (measured
+        from its nearest point)."""
+        if m is None:
+            m = self.model
         c = glm.vec3(m[3])
-        r = radius * max(glm.length(glm.vec3(m[0])), glm.length(glm.vec3(m[1])),
-                         glm.length(glm.vec3(m[2])))
+        r = radius * self.model_scale(m)
         near = glm.distance(c, self.eye) - r
         if near <= 1e-6:
             return math.inf
@@ -194,13 +182,9 @@ class Primitives:
         if not queued:
             return
         saved = self.model, self._identity, self._style
-        GL.glMatrixMode(GL.GL_MODELVIEW)
         for field, model, identity, style in queued:  # as they were when it was called
             self.model, self._identity, self._style = model, identity, style
-            GL.glPushMatrix()
-            load_matrix(self.view * model)
             self._draw_terrain(field)
-            GL.glPopMatrix()
         self.model, self._identity, self._style = saved
 
     def _draw_terrain(self, field) -> None:
@@ -212,6 +196,7 @@ class Primitives:
                                          np.array([c.hi for c in chunks]))
             self.lists.keep[key] = field  # the id stays this field's until release
         chunks, lo, hi = entry
+        self.load_model()
         self.bind(getattr(field, "texture", None))
         self._surface(WHITE, specular=(0.0, 0.0, 0.0))  # a dull ground whatever the material
         seen = np.flatnonzero(boxes_visible(self.planes(), self.model, lo, hi)).tolist()
@@ -268,6 +253,7 @@ class Primitives:
             return
         self.bind(texture)
         self._surface(WHITE)
+        self.load_model()
         if mesh is not None:
             mesh.draw(frame_a, frame_b, t)
             return
@@ -290,6 +276,7 @@ class Primitives:
         st.set_line_width(self._style[4])
         if self._transparent:
             st.set_blend(self._style[3])
+        self.load_model()
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glVertexPointer(3, GL.GL_FLOAT, 0, pts)
         GL.glDrawArrays(GL.GL_LINE_LOOP if loop else GL.GL_LINE_STRIP, 0, len(pts))
@@ -325,6 +312,7 @@ class Primitives:
         st.set_lighting(lit)
         self._surface(color)
         tracking = lit and colors is not None
+        self.load_model()
         if tracking:
             GL.glEnable(GL.GL_COLOR_MATERIAL)
         if static:

@@ -37,13 +37,15 @@ from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
 from game.render.billboards import BillboardBatch
 from game.render.cull import frustum_planes
-from game.render.glstate import GLState, as4, floats4, load_matrix, mult_matrix
+from game.render.glstate import GLState, as4, floats4, load_matrix
 from game.render.hud import Hud
 from game.render.md2batch import Md2Batch
 from game.render.meshes import ListCache
 from game.render.primitives import WHITE, Primitives, tup
+from game.render.shapebatch import ShapeBatch
 from game.render.shapes import ShapeMixin
 from game.render.sky import draw_sky_sphere
+from game.render.stack import MatrixStack
 from game.render.textures import TextureCache
 
 MAX_LIGHTS = 8  # fixed-function GL guarantees eight
@@ -54,7 +56,7 @@ NO_EMISSION = (0.0, 0.0, 0.0)
 DEFAULT_STYLE = (SPECULAR, SHININESS, NO_EMISSION, "add", 1.0)
 
 
-class GLRenderer(Primitives, ShapeMixin):
+class GLRenderer(MatrixStack, Primitives, ShapeMixin):
     """Draws a world with legacy OpenGL into the current context (window or offscreen)."""
 
     default_style = DEFAULT_STYLE
@@ -73,18 +75,17 @@ class GLRenderer(Primitives, ShapeMixin):
         self.view = glm.mat4(1.0)
         self.proj = glm.mat4(1.0)
         self.far = 2000.0  # units, the far plane of this frame's camera
-        self.model = glm.mat4(1.0)  # the model matrix, mirrored from GL's stack
-        self._identity = True  # the model matrix is the identity: billboards skip it
-        self._stack: list[tuple] = []  # (model, identity, style) saved by push
         self._style = DEFAULT_STYLE
+        self.reset_model()  # the model matrix and its stack (game.render.stack)
         self._transparent = False  # inside begin_transparent .. end_transparent
         self._sky = None  # this frame's settings while its sky is still to be drawn
         self.batch = BillboardBatch()  # billboards and particles, by texture and blend
         self.md2_batch = Md2Batch()  # the opaque pass's MD2 models, drawn at its end
-        self.batch_md2 = True  # False: MD2 models and terrain drawn at their call (tests)
-        # None: every sphere with the slices it asks for (the picture as authored); a
-        # number of pixels: small spheres coarser within it (Primitives.sphere), an
-        # explicit choice for speed at small sizes (Gymnasium observations)
+        self.shapes = ShapeBatch()  # the opaque pass's boxes, cylinders, plain spheres
+        # False: MD2 models, shapes and terrain drawn at their call (tests)
+        self.batch_md2 = True
+        # pixels a round shape's picture may stray from the one asked for (spheres,
+        # cylinders, the sky: game.render.detail); None: every shape as authored
         self.sphere_error_px: float | None = None
         self._terrains: list[tuple] = []  # (field, model, identity, style) queued by terrain()
         self.state = GLState()
@@ -136,6 +137,7 @@ class GLRenderer(Primitives, ShapeMixin):
     def release_level(self) -> None:
         """Free every texture and display list (the level is being unloaded)."""
         self.md2_batch = Md2Batch()  # queued instances may name textures being freed
+        self.shapes = ShapeBatch()
         self._terrains = []
         self.textures.release()
         self.lists.release()
@@ -172,9 +174,7 @@ class GLRenderer(Primitives, ShapeMixin):
 
     def _load_view(self) -> None:
         load_matrix(self.view)
-        self.model = glm.mat4(1.0)
-        self._identity = True
-        self._stack.clear()
+        self.reset_model()
 
     def view_of(self, world, alpha: float) -> View:
         """The viewer's view at ``alpha``, or one that frames every object."""
@@ -224,50 +224,6 @@ class GLRenderer(Primitives, ShapeMixin):
     def bind(self, texture: str | None, wrap="repeat") -> None:
         """Texture a name for what follows (None: untextured)."""
         self.state.bind(self.texture_name(texture, wrap) if texture else 0)
-
-    # -- the matrix stack ----------------------------------------------------------
-    def push(self) -> None:
-        """glPushMatrix; the style (material, blend mode, line width) is saved too."""
-        self._stack.append((self.model, self._identity, self._style))
-        GL.glPushMatrix()
-
-    def pop(self) -> None:
-        """glPopMatrix; the style saved by the matching push comes back."""
-        if self._stack:
-            self.model, self._identity, self._style = self._stack.pop()
-        else:
-            self.model, self._identity = glm.mat4(1.0), True
-        GL.glPopMatrix()
-
-    def translate(self, v) -> None:
-        """Move the model space by vector ``v``."""
-        if type(v) is not glm.vec3:
-            v = glm.vec3(v)
-        self.model = glm.translate(self.model, v)
-        self._identity = False
-        GL.glTranslatef(v.x, v.y, v.z)
-
-    def rotate(self, angle: float, axis) -> None:
-        """Rotate the model space by ``angle`` radians about ``axis``."""
-        if type(axis) is not glm.vec3:
-            axis = glm.vec3(axis)
-        self.model = glm.rotate(self.model, float(angle), axis)
-        self._identity = False
-        GL.glRotatef(math.degrees(angle), axis.x, axis.y, axis.z)
-
-    def rotate_quat(self, q) -> None:
-        """Rotate the model space by quaternion ``q`` (model -> world)."""
-        m = glm.mat4_cast(q if type(q) is glm.quat else glm.quat(q))
-        self.model = self.model * m
-        self._identity = False
-        mult_matrix(m)
-
-    def scale(self, s) -> None:
-        """Scale the model space by a number or a vector."""
-        v = glm.vec3(s) if not isinstance(s, int | float) else glm.vec3(float(s))
-        self.model = glm.scale(self.model, v)
-        self._identity = False
-        GL.glScalef(v.x, v.y, v.z)
 
     # -- passes --------------------------------------------------------------------
     def begin_transparent(self) -> None:
@@ -448,7 +404,9 @@ class GLRenderer(Primitives, ShapeMixin):
         GL.glFogf(GL.GL_FOG_END, float(fog.end))
 
     def flush_opaque(self) -> None:
-        """Draw what the opaque pass queued now: its MD2 models, then its terrain."""
+        """Draw what the opaque pass queued now: its shapes and MD2 models, then its
+        terrain."""
+        self.shapes.flush(self)
         self.md2_batch.flush(self, (WHITE, NO_EMISSION, SPECULAR, SHININESS))
         self.flush_terrains()
 

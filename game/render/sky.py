@@ -13,8 +13,9 @@ import numpy as np
 from OpenGL import GL
 from pyglm import glm
 
+from game.render.detail import sky_detail
 from game.render.geometry import checked_arrays, draw_arrays
-from game.render.glstate import as4
+from game.render.glstate import as4, load_matrix
 from game.render.haze import ELEVATIONS, haze_alpha
 
 SKY_FACES = ("px", "nx", "py", "ny", "pz", "nz")
@@ -48,8 +49,7 @@ def draw_skybox(renderer, texture: str, size: float) -> None:
     GL.glEnable(GL.GL_TEXTURE_2D)
     GL.glColor4f(1, 1, 1, 1)
     GL.glPushMatrix()
-    eye = renderer.eye
-    GL.glTranslatef(eye.x, eye.y, eye.z)
+    load_matrix(glm.translate(renderer.view, renderer.eye))
     GL.glCallList(lst)
     GL.glPopMatrix()
     GL.glPopAttrib()
@@ -69,7 +69,7 @@ def _compile_skybox(names, s: float) -> None:
         GL.glEnd()
 
 
-SLICES = 32  # segments around the sky sphere
+SLICES = 32  # segments around the sky sphere, at most (fewer where they look the same)
 STACK_DEG = 9  # degrees between its rings (GLU's 20 stacks), plus the haze's own rings
 
 
@@ -81,7 +81,8 @@ def sky_rings(fogged: bool) -> list[float]:
     return sorted(float(e) for e in rings)
 
 
-def sky_arrays(fog, textured: bool = True) -> tuple[np.ndarray, ...] | None:
+def sky_arrays(fog, textured: bool = True,
+               slices: int = SLICES) -> tuple[np.ndarray, ...] | None:
     """Vertices (unit sphere), texture coordinates, colours and quads of the sky.
 
     The texture is laid on as on a GLU sphere seen from inside: s runs once around
@@ -102,18 +103,18 @@ def sky_arrays(fog, textured: bool = True) -> tuple[np.ndarray, ...] | None:
         rings, alpha = rings[first:], alpha[first:]
         if len(rings) < 2:
             return None
-    theta = np.linspace(0.0, 2.0 * math.pi, SLICES + 1)
+    theta = np.linspace(0.0, 2.0 * math.pi, slices + 1)
     e, a = np.meshgrid(rings, theta, indexing="ij")  # (rings, slices + 1)
     verts = np.stack([np.cos(e) * np.sin(a), np.cos(e) * np.cos(a), np.sin(e)], -1)
     tex = np.stack([a / (2.0 * math.pi), e / math.pi + 0.5], -1)
-    colors = np.ones((len(rings), SLICES + 1, 4))
+    colors = np.ones((len(rings), slices + 1, 4))
     if textured:
         colors[..., 3] = alpha[:, None]
     elif fog is not None:
         fog_rgb = np.array(tuple(fog.color)[:3], float)
         colors[..., :3] = 1.0 + (fog_rgb - 1.0) * alpha[:, None, None]
-    w = SLICES + 1
-    lo = (np.arange(len(rings) - 1)[:, None] * w + np.arange(SLICES)[None, :]).ravel()
+    w = slices + 1
+    lo = (np.arange(len(rings) - 1)[:, None] * w + np.arange(slices)[None, :]).ravel()
     quads = np.stack([lo, lo + 1, lo + w + 1, lo + w], 1)
     return (verts.reshape(-1, 3), tex.reshape(-1, 2), colors.reshape(-1, 4),
             quads.astype(np.uint32))
@@ -141,9 +142,12 @@ def draw_sky_sphere(renderer, texture: str | None, radius: float, fog=None) -> f
     alpha), the same picture as a fog-coloured dome blended over it in a second pass.
     """
     textured = bool(texture)
-    key = ("sky", textured, None if fog is None else
+    # as few slices as keep the texture within the renderer's error bound
+    slices = sky_detail(SLICES, renderer.size[1] / 2.0 * float(renderer.proj[1][1]),
+                        renderer.sphere_error_px)
+    key = ("sky", textured, slices, None if fog is None else
            (float(fog.start), float(fog.end), tuple(float(c) for c in tuple(fog.color)[:3])))
-    lst = renderer.lists.get(key, lambda: _compile_sky(fog, textured))
+    lst = renderer.lists.get(key, lambda: _compile_sky(fog, textured, slices))
     GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_TEXTURE_BIT)
     GL.glDisable(GL.GL_FOG)
     GL.glDisable(GL.GL_CULL_FACE)
@@ -156,24 +160,10 @@ def draw_sky_sphere(renderer, texture: str | None, radius: float, fog=None) -> f
         st.bind(renderer.texture_name(texture, "repeat", sky_filter(renderer, texture)))
     else:
         st.bind(0)
-    if fog is not None and texture:
-        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_COMBINE)
-        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_COMBINE_RGB, GL.GL_INTERPOLATE)
-        for k, (src, op) in enumerate(((GL.GL_CONSTANT, GL.GL_SRC_COLOR),
-                                       (GL.GL_TEXTURE, GL.GL_SRC_COLOR),
-                                       (GL.GL_PRIMARY_COLOR, GL.GL_SRC_ALPHA))):
-            GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_SOURCE0_RGB + k, src)
-            GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_OPERAND0_RGB + k, op)
-        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_COMBINE_ALPHA, GL.GL_REPLACE)
-        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_SOURCE0_ALPHA, GL.GL_TEXTURE)
-        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_OPERAND0_ALPHA, GL.GL_SRC_ALPHA)
-        GL.glTexEnvfv(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_COLOR, as4(fog.color))
     GL.glColor4f(1.0, 1.0, 1.0, 1.0)  # a sky without haze takes the current colour
     GL.glPushMatrix()
-    eye = renderer.eye
-    GL.glTranslatef(eye.x, eye.y, eye.z)
     radius = min(float(radius), renderer.far * SKY_IN_FAR)
-    GL.glScalef(radius, radius, radius)
+    load_matrix(glm.scale(glm.translate(renderer.view, renderer.eye), glm.vec3(radius)))
     GL.glCallList(lst)
     GL.glPopMatrix()
     GL.glPopAttrib()
@@ -181,11 +171,29 @@ def draw_sky_sphere(renderer, texture: str | None, radius: float, fog=None) -> f
     return radius
 
 
-def _compile_sky(fog, textured: bool) -> None:
+def haze_combine(fog) -> None:
+    """The texture environment that mixes the fog colour into the sky by the vertex
+    alpha (compiled into the sky's list; the attribute pop round it undoes it)."""
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_COMBINE)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_COMBINE_RGB, GL.GL_INTERPOLATE)
+    for k, (src, op) in enumerate(((GL.GL_CONSTANT, GL.GL_SRC_COLOR),
+                                   (GL.GL_TEXTURE, GL.GL_SRC_COLOR),
+                                   (GL.GL_PRIMARY_COLOR, GL.GL_SRC_ALPHA))):
+        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_SOURCE0_RGB + k, src)
+        GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_OPERAND0_RGB + k, op)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_COMBINE_ALPHA, GL.GL_REPLACE)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_SOURCE0_ALPHA, GL.GL_TEXTURE)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_OPERAND0_ALPHA, GL.GL_SRC_ALPHA)
+    GL.glTexEnvfv(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_COLOR, as4(fog.color))
+
+
+def _compile_sky(fog, textured: bool, slices: int) -> None:
     """The sky's draw, inside its display list (an empty list for a sky all fog)."""
-    arrays = sky_arrays(fog, textured)
+    arrays = sky_arrays(fog, textured, slices)
     if arrays is None:
         return
+    if fog is not None and textured:
+        haze_combine(fog)
     verts, tex, colors, quads = arrays
     colors = None if fog is None else colors  # without haze: white, the current colour
     draw_arrays(4, *checked_arrays(4, verts, None, tex if textured else None, colors, quads))

@@ -1,0 +1,215 @@
+"""Boxes, cylinders and untextured spheres of the opaque pass, drawn as one array per style.
+
+A figure is a tree of small parts (the villager: four boxes, ten cylinders, three
+spheres), each drawn under its own matrix in its own colour. Drawn one by one, a
+part costs Mesa about 80,000 instructions whatever its size (its matrix and
+material change the lighting's constants, then the draw validates its state), so
+at 80x60 the villager cost more than the three MD2 trolls beside it. Here every
+part of the opaque pass is queued with its model matrix and colour
+(``renderer.box``, ``cylinder``, ``sphere`` without a texture); at the end of the
+pass all of them are moved into world space together in numpy (as the MD2 batch
+moves its models) and drawn with one ``glDrawElements`` per style (emission,
+specular, shininess, lit or not), their colours as a colour array that
+GL_COLOR_MATERIAL makes each vertex's ambient and diffuse material.
+
+The parts of one kind and detail asked for (the villager's cylinders of 16 slices)
+are drawn at one level of detail, the coarsest that keeps the one nearest its
+error bound within it (:mod:`game.render.detail`). The arrangement of a frame's
+unit solids (which solid, how many of each, which part each vertex belongs to)
+is kept from one frame to the next, so a frame like the last costs a handful of
+numpy calls: numpy's fixed price per call, not the arithmetic, is what a few
+hundred vertices cost.
+
+The picture is the one of drawing them one by one: the same unit solids as GLU's
+(:mod:`game.render.solids`), the normals carried by the inverse transpose of each
+matrix up to a factor that GL_NORMALIZE takes out, the same material values.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+from OpenGL import GL
+
+from game.render.detail import ROUND_LEVELS, SPHERE_LEVELS
+from game.render.md2batch import normal_rows
+from game.render.solids import unit_box, unit_cylinder, unit_sphere
+from game.render.stack import IDENTITY
+
+WHITE = (1.0, 1.0, 1.0, 1.0)
+LAYOUTS = 16  # frame arrangements of unit solids kept
+
+
+def solid(kind: str, detail: tuple):
+    """The unit solid of a kind ("box", "cylinder", "sphere") at a detail (slices, ...)."""
+    if kind == "box":
+        return unit_box()
+    if kind == "cylinder":
+        return unit_cylinder(detail[0])
+    return unit_sphere(*detail)
+
+
+@functools.cache
+def levels_of(kind: str, detail: tuple) -> tuple[tuple, ...]:
+    """The details a part asked at ``detail`` may be drawn at, coarsest first, the one
+    asked for last (never finer)."""
+    if kind == "cylinder":
+        return tuple((s,) for s in ROUND_LEVELS if s < detail[0]) + (detail,)
+    if kind == "sphere":
+        return tuple(lv for lv in SPHERE_LEVELS
+                     if lv[0] <= detail[0] and lv[1] <= detail[1] and lv != detail) + (detail,)
+    return (detail,)
+
+
+@functools.cache
+def largest_radii(kind: str, detail: tuple, error_px: float) -> tuple[float, ...]:
+    """Per level of :func:`levels_of`, the largest circle (pixels of radius) whose outline
+    it keeps within ``error_px``: r (1 - cos(pi / n)) <= error for n sides."""
+    out = []
+    for lv in levels_of(kind, detail)[:-1]:
+        sides = lv[0] if kind == "cylinder" else min(lv[0], 2 * lv[1])
+        out.append(error_px / (1.0 - math.cos(math.pi / sides)))
+    return (*out, math.inf)
+
+
+def radii_px(mats: np.ndarray, eye: np.ndarray, pixels_per_radian: float) -> np.ndarray:
+    """(k, 2): each part's circle in pixels as a cylinder (radius its x and y columns',
+    bound half its z one further) and as a sphere (radius its longest column), seen
+    from the nearest point of its bound; inf where the eye is inside it."""
+    lin = mats[:, :3, :3]
+    axes = np.sqrt(np.einsum("kij,kij->ki", lin, lin))  # each column's length
+    d = mats[:, 3, :3] - eye
+    dist = np.sqrt(np.einsum("ki,ki->k", d, d))[:, None]
+    r = np.empty((len(mats), 2), np.float32)
+    np.maximum(axes[:, 0], axes[:, 1], out=r[:, 0])
+    np.maximum(r[:, 0], axes[:, 2], out=r[:, 1])
+    bound = r.copy()
+    bound[:, 0] = np.sqrt(r[:, 0] * r[:, 0] + 0.25 * axes[:, 2] * axes[:, 2])
+    near = dist - bound
+    with np.errstate(divide="ignore"):
+        return np.where(near > 1e-6, r * pixels_per_radian / np.maximum(near, 1e-6), np.inf)
+
+
+class Layout:
+    """A frame's arrangement of unit solids, for given (kind, detail, count) runs: the
+    triangles of them all, each part's vertex count, and work arrays to fill."""
+
+    def __init__(self, runs: tuple[tuple[str, tuple, int], ...]):
+        tris, sizes, base = [], [], 0
+        for kind, detail, count in runs:
+            n = len(solid(kind, detail)[0])
+            f = solid(kind, detail)[3].ravel()
+            tris.append((f[None, :] + (base + np.arange(count) * n)[:, None]).ravel())
+            sizes += [n] * count
+            base += count * n
+        self.runs = runs
+        self.triangles = np.ascontiguousarray(np.concatenate(tris), np.uint32)
+        self.sizes = np.array(sizes)  # vertices of each part, in queue order
+        self.vertices = np.empty((base, 3), np.float32)
+        self.normals = np.empty((base, 3), np.float32)
+
+
+class ShapeBatch:
+    """Queued parts by style, then by solid asked for; drawn by :meth:`flush`."""
+
+    def __init__(self):
+        self.groups: dict[tuple, dict[tuple, tuple[list, list]]] = {}
+        self._layouts: dict[tuple, Layout] = {}
+
+    def add(self, kind: str, detail: tuple, model, color: tuple, style: tuple) -> None:
+        """Queue one part: the unit ``kind`` solid at ``detail`` under glm matrix ``model``,
+        in ``color`` (r, g, b, a); ``style`` is (emission, specular, shininess, lit)."""
+        group = self.groups.get(style)
+        if group is None:
+            group = self.groups[style] = {}
+        entry = group.get((kind, detail))
+        if entry is None:
+            entry = group[(kind, detail)] = ([], [])
+        entry[0].append(model)
+        entry[1].append(color)
+
+    def layout(self, runs: tuple) -> Layout:
+        found = self._layouts.get(runs)
+        if found is None:
+            if len(self._layouts) >= LAYOUTS:
+                self._layouts.pop(next(iter(self._layouts)))
+            found = self._layouts[runs] = Layout(runs)
+        return found
+
+    def arrays(self, group: dict, eye: np.ndarray, ppr: float, error_px: float | None):
+        """World-space vertices, normals, colours and triangles of one style's parts."""
+        models, colors, asked = [], [], []
+        for (kind, detail), (ms, cs) in group.items():
+            models += ms
+            colors += cs
+            asked.append((kind, detail, len(ms)))
+        mats = np.frombuffer(b"".join([m.to_bytes() for m in models]),
+                             np.float32).reshape(-1, 4, 4)
+        px = None
+        runs, start = [], 0
+        for kind, detail, count in asked:
+            choices = levels_of(kind, detail)
+            level = len(choices) - 1
+            if error_px is not None and level:
+                if px is None:
+                    px = radii_px(mats, eye, ppr)
+                worst = float(px[start:start + count, 0 if kind == "cylinder" else 1].max())
+                limits = largest_radii(kind, detail, error_px)
+                level = next(k for k, most in enumerate(limits) if worst <= most)
+            runs.append((kind, choices[level], count))
+            start += count
+        lay = self.layout(tuple(runs))
+        lin = np.ascontiguousarray(mats[:, :3, :3])
+        cof = normal_rows(lin)
+        shift = mats[:, 3:4, :3]
+        verts, normals = lay.vertices, lay.normals
+        at = start = 0
+        for kind, detail, count in lay.runs:  # each run's parts: a slice of the queue
+            v, n, _, _ = solid(kind, detail)
+            end, stop = at + count * len(v), start + count
+            moved = verts[at:end].reshape(count, len(v), 3)
+            np.matmul(v, lin[start:stop], out=moved)
+            moved += shift[start:stop]
+            np.matmul(n, cof[start:stop], out=normals[at:end].reshape(count, len(v), 3))
+            at, start = end, stop
+        cols = np.repeat(np.array(colors, np.float32), lay.sizes, axis=0)
+        return verts, normals, cols, lay.triangles
+
+    def flush(self, renderer) -> None:
+        """Draw every queued part, one array draw per style, and empty the queue."""
+        if not self.groups:
+            return
+        groups, self.groups = self.groups, {}
+        st = renderer.state
+        lit_before = st.lighting
+        eye = np.array(tuple(renderer.eye), np.float32)
+        ppr = renderer.size[1] / 2.0 * float(renderer.proj[1][1])
+        st.set_blend(None)  # the opaque pass's
+        st.bind(0)
+        renderer.load_model(IDENTITY)  # the parts are in world space: the view alone
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        for (emission, specular, shininess, lit), group in groups.items():
+            verts, norms, cols, tris = self.arrays(group, eye, ppr, renderer.sphere_error_px)
+            st.set_lighting(lit)
+            # the material's other terms first: while GL_COLOR_MATERIAL is on, the
+            # colours own the ambient and diffuse ones
+            st.set_surface(WHITE, emission, specular, shininess)
+            GL.glEnable(GL.GL_COLOR_MATERIAL)
+            GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+            GL.glNormalPointer(GL.GL_FLOAT, 0, norms)
+            GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
+            GL.glDrawElements(GL.GL_TRIANGLES, len(tris), GL.GL_UNSIGNED_INT, tris)
+            GL.glDisable(GL.GL_COLOR_MATERIAL)
+            st.surface = st.color = None  # the colour array set both
+        GL.glDisableClientState(GL.GL_COLOR_ARRAY)
+        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        if lit_before is not None:
+            st.set_lighting(lit_before)
+
+
+__all__ = ["Layout", "ShapeBatch", "largest_radii", "levels_of", "radii_px", "solid"]
