@@ -307,7 +307,8 @@ class Emitter(GameObject):
             pos += vel * dt
             age += dt
             live = age <= rows[:, 7]
-            if not live.all():
+            # count_nonzero is C at once; ndarray.all() goes through a Python wrapper
+            if np.count_nonzero(live) != len(live):
                 self.rows = rows[live]
         if self.host is not None and not self.host.alive:
             self.emitting = False

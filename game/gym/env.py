@@ -18,13 +18,16 @@
   actions give the same observations. ``info`` has ``tick``, ``outcome`` and
   ``score``, and the world's ``state_hash`` after a reset and at the end of an
   episode (``state_hash()`` gives it at any time; it costs a hash of every object).
-* ``sphere_error_px`` (pixels, default :data:`SPHERE_ERROR_PX`): in ``rgb`` frames a
-  sphere a few pixels across is drawn with fewer slices and stacks, its outline
-  within that many pixels of the round one (``GLRenderer.sphere_error_px``). At 80x60
-  that is about a quarter of a space level's frame; the picture differs from
-  ``render``'s in a few rim pixels of each small sphere and the shading inside it
-  (about 90 of space level 1's 4,800 pixels, 10 to 20 of them by more than 8 of 255).
-  None draws every sphere as authored.
+* ``sphere_error_px`` (pixels, default :data:`SPHERE_ERROR_PX`): in ``rgb`` frames
+  round shapes (spheres, cylinders, the sky sphere) a few pixels across are drawn
+  with fewer slices and stacks, their picture within that many pixels of the one
+  asked for (``GLRenderer.sphere_error_px``, :mod:`game.render.detail`). At 80x60
+  that is 28% of a space level's frame and 6% of a troll level's. The picture
+  differs from ``render``'s at the rims of small spheres and in the shading inside
+  them (space level 1: 87 of 4,800 pixels, 14 by more than 8 of 255) and where the
+  sky's texture slides by a fraction of a pixel (troll level 1: 1,480 pixels, 52 by
+  more than 8, at cloud edges).
+  None draws every shape as authored.
 
 The simulation never imports OpenGL: ``obs="state"`` runs without a GL context.
 """

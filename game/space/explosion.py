@@ -127,7 +127,7 @@ class Explosion(GameObject):
         color += s[16:20] * dt
         np.clip(color, 0.0, 1.0, out=color)
         live = s[9] <= s[20]
-        if not live.all():
+        if np.count_nonzero(live) != len(live):  # C at once, unlike ndarray.all()
             self._s = s = s.take(np.flatnonzero(live), axis=1)
         if s.shape[1] == 0:
             self.kill()
