@@ -418,3 +418,16 @@ def test_a_figures_solids_batched_are_the_picture_of_drawing_them_one_by_one(r):
     villager.step()
     queued, at_once = queued_and_at_once(r, villager)
     assert np.abs(queued - at_once).max() <= 1
+
+
+def test_cylinders_and_the_sky_are_coarser_only_within_their_pixel_error():
+    from game.render.detail import facet_slide, outline_error, round_detail, sky_detail
+
+    assert round_detail(16, 50.0, None) == 16 and sky_detail(32, 50.0, None) == 32  # as asked
+    assert round_detail(16, 50.0, 0.25) == 16  # a near limb keeps its slices
+    s = round_detail(16, 2.0, 0.25)
+    assert s < 16 and outline_error(2.0, s) <= 0.25  # a far one: fewer, within the bound
+    assert round_detail(6, 0.1, 1.0) == 6  # never finer than asked
+    coarse = sky_detail(32, 80.0, 0.25)  # 80x60: few pixels per radian
+    assert coarse < 32 and facet_slide(2 * math.pi / coarse) * 80.0 <= 0.25
+    assert sky_detail(32, 1000.0, 0.25) == 32  # 800x600 and up: as authored
