@@ -75,8 +75,8 @@ def test_the_title_screen_offers_the_game_and_starts_its_level(tmp_path):
         play.frames(120)
         assert play.menu.title == "You won"
     best = json.loads((tmp_path / "progress.json").read_text())["levels"]
-    assert best == {"marble/level1.toml": {"best_score": 20, "best_time": best[
-        "marble/level1.toml"]["best_time"]}}
+    assert best == {"marble/level1.toml": {"best_score": 20, "played": 1, "best_time": best[
+        "marble/level1.toml"]["best_time"]}}  # a win: played once, and its best
 
 
 def test_its_controls_are_rebound_in_the_options_and_the_marble_obeys(tmp_path):
