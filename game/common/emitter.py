@@ -38,6 +38,7 @@ from pydantic import BaseModel, Field, model_validator
 from pyglm import glm
 
 from game.common.ground import ground_height
+from game.core.clock import DT
 from game.core.draw import PARTICLE_BYTES
 from game.core.gameobject import GameObject
 from game.core.schema import (
@@ -187,12 +188,23 @@ def spec_of(params: BaseModel) -> EmitterSpec:
     return EmitterSpec(**{k: getattr(params, k) for k in keys})
 
 
-# one particle is one row of Emitter.rows: these columns
+# one particle is one row of Emitter.rows (what the state hash covers): these columns
 COLUMNS = {"pos": slice(0, 3), "vel": slice(3, 6), "age": 6, "life": 7, "size0": 8,
            "size1": 9, "col0": slice(10, 14), "col1": slice(14, 18), "drag": 18, "grav": 19}
 WIDTH = 20
-_LOOK_START = [8, 10, 11, 12, 13]  # size0, col0: what look() mixes from ...
-_LOOK_END = [9, 14, 15, 16, 17]  # ... toward size1, col1
+# Inside, a particle is one column of Emitter.fields: one row per quantity, so a step is
+# a few numpy calls on whole rows (a numpy call costs about as much as a dozen Python
+# lines whatever its size; a small emitter's step was a third of a space step). The
+# order lets one call do two things: [pos, age] += [vel, 1] * dt, [vel, 1] *= [keep, 1].
+FIELDS = {"pos": slice(0, 3), "age": 3, "vel": slice(4, 7), "one": 7, "keep": slice(8, 11),
+          "keep_one": 11, "life": 12, "size0": 13, "col0": slice(14, 18), "size1": 18,
+          "col1": slice(19, 23), "drag": 23, "grav": 24, "fall": 25}
+N_FIELDS = 26
+# keep = 1 - drag * dt and fall = gravity * dt (per particle, made once at birth: the
+# numbers the step multiplies and subtracts); "one" and "keep_one" are 1.0.
+LOOK_START, LOOK_END = slice(13, 18), slice(18, 23)  # size0, col0 -> size1, col1
+# the field rows of COLUMNS' columns, in order: Emitter.rows is fields[ROWS_OF].T
+ROWS_OF = [0, 1, 2, 4, 5, 6, 3, 12, 13, 18, 14, 15, 16, 17, 19, 20, 21, 22, 23, 24]
 # the UniformRange parameters drawn per particle, in the order of one block of uniform draws
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 
@@ -241,7 +253,8 @@ class Emitter(GameObject):
         self.elapsed = 0.0  # s since it started
         self.carry = 0.0  # particles owed to the next step
         self.pending_burst = int(spec.burst)
-        self.rows = np.zeros((0, WIDTH))  # one row per live particle (COLUMNS)
+        self.fields = np.zeros((N_FIELDS, 0))  # one column per live particle (FIELDS)
+        self._dt = DT  # s; the step keep and fall were made for
         rands = [getattr(spec, k) for k in DRAWN]
         self._mean = np.array([r.mean for r in rands] + list(spec.color_start.mean)
                               + list(spec.color_end.mean))
@@ -254,11 +267,16 @@ class Emitter(GameObject):
         self.follow_host()
 
     def __getattr__(self, name):
-        """``pos``, ``vel``, ``age``, ... : views of the particles' columns."""
-        rows = self.__dict__.get("rows")
-        if name in COLUMNS and rows is not None:
-            return rows[:, COLUMNS[name]]
+        """``pos``, ``vel``, ``age``, ... : views of the particles' columns (one row each)."""
+        fields = self.__dict__.get("fields")
+        if name in COLUMNS and fields is not None:
+            return fields[FIELDS[name]].T
         raise AttributeError(name)
+
+    @property
+    def rows(self) -> np.ndarray:
+        """(n, WIDTH) copy of the live particles, one row each in COLUMNS' order."""
+        return self.fields[ROWS_OF].T
 
     @classmethod
     def from_params(cls, p: EmitterParams, world):
@@ -278,7 +296,7 @@ class Emitter(GameObject):
     @property
     def count(self) -> int:
         """Live particles."""
-        return len(self.rows)
+        return self.fields.shape[1]
 
     # -- where it is -------------------------------------------------------------------
     def follow_host(self) -> None:
@@ -306,20 +324,19 @@ class Emitter(GameObject):
     # -- the step ----------------------------------------------------------------------
     def animate(self, dt):
         """Move every particle, drop the dead, emit this step's new ones."""
-        if len(self.rows):
-            rows = self.rows
-            vel = rows[:, 3:6]
+        if dt != self._dt:
+            self._steps_of(dt)
+        f = self.fields
+        if f.shape[1]:
             if self._dragged:  # with no drag or gravity at all the update is a no-op
-                vel *= (1.0 - rows[:, 18:19] * dt)  # drag
+                f[4:8] *= f[8:12]  # vel *= 1 - drag * dt (and 1 *= 1)
             if self._falls:
-                vel[:, 2] -= rows[:, 19] * dt  # gravity
-            pos, age = rows[:, 0:3], rows[:, 6]  # views: updated in place, no copy back
-            pos += vel * dt
-            age += dt
-            live = age <= rows[:, 7]
+                f[6] -= f[25]  # vel.z -= gravity * dt
+            f[0:4] += f[4:8] * dt  # pos += vel * dt, age += dt
+            live = f[3] <= f[12]  # age <= life
             # count_nonzero is C at once; ndarray.all() goes through a Python wrapper
             if np.count_nonzero(live) != len(live):
-                self.rows = rows[live]
+                self.fields = f[:, live]
         if self.host is not None and not self.host.alive:
             self.emitting = False
         self.follow_host()
@@ -358,34 +375,50 @@ class Emitter(GameObject):
                                         rng.random(n).tolist(), strict=True):
                     f = s.radius * c ** (1 / 3) / math.sqrt(x * x + y * y + z * z)
                     ball.append((x * f, y * f, z * f))
-            new = self._new_rows(u, ball)
-            self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
+            self._add(np.array(self._new_rows(u, ball)).T)
             return
         vals = self._mean + self._var * (2.0 * u[:, :-1] - 1.0)
         life, size0, size1, drag, grav, speed, spread = (vals[:, k] for k in range(7))
-        new = np.empty((n, WIDTH))
+        new = np.empty((n, N_FIELDS))  # a particle a row here; added as columns
         new[:, 0:3] = tuple(self.position)
         if s.radius > 0:
             ball = rng.normal(size=(n, 3))
             ball *= (s.radius * rng.random(n) ** (1 / 3) / np.linalg.norm(ball, axis=1))[:, None]
             new[:, 0:3] += ball
+        new[:, 3] = 0.0
         dirs = cone(self.axis, np.radians(np.abs(spread)), u[:, -1] * (2.0 * math.pi))
-        new[:, 3:6] = dirs * speed[:, None]
+        new[:, 4:7] = dirs * speed[:, None]
         if s.inherit:
-            new[:, 3:6] += s.inherit * np.array(tuple(self.velocity))
-        new[:, 6] = 0.0
-        new[:, 7] = np.maximum(life, 1e-3)
-        new[:, 8] = np.maximum(size0, 0.0)
-        new[:, 9] = np.maximum(size1, 0.0)
-        new[:, 10:18] = np.clip(vals[:, 7:15], 0.0, 1.0)
-        new[:, 18] = np.maximum(drag, 0.0)
-        new[:, 19] = grav
-        self.rows = np.concatenate([self.rows, new]) if len(self.rows) else new
+            new[:, 4:7] += s.inherit * np.array(tuple(self.velocity))
+        new[:, 7] = new[:, 11] = 1.0
+        new[:, 12] = np.maximum(life, 1e-3)
+        new[:, 13] = np.maximum(size0, 0.0)
+        new[:, 18] = np.maximum(size1, 0.0)
+        colors = np.clip(vals[:, 7:15], 0.0, 1.0)
+        new[:, 14:18], new[:, 19:23] = colors[:, 0:4], colors[:, 4:8]
+        new[:, 23] = np.maximum(drag, 0.0)
+        new[:, 24] = grav
+        new[:, 8:11] = (1.0 - new[:, 23] * self._dt)[:, None]
+        new[:, 25] = grav * self._dt
+        self._add(new.T)
 
-    def _new_rows(self, u: np.ndarray, ball=None) -> np.ndarray:
-        """The rows :meth:`emit` makes from the draws ``u``, one particle at a time in
-        Python floats: for the usual one or two particles a step, a few dozen numpy
-        calls on length-1 arrays cost more than the arithmetic.
+    def _add(self, new: np.ndarray) -> None:
+        """Append particles (columns of FIELDS) after the live ones."""
+        f = self.fields
+        self.fields = np.concatenate((f, new), axis=1) if f.shape[1] else new
+
+    def _steps_of(self, dt: float) -> None:
+        """Remake keep and fall for steps of ``dt`` (the emitter was stepped with another)."""
+        f = self.fields
+        f[8:11] = 1.0 - f[23] * dt
+        f[25] = f[24] * dt
+        self._dt = dt
+
+    def _new_rows(self, u: np.ndarray, ball=None) -> list[list[float]]:
+        """The particles :meth:`emit` makes from the draws ``u`` (one list of FIELDS
+        each), one particle at a time in Python floats: for the usual one or two
+        particles a step, a few dozen numpy calls on length-1 arrays cost more than
+        the arithmetic.
 
         Every value is the same IEEE operation in the same order as the array code
         (numpy's float64 sin and cos are the C library's, as ``math``'s are), so the
@@ -399,6 +432,7 @@ class Emitter(GameObject):
             vx, vy, vz = (inherit * w for w in tuple(self.velocity))
         out = []
         two_pi = 2.0 * math.pi
+        step = self._dt
         for k, draw in enumerate(u.tolist()):
             vals = [m + v * (2.0 * x - 1.0) for (m, v), x in zip(self._mean_var, draw,
                                                                     strict=False)]
@@ -413,27 +447,30 @@ class Emitter(GameObject):
             colors = [0.0 if x < 0.0 else (1.0 if x > 1.0 else x) for x in vals[7:15]]
             at = [px, py, pz] if ball is None else [px + ball[k][0], py + ball[k][1],
                                                     pz + ball[k][2]]
-            out.append([*at, *vel, 0.0, life if life > 1e-3 else 1e-3,
-                        size0 if size0 > 0.0 else 0.0, size1 if size1 > 0.0 else 0.0,
-                        *colors, drag if drag > 0.0 else 0.0, grav])
-        return np.array(out)
+            drag = drag if drag > 0.0 else 0.0
+            keep = 1.0 - drag * step
+            out.append([*at, 0.0, *vel, 1.0, keep, keep, keep, 1.0,
+                        life if life > 1e-3 else 1e-3, size0 if size0 > 0.0 else 0.0,
+                        *colors[0:4], size1 if size1 > 0.0 else 0.0, *colors[4:8], drag,
+                        grav, grav * step])
+        return out
 
     # -- drawing -----------------------------------------------------------------------
     def look(self, alpha: float = 1.0, dt: float = 0.0):
         """(positions, sizes, colours) of the particles now, float32 for the renderer."""
-        rows = self.rows
-        k = rows[:, 6] / rows[:, 7]  # age / life
+        f = self.fields
+        k = f[3] / f[12]  # age / life
         np.clip(k, 0.0, 1.0, out=k)
-        # size and colour together: start + (end - start) * k over columns 8, 10:14 and
-        # 9, 14:18, the same sums per element as one column at a time
-        start, end = rows[:, _LOOK_START], rows[:, _LOOK_END]
-        end -= start
-        end *= k[:, None]
+        # size and colour together: start + (end - start) * k over size0, col0 and
+        # size1, col1, the same sums per element as one quantity at a time
+        start = f[LOOK_START]
+        end = f[LOOK_END] - start
+        end *= k
         end += start
-        look = end.astype(np.float32)
+        look = end.T.astype(np.float32, order="C")
         back = (1.0 - alpha) * dt
-        positions = rows[:, 0:3] - rows[:, 3:6] * back if back else rows[:, 0:3]
-        return positions.astype(np.float32), look[:, 0], look[:, 1:5]
+        positions = f[0:3] - f[4:7] * back if back else f[0:3]
+        return positions.T.astype(np.float32, order="C"), look[:, 0], look[:, 1:5]
 
     def draw(self, renderer):
         """All live particles in one array draw."""

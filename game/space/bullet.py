@@ -28,9 +28,14 @@ from game.api import (
     Positive,
     Vec3,
     euler_step,
-    swept_sphere,
 )
 from game.space.explosion import Explosion
+
+EPSILON = 1e-12  # swept_sphere's: below this a closing speed squared counts as zero
+dot = glm.dot
+# the GameObject defaults Bullet.interact writes out
+_HOSTILE_TO, _VULNERABLE, _HIT_CENTER = (GameObject.hostile_to, GameObject.vulnerable,
+                                         GameObject.hit_center)
 
 LIFETIME = 2.0  # s, before a bullet fades out
 RADIUS = 0.25  # units, the collision sphere
@@ -109,14 +114,54 @@ class Bullet(GameObject):
         return self.radius + glm.length(self.velocity) * self.world.dt
 
     def interact(self, other):
-        """Sweep against one target; remember it if it is the nearest hit so far."""
-        if other is self.owner or (self.owner is not None and not self.owner.hostile_to(other)):
+        """Sweep against one target; remember it if it is the nearest hit so far.
+
+        The owner's ``hostile_to`` and the target's ``vulnerable`` and ``hit_center``
+        are asked only where a kind overrides them; the defaults are written out here
+        (a bullet meets every target, every step: four calls per pair were a third
+        of the step's Python calls).
+        """
+        owner = self.owner
+        if other is owner:
             return
-        if not other.vulnerable():
+        if owner is not None:
+            if type(owner).hostile_to is _HOSTILE_TO:  # the default: not on its team
+                team = owner.team
+                if team is not None and team == other.team:
+                    return
+            elif not owner.hostile_to(other):
+                return
+        cls = type(other)
+        if cls.vulnerable is _VULNERABLE:
+            if not other.alive:
+                return
+            center = other.position if cls.hit_center is _HIT_CENTER else other.hit_center()
+        elif not other.vulnerable():
             return
-        t = swept_sphere(self.position, self.velocity, self.radius,
-                         other.hit_center(), other.velocity, other.radius, self.world.dt)
-        if t is not None and t < self._hit_t:
+        else:
+            center = other.hit_center()
+        # swept_sphere(self.position, self.velocity, self.radius, center,
+        # other.velocity, other.radius, dt) written out, the same operations in order
+        oc = self.position - center
+        radius = self.radius + other.radius
+        c = dot(oc, oc) - radius * radius
+        if c <= 0.0:
+            t = 0.0
+        else:
+            d = self.velocity - other.velocity
+            a = dot(d, d)
+            if a < EPSILON:
+                return
+            b = dot(oc, d)
+            if b >= 0.0:
+                return
+            disc = b * b - a * c
+            if disc < 0.0:
+                return
+            t = (-b - math.sqrt(disc)) / a
+            if t > self.world.dt:
+                return
+        if t < self._hit_t:
             self._hit, self._hit_t = other, t
 
     def animate(self, dt):
