@@ -235,3 +235,33 @@ def test_few_particles_made_in_python_floats_equal_the_array_code_bit_for_bit(sp
     python_rows, array_rows = rows_of(8), rows_of(0)
     assert python_rows.shape == (12, 20)
     assert python_rows.tobytes() == array_rows.tobytes()
+
+
+def test_the_particle_buffer_steps_as_rows_that_drop_their_dead_at_once(monkeypatch):
+    """Particles keep their dead in place until the buffer fills (game.common.emitter.
+    Particles): the live rows are those of the plain algorithm, bit for bit, through
+    compactions and growth, with particles added in Python floats and in arrays."""
+    import game.common.emitter as emitter_module
+
+    monkeypatch.setattr(emitter_module, "SMALL_EMIT", 3)
+    sp = spec(rate=rand(0.0), burst=0, lifetime=rand(0.4, 0.35), drag=rand(1.5, 1.0),
+              gravity=rand(-2.0, 3.0), max_particles=500)
+    world = World(seed=4)
+    em = world.join(Emitter(sp, (1.0, 2.0, 3.0)))
+    em.world = world
+    reference = np.zeros((0, 20))
+    for step in range(90):
+        rows = reference
+        rows[:, 3:6] *= 1.0 - rows[:, 18:19] * DT  # the plain step, on (n, 20) rows
+        rows[:, 5] -= rows[:, 19] * DT
+        rows[:, 0:3] += rows[:, 3:6] * DT
+        rows[:, 6] += DT
+        reference = rows[rows[:, 6] <= rows[:, 7]]
+        em.particles.step(DT, True, True)
+        assert em.count == len(reference)
+        assert em.rows.tobytes() == reference.tobytes()
+        if step % 7 == 0:
+            k = 1 + step % 11  # below and above SMALL_EMIT
+            em.emit(k, world.np_rng)
+            reference = np.concatenate([reference, em.rows[-k:]])
+    assert em.particles.buf.shape[1] < 200  # it compacted, it did not grow for ever

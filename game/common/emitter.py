@@ -209,6 +209,74 @@ ROWS_OF = [0, 1, 2, 4, 5, 6, 3, 12, 13, 18, 14, 15, 16, 17, 19, 20, 21, 22, 23, 
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 
 
+class Particles:
+    """An emitter's particles: columns of a buffer (FIELDS), in the order they were born.
+
+    A numpy call costs about as much as a dozen lines of Python whatever its size, so
+    a step is a fixed few calls on whole rows, through views made once: the dead stay
+    in their columns (they keep moving, unseen) until the buffer is full, and then the
+    live ones move to the front, in order. Unused columns have a lifetime of -1, so
+    they count as dead. ``mask`` says which columns hold live particles.
+    """
+
+    def __init__(self, limit: int, capacity: int = 16):
+        self.limit = limit  # columns at most: the emitter's max_particles
+        self.live = 0  # particles alive
+        self.used = 0  # columns in use, live or dead
+        self._make(capacity)
+
+    def _make(self, capacity: int, keep: np.ndarray | None = None) -> None:
+        self.buf = b = np.zeros((N_FIELDS, capacity))
+        b[12] = -1.0  # life: an unused column is dead
+        self.mask = np.zeros(capacity, bool)
+        if keep is not None:
+            b[:, :keep.shape[1]] = keep
+            self.mask[:keep.shape[1]] = True
+        self._pos_age, self._move, self._keep = b[0:4], b[4:8], b[8:12]
+        self._vz, self._fall, self._age, self._life = b[6], b[25], b[3], b[12]
+        self._tmp = np.empty((4, capacity))
+
+    def step(self, dt: float, dragged: bool, falls: bool) -> None:
+        """Move every particle one step and find the dead: age > life."""
+        if dragged:  # vel *= 1 - drag * dt (and the 1 beside it stays 1)
+            np.multiply(self._move, self._keep, out=self._move)
+        if falls:  # vel.z -= gravity * dt
+            np.subtract(self._vz, self._fall, out=self._vz)
+        np.multiply(self._move, dt, out=self._tmp)  # pos += vel * dt, age += 1 * dt
+        np.add(self._pos_age, self._tmp, out=self._pos_age)
+        np.less_equal(self._age, self._life, out=self.mask)
+        # count_nonzero is C at once; ndarray.sum() goes through a Python wrapper
+        self.live = int(np.count_nonzero(self.mask))
+
+    def add(self, new) -> None:
+        """Append k particles: ``new`` is (N_FIELDS, k), or k lists of N_FIELDS values."""
+        k = new.shape[1] if isinstance(new, np.ndarray) else len(new)
+        if self.used + k > self.buf.shape[1]:
+            live = self.columns()
+            wanted = min(2 * (live.shape[1] + k), self.limit)  # half full, within the limit
+            capacity = max(self.buf.shape[1], wanted, live.shape[1] + k)
+            self._make(capacity, live)
+            self.used = live.shape[1]
+        at = self.used
+        if isinstance(new, np.ndarray):
+            self.buf[:, at:at + k] = new
+        else:
+            self.buf.T[at:at + k] = new
+        self.mask[at:at + k] = True
+        self.used += k
+        self.live += k
+
+    def columns(self) -> np.ndarray:
+        """(N_FIELDS, live) copy of the live particles, in the order they were born."""
+        return self.buf[:, self.mask]
+
+    def remake_steps(self, dt: float) -> None:
+        """keep and fall for steps of ``dt``."""
+        b = self.buf
+        b[8:11] = 1.0 - b[23] * dt
+        b[25] = b[24] * dt
+
+
 def basis(axis: glm.vec3) -> tuple[glm.vec3, glm.vec3, glm.vec3]:
     """(axis, u, v): the unit axis and two unit vectors square to it and each other."""
     a = glm.normalize(axis)
@@ -253,7 +321,7 @@ class Emitter(GameObject):
         self.elapsed = 0.0  # s since it started
         self.carry = 0.0  # particles owed to the next step
         self.pending_burst = int(spec.burst)
-        self.fields = np.zeros((N_FIELDS, 0))  # one column per live particle (FIELDS)
+        self.particles = Particles(spec.max_particles)
         self._dt = DT  # s; the step keep and fall were made for
         rands = [getattr(spec, k) for k in DRAWN]
         self._mean = np.array([r.mean for r in rands] + list(spec.color_start.mean)
@@ -268,10 +336,15 @@ class Emitter(GameObject):
 
     def __getattr__(self, name):
         """``pos``, ``vel``, ``age``, ... : views of the particles' columns (one row each)."""
-        fields = self.__dict__.get("fields")
-        if name in COLUMNS and fields is not None:
-            return fields[FIELDS[name]].T
+        particles = self.__dict__.get("particles")
+        if name in COLUMNS and particles is not None:
+            return particles.columns()[FIELDS[name]].T
         raise AttributeError(name)
+
+    @property
+    def fields(self) -> np.ndarray:
+        """(N_FIELDS, n) copy of the live particles, one column each (FIELDS)."""
+        return self.particles.columns()
 
     @property
     def rows(self) -> np.ndarray:
@@ -296,7 +369,7 @@ class Emitter(GameObject):
     @property
     def count(self) -> int:
         """Live particles."""
-        return self.fields.shape[1]
+        return self.particles.live
 
     # -- where it is -------------------------------------------------------------------
     def follow_host(self) -> None:
@@ -324,19 +397,11 @@ class Emitter(GameObject):
     # -- the step ----------------------------------------------------------------------
     def animate(self, dt):
         """Move every particle, drop the dead, emit this step's new ones."""
-        if dt != self._dt:
-            self._steps_of(dt)
-        f = self.fields
-        if f.shape[1]:
-            if self._dragged:  # with no drag or gravity at all the update is a no-op
-                f[4:8] *= f[8:12]  # vel *= 1 - drag * dt (and 1 *= 1)
-            if self._falls:
-                f[6] -= f[25]  # vel.z -= gravity * dt
-            f[0:4] += f[4:8] * dt  # pos += vel * dt, age += dt
-            live = f[3] <= f[12]  # age <= life
-            # count_nonzero is C at once; ndarray.all() goes through a Python wrapper
-            if np.count_nonzero(live) != len(live):
-                self.fields = f[:, live]
+        if dt != self._dt:  # stepped with another dt than keep and fall were made for
+            self.particles.remake_steps(dt)
+            self._dt = dt
+        if self.particles.live:  # with no drag or gravity at all those parts are no-ops
+            self.particles.step(dt, self._dragged, self._falls)
         if self.host is not None and not self.host.alive:
             self.emitting = False
         self.follow_host()
@@ -375,7 +440,7 @@ class Emitter(GameObject):
                                         rng.random(n).tolist(), strict=True):
                     f = s.radius * c ** (1 / 3) / math.sqrt(x * x + y * y + z * z)
                     ball.append((x * f, y * f, z * f))
-            self._add(np.array(self._new_rows(u, ball)).T)
+            self.particles.add(self._new_rows(u, ball))
             return
         vals = self._mean + self._var * (2.0 * u[:, :-1] - 1.0)
         life, size0, size1, drag, grav, speed, spread = (vals[:, k] for k in range(7))
@@ -400,19 +465,7 @@ class Emitter(GameObject):
         new[:, 24] = grav
         new[:, 8:11] = (1.0 - new[:, 23] * self._dt)[:, None]
         new[:, 25] = grav * self._dt
-        self._add(new.T)
-
-    def _add(self, new: np.ndarray) -> None:
-        """Append particles (columns of FIELDS) after the live ones."""
-        f = self.fields
-        self.fields = np.concatenate((f, new), axis=1) if f.shape[1] else new
-
-    def _steps_of(self, dt: float) -> None:
-        """Remake keep and fall for steps of ``dt`` (the emitter was stepped with another)."""
-        f = self.fields
-        f[8:11] = 1.0 - f[23] * dt
-        f[25] = f[24] * dt
-        self._dt = dt
+        self.particles.add(new.T)
 
     def _new_rows(self, u: np.ndarray, ball=None) -> list[list[float]]:
         """The particles :meth:`emit` makes from the draws ``u`` (one list of FIELDS
