@@ -328,7 +328,15 @@ class Emitter(GameObject):
                               + list(spec.color_end.mean))
         self._var = np.array([r.variance for r in rands] + list(spec.color_start.variance)
                              + list(spec.color_end.variance))
-        self._mean_var = list(zip(self._mean.tolist(), self._var.tolist(), strict=True))
+        # for _new_rows: the values drawn with no variance are their mean, bit for bit
+        # (m + 0 * (2u - 1) is m, as -0.0 is no mean a level writes), colours clipped
+        self._fixed = [0.0] * len(self._mean)
+        self._drawn = []  # (index, mean, variance) of the others
+        for i, (m, v) in enumerate(zip(self._mean.tolist(), self._var.tolist(), strict=True)):
+            if v == 0.0 and math.copysign(1.0, m) > 0.0:
+                self._fixed[i] = min(max(m, 0.0), 1.0) if i >= len(DRAWN) else m
+            else:
+                self._drawn.append((i, m, v))
         # x * (1 - 0 * dt) and x - 0 * dt are x, bit for bit: skip them when nothing drags
         self._dragged = spec.drag.mean != 0.0 or spec.drag.variance != 0.0
         self._falls = spec.gravity.mean != 0.0 or spec.gravity.variance != 0.0
@@ -477,32 +485,41 @@ class Emitter(GameObject):
         (numpy's float64 sin and cos are the C library's, as ``math``'s are), so the
         rows are equal bit for bit; tests/test_emitter.py compares the two.
         """
-        a, b, c = (tuple(w) for w in basis(self.axis))
+        (ax, ay, az), (bx, by, bz), (cx, cy, cz) = basis(self.axis)
         px, py, pz = self.position
         inherit = self.spec.inherit
-        vx = vy = vz = 0.0
         if inherit:
-            vx, vy, vz = (inherit * w for w in tuple(self.velocity))
+            vx, vy, vz = self.velocity
+            vx, vy, vz = inherit * vx, inherit * vy, inherit * vz
         out = []
         two_pi = 2.0 * math.pi
         step = self._dt
+        sin, cos = math.sin, math.cos
         for k, draw in enumerate(u.tolist()):
-            vals = [m + v * (2.0 * x - 1.0) for (m, v), x in zip(self._mean_var, draw,
-                                                                    strict=False)]
+            vals = self._fixed.copy()
+            for i, m, v in self._drawn:
+                x = m + v * (2.0 * draw[i] - 1.0)
+                if i >= 7:  # a colour, clipped to 0..1
+                    x = 0.0 if x < 0.0 else (1.0 if x > 1.0 else x)
+                vals[i] = x
             life, size0, size1, drag, grav, speed, spread = vals[:7]
             spread = math.radians(abs(spread))
             phi = draw[-1] * two_pi
-            sn, cs, cp, sp = math.sin(spread), math.cos(spread), math.cos(phi), math.sin(phi)
-            d = [cs * a[k] + sn * (cp * b[k] + sp * c[k]) for k in range(3)]
-            vel = [d[0] * speed, d[1] * speed, d[2] * speed]
+            sn, cs, cp, sp = sin(spread), cos(spread), cos(phi), sin(phi)
+            # the direction in the cone, times the speed (the array code's cone())
+            dx = (cs * ax + sn * (cp * bx + sp * cx)) * speed
+            dy = (cs * ay + sn * (cp * by + sp * cy)) * speed
+            dz = (cs * az + sn * (cp * bz + sp * cz)) * speed
             if inherit:
-                vel = [vel[0] + vx, vel[1] + vy, vel[2] + vz]
-            colors = [0.0 if x < 0.0 else (1.0 if x > 1.0 else x) for x in vals[7:15]]
-            at = [px, py, pz] if ball is None else [px + ball[k][0], py + ball[k][1],
-                                                    pz + ball[k][2]]
+                dx, dy, dz = dx + vx, dy + vy, dz + vz
+            colors = vals[7:15]
+            if ball is None:
+                x, y, z = px, py, pz
+            else:
+                x, y, z = px + ball[k][0], py + ball[k][1], pz + ball[k][2]
             drag = drag if drag > 0.0 else 0.0
             keep = 1.0 - drag * step
-            out.append([*at, 0.0, *vel, 1.0, keep, keep, keep, 1.0,
+            out.append([x, y, z, 0.0, dx, dy, dz, 1.0, keep, keep, keep, 1.0,
                         life if life > 1e-3 else 1e-3, size0 if size0 > 0.0 else 0.0,
                         *colors[0:4], size1 if size1 > 0.0 else 0.0, *colors[4:8], drag,
                         grav, grav * step])
