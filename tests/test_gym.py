@@ -276,3 +276,23 @@ def test_level_files_whose_ids_collide_give_one_environment_and_a_warning(
                      ("retro3d/moon-v1-v0", tmp_path / "v1.toml")]
     assert "a_b.toml: no Gymnasium environment (its id retro3d/moon-a_b is a b.toml's)" \
         in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("level", ["space/level1", "troll/level1"])
+def test_state_fields_made_at_once_are_the_numbers_made_one_by_one(level):
+    """_fields converts floats and tuples in one array; the numbers are those of
+    converting each field on its own, and any other value takes that path."""
+    env = RetroEnv(level, obs="state")
+    env.reset(seed=2)
+    for _ in range(30):
+        env.step(env.action_space.sample())
+    values = env._observation.read(env.world)
+    fast = env._flat_fields(values)
+    assert fast is not None
+    for name, arr in fast.items():
+        one = np.asarray(values[name], np.float32).reshape(-1)
+        assert arr.dtype == np.float32 and arr.tobytes() == one.tobytes()
+    first = next(iter(values))
+    assert env._flat_fields({**values, first: list(values[first])}) is None
+    assert env._flat_fields({**values, first: (1.0,) * 99}) is None
+    env.close()

@@ -195,6 +195,9 @@ class RetroEnv(gym.Env):
 
     def _fields(self) -> dict:
         values = self._observation.read(self.world)
+        fast = self._flat_fields(values)
+        if fast is not None:
+            return fast
         out = {}
         for name, (size, _, _) in self._observation.fields.items():
             arr = np.asarray(values[name], np.float32).reshape(-1)
@@ -202,6 +205,32 @@ class RetroEnv(gym.Env):
                 raise ValueError(f"{self.spec_game.name} observation field {name!r}: "
                                  f"expected {size} floats, got {arr.size}")
             out[name] = arr
+        return out
+
+    def _flat_fields(self, values: dict) -> dict | None:
+        """The fields as views of one float32 array when every value is a float or a
+        tuple of its size (the usual case: one conversion instead of one a field), else
+        None. The same float32 numbers as converting each on its own."""
+        fields = self._observation.fields
+        flat = []
+        for name, (size, _, _) in fields.items():
+            v = values[name]
+            if type(v) is float and size == 1:
+                flat.append(v)
+            elif type(v) is tuple and len(v) == size:
+                flat += v
+            else:
+                return None
+        try:
+            whole = np.array(flat, np.float32)
+        except (TypeError, ValueError):  # a tuple holding something else: field by field
+            return None
+        if whole.shape != (len(flat),):
+            return None
+        out, at = {}, 0
+        for name, (size, _, _) in fields.items():
+            out[name] = whole[at:at + size]
+            at += size
         return out
 
     def _observe(self):

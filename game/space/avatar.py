@@ -147,7 +147,8 @@ class Avatar(GameObject):
         return self.orientation * X
 
     def _held(self, action: str) -> float:
-        return 1.0 if self.world.input.down(*self.keys[action]) else 0.0
+        # input.down(*keys) as one set operation (seven actions are asked every step)
+        return 0.0 if self.world.input.held.isdisjoint(self.keys[action]) else 1.0
 
     # -- input and forces --------------------------------------------------------------
     def control(self, dt):
