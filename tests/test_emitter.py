@@ -237,10 +237,13 @@ def test_few_particles_made_in_python_floats_equal_the_array_code_bit_for_bit(sp
     assert python_rows.tobytes() == array_rows.tobytes()
 
 
-def test_the_particle_buffer_steps_as_rows_that_drop_their_dead_at_once(monkeypatch):
-    """Particles keep their dead in place until the buffer fills (game.common.emitter.
-    Particles): the live rows are those of the plain algorithm, bit for bit, through
-    compactions and growth, with particles added in Python floats and in arrays."""
+@pytest.mark.parametrize("steps", [[DT] * 90, [1 / 45] * 90, [DT] * 45 + [1 / 45] * 45],
+                         ids=["dt", "another dt", "dt changed with particles alive"])
+def test_the_particle_buffer_steps_as_rows_that_drop_their_dead_at_once(steps, monkeypatch):
+    """Particles keep their dead in place until the buffer fills and count the live off
+    the step each dies at (game.common.emitter.Particles): the live rows are those of
+    the plain algorithm, bit for bit, through compactions and growth, with particles
+    added in Python floats and in arrays, whatever the step."""
     import game.common.emitter as emitter_module
 
     monkeypatch.setattr(emitter_module, "SMALL_EMIT", 3)
@@ -248,16 +251,15 @@ def test_the_particle_buffer_steps_as_rows_that_drop_their_dead_at_once(monkeypa
               gravity=rand(-2.0, 3.0), max_particles=500)
     world = World(seed=4)
     em = world.join(Emitter(sp, (1.0, 2.0, 3.0)))
-    em.world = world
     reference = np.zeros((0, 20))
-    for step in range(90):
+    for step, dt in enumerate(steps):
         rows = reference
-        rows[:, 3:6] *= 1.0 - rows[:, 18:19] * DT  # the plain step, on (n, 20) rows
-        rows[:, 5] -= rows[:, 19] * DT
-        rows[:, 0:3] += rows[:, 3:6] * DT
-        rows[:, 6] += DT
+        rows[:, 3:6] *= 1.0 - rows[:, 18:19] * dt  # the plain step, on (n, 20) rows
+        rows[:, 5] -= rows[:, 19] * dt
+        rows[:, 0:3] += rows[:, 3:6] * dt
+        rows[:, 6] += dt
         reference = rows[rows[:, 6] <= rows[:, 7]]
-        em.particles.step(DT, True, True)
+        em.animate(dt)  # rate 0: it only steps the particles
         assert em.count == len(reference)
         assert em.rows.tobytes() == reference.tobytes()
         if step % 7 == 0:

@@ -30,6 +30,8 @@ All particles of a frame are drawn with one ``renderer.particles`` call per text
 
 from __future__ import annotations
 
+import bisect
+import heapq
 import math
 from typing import Literal
 
@@ -209,6 +211,18 @@ ROWS_OF = [0, 1, 2, 4, 5, 6, 3, 12, 13, 18, 14, 15, 16, 17, 19, 20, 21, 22, 23, 
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
 
 
+_AGES: dict[float, list[float]] = {}  # dt -> ages after 0, 1, 2, ... steps of it
+
+
+def steps_lived(life: float, dt: float) -> int:
+    """The steps after which a particle of lifetime ``life`` is dead: the first k whose
+    age, 0.0 plus dt k times in floating point (as the step adds it), is above life."""
+    ages = _AGES.setdefault(dt, [0.0])
+    while ages[-1] <= life:
+        ages.append(ages[-1] + dt)
+    return bisect.bisect_right(ages, life)
+
+
 class Particles:
     """An emitter's particles: columns of a buffer (FIELDS), in the order they were born.
 
@@ -216,37 +230,50 @@ class Particles:
     a step is a fixed few calls on whole rows, through views made once: the dead stay
     in their columns (they keep moving, unseen) until the buffer is full, and then the
     live ones move to the front, in order. Unused columns have a lifetime of -1, so
-    they count as dead. ``mask`` says which columns hold live particles.
+    they count as dead.
+
+    Every particle's age is the same sum of steps, so the step it dies at is known at
+    its birth (:func:`steps_lived`): ``live`` is counted off a heap of those steps, and
+    the mask of the live ones is made only when someone looks. Stepped with another
+    ``dt`` than it was made for, it counts by the mask every step instead.
     """
 
-    def __init__(self, limit: int, capacity: int = 16):
+    def __init__(self, limit: int, dt: float, capacity: int = 16):
         self.limit = limit  # columns at most: the emitter's max_particles
+        self.dt: float | None = dt  # s; the step the deaths are counted in (None: by mask)
         self.live = 0  # particles alive
         self.used = 0  # columns in use, live or dead
+        self.steps = 0  # steps taken
+        self._deaths: list[int] = []  # heap: the step each live particle dies at
         self._make(capacity)
 
     def _make(self, capacity: int, keep: np.ndarray | None = None) -> None:
         self.buf = b = np.zeros((N_FIELDS, capacity))
         b[12] = -1.0  # life: an unused column is dead
-        self.mask = np.zeros(capacity, bool)
         if keep is not None:
             b[:, :keep.shape[1]] = keep
-            self.mask[:keep.shape[1]] = True
         self._pos_age, self._move, self._keep = b[0:4], b[4:8], b[8:12]
         self._vz, self._fall, self._age, self._life = b[6], b[25], b[3], b[12]
         self._tmp = np.empty((4, capacity))
+        self._mask = np.empty(capacity, bool)
 
     def step(self, dt: float, dragged: bool, falls: bool) -> None:
-        """Move every particle one step and find the dead: age > life."""
+        """Move every particle one step; count the live ones (age <= life)."""
         if dragged:  # vel *= 1 - drag * dt (and the 1 beside it stays 1)
             np.multiply(self._move, self._keep, out=self._move)
         if falls:  # vel.z -= gravity * dt
             np.subtract(self._vz, self._fall, out=self._vz)
         np.multiply(self._move, dt, out=self._tmp)  # pos += vel * dt, age += 1 * dt
         np.add(self._pos_age, self._tmp, out=self._pos_age)
-        np.less_equal(self._age, self._life, out=self.mask)
-        # count_nonzero is C at once; ndarray.sum() goes through a Python wrapper
-        self.live = int(np.count_nonzero(self.mask))
+        self.steps += 1
+        if dt == self.dt:
+            deaths = self._deaths
+            while deaths and deaths[0] <= self.steps:
+                heapq.heappop(deaths)
+                self.live -= 1
+        else:  # count_nonzero is C at once; ndarray.sum() goes through a Python wrapper
+            self.dt = None
+            self.live = int(np.count_nonzero(self.mask()))
 
     def add(self, new) -> None:
         """Append k particles: ``new`` is (N_FIELDS, k), or k lists of N_FIELDS values."""
@@ -262,19 +289,27 @@ class Particles:
             self.buf[:, at:at + k] = new
         else:
             self.buf.T[at:at + k] = new
-        self.mask[at:at + k] = True
+        if self.dt is not None:
+            for life in self.buf[12, at:at + k].tolist():
+                heapq.heappush(self._deaths, self.steps + steps_lived(life, self.dt))
         self.used += k
         self.live += k
 
+    def mask(self) -> np.ndarray:
+        """Which columns hold live particles (age <= life; unused ones are dead)."""
+        return np.less_equal(self._age, self._life, out=self._mask)
+
     def columns(self) -> np.ndarray:
         """(N_FIELDS, live) copy of the live particles, in the order they were born."""
-        return self.buf[:, self.mask]
+        return self.buf[:, self.mask()]
 
     def remake_steps(self, dt: float) -> None:
-        """keep and fall for steps of ``dt``."""
+        """keep and fall for steps of ``dt`` (and deaths counted in them, while none lives)."""
         b = self.buf
         b[8:11] = 1.0 - b[23] * dt
         b[25] = b[24] * dt
+        if self.live == 0:
+            self.dt, self._deaths = dt, []
 
 
 def basis(axis: glm.vec3) -> tuple[glm.vec3, glm.vec3, glm.vec3]:
@@ -321,7 +356,11 @@ class Emitter(GameObject):
         self.elapsed = 0.0  # s since it started
         self.carry = 0.0  # particles owed to the next step
         self.pending_burst = int(spec.burst)
-        self.particles = Particles(spec.max_particles)
+        self.particles = Particles(spec.max_particles, DT)
+        # set here, not left to getattr's default: a missing attribute goes through
+        # __getattr__ and an AttributeError, twice a step
+        self.host_name: str | None = None  # the level's attach, found on the first step
+        self.on_ground = False  # the level's on_ground, applied on the first step
         self._dt = DT  # s; the step keep and fall were made for
         rands = [getattr(spec, k) for k in DRAWN]
         self._mean = np.array([r.mean for r in rands] + list(spec.color_start.mean)
@@ -391,10 +430,10 @@ class Emitter(GameObject):
         self.axis = glm.normalize(q * self._direction)
 
     def control(self, dt):
-        if self.host is None and getattr(self, "host_name", None):
+        if self.host is None and self.host_name:
             self.host = self.world.find(self.host_name)
             self.host_name = None
-        if getattr(self, "on_ground", False):
+        if self.on_ground:
             self.position.z += ground_height(self.world, self.position.x, self.position.y)
             self.on_ground = False
         if self.spec.prewarm and self.elapsed == 0.0 and self.emitting:
