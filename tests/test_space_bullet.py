@@ -78,3 +78,70 @@ def test_a_bullet_stops_at_a_planet():
         world.step()
     assert not bullet.alive
     assert glm.length(bullet.position - glm.vec3(35, 0, 0)) < 0.5
+
+
+def test_interact_keeps_the_hit_that_the_plain_sweep_finds():
+    """Bullet.interact writes out hostile_to, vulnerable, hit_center and
+    swept_sphere: on random scenes (teams, no owner, dead targets, kinds that override
+    the three) it keeps the same nearest hit, bit for bit, as the plain per-target
+    sweep through game.api.swept_sphere."""
+    import math
+    import random
+
+    from game.api import swept_sphere
+    from game.space.planet import Planet
+
+    class Shield(Ship):  # overrides all three
+        def vulnerable(self):
+            return self.alive and self.id % 2 == 0
+
+        def hit_center(self):
+            return self.position + glm.vec3(0.0, 0.0, 0.5)
+
+        def hostile_to(self, other):
+            return other.kind != "planet"
+
+    def plain(bullet, others):  # the per-target test, as Bullet.interact first had it
+        hit, hit_t = None, math.inf
+        for other in others:
+            if other is bullet.owner or (bullet.owner is not None
+                                         and not bullet.owner.hostile_to(other)):
+                continue
+            if other is bullet or not other.alive or not other.vulnerable():
+                continue
+            t = swept_sphere(bullet.position, bullet.velocity, bullet.radius,
+                             other.hit_center(), other.velocity, other.radius, bullet.world.dt)
+            if t is not None and t < hit_t:
+                hit, hit_t = other, t
+        return hit, hit_t
+
+    rng = random.Random(5)
+
+    def vec(scale):
+        return tuple(rng.uniform(-scale, scale) for _ in range(3))
+
+    hits = 0
+    for scene in range(60):
+        world = World(seed=scene)
+        targets = []
+        for _ in range(8):
+            cls = rng.choice([Ship, Shield, Avatar])
+            obj = world.join(cls(position=vec(20.0), radius=rng.uniform(0.5, 3.0)))
+            obj.velocity = glm.vec3(vec(30.0))
+            obj.alive = rng.random() > 0.15
+            targets.append(obj)
+        planet = world.join(Planet(radius=4.0))
+        targets.append(planet)
+        for _ in range(6):
+            owner = rng.choice([None, *targets])
+            aim = rng.choice(targets).position  # most fly at a target, closing in a step
+            start = glm.vec3(vec(20.0))
+            bullet = world.join(Bullet(position=start, owner=owner,
+                                       velocity=(aim - start) * rng.uniform(20.0, 90.0)))
+            bullet._hit, bullet._hit_t = None, math.inf
+            for other in targets:
+                bullet.interact(other)
+            hit, hit_t = plain(bullet, targets)
+            assert bullet._hit is hit and bullet._hit_t == hit_t
+            hits += hit is not None
+    assert hits > 20  # the scenes do hit things

@@ -117,12 +117,13 @@ class Bullet(GameObject):
         """Sweep against one target; remember it if it is the nearest hit so far.
 
         The owner's ``hostile_to`` and the target's ``vulnerable`` and ``hit_center``
-        are asked only where a kind overrides them; the defaults are written out here
-        (a bullet meets every target, every step: four calls per pair were a third
-        of the step's Python calls).
+        are asked only where a kind overrides them; those defaults and
+        ``swept_sphere`` are written out, the same operations in the same order (a
+        bullet meets every target, every step: four calls a pair were a sixth of a
+        space step).
         """
         owner = self.owner
-        if other is owner:
+        if other is owner or not other.alive:
             return
         if owner is not None:
             if type(owner).hostile_to is _HOSTILE_TO:  # the default: not on its team
@@ -132,16 +133,11 @@ class Bullet(GameObject):
             elif not owner.hostile_to(other):
                 return
         cls = type(other)
-        if cls.vulnerable is _VULNERABLE:
-            if not other.alive:
-                return
-            center = other.position if cls.hit_center is _HIT_CENTER else other.hit_center()
-        elif not other.vulnerable():
+        if cls.vulnerable is not _VULNERABLE and not other.vulnerable():
             return
-        else:
-            center = other.hit_center()
+        center = other.position if cls.hit_center is _HIT_CENTER else other.hit_center()
         # swept_sphere(self.position, self.velocity, self.radius, center,
-        # other.velocity, other.radius, dt) written out, the same operations in order
+        # other.velocity, other.radius, dt), written out
         oc = self.position - center
         radius = self.radius + other.radius
         c = dot(oc, oc) - radius * radius
@@ -149,11 +145,11 @@ class Bullet(GameObject):
             t = 0.0
         else:
             d = self.velocity - other.velocity
+            b = dot(oc, d)
+            if b >= 0.0:  # before a: most targets are behind (None either way)
+                return
             a = dot(d, d)
             if a < EPSILON:
-                return
-            b = dot(oc, d)
-            if b >= 0.0:
                 return
             disc = b * b - a * c
             if disc < 0.0:
