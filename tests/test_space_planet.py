@@ -62,3 +62,23 @@ def test_a_tiny_period_in_the_allowed_range_steps_without_error(period):
         world.step()
     assert glm.length(moon.position) == pytest.approx(5.0)
     assert 0.0 <= abs(moon.rev_angle) < 2 * 3.1416 and abs(moon.rot_angle) < 2 * 3.1416
+
+
+def test_a_moon_placed_off_its_parents_pose_is_where_its_whole_chain_puts_it():
+    """update_pose reuses the parent's sums of the same t: the same float32 numbers as
+    walking the whole chain (position_at), however the parent was made to move."""
+    from game.core.world import World
+    from game.space.planet import Planet
+
+    world = World()
+    sun = world.join(Planet(radius=5.0, position=(3.0, -2.0, 1.0)))
+    earth = world.join(Planet(radius=2.0, distance=40.0, orbit_period=30.0, phase_deg=20.0))
+    moon = world.join(Planet(radius=0.5, distance=6.0, orbit_period=4.0, phase_deg=-70.0))
+    earth.parent, moon.parent = sun, earth
+    for tick in range(1, 400, 7):
+        t = tick / 60
+        for planet in (sun, earth, moon):
+            planet.update_pose(t)
+        earth.position += glm.vec3(1.0)  # in place: the pose kept for the moon is a copy
+        assert tuple(moon.position) == tuple(moon.position_at(t))
+        assert moon.velocity == (moon.position_at(t + 1e-3) - moon.position_at(t)) * 1e3

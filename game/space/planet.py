@@ -102,6 +102,7 @@ class Planet(GameObject):
         self.parent_name = None
         self.rev_angle = self.phase  # radians, orbit angle about the parent
         self.rot_angle = 0.0  # radians, spin angle
+        self._pose = (None, None, None)  # (t, centre, centre 1 ms later) last made
         self.update_pose(0.0)
 
     @classmethod
@@ -159,18 +160,26 @@ class Planet(GameObject):
 
         The velocity is numeric: the centre 1 ms later, less the centre now, per second.
         Both centres are summed in one walk of the chain (as :meth:`position_at` sums
-        each), since every step of every planet makes them.
+        each), root first; when the parent has just made its own for the same t (the
+        step moves parents first), they are its sums plus this orbit's offset, the
+        same float32 operations in the same order.
         """
         self.rev_angle, self.rot_angle = self.angles_at(t)
-        chain = self.lineage()
-        now = later = chain[0].base_position
         t_later = t + 1e-3
+        parent = self.parent
+        if isinstance(parent, Planet) and parent._pose[0] == t:
+            _, now, later = parent._pose
+            chain = (self,)
+        else:
+            chain = self.lineage()
+            now = later = chain[0].base_position
         cos, sin = math.cos, math.sin
         for p in chain:
             rev = p.phase + _turns(t, p.orbit_period)
             now = now + glm.vec3(cos(rev), sin(rev), 0.0) * p.distance
             rev = p.phase + _turns(t_later, p.orbit_period)
             later = later + glm.vec3(cos(rev), sin(rev), 0.0) * p.distance
+        self._pose = (t, glm.vec3(now), later)  # for its moons (position may be moved)
         self.position = now
         self.velocity = (later - now) * 1e3  # units/s
 
