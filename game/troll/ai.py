@@ -70,14 +70,19 @@ CALM = {"alerted": 0.0, "health_frac": 1.0}  # the measures an unhurt troll has
 
 def next_state(state: str, measures: dict, ai: AIParams) -> str:
     """The state after one decision: the first transition out of ``state`` that holds."""
-    for src, dst, conditions in TRANSITIONS:
-        if src != state:
-            continue
-        if all(OPS[op](measures[m] if m in measures else CALM[m],
-                       getattr(ai, t) if isinstance(t, str) else t)
-               for m, op, t in conditions):
+    for dst, conditions in _OUT_OF.get(state, ()):
+        for m, op, t in conditions:  # a loop, not all() of a generator: every troll, every step
+            if not OPS[op](measures[m] if m in measures else CALM[m],
+                           getattr(ai, t) if isinstance(t, str) else t):
+                break
+        else:
             return dst
     return state
+
+
+_OUT_OF: dict[str, list] = {}  # state -> its transitions (dst, conditions), in table order
+for _src, _dst, _conditions in TRANSITIONS:
+    _OUT_OF.setdefault(_src, []).append((_dst, _conditions))
 
 
 def angle_between(yaw: float, dx: float, dy: float) -> float:
