@@ -33,6 +33,7 @@ from game.space.explosion import Explosion
 
 EPSILON = 1e-12  # swept_sphere's: below this a closing speed squared counts as zero
 dot = glm.dot
+NO_FORCE = glm.vec3(0.0)  # units/s^2: a bullet flies straight (euler_step does not change it)
 # the GameObject defaults Bullet.interact writes out
 _HOSTILE_TO, _VULNERABLE, _HIT_CENTER = (GameObject.hostile_to, GameObject.vulnerable,
                                          GameObject.hit_center)
@@ -173,7 +174,7 @@ class Bullet(GameObject):
             self.world.damage(target, self.damage, self.owner, cause="shot")
             self.kill()
             return
-        self.position, self.velocity = euler_step(self.position, self.velocity, glm.vec3(0.0), dt)
+        self.position, self.velocity = euler_step(self.position, self.velocity, NO_FORCE, dt)
 
     def draw(self, renderer):
         """One additive glow billboard, fading over the last quarter of its life."""

@@ -305,7 +305,6 @@ class Ship(GameObject):
 
     def interact(self, other):
         """Planets push; ships and planets bounce and damage; ramming the avatar destroys."""
-        dist = glm.distance(self.position, other.position)
         if other.kind == "planet":
             self.force += other.repulsion(self.position) * self.mass
             speed = bounce(self, other)
@@ -320,14 +319,14 @@ class Ship(GameObject):
                     hurt = speed * HULL_PER_SPEED  # wingmen hurt each other: friendly fire
                     self.world.damage(self, hurt, other, cause="collision", friendly_fire=True)
                     self.world.damage(other, hurt, self, cause="collision", friendly_fire=True)
-                dist = glm.distance(self.position, other.position)
+            dist = glm.distance(self.position, other.position)  # after any bounce
             if dist < SEPARATION:
                 if dist > 1e-6:
                     away = (self.position - other.position) / dist
                 else:  # on the same spot: no direction, so part sideways, by id
                     away = self.orientation * Y * (1.0 if self.id > other.id else -1.0)
                 self.force += away * (self.max_force * (1.0 - dist / SEPARATION))
-        elif dist < self.radius + other.radius:
+        elif glm.distance(self.position, other.position) < self.radius + other.radius:
             self.world.damage(other, RAM_DAMAGE, self, cause="ram")
             self.destroy(cause="ram")
 
