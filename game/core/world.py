@@ -190,8 +190,13 @@ class World:
         dt = self.dt
         self._stepping = True
         try:
+            plain = GameObject.save_previous
             for obj in self.objects:
-                obj.save_previous()
+                if type(obj).save_previous is plain:  # written out: a call less an object
+                    obj.prev_position = glm.vec3(obj.position)
+                    obj.prev_orientation = glm.quat(obj.orientation)
+                else:
+                    obj.save_previous()
             if self.broad_phase:
                 self._control_pruned(dt)
             else:
@@ -269,12 +274,14 @@ class World:
     def _control_all(self, dt: float) -> None:
         """The control phase visiting every pair (what the broad phase keeps when no
         kind has enough objects to prune: no list is made, none can go stale)."""
-        by_kind, partners = self._by_kind, self.partners
+        by_kind, known, partners = self._by_kind, self._partners, self.partners
         for obj in self.objects:
             if not obj.alive:
                 continue
             obj.control(dt)
-            kinds = partners(obj)
+            kinds = known.get(type(obj))  # partners(obj), without the call when known
+            if kinds is None:
+                kinds = partners(obj)
             if not kinds:
                 continue
             interact = obj.interact
