@@ -119,8 +119,8 @@ class BotDriver:
             raise TypeError(f"bot {self.name!r}: expected an InputState, got "
                             f"{type(answer).__name__}")
         held = frozenset(answer.held)
-        stray = sorted(held - self.keys)
-        if stray:
+        if not held <= self.keys:
+            stray = sorted(held - self.keys)
             raise ValueError(f"bot {self.name!r} held {stray[0]!r}, not a key of the game's "
                              f"controls (they are: {', '.join(sorted(self.keys)) or 'none'})")
         axes = {}
@@ -136,8 +136,11 @@ class BotDriver:
         before = self.tracker.held
         down, up = sorted(held - before), sorted(before - held)
         # an axis left out is 0; only the changes are applied (and recorded)
-        now = {a: axes.get(a, 0.0) for a in set(axes) | set(self.tracker.axes)}
-        changed = {a: v for a, v in sorted(now.items()) if self.tracker.axes.get(a, 0.0) != v}
+        changed = {}
+        if axes or self.tracker.axes:
+            now = {a: axes.get(a, 0.0) for a in set(axes) | set(self.tracker.axes)}
+            changed = {a: v for a, v in sorted(now.items())
+                       if self.tracker.axes.get(a, 0.0) != v}
         if self.recorder is not None:
             self.recorder.record(self.world.tick, down, up, changed)
         self.tracker.apply(down, up, changed)
