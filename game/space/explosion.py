@@ -48,11 +48,14 @@ class ExplosionParams(ObjectParams):
 
 
 # Rows of the explosion's one state array (a column per particle): each field is a
-# contiguous block, so a step is five in-place block updates and dropping the dead
-# is one fancy index for everything, instead of nine arrays each time.
+# contiguous block, and each rate sits as far below what it changes as the next, so a
+# step is two in-place block updates ([pos, vel] += [vel, acc] dt and [age, size,
+# color] += [1, dsize, dcolor] dt) and dropping the dead is one fancy index for
+# everything, instead of nine arrays each time.
 ROWS = {"pos": slice(0, 3), "vel": slice(3, 6), "acc": slice(6, 9), "age": 9, "size": 10,
-        "dsize": 11, "color": slice(12, 16), "dcolor": slice(16, 20), "lifetime": 20}
-N_ROWS = 21
+        "color": slice(11, 15), "one": 15, "dsize": 16, "dcolor": slice(17, 21),
+        "lifetime": 21}
+N_ROWS = 22
 
 
 def _field(name: str, doc: str) -> property:
@@ -93,6 +96,7 @@ class Explosion(GameObject):
         self._s = s = np.zeros((N_ROWS, n))
         # the draws in the seed's order, from world.np_rng (the state hash covers it)
         s[ROWS["lifetime"]] = lifetime = rand(rng, 2.0, 1.0, n)  # s
+        s[ROWS["one"]] = 1.0  # age's rate
         s[ROWS["size"]] = 0.001 * size_scale  # units
         s[ROWS["dsize"]] = rand(rng, 0.5, 0.25, n) * size_scale / lifetime  # units/s
         s[ROWS["pos"]] = np.array(tuple(self.position), dtype=np.float64)[:, None]
@@ -121,19 +125,17 @@ class Explosion(GameObject):
         """Step every particle at once; drop the dead; die with the last one."""
         s = self._s
         s[0:6] += s[3:9] * dt  # pos += vel dt and vel += acc dt (with the old vel)
-        s[9] += dt  # age
-        s[10] += s[11] * dt  # size += dsize dt
-        color = s[12:16]
-        color += s[16:20] * dt
+        s[9:15] += s[15:21] * dt  # age += 1 dt, size += dsize dt, color += dcolor dt
+        color = s[11:15]
         np.clip(color, 0.0, 1.0, out=color)
-        live = s[9] <= s[20]
+        live = s[9] <= s[21]
         if np.count_nonzero(live) != len(live):  # C at once, unlike ndarray.all()
             self._s = s = s.take(np.flatnonzero(live), axis=1)
         if s.shape[1] == 0:
             self.kill()
             return
         # the cloud's centre: mean()'s own sum and division, without its Python wrapper
-        self.position = glm.vec3(*(np.add.reduce(s[0:3], axis=1) / s.shape[1]))
+        self.position = glm.vec3(*(np.add.reduce(s[0:3], axis=1) / s.shape[1]).tolist())
 
     def draw(self, renderer):
         """All particles in one array draw, positions interpolated back by 1 - alpha."""
