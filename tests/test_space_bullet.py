@@ -81,8 +81,8 @@ def test_a_bullet_stops_at_a_planet():
 
 
 def test_interact_keeps_the_hit_that_the_plain_sweep_finds():
-    """Bullet.interact writes out hostile_to, vulnerable, hit_center and
-    swept_sphere: on random scenes (teams, no owner, dead targets, kinds that override
+    """Bullet.interact and interact_all write out hostile_to, vulnerable, hit_center
+    and swept_sphere: on random scenes (teams, no owner, dead targets, kinds that override
     the three) it keeps the same nearest hit, bit for bit, as the plain per-target
     sweep through game.api.swept_sphere."""
     import math
@@ -138,10 +138,13 @@ def test_interact_keeps_the_hit_that_the_plain_sweep_finds():
             start = glm.vec3(vec(20.0))
             bullet = world.join(Bullet(position=start, owner=owner,
                                        velocity=(aim - start) * rng.uniform(20.0, 90.0)))
+            hit, hit_t = plain(bullet, targets)
             bullet._hit, bullet._hit_t = None, math.inf
             for other in targets:
                 bullet.interact(other)
-            hit, hit_t = plain(bullet, targets)
+            assert bullet._hit is hit and bullet._hit_t == hit_t
+            bullet._hit, bullet._hit_t = None, math.inf
+            bullet.interact_all(targets)  # what the world calls: the whole kind at once
             assert bullet._hit is hit and bullet._hit_t == hit_t
             hits += hit is not None
     assert hits > 20  # the scenes do hit things

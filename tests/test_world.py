@@ -204,3 +204,51 @@ def test_the_event_log_keeps_the_newest_events_and_counts_them_all():
     assert w.events[0].data["n"] == 5 and w.events[-1].data["n"] == MAX_EVENTS + 4
     assert w.event_counts["fired"] == MAX_EVENTS + 5
     assert [e.data["n"] for e in w.events_since(0)][-2:] == [MAX_EVENTS + 3, MAX_EVENTS + 4]
+
+
+def test_a_kind_with_its_own_interact_all_meets_the_same_partners_in_the_same_order():
+    """The world hands a kind that overrides interact_all each partner kind's list;
+    the default interact_all (and the world's own loop) skip the dead and stop once
+    the object dies: the same calls either way."""
+
+    class Target(GameObject):
+        kind = "target"
+
+    class Rock(GameObject):
+        kind = "rock"
+
+    class Seeker(GameObject):
+        kind = "seeker"
+        interacts_with = ("target", "rock")
+
+        def __init__(self, budget):
+            super().__init__()
+            self.budget, self.met = budget, []
+
+        def interact(self, other):
+            self.met.append(other.id)
+            if len(self.met) == self.budget:
+                self.kill()  # dies mid-kind: the rest of it and the rocks are skipped
+
+    class Batched(Seeker):
+        kind = "batched"
+
+        def interact_all(self, others):
+            self.calls = getattr(self, "calls", 0) + 1
+            super().interact_all(others)
+
+    met = {}
+    for cls in (Seeker, Batched):
+        for budget in (2, 99):
+            world = World()
+            targets = [world.join(Target()) for _ in range(5)]
+            rocks = [world.join(Rock()) for _ in range(2)]
+            targets[1].alive = False
+            seeker = world.join(cls(budget))
+            world.step()
+            met[cls, budget] = seeker.met
+            if cls is Batched:
+                assert seeker.calls == (1 if budget == 2 else 2)
+    live = [t.id for t in targets if t.alive]
+    assert met[Seeker, 2] == met[Batched, 2] == live[:2]
+    assert met[Seeker, 99] == met[Batched, 99] == live + [r.id for r in rocks]

@@ -157,6 +157,19 @@ class GameObject:
         (gravity, avoidance), test collisions, aim at targets.
         """
 
+    def interact_all(self, others) -> None:
+        """``interact`` with each of ``others`` (the objects of one partner kind, in
+        world order) that is not this one and is alive, while this one is alive.
+
+        The world calls it with a whole kind when it visits every pair; the broad
+        phase, when it prunes, calls ``interact`` with each candidate instead. A kind
+        overrides it only to do the same faster: a projectile testing every target
+        reads its own values once, not once a pair.
+        """
+        for other in others:
+            if other is not self and other.alive and self.alive:
+                self.interact(other)
+
     def reach(self, kind: str) -> float:
         """How far this object's ``interact`` reaches objects of ``kind``, in units.
 

@@ -96,6 +96,7 @@ class World:
         self._pending: list[GameObject] = []
         self._hittable_kinds: list[str] = []  # in order of first join: a stable order
         self._partners: dict[type, tuple[str, ...]] = {}  # class -> kinds it interacts with
+        self._batched: dict[type, bool] = {}  # class -> it has its own interact_all
         self._next_id = 1
         self._stepping = False
         self.rng = random.Random(self.seed)
@@ -149,6 +150,7 @@ class World:
                     if k not in kinds:
                         kinds.append(k)
             kinds = self._partners[cls] = tuple(kinds)
+            self._batched[cls] = cls.interact_all is not GameObject.interact_all
         return kinds
 
     def objects_of(self, kind: str) -> list[GameObject]:
@@ -274,7 +276,8 @@ class World:
     def _control_all(self, dt: float) -> None:
         """The control phase visiting every pair (what the broad phase keeps when no
         kind has enough objects to prune: no list is made, none can go stale)."""
-        by_kind, known, partners = self._by_kind, self._partners, self.partners
+        by_kind, known, partners, batched = (self._by_kind, self._partners, self.partners,
+                                             self._batched)
         for obj in self.objects:
             if not obj.alive:
                 continue
@@ -283,6 +286,11 @@ class World:
             if kinds is None:
                 kinds = partners(obj)
             if not kinds:
+                continue
+            if batched[type(obj)]:  # its own interact_all does the loop below
+                for kind in kinds:
+                    if obj.alive:
+                        obj.interact_all(by_kind.get(kind, ()))
                 continue
             interact = obj.interact
             for kind in kinds:

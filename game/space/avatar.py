@@ -157,7 +157,7 @@ class Avatar(GameObject):
         self.force = glm.vec3(0.0)
         self.cooldown = max(0.0, self.cooldown - dt)
         self.lock.update(self)
-        if inp.hit(*self.keys["lock"]):
+        if not inp.pressed.isdisjoint(self.keys["lock"]):  # inp.hit(*keys), as one set test
             self.lock.cycle(self)
         turn = _clamp(self._held("left") - self._held("right") - inp.axis("move_x")
                       - inp.axis("mouse_x"))

@@ -115,51 +115,60 @@ class Bullet(GameObject):
         return self.radius + glm.length(self.velocity) * self.world.dt
 
     def interact(self, other):
-        """Sweep against one target; remember it if it is the nearest hit so far.
+        """Sweep against one target; remember it if it is the nearest hit so far."""
+        self.interact_all((other,))
 
-        The owner's ``hostile_to`` and the target's ``vulnerable`` and ``hit_center``
-        are asked only where a kind overrides them; those defaults and
-        ``swept_sphere`` are written out, the same operations in the same order (a
-        bullet meets every target, every step: four calls a pair were a sixth of a
-        space step).
+    def interact_all(self, others):
+        """Sweep against every target of a kind; keep the nearest hit so far.
+
+        What :meth:`interact` on each would do, in one loop with this bullet's values
+        read once: a bullet meets every target, every step. The owner's
+        ``hostile_to`` and the target's ``vulnerable`` and ``hit_center`` are asked
+        only where a kind overrides them; those defaults and ``swept_sphere`` are
+        written out, the same operations in the same order.
         """
         owner = self.owner
-        if other is owner or not other.alive:
-            return
-        if owner is not None:
-            if type(owner).hostile_to is _HOSTILE_TO:  # the default: not on its team
-                team = owner.team
+        plain_owner = owner is None or type(owner).hostile_to is _HOSTILE_TO
+        team = owner.team if owner is not None and plain_owner else None
+        position, velocity = self.position, self.velocity
+        radius, dt = self.radius, self.world.dt
+        best, best_t = self._hit, self._hit_t
+        for other in others:
+            if other is self or other is owner or not other.alive:
+                continue
+            if plain_owner:  # the default hostile_to: not on the owner's team
                 if team is not None and team == other.team:
-                    return
+                    continue
             elif not owner.hostile_to(other):
-                return
-        cls = type(other)
-        if cls.vulnerable is not _VULNERABLE and not other.vulnerable():
-            return
-        center = other.position if cls.hit_center is _HIT_CENTER else other.hit_center()
-        # swept_sphere(self.position, self.velocity, self.radius, center,
-        # other.velocity, other.radius, dt), written out
-        oc = self.position - center
-        radius = self.radius + other.radius
-        c = dot(oc, oc) - radius * radius
-        if c <= 0.0:
-            t = 0.0
-        else:
-            d = self.velocity - other.velocity
-            b = dot(oc, d)
-            if b >= 0.0:  # before a: most targets are behind (None either way)
-                return
-            a = dot(d, d)
-            if a < EPSILON:
-                return
-            disc = b * b - a * c
-            if disc < 0.0:
-                return
-            t = (-b - math.sqrt(disc)) / a
-            if t > self.world.dt:
-                return
-        if t < self._hit_t:
-            self._hit, self._hit_t = other, t
+                continue
+            cls = type(other)
+            if cls.vulnerable is not _VULNERABLE and not other.vulnerable():
+                continue
+            center = other.position if cls.hit_center is _HIT_CENTER else other.hit_center()
+            # swept_sphere(position, velocity, radius, center, other.velocity,
+            # other.radius, dt), written out
+            oc = position - center
+            reach = radius + other.radius
+            c = dot(oc, oc) - reach * reach
+            if c <= 0.0:
+                t = 0.0
+            else:
+                d = velocity - other.velocity
+                b = dot(oc, d)
+                if b >= 0.0:  # before a: most targets are behind (None either way)
+                    continue
+                a = dot(d, d)
+                if a < EPSILON:
+                    continue
+                disc = b * b - a * c
+                if disc < 0.0:
+                    continue
+                t = (-b - math.sqrt(disc)) / a
+                if t > dt:
+                    continue
+            if t < best_t:
+                best, best_t = other, t
+        self._hit, self._hit_t = best, best_t
 
     def animate(self, dt):
         """Deliver the hit of this step, or fly on."""
