@@ -239,7 +239,7 @@ class Particles:
     """
 
     def __init__(self, limit: int, dt: float, capacity: int = 16):
-        self.limit = limit  # columns at most: the emitter's max_particles
+        self.limit = limit  # the emitter's max_particles: the buffer grows to 1.5x it at most
         self.dt: float | None = dt  # s; the step the deaths are counted in (None: by mask)
         self.live = 0  # particles alive
         self.used = 0  # columns in use, live or dead
@@ -280,17 +280,21 @@ class Particles:
         k = new.shape[1] if isinstance(new, np.ndarray) else len(new)
         if self.used + k > self.buf.shape[1]:
             live = self.columns()
-            wanted = min(2 * (live.shape[1] + k), self.limit)  # half full, within the limit
+            # half full at most, up to 1.5 times the limit: an emitter that keeps its
+            # max_particles alive compacts every limit / 2 particles, not every step
+            wanted = min(2 * (live.shape[1] + k), self.limit + self.limit // 2)
             capacity = max(self.buf.shape[1], wanted, live.shape[1] + k)
             self._make(capacity, live)
             self.used = live.shape[1]
         at = self.used
         if isinstance(new, np.ndarray):
             self.buf[:, at:at + k] = new
+            lives = new[12].tolist()
         else:
             self.buf.T[at:at + k] = new
+            lives = [row[12] for row in new]
         if self.dt is not None:
-            for life in self.buf[12, at:at + k].tolist():
+            for life in lives:
                 heapq.heappush(self._deaths, self.steps + steps_lived(life, self.dt))
         self.used += k
         self.live += k
