@@ -285,10 +285,11 @@ class Ship(GameObject):
     def avoid_planets(self) -> None:
         """Bend the desired direction away from planets the ship is heading into."""
         desired = self.desired
+        ahead = glm.length(self.velocity) * LOOKAHEAD  # the same for every planet
         for planet in self.world.objects_of("planet"):
             off = self.position - planet.position
             dist = glm.length(off)
-            reach = planet.zone_radius() + glm.length(self.velocity) * LOOKAHEAD
+            reach = planet.zone_radius() + ahead
             if dist < reach and dist > 1e-6 and glm.dot(self.velocity, off) < 0.0:
                 desired = desired + off / dist * (2.0 * (reach - dist) / reach)
         if glm.length(desired) > 1e-6:
