@@ -271,7 +271,7 @@ class Emitter(GameObject):
         self.follow_host()
 
     def __getattr__(self, name):
-        """``pos``, ``vel``, ``age``, ... : views of the particles' columns (one row each)."""
+        """``pos``, ``vel``, ``age``, ... : the live particles' values (one row each), a copy."""
         particles = self.__dict__.get("particles")
         if name in COLUMNS and particles is not None:
             return particles.columns()[FIELDS[name]].T

@@ -2,8 +2,9 @@
 
 A bullet moves in a straight line (no forces). Each step it sweeps its bounding
 sphere against every possible target along the relative velocity (the seed's ray
-method through :func:`game.api.swept_sphere`): a hit is a ray parameter t
-below dt, so no speed tunnels through a ship. The nearest hit of the step wins.
+method, :func:`game.api.swept_sphere`'s arithmetic written out in
+``Bullet.interact_all``): a hit is a ray parameter t below dt, so no speed tunnels
+through a ship. The nearest hit of the step wins.
 
 Targets are the kinds that declare ``hittable`` (ships, the avatar, planets), except
 those of the owner's ``team`` (no friendly fire among enemies; planets have no team,
