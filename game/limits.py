@@ -18,7 +18,7 @@ def limit_rows(specs=None) -> list[tuple[str, list[tuple[str, int | float, str]]
     installed game), a section each.
     """
     from game.core import assetcheck, clock, heightmap, inputs, level, levelcheck, schema, spline
-    from game.editor import model as editor
+    from game.editor import history, typed
     from game.md2 import format as md2
     from game.render import context
 
@@ -84,9 +84,9 @@ def limit_rows(specs=None) -> list[tuple[str, list[tuple[str, int | float, str]]
             ("simulate --ticks", clock.MAX_TICKS, "ticks"),
             ("a side of --size (render, play, bench)", context.MAX_SIZE, "pixels"),
             ("--size in all (render, play, bench)", context.MAX_FRAME_PIXELS, "pixels"),
-            ("a value typed in the editor", editor.MAX_TYPED_CHARS, "characters"),
-            ("editor undo steps", editor.MAX_UNDO, "edits"),
-            ("what the editor's undo and redo steps hold", editor.MAX_UNDO_BYTES, "bytes"),
+            ("a value typed in the editor", typed.MAX_TYPED_CHARS, "characters"),
+            ("editor undo steps", history.MAX_UNDO, "edits"),
+            ("what the editor's undo and redo steps hold", history.MAX_UNDO_BYTES, "bytes"),
         ]),
     ]
     for spec in sorted(specs, key=lambda sp: sp.name):

@@ -31,7 +31,8 @@ import pygame
 
 from game.core.errors import UserError
 from game.editor.camera import Camera2D
-from game.editor.model import EditorModel, write_recovery
+from game.editor.model import EditorModel
+from game.editor.recovery import write_recovery
 from game.editor.tools import grid_step, run_game, snap
 from game.editor.view import (
     INSPECTOR_W,
