@@ -238,7 +238,7 @@ def test_objects_placed_by_x_y_only_are_added_moved_and_given_3d_paths(tmp_path)
 
 
 def test_the_editor_builds_a_playable_level_from_the_template(tmp_path):
-    from game.leveldoc import template
+    from game.leveldoc.template import template
     from game.sim import simulate
 
     path = tmp_path / "mine.toml"

@@ -286,7 +286,7 @@ def test_every_number_in_every_schema_has_a_range():
     from game.core import schema
     from game.core.level import LevelHeader
     from game.core.registry import games
-    from game.leveldoc import _nested_models
+    from game.leveldoc.reference import _nested_models
 
     models = {"LevelHeader": LevelHeader}
     for spec in games().values():
@@ -363,7 +363,9 @@ def test_every_template_and_docs_example_validates():
 
     from game.core.registry import games
     from game.core.spline import PathParams
-    from game.leveldoc import PATH_EXAMPLE, example_entry, template
+    from game.leveldoc.fields import example_entry
+    from game.leveldoc.reference import PATH_EXAMPLE
+    from game.leveldoc.template import template
 
     for name, spec in games().items():
         parse_level(template(name), f"{name}.toml")
@@ -373,7 +375,7 @@ def test_every_template_and_docs_example_validates():
 
 
 def test_committed_docs_are_the_generated_ones():
-    from game.leveldoc import generate_docs
+    from game.leveldoc.reference import generate_docs
 
     committed = (ROOT / "docs" / "levels.md").read_text(encoding="utf-8")
     assert committed == generate_docs(), "docs/levels.md is stale: run python -m game docs"

@@ -53,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     from game.apidoc import generate_api_docs
     from game.core.errors import UserError
     from game.difficulty import measure, stale_levels
-    from game.leveldoc import generate_docs
+    from game.leveldoc.reference import generate_docs
     from game.sweep import default_workers
 
     if args.measure is not None and not args.check:

@@ -25,7 +25,7 @@ def run(args: argparse.Namespace) -> int:
     from game.core.errors import UserError
     from game.core.files import atomic_write_text
     from game.core.level import parse_level
-    from game.leveldoc import template
+    from game.leveldoc.template import template
 
     path = Path(args.path)
     if os.path.lexists(path):

@@ -99,7 +99,7 @@ class ModelQueries:
         Numbers, flags, names, asset references, vectors and colours; paths are edited
         on the map and tables inside tables in the file.
         """
-        from game.leveldoc import toml_value
+        from game.leveldoc.fields import toml_value
 
         p = self.params(index)
         out = []

@@ -49,7 +49,8 @@ def crowd_level(game: str, kind: str, count: int | None = None) -> str:
     from game.core import registry, schema
     from game.core.level import check_text
     from game.core.levelcheck import MAX_OBJECTS
-    from game.leveldoc import example_entry, template
+    from game.leveldoc.fields import example_entry
+    from game.leveldoc.template import template
 
     spec = registry.get(game)
     cls = spec.kinds[kind]
@@ -79,7 +80,7 @@ def crowd_level(game: str, kind: str, count: int | None = None) -> str:
 
 
 def _crowd_text(text: str, entry: dict, n: int) -> str:
-    from game.leveldoc import toml_value
+    from game.leveldoc.fields import toml_value
 
     side = max(1, math.ceil(math.sqrt(max(n, 1))))
     lines = [text]
