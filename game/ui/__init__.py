@@ -1,6 +1,8 @@
 """The player's side of ``play``: menus, options, progress, sound, replays.
 
-* ``game.ui.player``: :class:`~game.ui.player.Player`, the window's loop and its level runs;
+* ``game.ui.player``: :class:`~game.ui.player.Player`, the window's loop;
+* ``game.ui.menustack``: the Player's stack of open menus and its title screen;
+* ``game.ui.runs``: the Player's level runs: start, restart, reload, chains, recording;
 * ``game.ui.events``: what each pygame event does, and the loop's own HUD lines;
 * ``game.ui.menu``: menus as data (items, selection), drawn with the HUD;
 * ``game.ui.screens``: the title, pause, options, controls, result and ending menus;

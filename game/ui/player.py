@@ -8,10 +8,13 @@ play their sounds; one draw with the HUD, the menus over it.
 
 Keys besides the game's and the menus': F3 FPS, F11 or Alt+Enter fullscreen, F12
 screenshot, F5 reloads the level when its file or an asset changed on disk (always
-with ``--dev``), R restarts and N opens the next level once a level has ended. A
-restart or reload starts a new recording: ``--record`` saves the last run's inputs,
-replayable from tick 0, in a file per level (the next levels of a chain beside it, as
-``NAME-STEM.jsonl``), whose header names the level and its content hash.
+with ``--dev``), R restarts and N opens the next level once a level has ended.
+
+:class:`Player` is the window and this loop; its halves live beside it:
+:class:`~game.ui.menustack.PlayerMenus` (the menu stack and the title),
+:class:`~game.ui.runs.PlayerRuns` (a level's run, its reload and its recording),
+:class:`~game.ui.options.PlayerOptions` (the options applied live) and
+:class:`~game.ui.results.PlayerResults` (scores and the result menus).
 """
 
 from __future__ import annotations
@@ -19,11 +22,11 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from game.ui import screens
-from game.ui.clocks import GameTime, MouseInput
+from game.ui.menustack import PlayerMenus, first_game
 from game.ui.options import PlayerOptions
 from game.ui.progress import Progress
 from game.ui.results import PlayerResults
+from game.ui.runs import PlayerRuns, mtime, watched_files
 from game.ui.settings import Store
 
 MESSAGE_SECONDS = 4.0  # s, how long a HUD message stays
@@ -37,8 +40,12 @@ MIN_TEXT = 12  # pixels, the smallest font a HUD line is shrunk to
 MARGIN = 10  # pixels, kept free at the window's sides by the play loop's HUD lines
 MESSAGE_COLOR = (1.0, 0.85, 0.4, 1.0)
 
+__all__ = ["DEAD_ZONE", "END_SECONDS", "IDLE_FPS", "MARGIN", "MAX_FPS", "MESSAGE_COLOR",
+           "MESSAGE_SECONDS", "MIN_TEXT", "READY_SECONDS", "STILL_REDRAW", "Player",
+           "clock_source", "first_game", "fit_text", "mtime", "watched_files", "world_sounds"]
 
-class Player(PlayerOptions, PlayerResults):
+
+class Player(PlayerMenus, PlayerOptions, PlayerResults, PlayerRuns):
     """One play session: the window, the screens, the level; ``frame()`` is one frame.
 
     ``level_path`` None opens the title screen; ``replay`` is a recording to watch, a
@@ -112,186 +119,6 @@ class Player(PlayerOptions, PlayerResults):
             self.title_game = first_game()
             self.open_title()
 
-    # -- screens -------------------------------------------------------------------
-    @property
-    def menu(self):
-        return self.menus[-1] if self.menus else None
-
-    def push(self, menu) -> None:
-        self.release_keys()
-        self.menus.append(menu)
-        self.grab_mouse()
-        self.opened(menu)
-
-    def opened(self, menu) -> None:
-        """A menu shows from now: it acts only on what the player chooses from here."""
-        pos = self.mouse_pos
-        if pos is None:
-            try:
-                pos = self.pygame.mouse.get_pos()
-            except self.pygame.error:
-                pos = None
-        menu.opened(pos, self.frames)
-
-    def pop(self) -> None:
-        if self.menus:
-            self.menus.pop()
-        self.grab_mouse()
-
-    def open_title(self) -> None:
-        """The title screen over the first level of the chosen game (not running)."""
-        from game.core.errors import UserError
-
-        self.title_levels = screens.game_levels(self.title_game)
-        self.level = None
-        if self.title_levels:
-            try:
-                self.show(self.title_levels[0])
-            except UserError as exc:  # its game cannot build it: no backdrop
-                self.world = None
-                self.say(str(exc))
-        self.level = None  # a backdrop only: no run, no game HUD
-        self.menus = [screens.title(self)]
-        self.opened(self.menu)
-        spec = screens.game_spec(self.title_game)
-        self.audio.music(spec.music_track() if spec is not None else None)
-        self.grab_mouse()
-
-    def cycle_game(self, step: int) -> None:
-        names = screens.title_games()
-        if self.title_game not in names:
-            names.append(self.title_game)
-        self.title_game = names[(names.index(self.title_game) + step) % len(names)]
-        row = self.menu.selected if self.menu is not None else 1
-        self.open_title()
-        if row == 0:
-            self.menu.selected = 0  # stay on the game line, to cycle on
-
-    def to_title(self) -> None:
-        self.save_recording(quiet=True)  # the run left: its recording is kept
-        game = self.world.game if self.world is not None else None
-        self.title_game = game if game in screens.title_games() else first_game()
-        self.carried, self.chain_scores = 0, []
-        self.open_title()
-        self.set_caption("retro3d")
-
-    def resume(self) -> None:
-        self.menus = []
-        try:  # the window has the keyboard (a focus-in event may never have come)
-            if self.pygame.key.get_focused():
-                self.focused = True
-        except self.pygame.error:
-            pass
-        self.grab_mouse()
-
-    def quit(self) -> None:
-        self.running = False
-
-    def level_title(self) -> str:
-        return self.level.header.name or self.level.path.stem if self.level else ""
-
-    # -- levels --------------------------------------------------------------------
-    def show(self, level) -> None:
-        """Build ``level``'s world for drawing; the previous world's GL names are freed."""
-        world = level.build(self.seed)  # may raise UserError: the old level stays
-        self.renderer.release_level()
-        self.renderer.use_assets(world.assets)
-        self.audio.use(world.assets)
-        self.level, self.world = level, world
-
-    def start(self, level) -> None:
-        """A fresh run of ``level``: a new world, recording and input, the ready moment."""
-        from game.core.clock import FixedClock
-        from game.core.inputs import InputRecorder, LiveInput, level_hash, recorded_name
-
-        ran = self.world.tick if self.world is not None else 0
-        self.show(level)
-        world = self.world
-        self.save_recording(ran, quiet=True)  # the last run of the level before, kept
-        target = self.record_file(level)
-        self.recorder = (InputRecorder(round(1 / world.dt), world.seed, recorded_name(level.path),
-                                       level_hash(level.path))
-                         if target is not None else None)
-        self.recording_to = target
-        self.live = LiveInput(self.recorder)
-        self.input = MouseInput(self.live)
-        self.game_time = GameTime(self.time_source)
-        self.clock = FixedClock(self.game_time)
-        self.menus = []
-        self.ended_at = None
-        self.ready_until = self.time_source() + self.ready_seconds
-        self.game_time.running = self.simulating()  # a run with no ready moment runs at once
-        self.alpha = 1.0 - 1e-9  # the READY frame shows the latest state as it is
-        self.first_tick = world.tick
-        if self.ready_seconds > 0:
-            # READY is the first frame: the first step runs now (no keys are down yet),
-            # so what READY shows is what play starts from, every object and particle
-            # and the camera alike; play goes on from it when READY ends
-            world.step(self.input.snapshot(world.tick))
-            self.first_tick = world.tick
-        self.binder = self.make_binder()
-        self.watched = watched_files(level, world.assets)
-        self.set_caption(f"retro3d - {self.level_title() or 'play'}")
-        self.audio.music(world.spec.music_track() if world.spec is not None else None)
-        self.grab_mouse()
-
-    def begin(self, level) -> None:
-        """Start a level from the title: a new chain, score from 0."""
-        self.carried, self.chain_scores = 0, []
-        self.chain_start = level
-        self.start(level)
-
-    def choose(self, level) -> None:
-        """A level chosen on the title: begin it; one its game cannot build is a message,
-        and the title stays."""
-        from game.core.errors import UserError
-
-        try:
-            self.begin(level)
-        except UserError as exc:
-            print(f"error: {exc}", file=self.err)
-            self.say(str(exc))
-
-    def play_again(self) -> None:
-        """From the ending: the chain again from the level it was started at."""
-        self.begin(self.chain_start)
-
-    def restart(self) -> None:
-        self.start(self.level)
-
-    def reload(self) -> None:
-        """F5: read the level (and changed assets) again; on an error keep playing."""
-        from game.core.errors import UserError
-        from game.core.level import load_level
-
-        changed = [p for p, t in self.watched.items() if mtime(p) != t]
-        if not changed and not self.dev:
-            self.say("F5: nothing changed on disk (--dev reloads always)")
-            return
-        from game.md2 import forget_models
-
-        forget_models([p for p in changed if p.suffix == ".md2"])  # free the stale ones
-        try:
-            self.start(load_level(self.level.path))
-            self.say(f"reloaded {self.level.path.name}")
-        except UserError as exc:
-            self.say(str(exc))
-
-    def next_level(self) -> None:
-        """After a win: the level named by ``next`` in [level], from the same folder."""
-        from game.core.errors import UserError
-        from game.core.level import load_level
-
-        try:
-            level = load_level(self.level.path.parent / f"{self.level.header.next}.toml")
-        except UserError as exc:
-            self.say(str(exc))
-            return
-        self.carried = self.total_score()
-        self.chain_scores.append((self.level_title(), self.score()))
-        self.start(level)
-        self.say(self.level_title())
-
     def set_caption(self, text: str) -> None:
         """The window's title; control characters escaped (SDL refuses a NUL), cut short."""
         from game.core.errors import escape_controls
@@ -324,32 +151,6 @@ class Player(PlayerOptions, PlayerResults):
             return None
         self.say(f"saved {path}")
         return path
-
-    # -- the state of a run --------------------------------------------------------
-    def playing(self) -> bool:
-        """A level is on screen with no menu over it (it may be in its ready moment)."""
-        return self.level is not None and not self.menus and self.replay is None
-
-    def simulating(self) -> bool:
-        """Whether game time runs now: playing, past the ready moment, focused."""
-        if self.replay is not None:
-            return self.replay.running()
-        return (self.playing() and self.focused
-                and self.time_source() >= self.ready_until)
-
-    def release_keys(self) -> None:
-        """Let go of every held key and stick (a menu opens): nothing stays pressed."""
-        live = getattr(self, "live", None)
-        if live is None:
-            return
-        for key in sorted(live.tracker.held):
-            live.key_up(key)
-        live.set_axes({k: 0.0 for k in live.tracker.axes if live.tracker.axes[k]})
-        self.input.pending = [0.0, 0.0]
-
-    def game_key(self, name: str, down: bool) -> None:
-        for key in self.binder.keys_for(name):
-            (self.live.key_down if down else self.live.key_up)(key)
 
     def _add_joystick(self, index: int) -> None:
         try:
@@ -513,37 +314,6 @@ class Player(PlayerOptions, PlayerResults):
                 self.close()
         return stop.exit_code()
 
-    def record_file(self, level) -> Path | None:
-        """Where ``--record`` keeps the last run of ``level``: the file named for the first
-        level recorded in this session, ``NAME-STEM.jsonl`` beside it for each other
-        (a chain through Next level: ``run.jsonl``, ``run-level2.jsonl``, ...)."""
-        if not self.record_path:
-            return None
-        key = level.path.resolve()
-        if key not in self.record_files:
-            base = Path(self.record_path)
-            self.record_files[key] = base if not self.record_files else base.with_name(
-                f"{base.stem}-{level.path.stem}{base.suffix}")
-        return self.record_files[key]
-
-    def save_recording(self, end_tick: int | None = None, quiet: bool = False) -> None:
-        """Write the run's recording (its level's file); a failure is one UserError line,
-        or with ``quiet`` a message on screen (play goes on)."""
-        from game.core.errors import UserError
-
-        recorder, target = self.recorder, getattr(self, "recording_to", None)
-        if recorder is None or target is None:
-            return
-        self.recorder = None
-        try:
-            recorder.save(target, end_tick=self.world.tick if end_tick is None else end_tick)
-        except OSError as exc:
-            message = f"--record: cannot write {target} ({exc.strerror})"
-            if not quiet:
-                raise UserError(message) from None
-            print(f"error: {message}", file=self.err)
-            self.say(message)
-
     def close(self) -> None:
         """Save the recording (a failure is one UserError line) and close the window."""
 
@@ -576,28 +346,3 @@ def world_sounds(world) -> dict[str, str]:
     spec = world.spec
     return dict(spec.sounds) if spec is not None else {}
 
-
-def mtime(path: Path) -> float | None:
-    try:
-        return path.stat().st_mtime_ns
-    except OSError:
-        return None
-
-
-def watched_files(level, assets) -> dict[Path, float | None]:
-    """The level file and the asset files a reload would read again, with their mtimes:
-    the textures, meshes and models of every folder the level's assets resolve in."""
-    paths = [level.path]
-    for _, folder in assets.roots:
-        for sub in ("", "textures", "meshes", "models"):
-            d = folder / sub
-            if d.is_dir():
-                paths += [p for p in d.iterdir()
-                          if p.is_file() and p.suffix in (".png", ".obj", ".md2")]
-    return {p: mtime(p) for p in paths}
-
-
-def first_game() -> str:
-    """The game the title screen opens on: the first installed game that ships levels."""
-    names = screens.title_games()
-    return names[0] if names else ""
