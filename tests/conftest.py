@@ -55,3 +55,14 @@ def marble_game(tmp_path_factory):
         else:
             os.environ["PYTHONPATH"] = saved_env
         registry.reload()
+
+
+@pytest.fixture
+def title(tmp_path):
+    """The play window on its title screen (``tests.ui_util.open_title``), closed after."""
+    from tests.render_util import close_player
+    from tests.ui_util import open_title
+
+    p = open_title(tmp_path)
+    yield p
+    close_player(p)

@@ -4,6 +4,7 @@ the object and its level line, exit 2; in play, a message on screen and back to 
 from __future__ import annotations
 
 import dataclasses
+import os
 
 import pygame
 import pytest
@@ -14,6 +15,7 @@ from game.core.errors import UserError
 from game.core.level import parse_level
 from game.core.registry import registered
 from tests import plugin_games
+from tests.hostile_util import LEVEL1, ROOT, game
 from tests.render_util import FakeTime, frames
 
 LEVEL = """[level]
@@ -228,3 +230,24 @@ def test_a_level_whose_game_cannot_build_it_is_a_message_and_the_title_stays(tmp
         play.menu.selected = 1
         play.tap("return")  # the other level still starts
         assert p.level.header.name == "Calm" and play.menu is None
+
+
+# -- a plugin that stops the interpreter on import (issue 23, failure 4) ----------------
+@pytest.mark.parametrize("raised", ["SystemExit(3)", "KeyboardInterrupt()"])
+def test_a_plugin_that_exits_on_import_breaks_only_itself(tmp_path, raised):
+    from tests.test_plugins import fake_site
+
+    site = fake_site(tmp_path, {"quitter-1.0": "quitter = quitter_plugin:SPEC"})
+    (site / "quitter_plugin.py").write_text(f"raise {raised}\n")
+    env = {"PYTHONPATH": f"{site}{os.pathsep}{ROOT}"}
+    proc, _ = game("games", env=env)
+    kind = raised.split("(")[0]
+    assert proc.returncode == 0 and "quitter  (quitter 1.0, quitter_plugin:SPEC)" in proc.stdout
+    assert f"  broken: cannot import it ({kind}" in proc.stdout
+    assert "space  (retro3d-engine " in proc.stdout
+    proc, _ = game("simulate", LEVEL1, "--ticks", 3, env=env)
+    assert proc.returncode == 0
+    level = tmp_path / "q.toml"
+    level.write_text('[level]\ngame = "quitter"\n')
+    proc, _ = game("validate", level, env=env)
+    assert proc.returncode == 2 and "game plugin 'quitter'" in proc.line

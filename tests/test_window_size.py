@@ -7,7 +7,7 @@ from __future__ import annotations
 import pygame
 
 from tests.render_util import close_player, frames, key, open_player
-from tests.test_ui_play import SPACE
+from tests.ui_util import SPACE
 
 
 def test_the_drawing_follows_the_real_window_not_sdls_idea_of_it(tmp_path, monkeypatch):
