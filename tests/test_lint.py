@@ -56,3 +56,37 @@ def test_the_line_count_lists_each_module_over_the_limit_with_its_count(tmp_path
     (tmp_path / "_data").mkdir()
     (tmp_path / "_data" / "copy.py").write_text("x = 1\n" * 900)
     assert long_modules(tmp_path) == {"pkg/long.py": 501}
+
+
+MOVED = {  # old module -> {public name: the module it lives in now}, from the splits for size
+    "game.editor.model": {
+        "value_from_text": "game.editor.typed", "MAX_TYPED_CHARS": "game.editor.typed",
+        "recovery_path": "game.editor.recovery", "write_recovery": "game.editor.recovery",
+        "Step": "game.editor.history", "MAX_UNDO": "game.editor.history",
+        "MAX_UNDO_BYTES": "game.editor.history", "DIGITS": "game.editor.edits",
+        "PATH_SAMPLES": "game.editor.queries", "PICK_MIN_RADIUS": "game.editor.queries",
+    },
+    "game.leveldoc": {
+        **dict.fromkeys(["num", "type_text", "range_text", "unit_text", "default_of",
+                         "toml_value", "default_text", "example_value", "example_entry",
+                         "first_line", "key_table", "toml_block"], "game.leveldoc.fields"),
+        **dict.fromkeys(["HEADER_NOTE", "PATH_EXAMPLE", "generate_docs", "level_titles",
+                         "level_pictures"], "game.leveldoc.reference"),
+        **dict.fromkeys(["TEMPLATE_SPACING", "shipped_kinds", "template"],
+                        "game.leveldoc.template"),
+    },
+    "game.ui.player": {"mtime": "game.ui.runs", "watched_files": "game.ui.runs",
+                       "first_game": "game.ui.menustack"},
+}
+
+
+def test_names_moved_by_a_split_are_still_importable_where_they_were():
+    import importlib
+
+    wrong = [f"{old}.{name}" for old, names in MOVED.items() for name, new in names.items()
+             if getattr(importlib.import_module(old), name, None)
+             is not getattr(importlib.import_module(new), name)]
+    assert wrong == []
+    model = importlib.import_module("game.editor.model")
+    assert set(MOVED["game.editor.model"]) | {"EditorModel"} == set(model.__all__)
+    assert set(MOVED["game.leveldoc"]) == set(importlib.import_module("game.leveldoc").__all__)
