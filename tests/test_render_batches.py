@@ -196,11 +196,9 @@ def test_skirts_hang_from_inner_edges_only():
 
 
 def terrain_frame(r, field, eye, target, lod_index=None):
-    from game.render import primitives
-
-    saved = primitives.lod_index
+    saved = terr.lod_index
     if lod_index is not None:
-        primitives.lod_index = lod_index
+        terr.lod_index = lod_index
     try:
         world = scene(lambda rr: rr.terrain(field), eye=eye, target=target,
                       lights=[sun_from((0.3, 0.2, 0.9))], clear_color=(1.0, 0.0, 1.0))
@@ -208,7 +206,7 @@ def terrain_frame(r, field, eye, target, lod_index=None):
         r.draw_frame(world, 0.5, hud=False)
         return r.read_pixels().astype(int)
     finally:
-        primitives.lod_index = saved
+        terr.lod_index = saved
 
 
 MAGENTA = np.array([255, 0, 255])
@@ -248,9 +246,10 @@ def test_a_distant_field_is_drawn_with_fewer_triangles_and_nearly_the_same_pictu
     field = Field(hills(129), cell=2.0)
     eye, target = (-60.0, 128.0, 25.0), (128.0, 128.0, 0.0)
     picks = []
+    real = terr.lod_index
 
     def spy(errors, d, p):
-        k = terr.lod_index(errors, d, p)
+        k = real(errors, d, p)
         picks.append(k)
         return k
     lod = terrain_frame(r, field, eye, target, spy)
@@ -431,3 +430,48 @@ def test_cylinders_and_the_sky_are_coarser_only_within_their_pixel_error():
     coarse = sky_detail(32, 80.0, 0.25)  # 80x60: few pixels per radian
     assert coarse < 32 and facet_slide(2 * math.pi / coarse) * 80.0 <= 0.25
     assert sky_detail(32, 1000.0, 0.25) == 32  # 800x600 and up: as authored
+
+
+def test_a_frustum_test_in_model_space_follows_the_model_matrix():
+    from pyglm import glm
+
+    from game.render.cull import boxes_visible, frustum_planes
+
+    proj = glm.perspective(math.radians(60.0), 1.0, 0.1, 100.0)
+    view = glm.lookAt(glm.vec3(0, 0, 0), glm.vec3(0, 1, 0), glm.vec3(0, 0, 1))  # along +y
+    planes = frustum_planes(proj, view)
+    lo, hi = np.array([[-1.0, -1.0, -1.0]]), np.array([[1.0, 1.0, 1.0]])
+    ahead = glm.translate(glm.mat4(1.0), glm.vec3(0.0, 20.0, 0.0))
+    behind = glm.translate(glm.mat4(1.0), glm.vec3(0.0, -20.0, 0.0))
+    turned = glm.rotate(behind, math.pi, glm.vec3(0.0, 0.0, 1.0)) * glm.translate(
+        glm.mat4(1.0), glm.vec3(0.0, -40.0, 0.0))  # behind, turned round, then 40 on
+    assert boxes_visible(planes, ahead, lo, hi).tolist() == [True]
+    assert boxes_visible(planes, behind, lo, hi).tolist() == [False]
+    assert boxes_visible(planes, turned, lo, hi).tolist() == [True]  # at y = +20 again
+
+
+def test_tiles_off_screen_leave_the_picture_as_it_was_with_fewer_triangles(r):
+    field = Field(hills(129) * 2.0, cell=2.0)
+    eye, target = (40.0, 40.0, 12.0), (90.0, 60.0, 0.0)  # over a fine chunk, looking out
+    counts = {}
+    real = terr.TerrainMesh.frame
+
+    def counting(self, *args):
+        drawn = real(self, *args)
+        counts[terr.TILE_LEVELS] = len(drawn[3]) + len(drawn[4])
+        return drawn
+
+    pictures = []
+    saved = terr.TILE_LEVELS
+    terr.TerrainMesh.frame = counting
+    try:
+        for levels in (saved, 0):  # tile culling as shipped, then none
+            terr.TILE_LEVELS = levels
+            r.release_level()
+            pictures.append(terrain_frame(r, field, eye, target))
+    finally:
+        terr.TILE_LEVELS = saved
+        terr.TerrainMesh.frame = real
+        r.release_level()
+    assert counts[saved] < 0.8 * counts[0]
+    assert (pictures[0] == pictures[1]).all()

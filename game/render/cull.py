@@ -42,10 +42,41 @@ def sphere_outside(planes, model: glm.mat4, center, radius: float) -> bool:
     return False
 
 
+def planes_in(planes, model: glm.mat4, identity: bool = False) -> list[tuple]:
+    """The planes in the space of ``model`` (where its boxes are given): a point y of
+    that space is M y in the world, and p . (M y) = (p M) . y, so each plane is the
+    row vector p times M (in float64); ``identity`` says M is the identity."""
+    if identity:
+        return planes
+    m = glm.dmat4(model)
+    return [tuple(glm.dvec4(p) * m) for p in planes]
+
+
+def corner_boxes(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """Boxes as :func:`boxes_touch` takes them: (6, N), the hi then the lo corner's
+    coordinates (by rows, so that the test's minimum over planes runs along rows)."""
+    return np.ascontiguousarray(np.concatenate([hi, lo], axis=1).T, np.float64)
+
+
+def corner_weights(planes) -> np.ndarray:
+    """The planes (:func:`planes_in`) as :func:`boxes_touch` takes them: (6, 7), each
+    normal's positive parts, then its negative parts, then its offset."""
+    p = np.array(planes, np.float64)
+    n = p[:, :3]
+    return np.concatenate((np.maximum(n, 0.0), np.minimum(n, 0.0), p[:, 3:]), axis=1)
+
+
+def boxes_touch(boxes: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """Which ``boxes`` (:func:`corner_boxes`) may touch the frustum of the planes of
+    ``weights`` (:func:`corner_weights`, in the boxes' space): for each plane, the
+    corner farthest along its normal (hi where the normal is positive, lo where
+    negative) is inside. One product for all boxes and planes: numpy's price per
+    call, not the arithmetic, is what a few hundred boxes cost."""
+    far = weights[:, :6] @ boxes
+    far += weights[:, 6:]
+    return far.min(axis=0) >= 0.0
+
+
 def boxes_visible(planes, model: glm.mat4, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Which of the boxes (lo, hi corners, (C, 3) in model space) may touch the frustum."""
-    p = np.array(planes, np.float64) @ np.asarray(model, np.float64).T  # to model space
-    n, d = p[:, :3], p[:, 3]
-    # the corner of each box farthest along each plane's normal
-    far = np.where(n[None, :, :] > 0, hi[:, None, :], lo[:, None, :])
-    return ((far * n[None]).sum(-1) + d[None] >= 0).all(axis=1)
+    return boxes_touch(corner_boxes(lo, hi), corner_weights(planes_in(planes, model)))

@@ -17,7 +17,7 @@ import numpy as np
 from OpenGL import GL
 from pyglm import glm
 
-from game.render.cull import boxes_visible, sphere_outside
+from game.render.cull import planes_in, sphere_outside
 from game.render.detail import sky_detail, sphere_detail
 from game.render.geometry import (
     KeyframeMesh,
@@ -29,7 +29,7 @@ from game.render.geometry import (
 from game.render.glstate import BLEND_FUNCS, as4
 from game.render.meshes import draw_arrays_indexed, load_obj, unit_sphere
 from game.render.sky import draw_skybox
-from game.render.terrain import lod_index, nearest_distances, pixels_per_radian, terrain_chunks
+from game.render.terrain import TerrainMesh, pixels_per_radian
 from game.render.textures import FILTERS
 
 WHITE = (1.0, 1.0, 1.0, 1.0)
@@ -165,8 +165,8 @@ class Primitives:
                             "alpha" if blend == "alpha" else self._style[3])
 
     def terrain(self, field) -> None:
-        """A height field in chunks compiled once into display lists (keyed by the
-        object), each at the level of detail of its distance (game.render.terrain).
+        """A height field in chunks made once (keyed by the object), each at the level
+        of detail of its distance, drawn in two array draws (game.render.terrain).
 
         In the opaque pass it is drawn at the pass's end, after the MD2 models:
         ground hidden behind them then fails the depth test before it is textured.
@@ -189,43 +189,37 @@ class Primitives:
 
     def _draw_terrain(self, field) -> None:
         key = ("terrain", id(field))
-        entry = self._bounds.get(key)
-        if entry is None:
-            chunks = terrain_chunks(field)
-            entry = self._bounds[key] = (chunks, np.array([c.lo for c in chunks]),
-                                         np.array([c.hi for c in chunks]))
+        mesh = self._bounds.get(key)
+        if mesh is None:
+            mesh = self._bounds[key] = TerrainMesh(field)
             self.lists.keep[key] = field  # the id stays this field's until release
-        chunks, lo, hi = entry
+        eye = glm.inverse(self.model) * glm.vec4(self.eye, 1.0)
+        drawn = mesh.frame(planes_in(self.planes(), self.model, self._identity),
+                           (eye.x, eye.y, eye.z),
+                           pixels_per_radian(self.proj, self.size[1]))
+        if drawn is None:
+            return
+        verts, normals, uvs, surfaces, skirts = drawn
         self.load_model()
         self.bind(getattr(field, "texture", None))
         self._surface(WHITE, specular=(0.0, 0.0, 0.0))  # a dull ground whatever the material
-        seen = np.flatnonzero(boxes_visible(self.planes(), self.model, lo, hi)).tolist()
-        eye = glm.inverse(self.model) * glm.vec4(self.eye, 1.0)
-        dist = nearest_distances((eye.x, eye.y, eye.z), lo[seen], hi[seen])
-        ppr = pixels_per_radian(self.proj, self.size[1])
-        levels = [lod_index(chunks[k].errors, d, ppr)
-                  for k, d in zip(seen, dist.tolist(), strict=True)]
-        # nearest first: the depth test then turns away the hidden ground behind a
-        # hill before it is textured, instead of painting it over
-        order = np.argsort(dist, kind="stable").tolist()
-        seen = [seen[i] for i in order]
-        levels = [levels[i] for i in order]
         # With no specular there is nothing to add after texturing: one colour per
         # fragment is the same picture and a little less work for every ground pixel.
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SINGLE_COLOR)
-        skirts = []
-        for k, lod in zip(seen, levels, strict=True):
-            GL.glCallList(self.lists.get((*key, k, lod), lambda a=chunks[k].surfaces[lod]:
-                                         draw_arrays_indexed(*a)))
-            if chunks[k].skirts[lod] is not None:
-                skirts.append((k, lod))
-        if skirts:  # seen from either side: a gap may open toward the eye or away
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+        GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, uvs)
+        GL.glDrawElements(GL.GL_TRIANGLES, len(surfaces), GL.GL_UNSIGNED_INT, surfaces)
+        if len(skirts):  # seen from either side: a gap may open toward the eye or away
             GL.glDisable(GL.GL_CULL_FACE)
-            for k, lod in skirts:
-                GL.glCallList(self.lists.get((*key, k, lod, "skirt"),
-                                             lambda a=chunks[k].skirts[lod]:
-                                             draw_arrays_indexed(*a)))
+            GL.glDrawElements(GL.GL_TRIANGLES, len(skirts), GL.GL_UNSIGNED_INT, skirts)
             GL.glEnable(GL.GL_CULL_FACE)
+        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
         GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
 
     def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):

@@ -13,18 +13,33 @@ Where a fine chunk meets a coarse one, the fine edge has samples the coarse edge
 skips, and slivers of sky would show through. Each chunk hangs a skirt from its
 inner edges, a strip straight down as deep as the coarse edges stray from the fine
 ones, drawn from both sides; it lies under the ground wherever there is no gap.
+
+A frame draws the ground in two array draws (:class:`TerrainMesh`): the seen chunks'
+surfaces at their levels, nearest first, then their skirts, each from one vertex
+array of those chunks made when the set of chunks and levels changes. A draw call
+costs Mesa tens of thousands of instructions however few its triangles, and a
+chunk's triangles cost their vertex work even off screen, so the chunks drawn at
+the finest levels (the one under the eye has 2,048 triangles) are culled in tiles
+of :data:`TILE` cells, keeping the rest of their triangles in their order: the
+same triangles that reach the screen, in the same order, hence the same picture.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from game.render.cull import boxes_touch, corner_boxes, corner_weights
 
 TERRAIN_CHUNK = 32  # cells per side of one chunk (a multiple of every step)
 LOD_STEPS = (1, 2, 4, 8)  # samples per cell of each level, finest first
 LOD_ERROR_PX = 1.5  # px, how far a coarse level's surface may look off the full one
 SKIRT_MARGIN = 0.05  # m, added below the deepest gap a skirt must cover
+TILE = 8  # cells per side of the tiles a fine chunk is culled in (a multiple of every step)
+TILE_LEVELS = 2  # how many of the finest levels are culled tile by tile (coarser: few
+#                  triangles a tile, less vertex work saved than the culling costs)
 
 
 def terrain_arrays(field):
@@ -61,13 +76,19 @@ def samples(count: int, step: int) -> np.ndarray:
 class Chunk:
     """One chunk: its box (field space) and, per step of :data:`LOD_STEPS`, the
     arrays of its surface, of its skirt (None where it needs none) and how far (m)
-    its surface strays from the full one in height."""
+    its surface strays from the full one in height; the boxes of its tiles (their
+    skirts included) and, per level, the tiles of its surface's and its skirt's
+    triangles (:class:`TileRuns`)."""
 
     lo: np.ndarray
     hi: np.ndarray
     surfaces: list
     skirts: list
     errors: list
+    tile_lo: np.ndarray
+    tile_hi: np.ndarray
+    surface_tiles: list
+    skirt_tiles: list
 
 
 def terrain_chunks(field, cells: int = TERRAIN_CHUNK) -> list[Chunk]:
@@ -87,8 +108,59 @@ def terrain_chunks(field, cells: int = TERRAIN_CHUNK) -> list[Chunk]:
             errors = [level_error(verts[ids, 2], s) for s in LOD_STEPS]
             depth = 2.0 * max(_stray(ids, verts, s) for s in LOD_STEPS) + SKIRT_MARGIN
             skirts = [_skirt(sub, verts, normals, uvs, inner, depth) for sub in subs]
-            out.append(Chunk(v.min(axis=0), v.max(axis=0), levels, skirts, errors))
+            tile_lo, tile_hi = _tile_boxes(verts[ids], 0.0 if skirts[0] is None else depth)
+            tiles = [_tile_ids(ids.shape, s, inner) for s in LOD_STEPS]
+            out.append(Chunk(v.min(axis=0), v.max(axis=0), levels, skirts, errors,
+                             tile_lo, tile_hi, [TileRuns(t[0]) for t in tiles],
+                             [TileRuns(t[1]) for t in tiles]))
     return out
+
+
+class TileRuns:
+    """Which tile each corner of a list of triangles lies in, as runs of one tile, so
+    that a frame keeps the corners of the tiles it sees, in their order, with a few
+    numpy calls (the runs of a whole chunk are of one length: rows of it a tile wide)."""
+
+    def __init__(self, corner_tiles: np.ndarray):
+        change = np.flatnonzero(np.diff(corner_tiles)) + 1
+        starts = np.concatenate([[0], change])
+        lengths = np.diff(np.concatenate([starts, [len(corner_tiles)]]))
+        self.corners = corner_tiles
+        self.tiles = corner_tiles[starts] if len(corner_tiles) else corner_tiles
+        self.length = int(lengths[0]) if len(set(lengths.tolist())) == 1 else None
+
+    def keep(self, corners: np.ndarray, shown: np.ndarray) -> np.ndarray:
+        """The ``corners`` (indices, one per corner) in the tiles ``shown`` (bool per tile)."""
+        if self.length is None:
+            return corners[shown[self.corners]]
+        return corners.reshape(-1, self.length)[shown[self.tiles]].ravel()
+
+
+def _tile_boxes(grid: np.ndarray, depth: float) -> tuple[np.ndarray, np.ndarray]:
+    """The (T, 3) lo and hi corners of the :data:`TILE`-cell tiles of a chunk's
+    (rows, cols, 3) samples, row by row, reaching ``depth`` (m) below for its skirts."""
+    rows, cols = grid.shape[:2]
+    lo, hi = [], []
+    for r0 in range(0, rows - 1, TILE):
+        for c0 in range(0, cols - 1, TILE):
+            v = grid[r0:r0 + TILE + 1, c0:c0 + TILE + 1].reshape(-1, 3)
+            lo.append(v.min(axis=0) - (0.0, 0.0, depth))
+            hi.append(v.max(axis=0))
+    return np.array(lo), np.array(hi)
+
+
+def _tile_ids(shape, step: int, inner) -> tuple[np.ndarray, np.ndarray]:
+    """The tile of each triangle corner of a chunk's level (samples ``shape``, every
+    ``step``-th), in the order of its surface's faces and of its skirt's."""
+    rows, cols = shape
+    across = len(range(0, cols - 1, TILE))  # tiles per row
+    ky, kx = samples(rows, step)[:-1] // TILE, samples(cols, step)[:-1] // TILE
+    cells = (ky[:, None] * across + kx[None, :]).ravel()  # a coarse cell's tile
+    surface = np.repeat(cells, 6)  # two triangles a cell, three corners each
+    last = len(range(0, rows - 1, TILE)) - 1
+    edges = [kx, ky * across + across - 1, last * across + kx, ky * across]  # S E N W
+    skirt = [np.repeat(e, 6) for e, wanted in zip(edges, inner, strict=True) if wanted]
+    return surface, np.concatenate(skirt) if skirt else np.zeros(0, int)
 
 
 def level_error(heights: np.ndarray, step: int) -> float:
@@ -166,9 +238,9 @@ def lod_index(errors, distance: float, pixels_per_radian: float) -> int:
     """The index into :data:`LOD_STEPS` of the coarsest level whose ``errors`` entry
     (m), seen from ``distance`` (m, to the chunk's nearest point), is at most
     :data:`LOD_ERROR_PX` on screen."""
-    best = 0
+    best, bound = 0, LOD_ERROR_PX * (distance if distance > 1e-6 else 1e-6)
     for k, err in enumerate(errors):
-        if err * pixels_per_radian <= LOD_ERROR_PX * max(distance, 1e-6):
+        if err * pixels_per_radian <= bound:
             best = k
     return best
 
@@ -180,6 +252,97 @@ def nearest_distances(eye, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.sqrt((gap * gap).sum(axis=1))
 
 
+def nearest_distance(eye, lo, hi) -> float:
+    """:func:`nearest_distances` of one box, in Python floats (the same IEEE sums)."""
+    total = 0.0
+    for e, a, b in zip(eye, lo, hi, strict=True):
+        gap = a - e if a - e > e - b else e - b
+        if gap > 0.0:
+            total += gap * gap
+    return math.sqrt(total)
+
+
 def pixels_per_radian(proj, height: int) -> float:
     """Screen pixels per radian of view at the centre, from a perspective matrix."""
     return height / 2.0 * float(proj[1][1])
+
+
+class TerrainMesh:
+    """A field's chunks, and what a frame draws of them: :meth:`frame`."""
+
+    CACHE = 8  # arrangements of chunks and levels whose vertex arrays are kept
+
+    def __init__(self, field, cells: int = TERRAIN_CHUNK):
+        self.chunks = chunks = terrain_chunks(field, cells)
+        lo = np.array([c.lo for c in chunks], np.float64)
+        hi = np.array([c.hi for c in chunks], np.float64)
+        self.boxes = corner_boxes(lo, hi)
+        self.tiles = [corner_boxes(c.tile_lo, c.tile_hi) for c in chunks]
+        # what the nearest distances and levels are worked out from, as Python floats:
+        # for a few dozen chunks they cost less than numpy's calls on them
+        self.corners = list(zip(lo.tolist(), hi.tolist(), strict=True))
+        self.errors = [[float(e) for e in c.errors] for c in chunks]
+        self._drawn: dict[tuple, tuple] = {}  # (chunk, level) pairs -> their arrays
+        self._last = None  # (key, indices) of the last frame
+
+    def frame(self, planes, eye, pixels_per_radian: float):
+        """What to draw: (vertices, normals, uvs, surface indices, skirt indices) of
+        the chunks that may touch the frustum of ``planes`` (:func:`planes_in`, model
+        space), at their levels seen from ``eye`` (model space), nearest first; None
+        if none is seen. (``lod_index`` is looked up at each call: tests replace it.)"""
+        weights = corner_weights(planes)
+        seen = np.flatnonzero(boxes_touch(self.boxes, weights)).tolist()
+        if not seen:
+            return None
+        dist = {k: nearest_distance(eye, *self.corners[k]) for k in seen}
+        errors = self.errors
+        levels = {k: lod_index(errors[k], dist[k], pixels_per_radian) for k in seen}
+        # nearest first, ties in chunk order (a stable sort)
+        drawn = tuple((k, levels[k]) for k in sorted(seen, key=dist.__getitem__))
+        arrays = self._arrays(drawn)
+        fine = [(i, boxes_touch(self.tiles[k], weights)) for i, (k, lod) in enumerate(drawn)
+                if lod < TILE_LEVELS]
+        key = (drawn, *(tiles.tobytes() for _, tiles in fine))
+        if self._last is not None and self._last[0] == key:
+            return (*arrays[:3], *self._last[1])
+        surfaces, skirts = list(arrays[3]), list(arrays[4])
+        for i, tiles in fine:  # their triangles in tiles off screen left out, in order
+            if not tiles.all():
+                k, lod = drawn[i]
+                chunk = self.chunks[k]
+                surfaces[i] = chunk.surface_tiles[lod].keep(surfaces[i], tiles)
+                if skirts[i] is not None:
+                    skirts[i] = chunk.skirt_tiles[lod].keep(skirts[i], tiles)
+        indices = (np.concatenate(surfaces),
+                   np.concatenate([s for s in skirts if s is not None] or
+                                  [np.zeros(0, np.uint32)]))
+        self._last = (key, indices)
+        return (*arrays[:3], *indices)
+
+    def _arrays(self, drawn: tuple) -> tuple:
+        """The vertices, normals and uvs of the ``drawn`` (chunk, level) pairs in one
+        array each, and per pair its surface's and its skirt's indices into them."""
+        found = self._drawn.get(drawn)
+        if found is not None:
+            return found
+        vs, ns, ts, surfaces, skirts, base = [], [], [], [], [], 0
+        for k, lod in drawn:
+            chunk = self.chunks[k]
+            parts = [chunk.surfaces[lod], chunk.skirts[lod]]
+            for part, out in zip(parts, (surfaces, skirts), strict=True):
+                if part is None:
+                    out.append(None)
+                    continue
+                v, n, t, faces = part
+                vs.append(v)
+                ns.append(n)
+                ts.append(t)
+                out.append((faces.ravel() + base).astype(np.uint32))
+                base += len(v)
+        found = (np.ascontiguousarray(np.concatenate(vs), np.float32),
+                 np.ascontiguousarray(np.concatenate(ns), np.float32),
+                 np.ascontiguousarray(np.concatenate(ts), np.float32), surfaces, skirts)
+        if len(self._drawn) >= self.CACHE:
+            self._drawn.pop(next(iter(self._drawn)))
+        self._drawn[drawn] = found
+        return found
