@@ -26,7 +26,6 @@ same triangles that reach the screen, in the same order, hence the same picture.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -252,16 +251,6 @@ def nearest_distances(eye, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.sqrt((gap * gap).sum(axis=1))
 
 
-def nearest_distance(eye, lo, hi) -> float:
-    """:func:`nearest_distances` of one box, in Python floats (the same IEEE sums)."""
-    total = 0.0
-    for e, a, b in zip(eye, lo, hi, strict=True):
-        gap = a - e if a - e > e - b else e - b
-        if gap > 0.0:
-            total += gap * gap
-    return math.sqrt(total)
-
-
 def pixels_per_radian(proj, height: int) -> float:
     """Screen pixels per radian of view at the centre, from a perspective matrix."""
     return height / 2.0 * float(proj[1][1])
@@ -274,13 +263,12 @@ class TerrainMesh:
 
     def __init__(self, field, cells: int = TERRAIN_CHUNK):
         self.chunks = chunks = terrain_chunks(field, cells)
-        lo = np.array([c.lo for c in chunks], np.float64)
-        hi = np.array([c.hi for c in chunks], np.float64)
-        self.boxes = corner_boxes(lo, hi)
+        self.lo = np.array([c.lo for c in chunks], np.float64)
+        self.hi = np.array([c.hi for c in chunks], np.float64)
+        self.boxes = corner_boxes(self.lo, self.hi)
         self.tiles = [corner_boxes(c.tile_lo, c.tile_hi) for c in chunks]
-        # what the nearest distances and levels are worked out from, as Python floats:
-        # for a few dozen chunks they cost less than numpy's calls on them
-        self.corners = list(zip(lo.tolist(), hi.tolist(), strict=True))
+        # the levels are chosen in Python floats: for a few dozen chunks that costs
+        # less than numpy's calls would
         self.errors = [[float(e) for e in c.errors] for c in chunks]
         self._drawn: dict[tuple, tuple] = {}  # (chunk, level) pairs -> their arrays
         self._last = None  # (key, indices) of the last frame
@@ -294,7 +282,7 @@ class TerrainMesh:
         seen = np.flatnonzero(boxes_touch(self.boxes, weights)).tolist()
         if not seen:
             return None
-        dist = {k: nearest_distance(eye, *self.corners[k]) for k in seen}
+        dist = nearest_distances(eye, self.lo, self.hi).tolist()  # all: no gather of the seen
         errors = self.errors
         levels = {k: lod_index(errors[k], dist[k], pixels_per_radian) for k in seen}
         # nearest first, ties in chunk order (a stable sort)
