@@ -204,7 +204,10 @@ class ShapeBatch:
             GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
             GL.glDrawElements(GL.GL_TRIANGLES, len(tris), GL.GL_UNSIGNED_INT, tris)
             GL.glDisable(GL.GL_COLOR_MATERIAL)
-            st.surface = st.color = None  # the colour array set both
+            # the colour array set the current colour and the ambient and diffuse terms;
+            # the emission, specular and shininess are as set (a material change costs
+            # Mesa about 16,000 instructions: the next surface with these keeps them)
+            st.surface, st.color = (None, emission, specular, shininess), None
         GL.glDisableClientState(GL.GL_COLOR_ARRAY)
         GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
         GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
