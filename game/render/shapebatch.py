@@ -32,6 +32,7 @@ import math
 
 import numpy as np
 from OpenGL import GL
+from pyglm import glm
 
 from game.render.detail import ROUND_LEVELS, SPHERE_LEVELS
 from game.render.md2batch import normal_rows
@@ -74,22 +75,27 @@ def largest_radii(kind: str, detail: tuple, error_px: float) -> tuple[float, ...
     return (*out, math.inf)
 
 
-def radii_px(mats: np.ndarray, eye: np.ndarray, pixels_per_radian: float) -> np.ndarray:
-    """(k, 2): each part's circle in pixels as a cylinder (radius its x and y columns',
-    bound half its z one further) and as a sphere (radius its longest column), seen
-    from the nearest point of its bound; inf where the eye is inside it."""
-    lin = mats[:, :3, :3]
-    axes = np.sqrt(np.einsum("kij,kij->ki", lin, lin))  # each column's length
-    d = mats[:, 3, :3] - eye
-    dist = np.sqrt(np.einsum("ki,ki->k", d, d))[:, None]
-    r = np.empty((len(mats), 2), np.float32)
-    np.maximum(axes[:, 0], axes[:, 1], out=r[:, 0])
-    np.maximum(r[:, 0], axes[:, 2], out=r[:, 1])
-    bound = r.copy()
-    bound[:, 0] = np.sqrt(r[:, 0] * r[:, 0] + 0.25 * axes[:, 2] * axes[:, 2])
-    near = dist - bound
-    with np.errstate(divide="ignore"):
-        return np.where(near > 1e-6, r * pixels_per_radian / np.maximum(near, 1e-6), np.inf)
+def worst_radius_px(models, kind: str, eye: glm.vec3, pixels_per_radian: float) -> float:
+    """The largest circle, in pixels of radius, of parts under glm matrices ``models``
+    seen from ``eye``: as a cylinder (radius its x and y columns', bound half its z
+    one further) or as a sphere (radius its longest column), from the nearest point
+    of its bound; inf where the eye is inside one. In PyGLM: for the dozen parts of
+    a figure, numpy's price per call would be most of the cost."""
+    worst = 0.0
+    for m in models:
+        a, b, c = (glm.length(glm.vec3(m[i])) for i in range(3))
+        r = a if a > b else b
+        if kind == "cylinder":
+            bound = math.sqrt(r * r + 0.25 * c * c)
+        else:
+            r = bound = r if r > c else c
+        near = glm.distance(glm.vec3(m[3]), eye) - bound
+        if near <= 1e-6:
+            return math.inf
+        px = r * pixels_per_radian / near
+        if px > worst:
+            worst = px
+    return worst
 
 
 class Layout:
@@ -138,28 +144,23 @@ class ShapeBatch:
             found = self._layouts[runs] = Layout(runs)
         return found
 
-    def arrays(self, group: dict, eye: np.ndarray, ppr: float, error_px: float | None):
+    def arrays(self, group: dict, eye: glm.vec3, ppr: float, error_px: float | None):
         """World-space vertices, normals, colours and triangles of one style's parts."""
-        models, colors, asked = [], [], []
-        for (kind, detail), (ms, cs) in group.items():
+        models, colors = [], []
+        for ms, cs in group.values():
             models += ms
             colors += cs
-            asked.append((kind, detail, len(ms)))
         mats = np.frombuffer(b"".join([m.to_bytes() for m in models]),
                              np.float32).reshape(-1, 4, 4)
-        px = None
-        runs, start = [], 0
-        for kind, detail, count in asked:
+        runs = []
+        for (kind, detail), (ms, _) in group.items():
             choices = levels_of(kind, detail)
             level = len(choices) - 1
             if error_px is not None and level:
-                if px is None:
-                    px = radii_px(mats, eye, ppr)
-                worst = float(px[start:start + count, 0 if kind == "cylinder" else 1].max())
+                worst = worst_radius_px(ms, kind, eye, ppr)
                 limits = largest_radii(kind, detail, error_px)
                 level = next(k for k, most in enumerate(limits) if worst <= most)
-            runs.append((kind, choices[level], count))
-            start += count
+            runs.append((kind, choices[level], len(ms)))
         lay = self.layout(tuple(runs))
         lin = np.ascontiguousarray(mats[:, :3, :3])
         cof = normal_rows(lin)
@@ -184,7 +185,7 @@ class ShapeBatch:
         groups, self.groups = self.groups, {}
         st = renderer.state
         lit_before = st.lighting
-        eye = np.array(tuple(renderer.eye), np.float32)
+        eye = glm.vec3(renderer.eye)
         ppr = renderer.size[1] / 2.0 * float(renderer.proj[1][1])
         st.set_blend(None)  # the opaque pass's
         st.bind(0)
@@ -215,4 +216,4 @@ class ShapeBatch:
             st.set_lighting(lit_before)
 
 
-__all__ = ["Layout", "ShapeBatch", "largest_radii", "levels_of", "radii_px", "solid"]
+__all__ = ["Layout", "ShapeBatch", "largest_radii", "levels_of", "solid", "worst_radius_px"]
