@@ -1,7 +1,7 @@
 """A height field in chunks, each drawn at the detail its distance asks for.
 
-The field is cut into square chunks of :data:`TERRAIN_CHUNK` cells, each compiled
-into display lists and culled as a box. Chunks are drawn from every second, fourth
+The field is cut into square chunks of :data:`TERRAIN_CHUNK` cells, each built
+once at every level and culled as a box. Chunks are drawn from every second, fourth
 or eighth sample once that changes the picture by little (geomipmapping, after de
 Boer): a software rasteriser pays about as much per triangle as for a thousand
 pixels, and a rolling hill seen from 100 m needs few of them. Each level of a chunk
@@ -22,6 +22,9 @@ chunk's triangles cost their vertex work even off screen, so the chunks drawn at
 the finest levels (the one under the eye has 2,048 triangles) are culled in tiles
 of :data:`TILE` cells, keeping the rest of their triangles in their order: the
 same triangles that reach the screen, in the same order, hence the same picture.
+(Smaller chunks, or skirts only between chunks of different levels, were tried for
+gym's small frames: fewer triangles, but more chunks cost more Python and numpy a
+frame than the triangles saved; see docs/architecture.md, round 3.)
 """
 
 from __future__ import annotations
