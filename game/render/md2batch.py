@@ -144,18 +144,25 @@ class Md2Batch:
         st.set_blend(None)  # the opaque pass's
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         few = {key: g for key, g in groups.items() if len(g[1]) < MIN_BATCH}
         for (_, texture, lit), (mesh, fa, fb, ts, models) in few.items():
             st.set_lighting(lit)
             st.bind(texture)
             st.set_surface(*material)
+            # KeyframeMesh.draw's draw, with the arrays switched on once for them all
+            # and the texture coordinates, the same for every instance, pointed at once
+            GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, mesh.texcoords)
             for a, b, t, model in zip(fa, fb, ts, models, strict=True):
                 load_matrix(renderer.view * model)
-                mesh.draw(a, b, t)
+                verts, normals = mesh.morph(a, b, t)
+                GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+                GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+                GL.glDrawElements(GL.GL_TRIANGLES, len(mesh.indices), GL.GL_UNSIGNED_INT,
+                                  mesh.indices)
         load_matrix(renderer.view)
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         for (_, texture, lit), group in groups.items():
             if len(group[1]) < MIN_BATCH:
                 continue
