@@ -42,6 +42,68 @@ TINT_LEAST = 0.5 / 255  # a tint weaker than half a step of 8-bit colour is left
 NEAR_DEPTH = 1e-3  # units; a particle this close in front of the eye (or behind) is skipped
 
 
+def billboard_quads(eye, pos, sizes, colors, cache: dict | None = None):
+    """Camera-facing quads: vertices (4N, 3), texcoords (4N, 2), colours (4N, 4) and the
+    indices (4N,) uint32 that draw them as GL_QUADS.
+
+    The vertices are stored corner by corner (every particle's first corner, then every
+    second one...), quad q being vertices (q, N + q, 2N + q, 3N + q): each corner is then
+    one contiguous array operation, where numpy pays a microsecond or more a call on a
+    frame's hundred particles and more again on strided or broadcast ones.
+    """
+    eye = np.asarray(eye, np.float32)
+    pos = np.asarray(pos, np.float32)
+    sizes = np.asarray(sizes, np.float32)
+    n = len(pos)
+    w = eye - pos
+    wx, wy, wz = w.T
+    # r = w x (0, 0, 1) = (wy, -wx, 0), scaled to the size
+    rl = np.sqrt(wy * wy + wx * wx)
+    bad = rl < 1e-6 * (np.sqrt(rl * rl + wz * wz) + 1e-12)
+    if bad.any():  # looking along the up axis: any perpendicular will do
+        r = np.empty_like(w)
+        r[:, 0], r[:, 1], r[:, 2] = wy, -wx, 0.0
+        r[bad] = np.cross(w[bad], ALT_UP)
+        r = _unit_times(r, sizes)
+        u = _unit_times(_cross(r, w), sizes)
+    else:
+        k = sizes / np.maximum(rl, 1e-12)
+        r = np.zeros_like(w)
+        r[:, 0] = wy * k
+        r[:, 1] = -wx * k
+        rx, ry = r[:, 0], r[:, 1]
+        u = np.empty_like(w)  # r x w = (ry wz, -rx wz, rx wy - ry wx)
+        u[:, 0] = ry * wz
+        u[:, 1] = -(rx * wz)
+        u[:, 2] = rx * wy - ry * wx
+        u = _unit_times(u, sizes)
+    verts = np.empty((4, n, 3), np.float32)  # corners p - r - u, p + r - u, p + r + u, p - r + u
+    minus, plus = pos - r, pos + r
+    np.subtract(minus, u, out=verts[0])
+    np.subtract(plus, u, out=verts[1])
+    np.add(plus, u, out=verts[2])
+    np.add(minus, u, out=verts[3])
+    tex, indices = _corners(n, cache)
+    colors = np.asarray(colors, np.float32)
+    cols = np.concatenate((colors, colors, colors, colors))
+    return verts.reshape(-1, 3), tex, cols, indices
+
+
+def _corners(n: int, cache: dict | None) -> tuple[np.ndarray, np.ndarray]:
+    """Texcoords and quad indices of n corner-major quads (kept: the count rarely changes
+    between frames)."""
+    got = cache.get(n) if cache is not None else None
+    if got is None:
+        tex = np.repeat(CORNERS_UV, n, axis=0)
+        indices = (np.arange(4, dtype=np.uint32)[None, :] * n
+                   + np.arange(n, dtype=np.uint32)[:, None]).reshape(-1)
+        got = (tex, indices)
+        if cache is not None:
+            cache.clear()
+            cache[n] = got
+    return got
+
+
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise cross product of (N, 3) arrays (np.cross is several times slower)."""
     out = np.empty_like(a)
@@ -57,51 +119,33 @@ def _unit_times(v: np.ndarray, sizes: np.ndarray) -> np.ndarray:
     return v
 
 
-def billboard_quads(eye, pos, sizes, colors, uv_cache: dict | None = None):
-    """Vertices (4N, 3), texcoords (4N, 2) and colours (4N, 4) of camera-facing quads."""
-    eye = np.asarray(eye, np.float32)
-    pos = np.asarray(pos, np.float32)
-    sizes = np.asarray(sizes, np.float32)
-    n = len(pos)
-    w = eye - pos
-    r = np.empty_like(w)  # w x (0, 0, 1)
-    r[:, 0], r[:, 1], r[:, 2] = w[:, 1], -w[:, 0], 0.0
-    rl = np.sqrt(r[:, 0] ** 2 + r[:, 1] ** 2)
-    bad = rl < 1e-6 * (np.sqrt(np.einsum("ij,ij->i", w, w)) + 1e-12)
-    if bad.any():  # looking along the up axis: any perpendicular will do
-        r[bad] = np.cross(w[bad], ALT_UP)
-    r = _unit_times(r, sizes)
-    u = _unit_times(_cross(r, w), sizes)
-    verts = np.empty((n, 4, 3), np.float32)
-    np.subtract(pos, r, out=verts[:, 0])
-    verts[:, 0] -= u
-    np.add(pos, r, out=verts[:, 1])
-    verts[:, 1] -= u
-    np.add(pos, r, out=verts[:, 2])
-    verts[:, 2] += u
-    np.subtract(pos, r, out=verts[:, 3])
-    verts[:, 3] += u
-    tex = uv_cache.get(n) if uv_cache is not None else None
-    if tex is None:
-        tex = np.tile(CORNERS_UV, (n, 1))
-        if uv_cache is not None:
-            uv_cache.clear()  # keep one: the count rarely changes between frames
-            uv_cache[n] = tex
-    cols = np.repeat(np.asarray(colors, np.float32), 4, axis=0)
-    return verts.reshape(-1, 3), tex, cols
+# Abramowitz & Stegun 7.1.26: erf(x) = 1 - (a1 t + ... + a5 t^5) exp(-x^2), t = 1/(1 + p x),
+# within 1.5e-7 of erf for x >= 0 (odd for x < 0); vectorised, where math.erf is one call
+# per value
+_ERF_P = 0.3275911
+_ERF_A = (1.061405429, -1.453152027, 1.421413741, -0.284496736, 0.254829592)  # a5 .. a1
 
 
-def _coverage(centre, half, extent: int):
+def erf(x: np.ndarray) -> np.ndarray:
+    """The error function of an array, within 1.5e-7 (float64)."""
+    x = np.asarray(x, np.float64)
+    ax = np.abs(x)
+    t = 1.0 / (1.0 + _ERF_P * ax)
+    poly = _ERF_A[0]
+    for a in _ERF_A[1:]:  # Horner's rule
+        poly = poly * t + a
+    return np.copysign(1.0 - poly * t * np.exp(-ax * ax), x)
+
+
+def _coverage(centre, half, extent):
     """Per sprite, the integral over [0, extent] pixels of its Gaussian alpha along one
-    axis, cut at its quad's edges (centre -+ half)."""
-    from math import erf
-
-    erf_all = np.frompyfunc(erf, 1, 1)
-    scale = np.maximum(half, 1e-9) * SPRITE_SIGMA * np.sqrt(2.0)  # pixels
+    axis, cut at its quad's edges (centre -+ half); ``extent`` a number or one a sprite."""
+    scale = np.maximum(half, 1e-9) * (SPRITE_SIGMA * np.sqrt(2.0))  # pixels
     lo = np.maximum(0.0, centre - half)
-    hi = np.minimum(float(extent), centre + half)
-    area = (erf_all((hi - centre) / scale) - erf_all((lo - centre) / scale)).astype(float)
-    return np.where(hi > lo, area * scale * np.sqrt(np.pi) / 2.0, 0.0)
+    hi = np.minimum(extent, centre + half)
+    ends = erf(np.concatenate(((hi - centre) / scale, (lo - centre) / scale)))
+    area = ends[:len(scale)] - ends[len(scale):]
+    return np.where(hi > lo, area * scale * (np.sqrt(np.pi) / 2.0), 0.0)
 
 
 def fill_cap(px: np.ndarray, cap: float, budget: float) -> float:
@@ -140,36 +184,40 @@ def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int
     px = np.where(near, sizes * focal / np.maximum(depth, NEAR_DEPTH), 0.0)
     full = NEAR_FULL * h
     cap = fill_cap(px[near & (px < full)], NEAR_CAP * h, FILL_BUDGET * w * h)
-    big = near & (px > cap)
-    if near.all() and not big.any():
-        return pos, sizes, colors, None
+    big = np.flatnonzero(near & (px > cap))  # the few capped ones: the work is theirs
+    if not big.size:
+        if near.all():
+            return pos, sizes, colors, None
+        return pos[near], sizes[near], colors[near], None
     colors = np.array(colors, np.float32)
     sizes = np.array(sizes, np.float32)
-    share = np.clip((px - cap) / max(full - cap, 1e-6), 0.0, 1.0)  # of it that is tint
-    share[~near] = 0.0
-    alpha = colors[:, 3]
+    pb, rb = px[big], rel[big]
+    share = np.clip((pb - cap) / max(full - cap, 1e-6), 0.0, 1.0)  # of it that is tint
     # what a sprite adds to the screen: its alpha (a Gaussian from its middle, cut at its
     # quad's edges) integrated over the part of the screen it covers, in pixels
-    scale = focal / np.maximum(depth, NEAR_DEPTH)
-    x = np.where(big, rel @ right * scale + w / 2.0, 0.0)  # pixels from the left
-    y = np.where(big, h / 2.0 - rel @ up * scale, 0.0)  # pixels from the top
-    cover = np.where(big, _coverage(x, px, w) * _coverage(y, px, h), 0.0)
+    scale = focal / depth[big]
+    x = rb @ right * scale + w / 2.0  # pixels from the left
+    y = h / 2.0 - rb @ up * scale  # pixels from the top
+    m = big.size  # the four coverings (x and y, at the old size and at the cap) in one call
+    cov = _coverage(np.concatenate((x, y, x, y)),
+                    np.concatenate((pb, pb, np.full(2 * m, cap, np.float32))),
+                    np.repeat(np.array([w, h, w, h], np.float64), m)).reshape(4, m)
+    light = colors[big, 3] * (cov[0] * cov[1])
     # a capped sprite keeps its light on screen (alpha times the pixels it covers): as
     # much as alpha 1 can carry at its new size, the rest (its share and what alpha 1
     # could not carry) spread over the whole screen as the tint
-    kept = np.where(big, _coverage(x, cap, w) * _coverage(y, cap, h), 1.0)
-    light = alpha * np.where(big, cover, kept)
+    kept = cov[2] * cov[3]
     drawn = np.minimum(1.0, (1.0 - share) * light / np.maximum(kept, 1e-9))
-    lost = np.where(big, np.maximum(light - drawn * kept, 0.0), 0.0)
+    lost = np.maximum(light - drawn * kept, 0.0)
     tint = None
     if lost.any():
         weight = lost / float(w * h)
-        tint = np.concatenate([(colors[:, :3] * weight[:, None]).sum(axis=0),
+        tint = np.concatenate([(colors[big, :3] * weight[:, None]).sum(axis=0),
                                [float(weight.sum())]]).astype(np.float32)
         if float(tint[3]) < TINT_LEAST:  # less than a step of 8-bit colour: not drawn
             tint = None
-    colors[:, 3] = np.where(big, drawn, alpha)
-    sizes = np.where(big, sizes * cap / np.maximum(px, 1e-9), sizes).astype(np.float32)
+    colors[big, 3] = drawn
+    sizes[big] = sizes[big] * cap / np.maximum(pb, 1e-9)
     keep = near & (colors[:, 3] > 0.0)
     return pos[keep], sizes[keep], colors[keep], tint
 
@@ -210,7 +258,7 @@ class BillboardBatch:
         self.near_cap = True  # cap what near particles cost (False: draw them as they are)
         self._single: dict[tuple, tuple] = {}  # (texture, blend) -> (positions, sizes, colours)
         self._arrays: dict[tuple, list] = {}  # (texture, blend) -> [(pos, sizes, colors)]
-        self._uv: dict[int, np.ndarray] = {}
+        self._uv: dict[int, tuple] = {}  # quad count -> texcoords, indices
 
     def add(self, texture: str, position, size: float, color, blend: str = "add") -> None:
         """Queue one billboard at a world position; ``color`` is an (r, g, b, a) tuple."""
@@ -287,13 +335,13 @@ class BillboardBatch:
                 d = pos - eye
                 far_first = np.argsort(-np.einsum("ij,ij->i", d, d), kind="stable")
                 pos, sizes, colors = pos[far_first], sizes[far_first], colors[far_first]
-            verts, tc, cols = billboard_quads(eye, pos, sizes, colors, self._uv)
+            verts, tc, cols, indices = billboard_quads(eye, pos, sizes, colors, self._uv)
             GL.glBlendFunc(*BLEND_FUNCS[blend])
             renderer.bind(tex, "clamp")
             GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
             GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tc)
             GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
-            GL.glDrawArrays(GL.GL_QUADS, 0, len(verts))
+            GL.glDrawElements(GL.GL_QUADS, len(indices), GL.GL_UNSIGNED_INT, indices)
         GL.glDisableClientState(GL.GL_COLOR_ARRAY)
         GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
