@@ -228,12 +228,14 @@ def test_bench_gym_prints_steps_per_second_of_every_case_and_miniworlds_or_why_n
     ours = [r for r in rows if r not in minis]
     assert rows[:len(minis)] == minis and minis  # measured first, or said why not
     mini = minis[0]
-    assert "missing" in mini or [r["envs"] for r in minis] == [1, 2]
+    assert "missing" in mini or [(r["envs"], r.get("raster")) for r in minis] == [
+        (1, None), (2, None), (1, "calling thread"), (2, "calling thread")]
     cases = {(r["obs"], r["frame_skip"], r["envs"]) for r in ours}
     assert cases == {(o, f, n) for o in ("rgb", "state") for f in (1, 4) for n in (1, 2)}
     assert all(r["env"] == "space/level1" and r["steps_per_s"] > 0 for r in ours)
     assert all(("vs" in r) == ("missing" not in mini and r["obs"] == "rgb"
                                and r["frame_skip"] == 1) for r in ours)
+    assert all("its calling-thread figure" in r["vs"] for r in ours if "vs" in r)
 
 
 def test_the_headless_modules_name_no_game():

@@ -2,12 +2,16 @@
 
 The first environment that needs a picture makes the context (SDL's offscreen driver
 with EGL, :func:`game.render.use_offscreen`) and a :class:`GLRenderer`; every later
-one in the process shares them. The surface is always the size of the frame asked
-for (another size makes the context again: the rasteriser's results depend a little
-on the surface's size, and a frame must depend only on the world and its size), so
-keep to one size per process. A frame is drawn as ``render`` draws one (the renderer
-as it is), read back with glReadPixels and turned right side up: an ``(h, w, 3)``
-uint8 array, row 0 at the top.
+one in the process shares them. Frames up to :data:`SMALL_FRAME_PX` are rasterised in
+the calling thread (``LP_NUM_THREADS=0`` while the context is made, unless the
+environment sets it): the same pixels, and at 80x60 on 2 loaded cores 1.1 to 2x the
+steps per second of handing each frame to llvmpipe's worker threads.
+
+The surface is always the size of the frame asked for (another size makes the context
+again: the rasteriser's results depend a little on the surface's size, and a frame
+must depend only on the world and its size), so keep to one size per process. A frame
+is drawn as ``render`` draws one (the renderer as it is), read back with glReadPixels
+and turned right side up: an ``(h, w, 3)`` uint8 array, row 0 at the top.
 
 Nothing here is imported until a picture is asked for, so ``obs="state"`` never
 loads OpenGL.
@@ -20,6 +24,7 @@ import os
 import numpy as np
 
 ALPHA = 1.0 - 1e-9  # the frame shows the world as the last step left it
+SMALL_FRAME_PX = 128 * 128  # pixels: frames up to this size rasterise in the calling thread
 
 _HOST = None  # the process's FrameHost
 _USERS: set[int] = set()  # ids of the environments drawing with it
@@ -31,12 +36,20 @@ class FrameHost:
     def __init__(self, size: tuple[int, int]):
         from game.render import use_offscreen
 
-        use_offscreen()
+        # a small frame is rasterised in the calling thread (the same pixels): handing it
+        # to llvmpipe's workers and waiting for them costs more than drawing it, the
+        # more so with other work on the cores; LP_NUM_THREADS, when set, decides
+        small = size[0] * size[1] <= SMALL_FRAME_PX and "LP_NUM_THREADS" not in os.environ
+        use_offscreen(0 if small else None)
         from game.render.context import Context
         from game.render.renderer import GLRenderer
 
         self.pid = os.getpid()
-        self.ctx = Context(size, title="retro3d gym", resizable=False)
+        try:
+            self.ctx = Context(size, title="retro3d gym", resizable=False)
+        finally:
+            if small:  # read when the context is made: later contexts keep the default
+                os.environ.pop("LP_NUM_THREADS", None)
         self.renderer = GLRenderer(self.ctx.size)
         self.size = self.ctx.size
 

@@ -7,12 +7,15 @@ a ``gymnasium.vector.AsyncVectorEnv`` of two (forkserver processes, one GL conte
 each). The figure is environment steps per second (both environments' steps for the
 vector). When miniworld is installed, ``MiniWorld-Hallway-v0`` with 80x60 RGB
 observations runs in the same invocation, in a process of its own (pyglet makes its
-own GL context), single and as a vector of two; when it is not, the bench says so.
+own GL context), single and as a vector of two, as it comes and again with its
+rasteriser in the calling thread (as retro3d's small frames are drawn, see
+:mod:`game.gym.frames`); when it is not installed, the bench says so.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 import time
@@ -65,14 +68,28 @@ def run_case(level: str, obs: str, frame_skip: int, envs: int, steps: int) -> di
 
 
 def miniworld_cases(steps: int) -> list[dict]:
-    """MiniWorld-Hallway-v0's figures from a process of its own, or one saying why none."""
-    proc = subprocess.run([sys.executable, "-m", "game.commands.bench.gym", str(steps)],
-                          capture_output=True, text=True, timeout=600)
-    lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
-    if proc.returncode != 0 or not lines:
-        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
-        return [{"case": "gym", "env": MINIWORLD_ENV, "missing": f"failed: {tail}"}]
-    return [json.loads(ln) for ln in lines]
+    """MiniWorld-Hallway-v0's figures from a process of its own, or one saying why none:
+    as it comes (llvmpipe's worker threads) and, unless ``LP_NUM_THREADS`` is set for
+    both, rasterising in the calling thread as retro3d's small frames do."""
+    out = []
+    modes = [None] if "LP_NUM_THREADS" in os.environ else [None, "0"]
+    for threads in modes:
+        env = dict(os.environ)
+        if threads is not None:
+            env["LP_NUM_THREADS"] = threads
+        proc = subprocess.run([sys.executable, "-m", "game.commands.bench.gym", str(steps)],
+                              capture_output=True, text=True, timeout=600, env=env)
+        lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
+        if proc.returncode != 0 or not lines:
+            tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+            return out + [{"case": "gym", "env": MINIWORLD_ENV, "missing": f"failed: {tail}"}]
+        for r in map(json.loads, lines):
+            if threads is not None and "steps_per_s" in r:
+                r["raster"] = "calling thread"
+            out.append(r)
+        if any("missing" in r for r in out):
+            break
+    return out
 
 
 def make_miniworld():
@@ -137,19 +154,25 @@ def describe(r: dict) -> str:
     if "missing" in r:
         return f"gym        {r['env']}: not measured, {r['missing']}"
     env = f"{r['env']} {r['obs']}" + (f" {r['size']}" if r["obs"] == "rgb" else "")
-    return (f"gym        {env:28s} frame_skip {r['frame_skip']}  {r['envs']} env"
+    if r.get("raster"):
+        env += " (in-thread)"  # rasterised in the calling thread
+    return (f"gym        {env:44s} frame_skip {r['frame_skip']}  {r['envs']} env"
             f"{'s' if r['envs'] > 1 else ' '}: {r['steps_per_s']:8.1f} steps/s "
             f"({r['ms_per_step']:.3f} ms a step)" + (f"  {r['vs']}" if "vs" in r else ""))
 
 
 def compare(results: list[dict]) -> None:
-    """Add ``vs``: each rgb frame_skip 1 figure against MiniWorld's with as many envs."""
-    mini = {r["envs"]: r["steps_per_s"] for r in results
+    """Add ``vs``: each rgb frame_skip 1 figure against MiniWorld's with as many envs (and
+    against MiniWorld rasterising in the calling thread, when that ran too)."""
+    mini = {(r["envs"], r.get("raster")): r["steps_per_s"] for r in results
             if r["env"] == MINIWORLD_ENV and "steps_per_s" in r}
     for r in results:
         if r["env"] != MINIWORLD_ENV and r.get("obs") == "rgb" and r["frame_skip"] == 1 \
-                and r["envs"] in mini:
-            r["vs"] = f"{r['steps_per_s'] / mini[r['envs']]:.2f}x MiniWorld"
+                and (r["envs"], None) in mini:
+            r["vs"] = f"{r['steps_per_s'] / mini[(r['envs'], None)]:.2f}x MiniWorld"
+            own = mini.get((r["envs"], "calling thread"))
+            if own:
+                r["vs"] += f", {r['steps_per_s'] / own:.2f}x its calling-thread figure"
 
 
 if __name__ == "__main__":
