@@ -23,7 +23,9 @@ middling ones), the group's cap is lowered to the one level at which they do not
 
 from __future__ import annotations
 
+import functools
 import itertools
+import math
 
 import numpy as np
 from OpenGL import GL
@@ -119,22 +121,20 @@ def _unit_times(v: np.ndarray, sizes: np.ndarray) -> np.ndarray:
     return v
 
 
-# Abramowitz & Stegun 7.1.26: erf(x) = 1 - (a1 t + ... + a5 t^5) exp(-x^2), t = 1/(1 + p x),
-# within 1.5e-7 of erf for x >= 0 (odd for x < 0); vectorised, where math.erf is one call
-# per value
-_ERF_P = 0.3275911
-_ERF_A = (1.061405429, -1.453152027, 1.421413741, -0.284496736, 0.254829592)  # a5 .. a1
+ERF_TABLE = 8192  # intervals of the erf table over [-ERF_SPAN, ERF_SPAN]
+ERF_SPAN = 6.0  # erf(6) is 1 within 2e-17: beyond it the table's end values hold
+
+
+@functools.cache
+def _erf_table() -> tuple[np.ndarray, np.ndarray]:
+    xs = np.linspace(-ERF_SPAN, ERF_SPAN, ERF_TABLE + 1)
+    return xs, np.array([math.erf(x) for x in xs])
 
 
 def erf(x: np.ndarray) -> np.ndarray:
-    """The error function of an array, within 1.5e-7 (float64)."""
-    x = np.asarray(x, np.float64)
-    ax = np.abs(x)
-    t = 1.0 / (1.0 + _ERF_P * ax)
-    poly = _ERF_A[0]
-    for a in _ERF_A[1:]:  # Horner's rule
-        poly = poly * t + a
-    return np.copysign(1.0 - poly * t * np.exp(-ax * ax), x)
+    """The error function of an array, within 3e-7: linear in a table of 8,193 values
+    (one numpy call, where math.erf is a call a value and a series a dozen)."""
+    return np.interp(x, *_erf_table())
 
 
 def _coverage(centre, half, extent):
@@ -192,7 +192,7 @@ def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int
     colors = np.array(colors, np.float32)
     sizes = np.array(sizes, np.float32)
     pb, rb = px[big], rel[big]
-    share = np.clip((pb - cap) / max(full - cap, 1e-6), 0.0, 1.0)  # of it that is tint
+    share = np.minimum(np.maximum((pb - cap) / max(full - cap, 1e-6), 0.0), 1.0)  # tint's
     # what a sprite adds to the screen: its alpha (a Gaussian from its middle, cut at its
     # quad's edges) integrated over the part of the screen it covers, in pixels
     scale = focal / depth[big]
