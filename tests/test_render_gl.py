@@ -128,8 +128,10 @@ def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
 
     register_white(r)
     calls = []
-    real = GL.glDrawArrays
-    monkeypatch.setattr(GL, "glDrawArrays", lambda *a: (calls.append(a), real(*a)))
+    arrays, elements = GL.glDrawArrays, GL.glDrawElements
+    monkeypatch.setattr(GL, "glDrawArrays", lambda *a: (calls.append(a[:1]), arrays(*a)))
+    monkeypatch.setattr(GL, "glDrawElements",
+                        lambda *a: (calls.append(a[:2]), elements(*a)))
     monkeypatch.setattr(GL, "glBegin", lambda *a: calls.append(("glBegin",)))
     n = 300
     pos = np.random.default_rng(1).uniform(-1, 1, (n, 3)).astype(np.float32)
@@ -140,7 +142,7 @@ def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
             g.billboard(p, 0.05, "white")
 
     img = frame(r, scene(draw, transparent=True))
-    assert calls == [(GL.GL_QUADS, 0, 4 * (n + 40))]
+    assert calls == [(GL.GL_QUADS, 4 * (n + 40))]  # one indexed draw of every quad
     assert (lum(img) > 50).sum() > 100
 
 

@@ -30,6 +30,8 @@ from pathlib import Path
 
 import numpy as np
 from OpenGL import GL, GLU
+from OpenGL.raw.GL.VERSION.GL_1_0 import glLightfv as _light
+from OpenGL.raw.GL.VERSION.GL_1_0 import glLightModelfv as _light_model
 from pyglm import glm
 
 from game.core.assets import Assets
@@ -99,6 +101,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         self.draw_ms = 0.0  # time spent in the last draw_frame, ms
         self._last_frame = None
         self._pixels = None  # glReadPixels' buffer, kept between frames
+        self._lights_on = MAX_LIGHTS  # lights maybe on: the first frame switches all off
         self.init_gl()
 
     # -- set-up --------------------------------------------------------------------
@@ -184,20 +187,29 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
 
     # -- lights and materials ------------------------------------------------------
     def set_lights(self, lights, ambient=(0.2, 0.2, 0.2)) -> None:
-        """Place up to eight lights; call with the view matrix loaded."""
-        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, floats4(ambient))
-        for i in range(len(lights), MAX_LIGHTS):
+        """Place up to eight lights; call with the view matrix loaded.
+
+        The values go to GL as pointers into PyGLM vectors (raw glLightfv: PyOpenGL's
+        array handling costs more than the call), and only the lights lit last frame
+        beyond this frame's count are switched off, not all eight each frame.
+        """
+        values = glm.vec4(*as4(ambient))
+        _light_model(GL.GL_LIGHT_MODEL_AMBIENT, glm.value_ptr(values))
+        count = min(len(lights), MAX_LIGHTS)
+        for i in range(count, max(self._lights_on, 1)):  # light 0 may be another's
             GL.glDisable(GL.GL_LIGHT0 + i)
         for i, light in enumerate(lights[:MAX_LIGHTS]):
             n = GL.GL_LIGHT0 + i
             p = light.position
-            w = 0.0 if light.directional else 1.0
-            GL.glLightfv(n, GL.GL_POSITION, np.array((p[0], p[1], p[2], w), np.float32))
-            color = floats4(light.color)
-            GL.glLightfv(n, GL.GL_DIFFUSE, color)
-            GL.glLightfv(n, GL.GL_SPECULAR, color)
-            GL.glLightfv(n, GL.GL_AMBIENT, floats4(light.ambient))
+            values = glm.vec4(p[0], p[1], p[2], 0.0 if light.directional else 1.0)
+            _light(n, GL.GL_POSITION, glm.value_ptr(values))
+            values = glm.vec4(*as4(light.color))
+            _light(n, GL.GL_DIFFUSE, glm.value_ptr(values))
+            _light(n, GL.GL_SPECULAR, glm.value_ptr(values))
+            values = glm.vec4(*as4(light.ambient))
+            _light(n, GL.GL_AMBIENT, glm.value_ptr(values))
             GL.glEnable(n)
+        self._lights_on = count
 
     def _surface(self, color, emission=NO_EMISSION, specular=None) -> None:
         """The material of a lit primitive: its colour, the style's highlight and glow."""
