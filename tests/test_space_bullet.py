@@ -148,3 +148,38 @@ def test_interact_keeps_the_hit_that_the_plain_sweep_finds():
             assert bullet._hit is hit and bullet._hit_t == hit_t
             hits += hit is not None
     assert hits > 20  # the scenes do hit things
+
+
+def test_the_far_test_passes_over_no_target_the_sweep_would_hit():
+    """Targets placed about as far as a step's closing reaches (reach + |dv| dt, times
+    0.5 to 1.5, on lines the bullet closes on, some past the centre): interact_all,
+    which passes over the far ones before sweeping, keeps the same nearest hit bit for
+    bit as swept_sphere on each, and many of them land."""
+    import math
+    import random
+
+    from game.api import swept_sphere
+
+    rng = random.Random(11)
+    world = World(seed=3)
+    hits = 0
+    for _ in range(400):
+        bullet = world.join(Bullet(position=tuple(rng.uniform(-50, 50) for _ in range(3)),
+                                   velocity=tuple(rng.uniform(-90, 90) for _ in range(3)),
+                                   radius=rng.uniform(0.0, 0.5)))
+        target = world.join(Ship(radius=rng.uniform(0.1, 3.0)))
+        target.velocity = glm.vec3(*(rng.uniform(-40, 40) for _ in range(3)))
+        dv = bullet.velocity - target.velocity
+        reach = bullet.radius + target.radius
+        along = glm.normalize(dv)
+        side = glm.normalize(glm.cross(along, glm.vec3(0.3, 0.5, 0.8))) * rng.uniform(0, reach)
+        ahead = (reach + glm.length(dv) * world.dt) * rng.uniform(0.5, 1.5)
+        target.position = bullet.position + along * ahead + side
+        t = swept_sphere(bullet.position, bullet.velocity, bullet.radius,
+                         target.position, target.velocity, target.radius, world.dt)
+        bullet._hit, bullet._hit_t = None, math.inf
+        bullet.interact_all((target,))
+        assert bullet._hit is (target if t is not None else None)
+        assert bullet._hit_t == (t if t is not None else math.inf)
+        hits += t is not None
+    assert 100 < hits < 350  # both sides of the edge

@@ -33,7 +33,12 @@ from game.api import (
 from game.space.explosion import Explosion
 
 EPSILON = 1e-12  # swept_sphere's: below this a closing speed squared counts as zero
-dot = glm.dot
+dot, distance2 = glm.dot, glm.distance2
+# A target whose centre is farther than 2 (reach + |dv| dt) cannot be hit in a step (the
+# sweep needs reach + |dv| dt at most); the test is squared, (x + y)^2 <= 2 x^2 + 2 y^2,
+# so this many times reach^2 + dt^2 |dv|^2. Twice the distance leaves the float32
+# rounding of the sweep's sums (parts in ten million) far inside.
+FAR = 8.0
 NO_FORCE = glm.vec3(0.0)  # units/s^2: a bullet flies straight (euler_step does not change it)
 # the GameObject defaults Bullet.interact writes out
 _HOSTILE_TO, _VULNERABLE, _HIT_CENTER = (GameObject.hostile_to, GameObject.vulnerable,
@@ -126,30 +131,38 @@ class Bullet(GameObject):
         read once: a bullet meets every target, every step. The owner's
         ``hostile_to`` and the target's ``vulnerable`` and ``hit_center`` are asked
         only where a kind overrides them; those defaults and ``swept_sphere`` are
-        written out, the same operations in the same order.
+        written out, the same operations in the same order. A target too far away to
+        be reached in this step is passed over first (:data:`FAR`).
         """
         owner = self.owner
         plain_owner = owner is None or type(owner).hostile_to is _HOSTILE_TO
         team = owner.team if owner is not None and plain_owner else None
         position, velocity = self.position, self.velocity
         radius, dt = self.radius, self.world.dt
+        far_dt = FAR * dt * dt
         best, best_t = self._hit, self._hit_t
+        seen = plain_center = None
         for other in others:
             if other is self or other is owner or not other.alive:
                 continue
+            cls = type(other)
+            if cls is not seen:  # the class's hooks, looked up once a run of one class
+                seen, plain_center = cls, cls.hit_center is _HIT_CENTER
+            center = other.position if plain_center else other.hit_center()
+            reach = radius + other.radius
+            if distance2(position, center) > FAR * reach * reach \
+                    + far_dt * distance2(velocity, other.velocity):
+                continue  # farther than twice what closing at |dv| for dt could cover
             if plain_owner:  # the default hostile_to: not on the owner's team
                 if team is not None and team == other.team:
                     continue
             elif not owner.hostile_to(other):
                 continue
-            cls = type(other)
             if cls.vulnerable is not _VULNERABLE and not other.vulnerable():
                 continue
-            center = other.position if cls.hit_center is _HIT_CENTER else other.hit_center()
             # swept_sphere(position, velocity, radius, center, other.velocity,
             # other.radius, dt), written out
             oc = position - center
-            reach = radius + other.radius
             c = dot(oc, oc) - reach * reach
             if c <= 0.0:
                 t = 0.0
