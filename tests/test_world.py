@@ -252,3 +252,18 @@ def test_a_kind_with_its_own_interact_all_meets_the_same_partners_in_the_same_or
     live = [t.id for t in targets if t.alive]
     assert met[Seeker, 2] == met[Batched, 2] == live[:2]
     assert met[Seeker, 99] == met[Batched, 99] == live + [r.id for r in rocks]
+
+
+def test_the_step_start_pose_is_a_copy_of_the_pose():
+    """prev_position and prev_orientation are copies (a pose changed in place later
+    leaves them), vec3 and quat even where a kind keeps its pose as tuples."""
+    w = World()
+    o = w.join(GameObject(position=(1, 2, 3)))
+    loose = w.join(GameObject())
+    loose.position, loose.orientation = (4.0, 5.0, 6.0), (1.0, 0.0, 0.0, 0.0)
+    w.step()
+    o.position.x += 7.0
+    o.orientation.w = 0.5
+    assert o.prev_position == glm.vec3(1, 2, 3) and o.prev_orientation == glm.quat()
+    assert type(loose.prev_position) is glm.vec3 and loose.prev_position == glm.vec3(4, 5, 6)
+    assert type(loose.prev_orientation) is glm.quat and loose.prev_orientation == glm.quat()

@@ -192,11 +192,13 @@ class World:
         dt = self.dt
         self._stepping = True
         try:
-            plain = GameObject.save_previous
+            plain, vec3, quat = GameObject.save_previous, glm.vec3, glm.quat
             for obj in self.objects:
                 if type(obj).save_previous is plain:  # written out: a call less an object
-                    obj.prev_position = glm.vec3(obj.position)
-                    obj.prev_orientation = glm.quat(obj.orientation)
+                    p, q = obj.position, obj.orientation
+                    # unary plus copies a vec3 or a quat at a third of the constructor's cost
+                    obj.prev_position = +p if type(p) is vec3 else vec3(p)
+                    obj.prev_orientation = +q if type(q) is quat else quat(q)
                 else:
                     obj.save_previous()
             if self.broad_phase:
