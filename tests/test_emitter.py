@@ -267,3 +267,37 @@ def test_the_particle_buffer_steps_as_rows_that_drop_their_dead_at_once(steps, m
             em.emit(k, world.np_rng)
             reference = np.concatenate([reference, em.rows[-k:]])
     assert em.particles.buf.shape[1] < 200  # it compacted, it did not grow for ever
+
+
+@pytest.mark.parametrize("look_every", [1, 5, 23, 1000])
+def test_particles_stepped_unseen_are_the_ones_stepped_in_view_bit_for_bit(look_every):
+    """The steps and births of particles no one looks at wait (Particles.flush): an
+    exhaust on a turning host, its particles read only every few steps (or never until
+    the end, long after the first ones died), has the rows, count and state hash of one
+    read every step, through a change of step and a burst made in arrays."""
+
+    def world_with_exhaust():
+        world = World(seed=7)
+        host = world.join(GameObject(velocity=(4.0, 1.0, 0.0)))
+        host.throttle = 1.0
+        em = Emitter.on(host, EXHAUST.model_copy(update={"gravity": rand(1.0, 0.5)}))
+        return world, host, em
+
+    seen_world, seen_host, seen = world_with_exhaust()
+    unseen_world, unseen_host, unseen = world_with_exhaust()
+    for step in range(240):
+        for world, host in ((seen_world, seen_host), (unseen_world, unseen_host)):
+            host.orientation = glm.angleAxis(0.05 * step, glm.vec3(0.0, 0.0, 1.0))
+            host.position = host.position + host.velocity * world.dt
+            if step == 150:
+                world.dt = 1 / 45
+            world.step()
+        if step == 100:
+            seen.emit(40, seen_world.np_rng)  # above SMALL_EMIT: the array code
+            unseen.emit(40, unseen_world.np_rng)
+        seen_rows = seen.rows
+        assert seen.count == unseen.count == len(seen_rows)
+        if step % look_every == 0:
+            assert unseen.rows.tobytes() == seen_rows.tobytes()
+    assert unseen.rows.tobytes() == seen.rows.tobytes() and seen.count > 10
+    assert state_hash(unseen_world) == state_hash(seen_world)

@@ -31,6 +31,7 @@ All particles of a frame are drawn with one ``renderer.particles`` call per text
 from __future__ import annotations
 
 import math
+from functools import partial
 from typing import Literal
 
 import numpy as np
@@ -259,6 +260,7 @@ class Emitter(GameObject):
         # for _new_rows: the values drawn with no variance are their mean, bit for bit
         # (m + 0 * (2u - 1) is m, as -0.0 is no mean a level writes), colours clipped
         self._fixed = [0.0] * len(self._mean)
+        self._life_range = (float(self._mean[0]), float(self._var[0]))  # s: DRAWN[0]
         self._drawn = []  # (index, mean, variance) of the others
         for i, (m, v) in enumerate(zip(self._mean.tolist(), self._var.tolist(), strict=True)):
             if v == 0.0 and math.copysign(1.0, m) > 0.0:
@@ -376,7 +378,12 @@ class Emitter(GameObject):
                                         rng.random(n).tolist(), strict=True):
                     f = s.radius * c ** (1 / 3) / math.sqrt(x * x + y * y + z * z)
                     ball.append((x * f, y * f, z * f))
-            self.particles.add(self._new_rows(u, ball))
+            draws = u.tolist()
+            m, v = self._life_range  # each one's lifetime now (for the count), the rest later
+            lives = [x if x > 1e-3 else 1e-3 for x in [m + v * (2.0 * d[0] - 1.0) for d in draws]]
+            velocity = tuple(self.velocity) if s.inherit else None
+            self.particles.add_later(lives, partial(self._new_rows, draws, ball, tuple(
+                self.position), velocity, glm.vec3(self.axis)))
             return
         vals = self._mean + self._var * (2.0 * u[:, :-1] - 1.0)
         life, size0, size1, drag, grav, speed, spread = (vals[:, k] for k in range(7))
@@ -403,27 +410,28 @@ class Emitter(GameObject):
         new[:, 25] = grav * self._dt
         self.particles.add(new.T)
 
-    def _new_rows(self, u: np.ndarray, ball=None) -> list[list[float]]:
-        """The particles :meth:`emit` makes from the draws ``u`` (one list of FIELDS
-        each), one particle at a time in Python floats: for the usual one or two
-        particles a step, a few dozen numpy calls on length-1 arrays cost more than
-        the arithmetic.
+    def _new_rows(self, draws: list, ball, position, velocity, axis) -> list[list[float]]:
+        """The particles :meth:`emit` makes from the ``draws`` (rows of its uniform
+        block) at the emitter's ``position``, ``velocity`` and ``axis`` of their birth
+        (one list of FIELDS each), one particle at a time in Python floats: for the
+        usual one or two particles a step, a few dozen numpy calls on length-1 arrays
+        cost more than the arithmetic.
 
         Every value is the same IEEE operation in the same order as the array code
         (numpy's float64 sin and cos are the C library's, as ``math``'s are), so the
         rows are equal bit for bit; tests/test_emitter.py compares the two.
         """
-        (ax, ay, az), (bx, by, bz), (cx, cy, cz) = basis(self.axis)
-        px, py, pz = self.position
+        (ax, ay, az), (bx, by, bz), (cx, cy, cz) = basis(axis)
+        px, py, pz = position
         inherit = self.spec.inherit
         if inherit:
-            vx, vy, vz = self.velocity
+            vx, vy, vz = velocity
             vx, vy, vz = inherit * vx, inherit * vy, inherit * vz
         out = []
         two_pi = 2.0 * math.pi
         step = self._dt
         sin, cos = math.sin, math.cos
-        for k, draw in enumerate(u.tolist()):
+        for k, draw in enumerate(draws):
             vals = self._fixed.copy()
             for i, m, v in self._drawn:
                 x = m + v * (2.0 * draw[i] - 1.0)

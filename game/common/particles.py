@@ -59,6 +59,14 @@ class Particles:
     its birth (:func:`steps_lived`): ``live`` is counted off a heap of those steps, and
     the mask of the live ones is made only when someone looks. Stepped with another
     ``dt`` than it was made for, it counts by the mask every step instead.
+
+    Nothing in the simulation reads a particle, only the count: so the steps and the
+    births wait (a birth as the function that makes its columns) until someone looks
+    (:meth:`columns`, :meth:`mask`), and are then run in their order. Each particle
+    takes its own steps (the sums are per element), so those that died before anyone
+    looked are never made, and the live ones come out bit for bit as if stepped at
+    once. A drawn frame looks every step; the ``state`` observations of a gym step
+    never do.
     """
 
     def __init__(self, limit: int, dt: float, capacity: int = 16):
@@ -68,6 +76,11 @@ class Particles:
         self.used = 0  # columns in use, live or dead
         self.steps = 0  # steps taken
         self._deaths: list[int] = []  # heap: the step each live particle dies at
+        self._applied = 0  # steps the buffer's columns have taken (the rest wait)
+        # births not in the buffer yet, oldest first: [born after step, last death step,
+        # deaths, columns or the function that makes them]
+        self._later: list[list] = []
+        self._moves = (False, False)  # dragged, falls of the steps that wait
         self._make(capacity)
 
     def _make(self, capacity: int, keep: np.ndarray | None = None) -> None:
@@ -82,27 +95,91 @@ class Particles:
 
     def step(self, dt: float, dragged: bool, falls: bool) -> None:
         """Move every particle one step; count the live ones (age <= life)."""
+        if dt == self.dt:
+            if self._applied == self.steps and not self._later:
+                self._moves = (dragged, falls)
+            elif self._moves != (dragged, falls):
+                self.flush()
+                self._moves = (dragged, falls)
+            self.steps += 1  # the arithmetic waits for someone to look
+            deaths = self._deaths
+            while deaths and deaths[0] <= self.steps:
+                heapq.heappop(deaths)
+                self.live -= 1
+            later = self._later
+            while later and later[0][1] <= self.steps:  # all dead: never to be made
+                del later[0]
+            return
+        self.flush()
+        self._advance(dt, dragged, falls)
+        self.steps += 1
+        self._applied = self.steps
+        # count_nonzero is C at once; ndarray.sum() goes through a Python wrapper
+        self.dt = None
+        self.live = int(np.count_nonzero(self._mask_now()))
+
+    def _advance(self, dt: float, dragged: bool, falls: bool) -> None:
+        """The arithmetic of one step on every column of the buffer."""
         if dragged:  # vel *= 1 - drag * dt (and the 1 beside it stays 1)
             np.multiply(self._move, self._keep, out=self._move)
         if falls:  # vel.z -= gravity * dt
             np.subtract(self._vz, self._fall, out=self._vz)
         np.multiply(self._move, dt, out=self._tmp)  # pos += vel * dt, age += 1 * dt
         np.add(self._pos_age, self._tmp, out=self._pos_age)
-        self.steps += 1
-        if dt == self.dt:
-            deaths = self._deaths
-            while deaths and deaths[0] <= self.steps:
-                heapq.heappop(deaths)
-                self.live -= 1
-        else:  # count_nonzero is C at once; ndarray.sum() goes through a Python wrapper
-            self.dt = None
-            self.live = int(np.count_nonzero(self.mask()))
 
     def add(self, new) -> None:
         """Append k particles: ``new`` is (N_FIELDS, k), or k lists of N_FIELDS values."""
+        if isinstance(new, np.ndarray):
+            self.add_later(new[12].tolist(), new)
+        else:
+            self.add_later([row[12] for row in new], new)
+
+    def add_later(self, lives: list[float], make) -> None:
+        """Append len(lives) particles of these lifetimes (s): ``make`` is what
+        :meth:`add` takes, or a function returning it, called when someone looks."""
+        if self.dt is None:  # counted by the mask: in the buffer at once
+            self.flush()
+            self._write(make() if callable(make) else make)
+            self.live += len(lives)
+            return
+        dt, now = self.dt, self.steps
+        deaths = [now + steps_lived(life, dt) for life in lives]
+        for death in deaths:
+            heapq.heappush(self._deaths, death)
+        self._later.append([now, max(deaths, default=now), deaths, make])
+        self.live += len(lives)
+
+    def flush(self) -> None:
+        """Run the steps and births that wait, in their order: the buffer as of now."""
+        later, now = self._later, self.steps
+        if self._applied == now and not later:
+            return
+        dead_soon = sum(1 for entry in later for d in entry[2] if d <= now)
+        if self.live == sum(len(entry[2]) for entry in later) - dead_soon:
+            # none of the buffer's particles lives: its columns need no more steps
+            self._life[:self.used] = -1.0
+            self.used = 0
+            self._applied = later[0][0] if later else now
+        dragged, falls = self._moves
+        i = 0
+        for s in range(self._applied, now):
+            while i < len(later) and later[i][0] <= s:  # born after step s
+                self._write_entry(later[i])
+                i += 1
+            self._advance(self.dt, dragged, falls)
+        for entry in later[i:]:
+            self._write_entry(entry)
+        self._applied, self._later = now, []
+
+    def _write_entry(self, entry: list) -> None:
+        make = entry[3]
+        self._write(make() if callable(make) else make)
+
+    def _write(self, new) -> None:
+        """Put k particles' columns after the used ones (compacting when full)."""
         k = new.shape[1] if isinstance(new, np.ndarray) else len(new)
         if self.used + k > self.buf.shape[1]:
-            live = self.columns()
+            live = self.buf[:, self._mask_now()]
             # half full at most, up to 1.5 times the limit: an emitter that keeps its
             # max_particles alive compacts every limit / 2 particles, not every step
             wanted = min(2 * (live.shape[1] + k), self.limit + self.limit // 2)
@@ -112,26 +189,26 @@ class Particles:
         at = self.used
         if isinstance(new, np.ndarray):
             self.buf[:, at:at + k] = new
-            lives = new[12].tolist()
         else:
             self.buf.T[at:at + k] = new
-            lives = [row[12] for row in new]
-        if self.dt is not None:
-            for life in lives:
-                heapq.heappush(self._deaths, self.steps + steps_lived(life, self.dt))
         self.used += k
-        self.live += k
+
+    def _mask_now(self) -> np.ndarray:
+        return np.less_equal(self._age, self._life, out=self._mask)
 
     def mask(self) -> np.ndarray:
         """Which columns hold live particles (age <= life; unused ones are dead)."""
-        return np.less_equal(self._age, self._life, out=self._mask)
+        self.flush()
+        return self._mask_now()
 
     def columns(self) -> np.ndarray:
         """(N_FIELDS, live) copy of the live particles, in the order they were born."""
-        return self.buf[:, self.mask()]
+        live = self.mask()  # first: the waiting births may make a new buffer
+        return self.buf[:, live]
 
     def remake_steps(self, dt: float) -> None:
         """keep and fall for steps of ``dt`` (and deaths counted in them, while none lives)."""
+        self.flush()
         b = self.buf
         b[8:11] = 1.0 - b[23] * dt
         b[25] = b[24] * dt
