@@ -267,3 +267,40 @@ def test_the_step_start_pose_is_a_copy_of_the_pose():
     assert o.prev_position == glm.vec3(1, 2, 3) and o.prev_orientation == glm.quat()
     assert type(loose.prev_position) is glm.vec3 and loose.prev_position == glm.vec3(4, 5, 6)
     assert type(loose.prev_orientation) is glm.quat and loose.prev_orientation == glm.quat()
+
+
+def test_a_kind_whose_interact_all_never_kills_it_gets_every_partner_kind_in_one_call():
+    """A kind that sets _interact_all_kinds (a bullet: it only notes its hit) is handed
+    the objects of all its partner kinds in one list, kind after kind in world order,
+    once a step; the others still get a call a kind."""
+
+    class Target(GameObject):
+        kind = "target"
+
+    class Rock(GameObject):
+        kind = "rock"
+
+    class Sweeper(GameObject):
+        kind = "sweeper"
+        interacts_with = ("rock", "target")
+        _interact_all_kinds = True
+
+        def __init__(self):
+            super().__init__()
+            self.calls = []
+
+        def interact_all(self, others):
+            self.calls.append([o.id for o in others])
+
+    class PerKind(Sweeper):
+        kind = "perkind"
+        _interact_all_kinds = False
+
+    world = World()
+    targets = [world.join(Target()) for _ in range(3)]
+    rock = world.join(Rock())
+    sweepers = [world.join(Sweeper()), world.join(Sweeper()), world.join(PerKind())]
+    world.step()
+    ids = [rock.id, *(t.id for t in targets)]
+    assert sweepers[0].calls == sweepers[1].calls == [ids]
+    assert sweepers[2].calls == [[rock.id], [t.id for t in targets]]

@@ -150,7 +150,10 @@ class World:
                     if k not in kinds:
                         kinds.append(k)
             kinds = self._partners[cls] = tuple(kinds)
-            self._batched[cls] = cls.interact_all is not GameObject.interact_all
+            # 1: its own interact_all, a kind at a time; 2: all kinds in one call (a kind
+            # whose interact_all never kills it says so: a bullet only notes its hit)
+            self._batched[cls] = (0 if cls.interact_all is GameObject.interact_all
+                                  else 2 if getattr(cls, "_interact_all_kinds", False) else 1)
         return kinds
 
     def objects_of(self, kind: str) -> list[GameObject]:
@@ -280,6 +283,7 @@ class World:
         kind has enough objects to prune: no list is made, none can go stale)."""
         by_kind, known, partners, batched = (self._by_kind, self._partners, self.partners,
                                              self._batched)
+        joined: dict[tuple, list] = {}  # kinds -> their objects kind after kind, this phase
         for obj in self.objects:
             if not obj.alive:
                 continue
@@ -289,7 +293,14 @@ class World:
                 kinds = partners(obj)
             if not kinds:
                 continue
-            if batched[type(obj)]:  # its own interact_all does the loop below
+            how = batched[type(obj)]
+            if how == 2:  # no member joins or leaves in the phase: one list serves all
+                others = joined.get(kinds)
+                if others is None:
+                    others = joined[kinds] = [o for k in kinds for o in by_kind.get(k, ())]
+                obj.interact_all(others)
+                continue
+            if how:  # its own interact_all does the loop below
                 for kind in kinds:
                     if obj.alive:
                         obj.interact_all(by_kind.get(kind, ()))

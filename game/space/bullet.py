@@ -73,6 +73,9 @@ class Bullet(GameObject):
     transparent = True
     depth_sorted = False  # additive glow: drawn in any order
     Params = BulletParams
+    # interact_all never kills the bullet (animate delivers the hit): the world may
+    # hand it every target kind in one call
+    _interact_all_kinds = True
 
     def __init__(
         self,
@@ -125,7 +128,7 @@ class Bullet(GameObject):
         self.interact_all((other,))
 
     def interact_all(self, others):
-        """Sweep against every target of a kind; keep the nearest hit so far.
+        """Sweep against every target of a kind (or several); keep the nearest hit so far.
 
         What :meth:`interact` on each would do, in one loop with this bullet's values
         read once: a bullet meets every target, every step. The owner's
