@@ -82,3 +82,21 @@ def test_a_moon_placed_off_its_parents_pose_is_where_its_whole_chain_puts_it():
         earth.position += glm.vec3(1.0)  # in place: the pose kept for the moon is a copy
         assert tuple(moon.position) == tuple(moon.position_at(t))
         assert moon.velocity == (moon.position_at(t + 1e-3) - moon.position_at(t)) * 1e3
+
+
+def test_pushes_says_where_the_repulsion_is_not_zero():
+    """Ships and the avatar skip repulsion where pushes() says it is zero: on both sides
+    of the zone's edge, at the centre and inside, the two agree; a kind with its own
+    repulsion is always asked."""
+    planet = Planet(radius=4.0, position=(1.0, 2.0, 3.0))
+    zone = planet.zone_radius()
+    for dist in (0.0, 5e-7, 0.5, 4.0, zone - 1e-3, zone, zone + 1e-3, 3 * zone):
+        body = planet.position + glm.normalize(glm.vec3(0.3, -0.4, 0.5)) * dist
+        measured = glm.length(body - planet.position)
+        assert planet.pushes(measured) == (planet.repulsion(body) != glm.vec3(0.0))
+
+    class Windy(Planet):
+        def repulsion(self, position):
+            return glm.vec3(1.0, 0.0, 0.0)
+
+    assert Windy(radius=4.0).pushes(1e6)

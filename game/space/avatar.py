@@ -193,9 +193,10 @@ class Avatar(GameObject):
 
     def interact(self, planet):
         """Feel the planet's repulsion; bounce off (and lose health) on touching it."""
-        self.force += planet.repulsion(self.position) * self.mass
         off = self.position - planet.position
         dist = glm.length(off)
+        if planet.pushes(dist):  # else zero (force, a sum from +0, is never -0)
+            self.force += planet.repulsion(self.position) * self.mass
         if dist < self.radius + planet.radius and dist > 1e-6:
             normal = off / dist
             self.position = planet.position + normal * (self.radius + planet.radius + 0.01)

@@ -192,6 +192,13 @@ class Planet(GameObject):
         """Radius of the repulsion zone around the centre, units."""
         return self.radius * ZONE_FACTOR + ZONE_PAD
 
+    def pushes(self, dist: float) -> bool:
+        """Whether :meth:`repulsion` is other than zero for a body ``dist`` units from
+        the centre (always True for a kind with its own repulsion: ask it)."""
+        if type(self).repulsion is not Planet.repulsion:
+            return True
+        return not (dist >= self.zone_radius() or dist < 1e-6)
+
     def repulsion(self, position: glm.vec3) -> glm.vec3:
         """Outward acceleration (units/s^2) a ship at ``position`` feels from this planet."""
         offset = position - self.position

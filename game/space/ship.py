@@ -307,8 +307,13 @@ class Ship(GameObject):
     def interact(self, other):
         """Planets push; ships and planets bounce and damage; ramming the avatar destroys."""
         if other.kind == "planet":
-            self.force += other.repulsion(self.position) * self.mass
-            speed = bounce(self, other)
+            # the offset repulsion and bounce both measure: past the zone the push is
+            # zero (force, a sum from +0, is never -0: adding zero leaves it) and
+            # apart the bounce is none
+            dist = glm.length(self.position - other.position)
+            if other.pushes(dist):
+                self.force += other.repulsion(self.position) * self.mass
+            speed = 0.0 if dist >= self.radius + other.radius else bounce(self, other)
             if speed > 0.0:
                 self.world.emit("crashed", what=self.kind, id=self.id, into=other.name)
                 self.world.damage(self, speed * HULL_PER_SPEED, other, cause="planet")
