@@ -146,7 +146,7 @@ class Bullet(GameObject):
         best, best_t = self._hit, self._hit_t
         seen = plain_center = None
         for other in others:
-            if other is self or other is owner or not other.alive:
+            if other is self or other is owner:
                 continue
             cls = type(other)
             if cls is not seen:  # the class's hooks, looked up once a run of one class
@@ -156,6 +156,8 @@ class Bullet(GameObject):
             if distance2(position, center) > FAR * reach * reach \
                     + far_dt * distance2(velocity, other.velocity):
                 continue  # farther than twice what closing at |dv| for dt could cover
+            if not other.alive:  # after the far test, which passes over most targets
+                continue
             if plain_owner:  # the default hostile_to: not on the owner's team
                 if team is not None and team == other.team:
                     continue
