@@ -96,7 +96,8 @@ class World:
         self._pending: list[GameObject] = []
         self._hittable_kinds: list[str] = []  # in order of first join: a stable order
         self._partners: dict[type, tuple[str, ...]] = {}  # class -> kinds it interacts with
-        self._batched: dict[type, bool] = {}  # class -> it has its own interact_all
+        # class -> (partner kinds, how the control phase meets them: see partners)
+        self._plans: dict[type, tuple[tuple[str, ...], int]] = {}
         self._next_id = 1
         self._stepping = False
         self.rng = random.Random(self.seed)
@@ -137,7 +138,7 @@ class World:
         self._by_kind.setdefault(obj.kind, []).append(obj)
         if obj.hittable and obj.kind not in self._hittable_kinds:
             self._hittable_kinds.append(obj.kind)
-            self._partners = {}
+            self._partners, self._plans = {}, {}
 
     def partners(self, obj: GameObject) -> tuple[str, ...]:
         """The kinds ``obj`` interacts with: ``interacts_with``, HITTABLE expanded."""
@@ -150,10 +151,12 @@ class World:
                     if k not in kinds:
                         kinds.append(k)
             kinds = self._partners[cls] = tuple(kinds)
-            # 1: its own interact_all, a kind at a time; 2: all kinds in one call (a kind
-            # whose interact_all never kills it says so: a bullet only notes its hit)
-            self._batched[cls] = (0 if cls.interact_all is GameObject.interact_all
-                                  else 2 if getattr(cls, "_interact_all_kinds", False) else 1)
+            # 0: none; 1: interact, pair by pair; 2: its own interact_all, a kind at a
+            # time; 3: all kinds in one call (a kind whose interact_all never kills it
+            # says so: a bullet only notes its hit)
+            how = (0 if not kinds else 1 if cls.interact_all is GameObject.interact_all
+                   else 3 if getattr(cls, "_interact_all_kinds", False) else 2)
+            self._plans[cls] = (kinds, how)
         return kinds
 
     def objects_of(self, kind: str) -> list[GameObject]:
@@ -281,26 +284,26 @@ class World:
     def _control_all(self, dt: float) -> None:
         """The control phase visiting every pair (what the broad phase keeps when no
         kind has enough objects to prune: no list is made, none can go stale)."""
-        by_kind, known, partners, batched = (self._by_kind, self._partners, self.partners,
-                                             self._batched)
+        by_kind, plans = self._by_kind, self._plans
         joined: dict[tuple, list] = {}  # kinds -> their objects kind after kind, this phase
         for obj in self.objects:
             if not obj.alive:
                 continue
             obj.control(dt)
-            kinds = known.get(type(obj))  # partners(obj), without the call when known
-            if kinds is None:
-                kinds = partners(obj)
-            if not kinds:
+            plan = plans.get(type(obj))  # what partners(obj) found, without the call
+            if plan is None:
+                self.partners(obj)
+                plan = plans[type(obj)]
+            kinds, how = plan
+            if not how:
                 continue
-            how = batched[type(obj)]
-            if how == 2:  # no member joins or leaves in the phase: one list serves all
+            if how == 3:  # no member joins or leaves in the phase: one list serves all
                 others = joined.get(kinds)
                 if others is None:
                     others = joined[kinds] = [o for k in kinds for o in by_kind.get(k, ())]
                 obj.interact_all(others)
                 continue
-            if how:  # its own interact_all does the loop below
+            if how == 2:  # its own interact_all does the loop below
                 for kind in kinds:
                     if obj.alive:
                         obj.interact_all(by_kind.get(kind, ()))
