@@ -35,6 +35,7 @@ The simulation never imports OpenGL: ``obs="state"`` runs without a GL context.
 from __future__ import annotations
 
 import math
+from itertools import compress
 
 import gymnasium as gym
 import numpy as np
@@ -107,6 +108,11 @@ class RetroEnv(gym.Env):
             self.action_space = keys
         self._observation = self.spec_game.state_observation()
         fields = {name: _box(*entry) for name, entry in self._observation.fields.items()}
+        # (name, size) and (name, its slice of the flat array), in the fields' order
+        self._sizes = [(name, size) for name, (size, _, _) in self._observation.fields.items()]
+        ends = np.cumsum([size for _, size in self._sizes]).tolist()
+        self._slices = [(name, slice(end - size, end))
+                        for (name, size), end in zip(self._sizes, ends, strict=True)]
         picture = spaces.Box(0, 255, (h, w, 3), np.uint8)
         self.observation_space = (picture if obs == "rgb" else spaces.Dict(fields)
                                   if obs == "state" else spaces.Dict({"rgb": picture, **fields}))
@@ -179,12 +185,14 @@ class RetroEnv(gym.Env):
             keys, values = action["keys"], action["axes"]
         else:
             keys, values = action, ()
-        keys = np.asarray(keys).reshape(-1)
-        held = frozenset(k for k, on in zip(self._keys, keys.tolist(), strict=False) if on)
+        if type(keys) is not np.ndarray or keys.ndim != 1:  # a sample is already flat
+            keys = np.asarray(keys).reshape(-1)
+        held = frozenset(compress(self._keys, keys.tolist()))  # the keys whose entry is set
         axes = {}
-        for name, v in zip(self.axis_names, np.asarray(values, np.float64).reshape(-1).tolist(),
-                           strict=True):
-            axes[name] = max(-1.0, min(1.0, v)) if math.isfinite(v) else 0.0
+        if self.axis_names:
+            for name, v in zip(self.axis_names,
+                               np.asarray(values, np.float64).reshape(-1).tolist(), strict=True):
+                axes[name] = max(-1.0, min(1.0, v)) if math.isfinite(v) else 0.0
         return InputState(held=held, axes=axes)
 
     def _frame(self) -> np.ndarray:
@@ -211,14 +219,13 @@ class RetroEnv(gym.Env):
         """The fields as views of one float32 array when every value is a float or a
         tuple of its size (the usual case: one conversion instead of one a field), else
         None. The same float32 numbers as converting each on its own."""
-        fields = self._observation.fields
         flat = []
-        for name, (size, _, _) in fields.items():
+        for name, size in self._sizes:
             v = values[name]
-            if type(v) is float and size == 1:
-                flat.append(v)
-            elif type(v) is tuple and len(v) == size:
+            if type(v) is tuple and len(v) == size:
                 flat += v
+            elif type(v) is float and size == 1:
+                flat.append(v)
             else:
                 return None
         try:
@@ -227,11 +234,7 @@ class RetroEnv(gym.Env):
             return None
         if whole.shape != (len(flat),):
             return None
-        out, at = {}, 0
-        for name, (size, _, _) in fields.items():
-            out[name] = whole[at:at + size]
-            at += size
-        return out
+        return {name: whole[at] for name, at in self._slices}
 
     def _observe(self):
         if self.obs_mode == "rgb":
