@@ -3,7 +3,7 @@
 import pytest
 
 from game.core.errors import UserError
-from game.core.inputs import InputRecorder, InputScript, LiveInput
+from game.core.inputs import InputRecorder, InputScript, InputState, LiveInput
 
 HEADER = '{"format": "retro3d-inputs", "version": 1, "tick_rate": 60}\n'
 
@@ -237,3 +237,19 @@ def test_lines_of_one_tick_merge_and_axes_hold():
                           '"axes": {"move_x": 0.5}}\n')
     state = [s.snapshot(t) for t in range(4)][2]
     assert state.held == {"a", "b"} and state.axis("move_x") == 0.5
+
+
+def test_input_states_are_frozen_dataclasses_with_fresh_axes_each():
+    """InputState's own __init__ keeps what the dataclass's gave: positional and keyword
+    fields, a new axes dict each, equality, replace() and no assignment."""
+    import dataclasses
+
+    a, b = InputState(), InputState()
+    assert a == b and a.axes == {} and a.axes is not b.axes
+    c = InputState(frozenset({"x"}), frozenset({"x"}), axes={"move_x": 0.5})
+    assert (c.held, c.pressed, c.released, c.axes) == ({"x"}, {"x"}, frozenset(),
+                                                       {"move_x": 0.5})
+    assert dataclasses.replace(c, held=frozenset()) == InputState(
+        pressed=frozenset({"x"}), axes={"move_x": 0.5})
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        a.held = frozenset({"y"})

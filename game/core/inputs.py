@@ -62,9 +62,10 @@ JSON_SPACE = " \t\r\n"  # what JSON calls whitespace: form feed and U+2028 are n
 AXIS_DECIMALS = 4  # decimal places an axis keeps, live and in the file alike
 MAX_LEVEL_CHARS = 4096  # characters of the header's level name (a path)
 HASH_DIGITS = 16  # hex digits of a level's content hash (64 bits of its SHA-256)
+_FRESH = object()  # InputState's axes given none: a new empty dict
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class InputState:
     """The keys and axes of one tick."""
 
@@ -72,6 +73,12 @@ class InputState:
     pressed: frozenset[str] = frozenset()  # went down at the start of this tick
     released: frozenset[str] = frozenset()  # went up at the start of this tick
     axes: Mapping[str, float] = field(default_factory=dict)
+
+    def __init__(self, held: frozenset[str] = frozenset(), pressed: frozenset[str] = frozenset(),
+                 released: frozenset[str] = frozenset(), axes: Mapping[str, float] = _FRESH):
+        # the frozen dataclass's __init__ in one update, not a setattr a field (2 a step)
+        self.__dict__.update(held=held, pressed=pressed, released=released,
+                             axes={} if axes is _FRESH else axes)
 
     def down(self, *keys: str) -> bool:
         """True when any of ``keys`` is held."""
