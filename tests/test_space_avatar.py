@@ -108,3 +108,24 @@ def test_the_gamepad_thrusts_and_fires():
 def test_bad_space_object_keys_name_the_field(entry, where):
     with pytest.raises(UserError, match=where):
         parse_level(f'[level]\ngame = "space"\n[[objects]]\n{entry}\n', "bad.toml")
+
+
+def test_the_state_observation_reads_the_nearest_raider_the_first_joined_of_a_tie():
+    """space's observe(): the avatar's pose and health, the nearest ship relative to it
+    (of two as near, the one joined first), how many are left; zeros with no avatar."""
+    from game.space.pilot import observe
+    from game.space.ship import Ship
+
+    world = World()
+    assert observe(world)["position"] == (0.0, 0.0, 0.0) and observe(world)["enemies"] == 0.0
+    me = world.join(Avatar(position=(1.0, 2.0, 3.0)))
+    far = world.join(Ship(position=(50.0, 2.0, 3.0)))
+    first = world.join(Ship(position=(1.0, 12.0, 3.0)))
+    world.join(Ship(position=(1.0, -8.0, 3.0)))  # as near as the one before it
+    first.velocity = glm.vec3(0.0, 4.0, 0.0)
+    obs = observe(world)
+    assert obs["enemy"] == (0.0, 10.0, 0.0) and obs["enemy_velocity"] == (0.0, 4.0, 0.0)
+    assert obs["position"] == (1.0, 2.0, 3.0) and obs["enemies"] == 3.0
+    assert obs["nose"] == tuple(me.orientation * glm.vec3(1, 0, 0))
+    far.position = glm.vec3(1.0, 2.0, 4.0)
+    assert observe(world)["enemy"] == (0.0, 0.0, 1.0)

@@ -21,6 +21,7 @@ from pyglm import glm
 
 from game.api import InputState, Observation
 
+NOSE = glm.vec3(1.0, 0.0, 0.0)  # the model's nose, +X
 AIM_DEADBAND = 0.01  # sin of the angle below which the pilot stops turning
 PLANET_MARGIN = 10.0  # units beyond a planet's zone that the pilot keeps clear of
 CLOSING = 5.0  # units/s; between NEAR and FAR it thrusts until closing this fast
@@ -100,19 +101,21 @@ def observe(world) -> dict:
     avatars = world.objects_of("avatar")
     me = avatars[0] if avatars else None
     ships = world.objects_of("ship")
-    out = {"position": (0.0,) * 3, "velocity": (0.0,) * 3, "nose": (0.0,) * 3,
-           "health": 0.0, "enemy": (0.0,) * 3, "enemy_velocity": (0.0,) * 3,
-           "enemies": float(len(ships))}
+    zero = (0.0, 0.0, 0.0)
     if me is None:
-        return out
-    out.update(position=tuple(me.position), velocity=tuple(me.velocity),
-               nose=tuple(me.orientation * glm.vec3(1, 0, 0)),
-               health=max(0.0, float(me.health)))
-    if ships:
-        near = min(ships, key=lambda s: (glm.distance(s.position, me.position), s.id))
-        out.update(enemy=tuple(near.position - me.position),
-                   enemy_velocity=tuple(near.velocity - me.velocity))
-    return out
+        return {"position": zero, "velocity": zero, "nose": zero, "health": 0.0,
+                "enemy": zero, "enemy_velocity": zero, "enemies": float(len(ships))}
+    enemy = enemy_velocity = zero
+    if ships:  # the nearest; of those as near, the first joined (ships are in id order)
+        here, near, best = me.position, None, math.inf
+        for ship in ships:
+            d = glm.distance(ship.position, here)
+            if near is None or d < best:
+                near, best = ship, d
+        enemy, enemy_velocity = tuple(near.position - here), tuple(near.velocity - me.velocity)
+    return {"position": tuple(me.position), "velocity": tuple(me.velocity),
+            "nose": tuple(me.orientation * NOSE), "health": max(0.0, float(me.health)),
+            "enemy": enemy, "enemy_velocity": enemy_velocity, "enemies": float(len(ships))}
 
 
 INF = math.inf
