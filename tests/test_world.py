@@ -206,16 +206,14 @@ def test_the_event_log_keeps_the_newest_events_and_counts_them_all():
     assert [e.data["n"] for e in w.events_since(0)][-2:] == [MAX_EVENTS + 3, MAX_EVENTS + 4]
 
 
+class Target(GameObject):
+    kind = "target"
+
+
 def test_a_kind_with_its_own_interact_all_meets_the_same_partners_in_the_same_order():
     """The world hands a kind that overrides interact_all each partner kind's list;
     the default interact_all (and the world's own loop) skip the dead and stop once
     the object dies: the same calls either way."""
-
-    class Target(GameObject):
-        kind = "target"
-
-    class Rock(GameObject):
-        kind = "rock"
 
     class Seeker(GameObject):
         kind = "seeker"
@@ -273,12 +271,6 @@ def test_a_kind_whose_interact_all_never_kills_it_gets_every_partner_kind_in_one
     """A kind that sets _interact_all_kinds (a bullet: it only notes its hit) is handed
     the objects of all its partner kinds in one list, kind after kind in world order,
     once a step; the others still get a call a kind."""
-
-    class Target(GameObject):
-        kind = "target"
-
-    class Rock(GameObject):
-        kind = "rock"
 
     class Sweeper(GameObject):
         kind = "sweeper"
