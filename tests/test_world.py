@@ -206,16 +206,14 @@ def test_the_event_log_keeps_the_newest_events_and_counts_them_all():
     assert [e.data["n"] for e in w.events_since(0)][-2:] == [MAX_EVENTS + 3, MAX_EVENTS + 4]
 
 
+class Target(GameObject):
+    kind = "target"
+
+
 def test_a_kind_with_its_own_interact_all_meets_the_same_partners_in_the_same_order():
     """The world hands a kind that overrides interact_all each partner kind's list;
     the default interact_all (and the world's own loop) skip the dead and stop once
     the object dies: the same calls either way."""
-
-    class Target(GameObject):
-        kind = "target"
-
-    class Rock(GameObject):
-        kind = "rock"
 
     class Seeker(GameObject):
         kind = "seeker"
@@ -252,3 +250,49 @@ def test_a_kind_with_its_own_interact_all_meets_the_same_partners_in_the_same_or
     live = [t.id for t in targets if t.alive]
     assert met[Seeker, 2] == met[Batched, 2] == live[:2]
     assert met[Seeker, 99] == met[Batched, 99] == live + [r.id for r in rocks]
+
+
+def test_the_step_start_pose_is_a_copy_of_the_pose():
+    """prev_position and prev_orientation are copies (a pose changed in place later
+    leaves them), vec3 and quat even where a kind keeps its pose as tuples."""
+    w = World()
+    o = w.join(GameObject(position=(1, 2, 3)))
+    loose = w.join(GameObject())
+    loose.position, loose.orientation = (4.0, 5.0, 6.0), (1.0, 0.0, 0.0, 0.0)
+    w.step()
+    o.position.x += 7.0
+    o.orientation.w = 0.5
+    assert o.prev_position == glm.vec3(1, 2, 3) and o.prev_orientation == glm.quat()
+    assert type(loose.prev_position) is glm.vec3 and loose.prev_position == glm.vec3(4, 5, 6)
+    assert type(loose.prev_orientation) is glm.quat and loose.prev_orientation == glm.quat()
+
+
+def test_a_kind_whose_interact_all_never_kills_it_gets_every_partner_kind_in_one_call():
+    """A kind that sets _interact_all_kinds (a bullet: it only notes its hit) is handed
+    the objects of all its partner kinds in one list, kind after kind in world order,
+    once a step; the others still get a call a kind."""
+
+    class Sweeper(GameObject):
+        kind = "sweeper"
+        interacts_with = ("rock", "target")
+        _interact_all_kinds = True
+
+        def __init__(self):
+            super().__init__()
+            self.calls = []
+
+        def interact_all(self, others):
+            self.calls.append([o.id for o in others])
+
+    class PerKind(Sweeper):
+        kind = "perkind"
+        _interact_all_kinds = False
+
+    world = World()
+    targets = [world.join(Target()) for _ in range(3)]
+    rock = world.join(Rock())
+    sweepers = [world.join(Sweeper()), world.join(Sweeper()), world.join(PerKind())]
+    world.step()
+    ids = [rock.id, *(t.id for t in targets)]
+    assert sweepers[0].calls == sweepers[1].calls == [ids]
+    assert sweepers[2].calls == [[rock.id], [t.id for t in targets]]
