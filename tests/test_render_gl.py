@@ -126,12 +126,17 @@ def test_additive_blending_adds(r):
 def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
     from OpenGL import GL
 
+    from game.render import billboards
+
     register_white(r)
     calls = []
     arrays, elements = GL.glDrawArrays, GL.glDrawElements
     monkeypatch.setattr(GL, "glDrawArrays", lambda *a: (calls.append(a[:1]), arrays(*a)))
     monkeypatch.setattr(GL, "glDrawElements",
                         lambda *a: (calls.append(a[:2]), elements(*a)))
+    raw = billboards._draw_elements  # the batch draws through the raw entry point
+    monkeypatch.setattr(billboards, "_draw_elements",
+                        lambda *a: (calls.append(a[:2]), raw(*a)))
     monkeypatch.setattr(GL, "glBegin", lambda *a: calls.append(("glBegin",)))
     n = 300
     pos = np.random.default_rng(1).uniform(-1, 1, (n, 3)).astype(np.float32)
@@ -144,6 +149,33 @@ def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
     img = frame(r, scene(draw, transparent=True))
     assert calls == [(GL.GL_QUADS, 4 * (n + 40))]  # one indexed draw of every quad
     assert (lum(img) > 50).sum() > 100
+
+
+def test_the_batch_interleaves_its_quads_and_skips_pyopengls_array_calls(r, monkeypatch):
+    from OpenGL import GL
+
+    from game.render import billboards
+
+    rng = np.random.default_rng(2)
+    pos = rng.uniform(-1, 1, (5, 3)).astype(np.float32)
+    colors = rng.uniform(0, 1, (5, 4)).astype(np.float32)
+    cache = {}
+    quads, indices, _, _ = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1), colors,
+                                                      cache)
+    assert quads.shape == (4, 5, billboards.STRIDE) and quads.dtype == np.float32
+    assert np.array_equal(quads[:, :, 3:5], np.repeat(billboards.CORNERS_UV[:, None], 5, 1))
+    assert np.array_equal(quads[:, :, 5:], np.broadcast_to(colors, (4, 5, 4)))
+    assert np.allclose(quads[:, :, :3].mean(axis=0), pos, atol=1e-6)  # centred on each
+    assert list(indices[:4]) == [0, 5, 10, 15]
+    again = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1), colors, cache)
+    assert again[0] is quads  # kept for the count: only positions and colours rewritten
+    register_white(r)
+    used = []
+    for name in ("glVertexPointer", "glTexCoordPointer", "glColorPointer", "glDrawElements"):
+        monkeypatch.setattr(GL, name, lambda *a, name=name: used.append(name))
+    img = frame(r, scene(lambda g: g.particles(pos, np.full(5, 0.2), np.ones((5, 4)), "white"),
+                         transparent=True))
+    assert used == [] and (lum(img) > 50).sum() > 20
 
 
 def test_the_saved_png_is_not_upside_down(r, tmp_path):
