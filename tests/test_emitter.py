@@ -88,6 +88,23 @@ def test_colour_and_size_go_from_start_to_end_over_each_life():
     assert em.count == 0  # past its lifetime
 
 
+def test_look_is_the_float64_blend_rounded_to_float32_once():
+    sp = spec(rate=rand(60.0), lifetime=rand(1.0, 0.5), size_start=rand(0.2, 0.1),
+              size_end=rand(1.0, 0.3), speed=rand(2.0, 1.0))
+    w, em = lone(sp)
+    run(w, 40)
+    f = em.fields
+    k = np.clip(f[3] / f[12], 0.0, 1.0)
+    blend = f[13:18] + (f[18:23] - f[13:18]) * k
+    back = 0.25 * DT
+    positions, sizes, colors = em.look(0.75, DT)
+    assert positions.dtype == sizes.dtype == colors.dtype == np.float32
+    assert np.array_equal(positions, (f[0:3] - f[4:7] * back).T.astype(np.float32))
+    assert np.array_equal(sizes, blend[0].astype(np.float32))
+    assert np.array_equal(colors, blend[1:5].T.astype(np.float32))
+    assert np.array_equal(em.look()[0], f[0:3].T.astype(np.float32))
+
+
 def test_an_emitter_with_a_duration_stops_and_leaves_when_its_last_particle_dies():
     w, em = lone(spec(rate=rand(60.0), duration=0.5, lifetime=rand(1.0)))
     run(w, 29)

@@ -458,17 +458,25 @@ class Emitter(GameObject):
         """(positions, sizes, colours) of the particles now, float32 for the renderer."""
         f = self.fields
         k = f[3] / f[12]  # age / life
-        np.clip(k, 0.0, 1.0, out=k)
+        # clipped to [0, 1] in two ufuncs: np.clip's Python wrappers cost more than both
+        np.maximum(k, 0.0, out=k)
+        np.minimum(k, 1.0, out=k)
         # size and colour together: start + (end - start) * k over size0, col0 and
-        # size1, col1, the same sums per element as one quantity at a time
+        # size1, col1, the same sums per element as one quantity at a time; each last
+        # operation writes float32 rows (summed in float64, then rounded, as a cast)
         start = f[LOOK_START]
         end = f[LOOK_END] - start
         end *= k
-        end += start
-        look = end.T.astype(np.float32, order="C")
+        n = f.shape[1]
+        look = np.empty((n, 5), np.float32)
+        np.add(end, start, out=look.T)
+        positions = np.empty((n, 3), np.float32)
         back = (1.0 - alpha) * dt
-        positions = f[0:3] - f[4:7] * back if back else f[0:3]
-        return positions.T.astype(np.float32, order="C"), look[:, 0], look[:, 1:5]
+        if back:
+            np.subtract(f[0:3], f[4:7] * back, out=positions.T)
+        else:
+            positions.T[...] = f[0:3]
+        return positions, look[:, 0], look[:, 1:5]
 
     def draw(self, renderer):
         """All live particles in one array draw."""
