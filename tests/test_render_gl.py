@@ -190,6 +190,18 @@ def test_the_saved_png_is_not_upside_down(r, tmp_path):
     assert top > 5 and bottom < 1
 
 
+def test_pixels_are_read_through_the_raw_entry_point_into_a_kept_buffer(r, monkeypatch):
+    from OpenGL import GL
+
+    world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])
+    monkeypatch.setattr(GL, "glReadPixels", lambda *a: pytest.fail("PyOpenGL's read"))
+    first = frame(r, world)
+    kept = r._pixels[0]
+    again = frame(r, world)
+    assert r._pixels[0] is kept and again is not first and np.array_equal(again, first)
+    assert lum(first[: H // 2]).mean() > 5 and lum(first[H // 2:]).mean() < 1  # upright
+
+
 def test_hud_text_lands_at_its_pixel_position_from_the_top_left(r):
     world = scene(lambda g: g.hud_text(10, 8, "HUD", size=24))
     world.viewer.eye = glm.vec3(0, -6, 0)

@@ -23,6 +23,7 @@ identity; colours that are already 4-tuples are used as they are.
 
 from __future__ import annotations
 
+import ctypes
 import math
 import time
 from collections import deque
@@ -32,6 +33,8 @@ import numpy as np
 from OpenGL import GL, GLU
 from OpenGL.raw.GL.VERSION.GL_1_0 import glLightfv as _light
 from OpenGL.raw.GL.VERSION.GL_1_0 import glLightModelfv as _light_model
+from OpenGL.raw.GL.VERSION.GL_1_0 import glPixelStorei as _pixel_store
+from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels as _read_pixels
 from pyglm import glm
 
 from game.core.assets import Assets
@@ -100,7 +103,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         self.frame_times: deque[float] = deque(maxlen=60)  # seconds per frame, wall clock
         self.draw_ms = 0.0  # time spent in the last draw_frame, ms
         self._last_frame = None
-        self._pixels = None  # glReadPixels' buffer, kept between frames
+        self._pixels = None  # glReadPixels' buffer and its pointer, kept between frames
         self._lights_on = MAX_LIGHTS  # lights maybe on: the first frame switches all off
         self.init_gl()
 
@@ -429,14 +432,21 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
 
     # -- pixels --------------------------------------------------------------------
     def read_pixels(self) -> np.ndarray:
-        """The frame as an (h, w, 3) uint8 array, row 0 at the TOP (as images are)."""
+        """The frame as an (h, w, 3) uint8 array, row 0 at the TOP (as images are).
+
+        The read goes through the raw entry point into a buffer kept with its pointer
+        (PyOpenGL's image handling costs more than the flipped copy out of it; GL's
+        own flip, GL_MESA_pack_invert, costs Mesa more than numpy's).
+        """
         self.flush_opaque()
         w, h = self.size
-        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
-        buf = self._pixels
-        if buf is None or buf.shape != (h, w, 3):
-            buf = self._pixels = np.empty((h, w, 3), np.uint8)
-        GL.glReadPixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, buf)
+        kept = self._pixels
+        if kept is None or kept[0].shape != (h, w, 3):
+            buf = np.empty((h, w, 3), np.uint8)
+            kept = self._pixels = (buf, ctypes.c_void_p(buf.ctypes.data))
+        buf, at = kept
+        _pixel_store(GL.GL_PACK_ALIGNMENT, 1)
+        _read_pixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, at)
         return buf[::-1].copy()  # GL's row 0 is the bottom
 
     def screenshot(self, path) -> Path:
