@@ -151,7 +151,7 @@ def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
     assert (lum(img) > 50).sum() > 100
 
 
-def test_the_batch_interleaves_its_quads_and_skips_pyopengls_array_calls(r, monkeypatch):
+def test_the_batch_keeps_its_arrays_per_count_and_skips_pyopengls_array_calls(r, monkeypatch):
     from OpenGL import GL
 
     from game.render import billboards
@@ -160,15 +160,15 @@ def test_the_batch_interleaves_its_quads_and_skips_pyopengls_array_calls(r, monk
     pos = rng.uniform(-1, 1, (5, 3)).astype(np.float32)
     colors = rng.uniform(0, 1, (5, 4)).astype(np.float32)
     cache = {}
-    quads, indices, _, _ = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1), colors,
-                                                      cache)
-    assert quads.shape == (4, 5, billboards.STRIDE) and quads.dtype == np.float32
-    assert np.array_equal(quads[:, :, 3:5], np.repeat(billboards.CORNERS_UV[:, None], 5, 1))
-    assert np.array_equal(quads[:, :, 5:], np.broadcast_to(colors, (4, 5, 4)))
-    assert np.allclose(quads[:, :, :3].mean(axis=0), pos, atol=1e-6)  # centred on each
+    verts, cols, tex, indices, _ = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1),
+                                                              colors, cache)
+    assert verts.shape == (4, 5, 3) and cols.shape == (4, 5, 4) and tex.shape == (4, 5, 2)
+    assert np.array_equal(tex, np.repeat(billboards.CORNERS_UV[:, None], 5, 1))
+    assert np.array_equal(cols, np.broadcast_to(colors, (4, 5, 4)))
+    assert np.allclose(verts.mean(axis=0), pos, atol=1e-6)  # centred on each
     assert list(indices[:4]) == [0, 5, 10, 15]
     again = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1), colors, cache)
-    assert again[0] is quads  # kept for the count: only positions and colours rewritten
+    assert again[0] is verts  # kept for the count: only positions and colours rewritten
     register_white(r)
     used = []
     for name in ("glVertexPointer", "glTexCoordPointer", "glColorPointer", "glDrawElements"):

@@ -47,21 +47,20 @@ SPRITE_SIGMA = 0.35  # half-widths: a sprite's alpha falls off as exp(-r^2 / 2 s
 # from its middle (glow.png: 0.98 at the middle, 0.6 at 0.35, 0.09 at 0.75)
 TINT_LEAST = 0.5 / 255  # a tint weaker than half a step of 8-bit colour is left out
 NEAR_DEPTH = 1e-3  # units; a particle this close in front of the eye (or behind) is skipped
-STRIDE = 9  # floats a vertex of the drawn quads: position (3), texcoords (2), colour (4)
 CACHED_COUNTS = 8  # quad counts whose arrays are kept (a frame's groups, a few frames')
 
 
 def billboard_quads(eye, pos, sizes, colors, cache: dict | None = None):
-    """Camera-facing quads: one interleaved float32 array (4, N, 9) of the vertices'
-    position, texcoords and colour (:data:`STRIDE`), the indices (4N,) uint32 that draw
-    them as GL_QUADS, and pointers to them: the three attributes, the indices.
+    """Camera-facing quads: vertices (4, N, 3), colours (4, N, 4), texcoords (4, N, 2)
+    and the indices (4N,) uint32 that draw them as GL_QUADS, all float32 but the
+    indices, then ctypes pointers to the four (the order GL is given them in).
 
     The vertices are stored corner by corner (every particle's first corner, then every
     second one...), quad q being vertices (q, N + q, 2N + q, 3N + q): each corner is then
     one contiguous array operation, where numpy pays a microsecond or more a call on a
-    frame's hundred particles and more again on strided or broadcast ones. The array is
-    kept per count (``cache``) with its texcoords written once: a frame writes only the
-    positions and colours into it.
+    frame's hundred particles and more again on strided or broadcast ones. The arrays
+    are kept per count (``cache``), texcoords and indices written once: a frame writes
+    the positions and colours into them.
     """
     eye = np.asarray(eye, np.float32)
     pos = np.asarray(pos, np.float32)
@@ -89,31 +88,31 @@ def billboard_quads(eye, pos, sizes, colors, cache: dict | None = None):
         u[:, 1] = -(rx * wz)
         u[:, 2] = rx * wy - ry * wx
         u = _unit_times(u, sizes)
-    quads, indices, _, _ = got = _corners(n, cache)
+    got = _corners(n, cache)
+    verts, cols = got[0], got[1]
     # corners p - r - u, p + r - u, p + r + u, p - r + u
-    verts = quads[:, :, :3]
     minus, plus = pos - r, pos + r
     np.subtract(minus, u, out=verts[0])
     np.subtract(plus, u, out=verts[1])
     np.add(plus, u, out=verts[2])
     np.add(minus, u, out=verts[3])
-    quads[:, :, 5:] = colors  # the same colour at the four corners
+    cols[...] = colors  # the same colour at the four corners
     return got
 
 
 def _corners(n: int, cache: dict | None) -> tuple:
-    """The interleaved (4, n, STRIDE) array of n corner-major quads, texcoords filled in,
-    their quad indices and pointers into the two (kept: the count rarely changes
-    between frames)."""
+    """The arrays of n corner-major quads (:func:`billboard_quads`), texcoords and
+    indices filled in, and their pointers (kept: the count rarely changes between
+    frames)."""
     got = cache.get(n) if cache is not None else None
     if got is None:
-        quads = np.zeros((4, n, STRIDE), np.float32)
-        quads[:, :, 3:5] = CORNERS_UV[:, None, :]
+        verts = np.empty((4, n, 3), np.float32)
+        cols = np.empty((4, n, 4), np.float32)
+        tex = np.repeat(CORNERS_UV, n, axis=0).reshape(4, n, 2)
         indices = (np.arange(4, dtype=np.uint32)[None, :] * n
                    + np.arange(n, dtype=np.uint32)[:, None]).reshape(-1)
-        at = quads.ctypes.data  # the pointers GL is given: positions, texcoords, colours
-        got = (quads, indices, tuple(ctypes.c_void_p(at + 4 * k) for k in (0, 3, 5)),
-               ctypes.c_void_p(indices.ctypes.data))
+        arrays = (verts, cols, tex, indices)
+        got = (*arrays, tuple(ctypes.c_void_p(a.ctypes.data) for a in arrays))
         if cache is not None:
             if len(cache) >= CACHED_COUNTS:
                 cache.clear()
@@ -273,7 +272,7 @@ class BillboardBatch:
         self.near_cap = True  # cap what near particles cost (False: draw them as they are)
         self._single: dict[tuple, tuple] = {}  # (texture, blend) -> (positions, sizes, colours)
         self._arrays: dict[tuple, list] = {}  # (texture, blend) -> [(pos, sizes, colors)]
-        self._uv: dict[int, tuple] = {}  # quad count -> interleaved array, indices
+        self._uv: dict[int, tuple] = {}  # quad count -> its arrays and pointers
 
     def add(self, texture: str, position, size: float, color, blend: str = "add") -> None:
         """Queue one billboard at a world position; ``color`` is an (r, g, b, a) tuple."""
@@ -350,15 +349,15 @@ class BillboardBatch:
                 d = pos - eye
                 far_first = np.argsort(-np.einsum("ij,ij->i", d, d), kind="stable")
                 pos, sizes, colors = pos[far_first], sizes[far_first], colors[far_first]
-            _, indices, (at, uv_at, color_at), index_at = billboard_quads(
+            *_, indices, (at, color_at, uv_at, index_at) = billboard_quads(
                 eye, pos, sizes, colors, self._uv)
             GL.glBlendFunc(*BLEND_FUNCS[blend])
             renderer.bind(tex, "clamp")
-            # raw entry points with the addresses: PyOpenGL's array handling costs
-            # several times the call (the arrays live until the draw has read them)
-            _vertex_pointer(3, GL.GL_FLOAT, STRIDE * 4, at)
-            _texcoord_pointer(2, GL.GL_FLOAT, STRIDE * 4, uv_at)
-            _color_pointer(4, GL.GL_FLOAT, STRIDE * 4, color_at)
+            # raw entry points with the kept pointers: PyOpenGL's array handling costs
+            # several times the call (the arrays are kept: GL reads them at the draw)
+            _vertex_pointer(3, GL.GL_FLOAT, 0, at)
+            _texcoord_pointer(2, GL.GL_FLOAT, 0, uv_at)
+            _color_pointer(4, GL.GL_FLOAT, 0, color_at)
             _draw_elements(GL.GL_QUADS, len(indices), GL.GL_UNSIGNED_INT, index_at)
         GL.glDisableClientState(GL.GL_COLOR_ARRAY)
         GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
