@@ -178,6 +178,37 @@ def test_the_batch_keeps_its_arrays_per_count_and_skips_pyopengls_array_calls(r,
     assert used == [] and (lum(img) > 50).sum() > 20
 
 
+def test_particle_columns_queued_together_are_looked_at_in_one_call(r):
+    from game.common.emitter import Emitter
+
+    register_white(r)
+    rng = np.random.default_rng(4)
+    parts = []
+    for n in (30, 50):
+        f = np.zeros((26, n))
+        f[0:3] = rng.uniform(-1, 1, (3, n))
+        f[4:7] = rng.uniform(-1, 1, (3, n))
+        f[3], f[12] = rng.uniform(0, 1, n), 1.0  # age, life
+        f[13], f[18] = 0.05, 0.1  # sizes
+        f[14:18], f[19:23] = 1.0, 0.2  # colours
+        parts.append(f)
+    seen = []
+
+    def look(columns, back):
+        seen.append(columns.shape[1])
+        return Emitter.look_of(columns, back)
+
+    def draw(g):
+        for f in parts:
+            g.particle_columns(f, look, 0.01, "white")
+
+    img = frame(r, scene(draw, transparent=True))
+    assert seen == [80]  # both emitters' in one go
+    eager = frame(r, scene(lambda g: [g.particles(*Emitter.look_of(f, 0.01), "white")
+                                      for f in parts], transparent=True))
+    assert np.array_equal(img, eager) and (lum(img) > 20).sum() > 50
+
+
 def test_the_saved_png_is_not_upside_down(r, tmp_path):
     # a bright sphere above the view axis only: the top half of the picture
     world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])

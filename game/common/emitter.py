@@ -456,22 +456,21 @@ class Emitter(GameObject):
     # -- drawing -----------------------------------------------------------------------
     def look(self, alpha: float = 1.0, dt: float = 0.0):
         """(positions, sizes, colours) of the particles now, float32 for the renderer."""
-        f = self.fields
-        k = f[3] / f[12]  # age / life
-        # clipped to [0, 1] in two ufuncs: np.clip's Python wrappers cost more than both
-        np.maximum(k, 0.0, out=k)
-        np.minimum(k, 1.0, out=k)
-        # size and colour together: start + (end - start) * k over size0, col0 and
-        # size1, col1, the same sums per element as one quantity at a time; each last
-        # operation writes float32 rows (summed in float64, then rounded, as a cast)
+        return self.look_of(self.fields, (1.0 - alpha) * dt)
+
+    @staticmethod
+    def look_of(f: np.ndarray, back: float):
+        """(positions, sizes, colours), float32, of columns ``f`` (FIELDS), ``back`` s ago."""
+        k = f[3] / f[12]  # age / life, clipped to [0, 1] (np.clip's wrappers cost more)
+        np.minimum(np.maximum(k, 0.0, out=k), 1.0, out=k)
+        # size and colour together: start + (end - start) * k over size0, col0 and size1,
+        # col1; the last operations write float32 (float64 sums rounded, as by a cast)
         start = f[LOOK_START]
         end = f[LOOK_END] - start
         end *= k
-        n = f.shape[1]
-        look = np.empty((n, 5), np.float32)
+        look = np.empty((f.shape[1], 5), np.float32)
         np.add(end, start, out=look.T)
-        positions = np.empty((n, 3), np.float32)
-        back = (1.0 - alpha) * dt
+        positions = np.empty((f.shape[1], 3), np.float32)
         if back:
             np.subtract(f[0:3], f[4:7] * back, out=positions.T)
         else:
@@ -479,11 +478,16 @@ class Emitter(GameObject):
         return positions, look[:, 0], look[:, 1:5]
 
     def draw(self, renderer):
-        """All live particles in one array draw."""
+        """All live particles in one array draw (the GL renderer works out the look of
+        every emitter's in one go: numpy's price is per call, not per particle)."""
         if self.count == 0:
             return
-        dt = self.world.dt if self.world else 0.0
-        renderer.particles(*self.look(renderer.alpha, dt), self.spec.texture, self.spec.blend)
+        back = (1.0 - renderer.alpha) * (self.world.dt if self.world else 0.0)
+        tex, blend = self.spec.texture, self.spec.blend
+        queue = getattr(renderer, "particle_columns", None)
+        if queue is None:  # any other renderer: the arrays themselves
+            return renderer.particles(*self.look_of(self.fields, back), tex, blend)
+        queue(self.fields, self.look_of, back, tex, blend)
 
     def intersect(self, origin, direction):
         return None  # smoke is not solid: rays pass through

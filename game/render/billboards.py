@@ -265,6 +265,26 @@ def draw_tint(tint, blend: str) -> None:
     GL.glMatrixMode(GL.GL_MODELVIEW)
 
 
+def _looked(items: list) -> list:
+    """The queued parts as (positions, sizes, colours): columns queued one after another
+    with the same look joined, then looked at in one go (the same values, in order)."""
+    out, i = [], 0
+    while i < len(items):
+        item = items[i]
+        if len(item) == 3:
+            out.append(item)
+            i += 1
+            continue
+        j = i + 1
+        while (j < len(items) and len(items[j]) == 4 and items[j][1] is item[1]
+               and items[j][2] == item[2]):
+            j += 1
+        columns = item[0] if j == i + 1 else np.concatenate([c[0] for c in items[i:j]], axis=1)
+        out.append(item[1](columns, item[2]))
+        i = j
+    return out
+
+
 class BillboardBatch:
     """The billboards and particles queued this frame, grouped by texture and blend mode."""
 
@@ -294,6 +314,11 @@ class BillboardBatch:
             colors = np.broadcast_to(colors, (n, 4))
         self._arrays.setdefault((texture, blend), []).append((positions, sizes, colors))
 
+    def add_columns(self, texture: str, columns, look, arg, blend: str = "add") -> None:
+        """Queue particles as columns that ``look(columns, arg)`` turns into (positions,
+        sizes, colours) when the batch is taken, with the next ones of the same look."""
+        self._arrays.setdefault((texture, blend), []).append((columns, look, arg, None))
+
     def take(self) -> dict[tuple, tuple]:
         """Empty the queue; return (texture, blend) -> (positions, sizes, colors) arrays."""
         groups: dict[tuple, list] = {}
@@ -305,7 +330,7 @@ class BillboardBatch:
                 np.array(ss, np.float32),
                 np.fromiter(chain(cs), np.float32, 4 * n).reshape(n, 4)))
         for key, items in self._arrays.items():
-            groups.setdefault(key, []).extend(items)
+            groups.setdefault(key, []).extend(_looked(items))
         self._single, self._arrays = {}, {}
         out = {}
         for key, parts in groups.items():

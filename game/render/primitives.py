@@ -164,6 +164,19 @@ class Primitives:
         self.batch.add_many(texture, pos, sizes, colors,
                             "alpha" if blend == "alpha" else self._style[3])
 
+    def particle_columns(self, columns, look, arg, texture: str = "glow",
+                         blend: str = "add") -> None:
+        """Particles as columns that ``look(columns, arg)`` turns into the arrays of
+        :meth:`particles`: queued as they are, so that the batch works out the look of
+        those queued one after another with the same ``look`` and ``arg`` in one go
+        (an emitter's look is a dozen numpy calls whatever its size)."""
+        if not self._identity or blend not in BLEND_FUNCS:
+            self.particles(*look(columns, arg), texture, blend)
+            return
+        if columns.shape[1]:
+            self.batch.add_columns(texture, columns, look, arg,
+                                   "alpha" if blend == "alpha" else self._style[3])
+
     def terrain(self, field) -> None:
         """A height field in chunks made once (keyed by the object), each at the level
         of detail of its distance, drawn in two array draws (game.render.terrain).
