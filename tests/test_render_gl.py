@@ -209,6 +209,28 @@ def test_particle_columns_queued_together_are_looked_at_in_one_call(r):
     assert np.array_equal(img, eager) and (lum(img) > 20).sum() > 50
 
 
+def test_a_frame_sets_its_state_through_the_raw_entry_points(r, monkeypatch):
+    from OpenGL import GL
+
+    from game.render import rawgl
+
+    register_white(r)
+
+    def draw(g):
+        g.material(specular=(0.5, 0.5, 0.5), shininess=40.0, emission=(0.1, 0, 0))
+        g.sphere(1.0, "white", (0.2, 0.8, 0.4, 1.0))
+        g.billboard((0, -2, 0), 0.3, "white")
+
+    world = scene(draw, lights=[sun_from((1, 0, 0))])
+    reference = frame(r, world)
+    used = []
+    for name in rawgl.__all__:
+        monkeypatch.setattr(GL, name, lambda *a, name=name: used.append(name))
+    again = frame(r, world)
+    assert used == [] and np.array_equal(again, reference)
+    assert lum(again).max() > 100
+
+
 def test_the_saved_png_is_not_upside_down(r, tmp_path):
     # a bright sphere above the view axis only: the top half of the picture
     world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])

@@ -35,6 +35,7 @@ from OpenGL.raw.GL.VERSION.GL_1_1 import glDrawElements as _draw_elements
 from OpenGL.raw.GL.VERSION.GL_1_1 import glTexCoordPointer as _texcoord_pointer
 from OpenGL.raw.GL.VERSION.GL_1_1 import glVertexPointer as _vertex_pointer
 
+from game.render import rawgl
 from game.render.glstate import BLEND_FUNCS, load_matrix
 
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
@@ -245,24 +246,24 @@ def draw_tint(tint, blend: str) -> None:
     else:
         total = max(a, 1e-9)
         r, g, b, a = r / total, g / total, b / total, min(a, 0.85)  # a veil of smoke
-    GL.glBlendFunc(*BLEND_FUNCS[blend])
-    GL.glDisable(GL.GL_TEXTURE_2D)
-    GL.glDisable(GL.GL_DEPTH_TEST)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glPushMatrix()
-    GL.glLoadIdentity()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glPushMatrix()
-    GL.glLoadIdentity()
-    GL.glColor4f(r, g, b, a)
+    rawgl.glBlendFunc(*BLEND_FUNCS[blend])
+    rawgl.glDisable(GL.GL_TEXTURE_2D)
+    rawgl.glDisable(GL.GL_DEPTH_TEST)
+    rawgl.glMatrixMode(GL.GL_PROJECTION)
+    rawgl.glPushMatrix()
+    rawgl.glLoadIdentity()
+    rawgl.glMatrixMode(GL.GL_MODELVIEW)
+    rawgl.glPushMatrix()
+    rawgl.glLoadIdentity()
+    rawgl.glColor4f(r, g, b, a)
     GL.glBegin(GL.GL_QUADS)
     for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
         GL.glVertex2f(x, y)
     GL.glEnd()
-    GL.glPopMatrix()
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glPopMatrix()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
+    rawgl.glPopMatrix()
+    rawgl.glMatrixMode(GL.GL_PROJECTION)
+    rawgl.glPopMatrix()
+    rawgl.glMatrixMode(GL.GL_MODELVIEW)
 
 
 def _looked(items: list) -> list:
@@ -346,17 +347,17 @@ class BillboardBatch:
         if not groups:
             return
         eye = np.array(tuple(renderer.eye), np.float32)
-        GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
-        GL.glDisable(GL.GL_LIGHTING)
-        GL.glDisable(GL.GL_CULL_FACE)
-        GL.glDepthMask(GL.GL_FALSE)
-        GL.glEnable(GL.GL_BLEND)
-        GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glPushMatrix()
+        rawgl.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
+        rawgl.glDisable(GL.GL_LIGHTING)
+        rawgl.glDisable(GL.GL_CULL_FACE)
+        rawgl.glDepthMask(GL.GL_FALSE)
+        rawgl.glEnable(GL.GL_BLEND)
+        rawgl.glMatrixMode(GL.GL_MODELVIEW)
+        rawgl.glPushMatrix()
         load_matrix(renderer.view)
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glEnableClientState(GL.GL_COLOR_ARRAY)
         renderer.state.forget()
         renderer.state.lighting = False
         order = sorted(groups, key=lambda k: k[1] != "alpha")  # alpha first, then additive
@@ -376,7 +377,7 @@ class BillboardBatch:
                 pos, sizes, colors = pos[far_first], sizes[far_first], colors[far_first]
             *_, indices, (at, color_at, uv_at, index_at) = billboard_quads(
                 eye, pos, sizes, colors, self._uv)
-            GL.glBlendFunc(*BLEND_FUNCS[blend])
+            rawgl.glBlendFunc(*BLEND_FUNCS[blend])
             renderer.bind(tex, "clamp")
             # raw entry points with the kept pointers: PyOpenGL's array handling costs
             # several times the call (the arrays are kept: GL reads them at the draw)
@@ -384,13 +385,13 @@ class BillboardBatch:
             _texcoord_pointer(2, GL.GL_FLOAT, 0, uv_at)
             _color_pointer(4, GL.GL_FLOAT, 0, color_at)
             _draw_elements(GL.GL_QUADS, len(indices), GL.GL_UNSIGNED_INT, index_at)
-        GL.glDisableClientState(GL.GL_COLOR_ARRAY)
-        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glDisableClientState(GL.GL_COLOR_ARRAY)
+        rawgl.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glDisableClientState(GL.GL_VERTEX_ARRAY)
         for blend in sorted(tints, key=lambda b: b != "alpha"):  # the eye inside a cloud
             draw_tint(tints[blend], blend)
-        GL.glPopMatrix()
-        GL.glPopAttrib()
+        rawgl.glPopMatrix()
+        rawgl.glPopAttrib()
         renderer.state.forget()
 
     @staticmethod

@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 from OpenGL import GL
 
+from game.render import rawgl
+
 MODES = {3: GL.GL_TRIANGLES, 4: GL.GL_QUADS}
 
 
@@ -57,14 +59,14 @@ def draw_arrays(corners: int, verts, normals, texcoords, colors, indices) -> Non
         arrays.append((GL.GL_COLOR_ARRAY, colors,
                        lambda a: GL.glColorPointer(a.shape[1], GL.GL_FLOAT, 0, a)))
     for kind, data, pointer in arrays:
-        GL.glEnableClientState(kind)
+        rawgl.glEnableClientState(kind)
         pointer(data)
     if indices is not None:
         GL.glDrawElements(MODES[corners], len(indices), GL.GL_UNSIGNED_INT, indices)
     else:
         GL.glDrawArrays(MODES[corners], 0, len(verts))
     for kind, _, _ in arrays:
-        GL.glDisableClientState(kind)
+        rawgl.glDisableClientState(kind)
 
 
 class KeyframeMesh:

@@ -21,6 +21,8 @@ from OpenGL.raw.GL.VERSION.GL_1_0 import glLoadMatrixf as _load
 from OpenGL.raw.GL.VERSION.GL_1_0 import glMultMatrixf as _mult
 from pyglm import glm
 
+from game.render import rawgl
+
 BLEND_FUNCS = {  # the transparent pass's modes (see RecordingRenderer.blend)
     "add": (GL.GL_SRC_ALPHA, GL.GL_ONE),
     "alpha": (GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA),
@@ -75,37 +77,37 @@ class GLState:
             return
         if name:
             if not self.texture:
-                GL.glEnable(GL.GL_TEXTURE_2D)
-            GL.glBindTexture(GL.GL_TEXTURE_2D, name)
+                rawgl.glEnable(GL.GL_TEXTURE_2D)
+            rawgl.glBindTexture(GL.GL_TEXTURE_2D, name)
         else:
-            GL.glDisable(GL.GL_TEXTURE_2D)
+            rawgl.glDisable(GL.GL_TEXTURE_2D)
         self.texture = name
 
     def set_lighting(self, on: bool) -> None:
         if on is not self.lighting:
-            (GL.glEnable if on else GL.glDisable)(GL.GL_LIGHTING)
+            (rawgl.glEnable if on else rawgl.glDisable)(GL.GL_LIGHTING)
             self.lighting = on
 
     def set_blend(self, mode: str | None) -> None:
         """Blending off (None), or on with a mode of :data:`BLEND_FUNCS`."""
         on = mode is not None
         if on is not self.blending:
-            (GL.glEnable if on else GL.glDisable)(GL.GL_BLEND)
+            (rawgl.glEnable if on else rawgl.glDisable)(GL.GL_BLEND)
             self.blending = on
         if on:
             func = BLEND_FUNCS[mode]
             if func != self.blend_func:
-                GL.glBlendFunc(*func)
+                rawgl.glBlendFunc(*func)
                 self.blend_func = func
 
     def set_color(self, c: tuple) -> None:
         if c != self.color:
-            GL.glColor4f(*c)
+            rawgl.glColor4f(*c)
             self.color = c
 
     def set_line_width(self, width: float) -> None:
         if width != self.line_width:
-            GL.glLineWidth(width)
+            rawgl.glLineWidth(width)
             self.line_width = width
 
     def set_surface(self, color, emission, specular, shininess) -> None:
@@ -115,16 +117,19 @@ class GLState:
             return
         c = as4(color)
         last = self.surface
+        # raw glMaterialfv with pointers into PyGLM vectors (see game.render.rawgl); each
+        # vector is held in a name until the call: a pointer does not keep it alive
+        face = GL.GL_FRONT_AND_BACK
         if last is None or last[0] != color:
-            GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT_AND_DIFFUSE,
-                            np.array(c, np.float32))
+            v = glm.vec4(*c)
+            rawgl.glMaterialfv(face, GL.GL_AMBIENT_AND_DIFFUSE, glm.value_ptr(v))
         if last is None or last[2] != specular:
-            GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR,
-                            np.array(as4(specular), np.float32))
+            v = glm.vec4(*as4(specular))
+            rawgl.glMaterialfv(face, GL.GL_SPECULAR, glm.value_ptr(v))
         if last is None or last[3] != shininess:
-            GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, float(shininess))
+            rawgl.glMaterialf(face, GL.GL_SHININESS, float(shininess))
         if last is None or last[1] != emission:
-            GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_EMISSION,
-                            np.array(as4(emission), np.float32))
+            v = glm.vec4(*as4(emission))
+            rawgl.glMaterialfv(face, GL.GL_EMISSION, glm.value_ptr(v))
         self.surface = key
         self.set_color(c)

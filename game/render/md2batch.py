@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 from OpenGL import GL
 
+from game.render import rawgl
 from game.render.geometry import gl_rows
 from game.render.glstate import load_matrix
 
@@ -142,11 +143,11 @@ class Md2Batch:
         st = renderer.state
         lit_before = st.lighting
         st.set_blend(None)  # the opaque pass's
-        GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glPushMatrix()
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glMatrixMode(GL.GL_MODELVIEW)
+        rawgl.glPushMatrix()
+        rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        rawgl.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         few = {key: g for key, g in groups.items() if len(g[1]) < MIN_BATCH}
         for (_, texture, lit), (mesh, fa, fb, ts, models) in few.items():
             st.set_lighting(lit)
@@ -175,9 +176,9 @@ class Md2Batch:
             GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
             GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tex)
             GL.glDrawElements(GL.GL_TRIANGLES, len(idx), GL.GL_UNSIGNED_INT, idx)
-        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glPopMatrix()
+        rawgl.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glDisableClientState(GL.GL_NORMAL_ARRAY)
+        rawgl.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glPopMatrix()
         if lit_before is not None:
             st.set_lighting(lit_before)

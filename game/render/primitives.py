@@ -17,6 +17,7 @@ import numpy as np
 from OpenGL import GL
 from pyglm import glm
 
+from game.render import rawgl
 from game.render.cull import planes_in, sphere_outside
 from game.render.detail import sky_detail, sphere_detail
 from game.render.geometry import (
@@ -70,7 +71,7 @@ class Primitives:
         self.bind(skin)
         self._surface(color)
         self.load_model()
-        GL.glCallList(lst)
+        rawgl.glCallList(lst)
 
     def sphere(
         self,
@@ -111,16 +112,16 @@ class Primitives:
         self.bind(texture)
         self._surface(color, emission)
         if inside:  # from inside, GLU's s runs right to left: flip it so panoramas read on
-            GL.glMatrixMode(GL.GL_TEXTURE)
-            GL.glPushMatrix()
+            rawgl.glMatrixMode(GL.GL_TEXTURE)
+            rawgl.glPushMatrix()
             GL.glScalef(-1.0, 1.0, 1.0)
-            GL.glMatrixMode(GL.GL_MODELVIEW)
+            rawgl.glMatrixMode(GL.GL_MODELVIEW)
         self.load_model(m)
-        GL.glCallList(lst)
+        rawgl.glCallList(lst)
         if inside:
-            GL.glMatrixMode(GL.GL_TEXTURE)
-            GL.glPopMatrix()
-            GL.glMatrixMode(GL.GL_MODELVIEW)
+            rawgl.glMatrixMode(GL.GL_TEXTURE)
+            rawgl.glPopMatrix()
+            rawgl.glMatrixMode(GL.GL_MODELVIEW)
 
     def _radius_px(self, radius: float, m: glm.mat4 | None = None) -> float:
         """How many pixels a sphere of ``radius`` (model units) at the origin of matrix
@@ -218,22 +219,22 @@ class Primitives:
         self._surface(WHITE, specular=(0.0, 0.0, 0.0))  # a dull ground whatever the material
         # With no specular there is nothing to add after texturing: one colour per
         # fragment is the same picture and a little less work for every ground pixel.
-        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SINGLE_COLOR)
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SINGLE_COLOR)
+        rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        rawgl.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
         GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
         GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, uvs)
         GL.glDrawElements(GL.GL_TRIANGLES, len(surfaces), GL.GL_UNSIGNED_INT, surfaces)
         if len(skirts):  # seen from either side: a gap may open toward the eye or away
-            GL.glDisable(GL.GL_CULL_FACE)
+            rawgl.glDisable(GL.GL_CULL_FACE)
             GL.glDrawElements(GL.GL_TRIANGLES, len(skirts), GL.GL_UNSIGNED_INT, skirts)
-            GL.glEnable(GL.GL_CULL_FACE)
-        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+            rawgl.glEnable(GL.GL_CULL_FACE)
+        rawgl.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glDisableClientState(GL.GL_NORMAL_ARRAY)
+        rawgl.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
 
     def md2(self, model, frame_a: int, frame_b: int, t: float, skin: str | None = None):
         """An MD2 keyframe model morphed between two frames by t in [0, 1]."""
@@ -284,10 +285,10 @@ class Primitives:
         if self._transparent:
             st.set_blend(self._style[3])
         self.load_model()
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glVertexPointer(3, GL.GL_FLOAT, 0, pts)
         GL.glDrawArrays(GL.GL_LINE_LOOP if loop else GL.GL_LINE_STRIP, 0, len(pts))
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glDisableClientState(GL.GL_VERTEX_ARRAY)
         if lit is not None:
             st.set_lighting(lit)
 
@@ -321,13 +322,13 @@ class Primitives:
         tracking = lit and colors is not None
         self.load_model()
         if tracking:
-            GL.glEnable(GL.GL_COLOR_MATERIAL)
+            rawgl.glEnable(GL.GL_COLOR_MATERIAL)
         if static:
-            GL.glCallList(lst)
+            rawgl.glCallList(lst)
         else:
             draw_arrays(corners, *arrays)
         if tracking:
-            GL.glDisable(GL.GL_COLOR_MATERIAL)
+            rawgl.glDisable(GL.GL_COLOR_MATERIAL)
             st.surface = None  # the colours overwrote the material's ambient and diffuse
         if colors is not None:
             st.color = None  # GL leaves the current colour undefined after a colour array

@@ -40,6 +40,7 @@ from pyglm import glm
 from game.core.assets import Assets
 from game.core.draw import Fog, RenderSettings, View, default_view
 from game.core.errors import UserError
+from game.render import rawgl
 from game.render.billboards import BillboardBatch
 from game.render.cull import frustum_planes
 from game.render.glstate import GLState, as4, floats4, load_matrix
@@ -109,13 +110,13 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
 
     # -- set-up --------------------------------------------------------------------
     def init_gl(self) -> None:
-        GL.glEnable(GL.GL_DEPTH_TEST)
+        rawgl.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthFunc(GL.GL_LEQUAL)
-        GL.glEnable(GL.GL_CULL_FACE)
+        rawgl.glEnable(GL.GL_CULL_FACE)
         GL.glCullFace(GL.GL_BACK)
-        GL.glEnable(GL.GL_NORMALIZE)  # objects scale meshes; normals must stay unit
+        rawgl.glEnable(GL.GL_NORMALIZE)  # objects scale meshes; normals must stay unit
         GL.glShadeModel(GL.GL_SMOOTH)
-        GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+        rawgl.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
         GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
         GL.glHint(GL.GL_PERSPECTIVE_CORRECTION_HINT, GL.GL_NICEST)
         # per-vertex colours of lit triangles/quads drive ambient and diffuse
@@ -124,7 +125,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
     def resize(self, size) -> None:
         """A new viewport size; the projection follows its aspect next frame."""
         self.size = (max(1, int(size[0])), max(1, int(size[1])))
-        GL.glViewport(0, 0, *self.size)
+        rawgl.glViewport(0, 0, *self.size)
 
     def set_level_folder(self, folder) -> None:
         """Resolve asset names in ``folder`` first (a world's own resolver overrides it)."""
@@ -167,9 +168,9 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         self.eye = glm.vec3(cam.eye)
         self.far = float(cam.far)
         self._planes = None
-        GL.glMatrixMode(GL.GL_PROJECTION)
+        rawgl.glMatrixMode(GL.GL_PROJECTION)
         load_matrix(self.proj)
-        GL.glMatrixMode(GL.GL_MODELVIEW)
+        rawgl.glMatrixMode(GL.GL_MODELVIEW)
         self._load_view()
 
     def planes(self) -> list[tuple]:
@@ -200,7 +201,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         _light_model(GL.GL_LIGHT_MODEL_AMBIENT, glm.value_ptr(values))
         count = min(len(lights), MAX_LIGHTS)
         for i in range(count, max(self._lights_on, 1)):  # light 0 may be another's
-            GL.glDisable(GL.GL_LIGHT0 + i)
+            rawgl.glDisable(GL.GL_LIGHT0 + i)
         for i, light in enumerate(lights[:MAX_LIGHTS]):
             n = GL.GL_LIGHT0 + i
             p = light.position
@@ -211,7 +212,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
             _light(n, GL.GL_SPECULAR, glm.value_ptr(values))
             values = glm.vec4(*as4(light.ambient))
             _light(n, GL.GL_AMBIENT, glm.value_ptr(values))
-            GL.glEnable(n)
+            rawgl.glEnable(n)
         self._lights_on = count
 
     def _surface(self, color, emission=NO_EMISSION, specular=None) -> None:
@@ -245,7 +246,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         """Start the blended pass: depth writes off, additive blending."""
         self.flush_opaque()
         self._draw_sky_behind()
-        GL.glDepthMask(GL.GL_FALSE)
+        rawgl.glDepthMask(GL.GL_FALSE)
         self._transparent = True
         self.state.set_blend(self._style[3])
 
@@ -254,7 +255,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         self.batch.flush(self)
         self._transparent = False
         self.state.set_blend(None)
-        GL.glDepthMask(GL.GL_TRUE)
+        rawgl.glDepthMask(GL.GL_TRUE)
 
     # -- the HUD (screen space: pixels from the top-left corner) -------------------
     def hud_text(self, x: int, y: int, text: str, color=(1.0, 1.0, 1.0, 1.0), size: int = 18):
@@ -343,15 +344,15 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         st = self.state
         st.forget()  # whatever ran between frames may have changed anything
         settings = world.settings
-        GL.glViewport(0, 0, *self.size)
+        rawgl.glViewport(0, 0, *self.size)
         clear = settings.clear_color
         if settings.sky_sphere is not None and settings.fog is not None:
             clear = settings.fog.color  # the sky covers the background; see draw_sky_sphere
-        GL.glClearColor(*as4(clear))
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-        GL.glDepthMask(GL.GL_TRUE)
-        GL.glEnable(GL.GL_DEPTH_TEST)  # init_gl's, again: other GL code may have run
-        GL.glEnable(GL.GL_CULL_FACE)  # (a frame without culling costs twice the fill)
+        rawgl.glClearColor(*as4(clear))
+        rawgl.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        rawgl.glDepthMask(GL.GL_TRUE)
+        rawgl.glEnable(GL.GL_DEPTH_TEST)  # init_gl's, again: other GL code may have run
+        rawgl.glEnable(GL.GL_CULL_FACE)  # (a frame without culling costs twice the fill)
         st.set_blend(None)
         self.set_view(self.view_of(world, self.alpha))
         st.set_lighting(True)
@@ -362,7 +363,7 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         self.flush_opaque()
         self._draw_sky_behind()
         self.batch.flush(self)
-        GL.glDisable(GL.GL_FOG)
+        rawgl.glDisable(GL.GL_FOG)
         if hud:
             spec = world.spec  # the game's HUD comes with the world it built
             if spec is not None and spec.hud is not None:
@@ -393,9 +394,9 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
         settings, self._sky = self._sky, None
         if settings is not None and (settings.skybox or settings.sky_sphere is not None):
             lit = self.state.lighting
-            GL.glDepthRange(1.0, 1.0)
+            rawgl.glDepthRange(1.0, 1.0)
             self.draw_sky(settings)
-            GL.glDepthRange(0.0, 1.0)
+            rawgl.glDepthRange(0.0, 1.0)
             if lit is not None:
                 self.state.set_lighting(lit)
 
@@ -410,13 +411,13 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
 
     def set_fog(self, fog: Fog | None) -> None:
         if fog is None:
-            GL.glDisable(GL.GL_FOG)
+            rawgl.glDisable(GL.GL_FOG)
             return
-        GL.glEnable(GL.GL_FOG)
-        GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
+        rawgl.glEnable(GL.GL_FOG)
+        rawgl.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
         GL.glFogfv(GL.GL_FOG_COLOR, floats4(fog.color))
-        GL.glFogf(GL.GL_FOG_START, float(fog.start))
-        GL.glFogf(GL.GL_FOG_END, float(fog.end))
+        rawgl.glFogf(GL.GL_FOG_START, float(fog.start))
+        rawgl.glFogf(GL.GL_FOG_END, float(fog.end))
 
     def flush_opaque(self) -> None:
         """Draw what the opaque pass queued now: its shapes and MD2 models, then its

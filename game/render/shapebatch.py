@@ -34,6 +34,7 @@ import numpy as np
 from OpenGL import GL
 from pyglm import glm
 
+from game.render import rawgl
 from game.render.detail import ROUND_LEVELS, SPHERE_LEVELS
 from game.render.md2batch import normal_rows
 from game.render.solids import unit_box, unit_cylinder, unit_sphere
@@ -190,28 +191,28 @@ class ShapeBatch:
         st.set_blend(None)  # the opaque pass's
         st.bind(0)
         renderer.load_model(IDENTITY)  # the parts are in world space: the view alone
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glEnableClientState(GL.GL_NORMAL_ARRAY)
+        rawgl.glEnableClientState(GL.GL_COLOR_ARRAY)
         for (emission, specular, shininess, lit), group in groups.items():
             verts, norms, cols, tris = self.arrays(group, eye, ppr, renderer.sphere_error_px)
             st.set_lighting(lit)
             # the material's other terms first: while GL_COLOR_MATERIAL is on, the
             # colours own the ambient and diffuse ones
             st.set_surface(WHITE, emission, specular, shininess)
-            GL.glEnable(GL.GL_COLOR_MATERIAL)
+            rawgl.glEnable(GL.GL_COLOR_MATERIAL)
             GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
             GL.glNormalPointer(GL.GL_FLOAT, 0, norms)
             GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
             GL.glDrawElements(GL.GL_TRIANGLES, len(tris), GL.GL_UNSIGNED_INT, tris)
-            GL.glDisable(GL.GL_COLOR_MATERIAL)
+            rawgl.glDisable(GL.GL_COLOR_MATERIAL)
             # the colour array set the current colour and the ambient and diffuse terms;
             # the emission, specular and shininess are as set (a material change costs
             # Mesa about 16,000 instructions: the next surface with these keeps them)
             st.surface, st.color = (None, emission, specular, shininess), None
-        GL.glDisableClientState(GL.GL_COLOR_ARRAY)
-        GL.glDisableClientState(GL.GL_NORMAL_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glDisableClientState(GL.GL_COLOR_ARRAY)
+        rawgl.glDisableClientState(GL.GL_NORMAL_ARRAY)
+        rawgl.glDisableClientState(GL.GL_VERTEX_ARRAY)
         if lit_before is not None:
             st.set_lighting(lit_before)
 

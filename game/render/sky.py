@@ -13,6 +13,7 @@ import numpy as np
 from OpenGL import GL
 from pyglm import glm
 
+from game.render import rawgl
 from game.render.detail import sky_detail
 from game.render.geometry import checked_arrays, draw_arrays
 from game.render.glstate import as4, load_matrix
@@ -41,18 +42,18 @@ def draw_skybox(renderer, texture: str, size: float) -> None:
     # centred on the eye with depth writes off, its size only has to beat the far plane
     s = min(float(size), renderer.far / 1.8)
     lst = renderer.lists.get(("skybox", names, s), lambda: _compile_skybox(names, s))
-    GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
-    GL.glDisable(GL.GL_LIGHTING)
-    GL.glDisable(GL.GL_FOG)
-    GL.glDisable(GL.GL_CULL_FACE)
-    GL.glDepthMask(GL.GL_FALSE)
-    GL.glEnable(GL.GL_TEXTURE_2D)
-    GL.glColor4f(1, 1, 1, 1)
-    GL.glPushMatrix()
+    rawgl.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    rawgl.glDisable(GL.GL_LIGHTING)
+    rawgl.glDisable(GL.GL_FOG)
+    rawgl.glDisable(GL.GL_CULL_FACE)
+    rawgl.glDepthMask(GL.GL_FALSE)
+    rawgl.glEnable(GL.GL_TEXTURE_2D)
+    rawgl.glColor4f(1, 1, 1, 1)
+    rawgl.glPushMatrix()
     load_matrix(glm.translate(renderer.view, renderer.eye))
-    GL.glCallList(lst)
-    GL.glPopMatrix()
-    GL.glPopAttrib()
+    rawgl.glCallList(lst)
+    rawgl.glPopMatrix()
+    rawgl.glPopAttrib()
     renderer.state.forget()
 
 
@@ -60,7 +61,7 @@ def _compile_skybox(names, s: float) -> None:
     """The six faces of half-size ``s`` round the origin, each with its texture bound."""
     for (n, right, up), tex in zip(FACE_AXES, names, strict=True):
         n, right, up = glm.vec3(n), glm.vec3(right), glm.vec3(up)
-        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        rawgl.glBindTexture(GL.GL_TEXTURE_2D, tex)
         GL.glBegin(GL.GL_QUADS)
         for tu, tv in ((0, 0), (1, 0), (1, 1), (0, 1)):
             p = (n + right * (2 * tu - 1) + up * (2 * tv - 1)) * s
@@ -148,10 +149,10 @@ def draw_sky_sphere(renderer, texture: str | None, radius: float, fog=None) -> f
     key = ("sky", textured, slices, None if fog is None else
            (float(fog.start), float(fog.end), tuple(float(c) for c in tuple(fog.color)[:3])))
     lst = renderer.lists.get(key, lambda: _compile_sky(fog, textured, slices))
-    GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_TEXTURE_BIT)
-    GL.glDisable(GL.GL_FOG)
-    GL.glDisable(GL.GL_CULL_FACE)
-    GL.glDepthMask(GL.GL_FALSE)
+    rawgl.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_TEXTURE_BIT)
+    rawgl.glDisable(GL.GL_FOG)
+    rawgl.glDisable(GL.GL_CULL_FACE)
+    rawgl.glDepthMask(GL.GL_FALSE)
     st = renderer.state
     st.forget()
     st.set_lighting(False)
@@ -160,13 +161,13 @@ def draw_sky_sphere(renderer, texture: str | None, radius: float, fog=None) -> f
         st.bind(renderer.texture_name(texture, "repeat", sky_filter(renderer, texture)))
     else:
         st.bind(0)
-    GL.glColor4f(1.0, 1.0, 1.0, 1.0)  # a sky without haze takes the current colour
-    GL.glPushMatrix()
+    rawgl.glColor4f(1.0, 1.0, 1.0, 1.0)  # a sky without haze takes the current colour
+    rawgl.glPushMatrix()
     radius = min(float(radius), renderer.far * SKY_IN_FAR)
     load_matrix(glm.scale(glm.translate(renderer.view, renderer.eye), glm.vec3(radius)))
-    GL.glCallList(lst)
-    GL.glPopMatrix()
-    GL.glPopAttrib()
+    rawgl.glCallList(lst)
+    rawgl.glPopMatrix()
+    rawgl.glPopAttrib()
     st.forget()
     return radius
 
