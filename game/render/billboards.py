@@ -49,6 +49,8 @@ SPRITE_SIGMA = 0.35  # half-widths: a sprite's alpha falls off as exp(-r^2 / 2 s
 TINT_LEAST = 0.5 / 255  # a tint weaker than half a step of 8-bit colour is left out
 NEAR_DEPTH = 1e-3  # units; a particle this close in front of the eye (or behind) is skipped
 CACHED_COUNTS = 8  # quad counts whose arrays are kept (a frame's groups, a few frames')
+CACHED_QUADS = 4096  # quads: larger groups' arrays are made afresh (memory, not numpy calls)
+JOINED_PARTICLES = 4096  # columns joined for one look at most (a look's temporaries)
 
 
 def billboard_quads(eye, pos, sizes, colors, cache: dict | None = None):
@@ -114,7 +116,7 @@ def _corners(n: int, cache: dict | None) -> tuple:
                    + np.arange(n, dtype=np.uint32)[:, None]).reshape(-1)
         arrays = (verts, cols, tex, indices)
         got = (*arrays, tuple(ctypes.c_void_p(a.ctypes.data) for a in arrays))
-        if cache is not None:
+        if cache is not None and n <= CACHED_QUADS:  # a huge cloud's are not held
             if len(cache) >= CACHED_COUNTS:
                 cache.clear()
             cache[n] = got
@@ -276,9 +278,10 @@ def _looked(items: list) -> list:
             out.append(item)
             i += 1
             continue
-        j = i + 1
+        j, n = i + 1, item[0].shape[1]
         while (j < len(items) and len(items[j]) == 4 and items[j][1] is item[1]
-               and items[j][2] == item[2]):
+               and items[j][2] == item[2] and n + items[j][0].shape[1] <= JOINED_PARTICLES):
+            n += items[j][0].shape[1]
             j += 1
         columns = item[0] if j == i + 1 else np.concatenate([c[0] for c in items[i:j]], axis=1)
         out.append(item[1](columns, item[2]))
