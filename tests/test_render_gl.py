@@ -200,7 +200,7 @@ def test_particle_columns_queued_together_are_looked_at_in_one_call(r):
 
     def draw(g):
         for f in parts:
-            g.particle_columns(f, look, 0.01, "white")
+            g._particle_columns(f, look, 0.01, "white")
 
     img = frame(r, scene(draw, transparent=True))
     assert seen == [80]  # both emitters' in one go

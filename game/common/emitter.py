@@ -481,11 +481,11 @@ class Emitter(GameObject):
         """All live particles in one array draw."""
         if self.count == 0:
             return
-        # the GL renderer works out every emitter's look in one go (numpy's price is
-        # per call, not per particle); any other renderer is given the arrays
+        # the GL renderer looks at every emitter's in one go (numpy's price is per call,
+        # not per particle): a hook beside the drawing interface; others get the arrays
         back = (1.0 - renderer.alpha) * (self.world.dt if self.world else 0.0)
         tex, blend = self.spec.texture, self.spec.blend
-        queue = getattr(renderer, "particle_columns", None)
+        queue = getattr(renderer, "_particle_columns", None)
         if queue is None:
             return renderer.particles(*self.look_of(self.fields, back), tex, blend)
         queue(self.fields, self.look_of, back, tex, blend)

@@ -165,8 +165,8 @@ class Primitives:
         self.batch.add_many(texture, pos, sizes, colors,
                             "alpha" if blend == "alpha" else self._style[3])
 
-    def particle_columns(self, columns, look, arg, texture: str = "glow",
-                         blend: str = "add") -> None:
+    def _particle_columns(self, columns, look, arg, texture: str = "glow",
+                          blend: str = "add") -> None:
         """Particles as columns that ``look(columns, arg)`` turns into the arrays of
         :meth:`particles`: queued as they are, so that the batch works out the look of
         those queued one after another with the same ``look`` and ``arg`` in one go
