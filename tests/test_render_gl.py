@@ -126,12 +126,17 @@ def test_additive_blending_adds(r):
 def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
     from OpenGL import GL
 
+    from game.render import billboards
+
     register_white(r)
     calls = []
     arrays, elements = GL.glDrawArrays, GL.glDrawElements
     monkeypatch.setattr(GL, "glDrawArrays", lambda *a: (calls.append(a[:1]), arrays(*a)))
     monkeypatch.setattr(GL, "glDrawElements",
                         lambda *a: (calls.append(a[:2]), elements(*a)))
+    raw = billboards._draw_elements  # the batch draws through the raw entry point
+    monkeypatch.setattr(billboards, "_draw_elements",
+                        lambda *a: (calls.append(a[:2]), raw(*a)))
     monkeypatch.setattr(GL, "glBegin", lambda *a: calls.append(("glBegin",)))
     n = 300
     pos = np.random.default_rng(1).uniform(-1, 1, (n, 3)).astype(np.float32)
@@ -146,6 +151,86 @@ def test_billboards_and_particles_share_one_array_draw(r, monkeypatch):
     assert (lum(img) > 50).sum() > 100
 
 
+def test_the_batch_keeps_its_arrays_per_count_and_skips_pyopengls_array_calls(r, monkeypatch):
+    from OpenGL import GL
+
+    from game.render import billboards
+
+    rng = np.random.default_rng(2)
+    pos = rng.uniform(-1, 1, (5, 3)).astype(np.float32)
+    colors = rng.uniform(0, 1, (5, 4)).astype(np.float32)
+    cache = {}
+    verts, cols, tex, indices, _ = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1),
+                                                              colors, cache)
+    assert verts.shape == (4, 5, 3) and cols.shape == (4, 5, 4) and tex.shape == (4, 5, 2)
+    assert np.array_equal(tex, np.repeat(billboards.CORNERS_UV[:, None], 5, 1))
+    assert np.array_equal(cols, np.broadcast_to(colors, (4, 5, 4)))
+    assert np.allclose(verts.mean(axis=0), pos, atol=1e-6)  # centred on each
+    assert list(indices[:4]) == [0, 5, 10, 15]
+    again = billboards.billboard_quads((0, -6, 0), pos, np.full(5, 0.1), colors, cache)
+    assert again[0] is verts  # kept for the count: only positions and colours rewritten
+    register_white(r)
+    used = []
+    for name in ("glVertexPointer", "glTexCoordPointer", "glColorPointer", "glDrawElements"):
+        monkeypatch.setattr(GL, name, lambda *a, name=name: used.append(name))
+    img = frame(r, scene(lambda g: g.particles(pos, np.full(5, 0.2), np.ones((5, 4)), "white"),
+                         transparent=True))
+    assert used == [] and (lum(img) > 50).sum() > 20
+
+
+def test_particle_columns_queued_together_are_looked_at_in_one_call(r):
+    from game.common.emitter import Emitter
+
+    register_white(r)
+    rng = np.random.default_rng(4)
+    parts = []
+    for n in (30, 50):
+        f = np.zeros((26, n))
+        f[0:3] = rng.uniform(-1, 1, (3, n))
+        f[4:7] = rng.uniform(-1, 1, (3, n))
+        f[3], f[12] = rng.uniform(0, 1, n), 1.0  # age, life
+        f[13], f[18] = 0.05, 0.1  # sizes
+        f[14:18], f[19:23] = 1.0, 0.2  # colours
+        parts.append(f)
+    seen = []
+
+    def look(columns, back):
+        seen.append(columns.shape[1])
+        return Emitter.look_of(columns, back)
+
+    def draw(g):
+        for f in parts:
+            g._particle_columns(f, look, 0.01, "white")
+
+    img = frame(r, scene(draw, transparent=True))
+    assert seen == [80]  # both emitters' in one go
+    eager = frame(r, scene(lambda g: [g.particles(*Emitter.look_of(f, 0.01), "white")
+                                      for f in parts], transparent=True))
+    assert np.array_equal(img, eager) and (lum(img) > 20).sum() > 50
+
+
+def test_a_frame_sets_its_state_through_the_raw_entry_points(r, monkeypatch):
+    from OpenGL import GL
+
+    from game.render import rawgl
+
+    register_white(r)
+
+    def draw(g):
+        g.material(specular=(0.5, 0.5, 0.5), shininess=40.0, emission=(0.1, 0, 0))
+        g.sphere(1.0, "white", (0.2, 0.8, 0.4, 1.0))
+        g.billboard((0, -2, 0), 0.3, "white")
+
+    world = scene(draw, lights=[sun_from((1, 0, 0))])
+    reference = frame(r, world)
+    used = []
+    for name in rawgl.__all__:
+        monkeypatch.setattr(GL, name, lambda *a, name=name: used.append(name))
+    again = frame(r, world)
+    assert used == [] and np.array_equal(again, reference)
+    assert lum(again).max() > 100
+
+
 def test_the_saved_png_is_not_upside_down(r, tmp_path):
     # a bright sphere above the view axis only: the top half of the picture
     world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])
@@ -156,6 +241,18 @@ def test_the_saved_png_is_not_upside_down(r, tmp_path):
     img = np.frombuffer(pygame.image.tobytes(surf, "RGB"), np.uint8).reshape(H, W, 3)
     top, bottom = lum(img[: H // 2]).mean(), lum(img[H // 2:]).mean()
     assert top > 5 and bottom < 1
+
+
+def test_pixels_are_read_through_the_raw_entry_point_into_a_kept_buffer(r, monkeypatch):
+    from OpenGL import GL
+
+    world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])
+    monkeypatch.setattr(GL, "glReadPixels", lambda *a: pytest.fail("PyOpenGL's read"))
+    first = frame(r, world)
+    kept = r._pixels[0]
+    again = frame(r, world)
+    assert r._pixels[0] is kept and again is not first and np.array_equal(again, first)
+    assert lum(first[: H // 2]).mean() > 5 and lum(first[H // 2:]).mean() < 1  # upright
 
 
 def test_hud_text_lands_at_its_pixel_position_from_the_top_left(r):

@@ -23,13 +23,19 @@ middling ones), the group's cap is lowered to the one level at which they do not
 
 from __future__ import annotations
 
+import ctypes
 import functools
 import itertools
 import math
 
 import numpy as np
 from OpenGL import GL
+from OpenGL.raw.GL.VERSION.GL_1_1 import glColorPointer as _color_pointer
+from OpenGL.raw.GL.VERSION.GL_1_1 import glDrawElements as _draw_elements
+from OpenGL.raw.GL.VERSION.GL_1_1 import glTexCoordPointer as _texcoord_pointer
+from OpenGL.raw.GL.VERSION.GL_1_1 import glVertexPointer as _vertex_pointer
 
+from game.render import rawgl
 from game.render.glstate import BLEND_FUNCS, load_matrix
 
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
@@ -42,16 +48,22 @@ SPRITE_SIGMA = 0.35  # half-widths: a sprite's alpha falls off as exp(-r^2 / 2 s
 # from its middle (glow.png: 0.98 at the middle, 0.6 at 0.35, 0.09 at 0.75)
 TINT_LEAST = 0.5 / 255  # a tint weaker than half a step of 8-bit colour is left out
 NEAR_DEPTH = 1e-3  # units; a particle this close in front of the eye (or behind) is skipped
+CACHED_COUNTS = 8  # quad counts whose arrays are kept (a frame's groups, a few frames')
+CACHED_QUADS = 4096  # quads: larger groups' arrays are made afresh (memory, not numpy calls)
+JOINED_PARTICLES = 4096  # columns joined for one look at most (a look's temporaries)
 
 
 def billboard_quads(eye, pos, sizes, colors, cache: dict | None = None):
-    """Camera-facing quads: vertices (4N, 3), texcoords (4N, 2), colours (4N, 4) and the
-    indices (4N,) uint32 that draw them as GL_QUADS.
+    """Camera-facing quads: vertices (4, N, 3), colours (4, N, 4), texcoords (4, N, 2)
+    and the indices (4N,) uint32 that draw them as GL_QUADS, all float32 but the
+    indices, then ctypes pointers to the four (the order GL is given them in).
 
     The vertices are stored corner by corner (every particle's first corner, then every
     second one...), quad q being vertices (q, N + q, 2N + q, 3N + q): each corner is then
     one contiguous array operation, where numpy pays a microsecond or more a call on a
-    frame's hundred particles and more again on strided or broadcast ones.
+    frame's hundred particles and more again on strided or broadcast ones. The arrays
+    are kept per count (``cache``), texcoords and indices written once: a frame writes
+    the positions and colours into them.
     """
     eye = np.asarray(eye, np.float32)
     pos = np.asarray(pos, np.float32)
@@ -79,29 +91,34 @@ def billboard_quads(eye, pos, sizes, colors, cache: dict | None = None):
         u[:, 1] = -(rx * wz)
         u[:, 2] = rx * wy - ry * wx
         u = _unit_times(u, sizes)
-    verts = np.empty((4, n, 3), np.float32)  # corners p - r - u, p + r - u, p + r + u, p - r + u
+    got = _corners(n, cache)
+    verts, cols = got[0], got[1]
+    # corners p - r - u, p + r - u, p + r + u, p - r + u
     minus, plus = pos - r, pos + r
     np.subtract(minus, u, out=verts[0])
     np.subtract(plus, u, out=verts[1])
     np.add(plus, u, out=verts[2])
     np.add(minus, u, out=verts[3])
-    tex, indices = _corners(n, cache)
-    colors = np.asarray(colors, np.float32)
-    cols = np.concatenate((colors, colors, colors, colors))
-    return verts.reshape(-1, 3), tex, cols, indices
+    cols[...] = colors  # the same colour at the four corners
+    return got
 
 
-def _corners(n: int, cache: dict | None) -> tuple[np.ndarray, np.ndarray]:
-    """Texcoords and quad indices of n corner-major quads (kept: the count rarely changes
-    between frames)."""
+def _corners(n: int, cache: dict | None) -> tuple:
+    """The arrays of n corner-major quads (:func:`billboard_quads`), texcoords and
+    indices filled in, and their pointers (kept: the count rarely changes between
+    frames)."""
     got = cache.get(n) if cache is not None else None
     if got is None:
-        tex = np.repeat(CORNERS_UV, n, axis=0)
+        verts = np.empty((4, n, 3), np.float32)
+        cols = np.empty((4, n, 4), np.float32)
+        tex = np.repeat(CORNERS_UV, n, axis=0).reshape(4, n, 2)
         indices = (np.arange(4, dtype=np.uint32)[None, :] * n
                    + np.arange(n, dtype=np.uint32)[:, None]).reshape(-1)
-        got = (tex, indices)
-        if cache is not None:
-            cache.clear()
+        arrays = (verts, cols, tex, indices)
+        got = (*arrays, tuple(ctypes.c_void_p(a.ctypes.data) for a in arrays))
+        if cache is not None and n <= CACHED_QUADS:  # a huge cloud's are not held
+            if len(cache) >= CACHED_COUNTS:
+                cache.clear()
             cache[n] = got
     return got
 
@@ -231,24 +248,45 @@ def draw_tint(tint, blend: str) -> None:
     else:
         total = max(a, 1e-9)
         r, g, b, a = r / total, g / total, b / total, min(a, 0.85)  # a veil of smoke
-    GL.glBlendFunc(*BLEND_FUNCS[blend])
-    GL.glDisable(GL.GL_TEXTURE_2D)
-    GL.glDisable(GL.GL_DEPTH_TEST)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glPushMatrix()
-    GL.glLoadIdentity()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glPushMatrix()
-    GL.glLoadIdentity()
-    GL.glColor4f(r, g, b, a)
+    rawgl.glBlendFunc(*BLEND_FUNCS[blend])
+    rawgl.glDisable(GL.GL_TEXTURE_2D)
+    rawgl.glDisable(GL.GL_DEPTH_TEST)
+    rawgl.glMatrixMode(GL.GL_PROJECTION)
+    rawgl.glPushMatrix()
+    rawgl.glLoadIdentity()
+    rawgl.glMatrixMode(GL.GL_MODELVIEW)
+    rawgl.glPushMatrix()
+    rawgl.glLoadIdentity()
+    rawgl.glColor4f(r, g, b, a)
     GL.glBegin(GL.GL_QUADS)
     for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
         GL.glVertex2f(x, y)
     GL.glEnd()
-    GL.glPopMatrix()
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glPopMatrix()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
+    rawgl.glPopMatrix()
+    rawgl.glMatrixMode(GL.GL_PROJECTION)
+    rawgl.glPopMatrix()
+    rawgl.glMatrixMode(GL.GL_MODELVIEW)
+
+
+def _looked(items: list) -> list:
+    """The queued parts as (positions, sizes, colours): columns queued one after another
+    with the same look joined, then looked at in one go (the same values, in order)."""
+    out, i = [], 0
+    while i < len(items):
+        item = items[i]
+        if len(item) == 3:
+            out.append(item)
+            i += 1
+            continue
+        j, n = i + 1, item[0].shape[1]
+        while (j < len(items) and len(items[j]) == 4 and items[j][1] is item[1]
+               and items[j][2] == item[2] and n + items[j][0].shape[1] <= JOINED_PARTICLES):
+            n += items[j][0].shape[1]
+            j += 1
+        columns = item[0] if j == i + 1 else np.concatenate([c[0] for c in items[i:j]], axis=1)
+        out.append(item[1](columns, item[2]))
+        i = j
+    return out
 
 
 class BillboardBatch:
@@ -258,7 +296,7 @@ class BillboardBatch:
         self.near_cap = True  # cap what near particles cost (False: draw them as they are)
         self._single: dict[tuple, tuple] = {}  # (texture, blend) -> (positions, sizes, colours)
         self._arrays: dict[tuple, list] = {}  # (texture, blend) -> [(pos, sizes, colors)]
-        self._uv: dict[int, tuple] = {}  # quad count -> texcoords, indices
+        self._uv: dict[int, tuple] = {}  # quad count -> its arrays and pointers
 
     def add(self, texture: str, position, size: float, color, blend: str = "add") -> None:
         """Queue one billboard at a world position; ``color`` is an (r, g, b, a) tuple."""
@@ -280,6 +318,11 @@ class BillboardBatch:
             colors = np.broadcast_to(colors, (n, 4))
         self._arrays.setdefault((texture, blend), []).append((positions, sizes, colors))
 
+    def add_columns(self, texture: str, columns, look, arg, blend: str = "add") -> None:
+        """Queue particles as columns that ``look(columns, arg)`` turns into (positions,
+        sizes, colours) when the batch is taken, with the next ones of the same look."""
+        self._arrays.setdefault((texture, blend), []).append((columns, look, arg, None))
+
     def take(self) -> dict[tuple, tuple]:
         """Empty the queue; return (texture, blend) -> (positions, sizes, colors) arrays."""
         groups: dict[tuple, list] = {}
@@ -291,7 +334,7 @@ class BillboardBatch:
                 np.array(ss, np.float32),
                 np.fromiter(chain(cs), np.float32, 4 * n).reshape(n, 4)))
         for key, items in self._arrays.items():
-            groups.setdefault(key, []).extend(items)
+            groups.setdefault(key, []).extend(_looked(items))
         self._single, self._arrays = {}, {}
         out = {}
         for key, parts in groups.items():
@@ -307,17 +350,17 @@ class BillboardBatch:
         if not groups:
             return
         eye = np.array(tuple(renderer.eye), np.float32)
-        GL.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
-        GL.glDisable(GL.GL_LIGHTING)
-        GL.glDisable(GL.GL_CULL_FACE)
-        GL.glDepthMask(GL.GL_FALSE)
-        GL.glEnable(GL.GL_BLEND)
-        GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glPushMatrix()
+        rawgl.glPushAttrib(GL.GL_ENABLE_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_COLOR_BUFFER_BIT)
+        rawgl.glDisable(GL.GL_LIGHTING)
+        rawgl.glDisable(GL.GL_CULL_FACE)
+        rawgl.glDepthMask(GL.GL_FALSE)
+        rawgl.glEnable(GL.GL_BLEND)
+        rawgl.glMatrixMode(GL.GL_MODELVIEW)
+        rawgl.glPushMatrix()
         load_matrix(renderer.view)
-        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
-        GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glEnableClientState(GL.GL_COLOR_ARRAY)
+        rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        rawgl.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glEnableClientState(GL.GL_COLOR_ARRAY)
         renderer.state.forget()
         renderer.state.lighting = False
         order = sorted(groups, key=lambda k: k[1] != "alpha")  # alpha first, then additive
@@ -335,20 +378,23 @@ class BillboardBatch:
                 d = pos - eye
                 far_first = np.argsort(-np.einsum("ij,ij->i", d, d), kind="stable")
                 pos, sizes, colors = pos[far_first], sizes[far_first], colors[far_first]
-            verts, tc, cols, indices = billboard_quads(eye, pos, sizes, colors, self._uv)
-            GL.glBlendFunc(*BLEND_FUNCS[blend])
+            *_, indices, (at, color_at, uv_at, index_at) = billboard_quads(
+                eye, pos, sizes, colors, self._uv)
+            rawgl.glBlendFunc(*BLEND_FUNCS[blend])
             renderer.bind(tex, "clamp")
-            GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
-            GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, tc)
-            GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
-            GL.glDrawElements(GL.GL_QUADS, len(indices), GL.GL_UNSIGNED_INT, indices)
-        GL.glDisableClientState(GL.GL_COLOR_ARRAY)
-        GL.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+            # raw entry points with the kept pointers: PyOpenGL's array handling costs
+            # several times the call (the arrays are kept: GL reads them at the draw)
+            _vertex_pointer(3, GL.GL_FLOAT, 0, at)
+            _texcoord_pointer(2, GL.GL_FLOAT, 0, uv_at)
+            _color_pointer(4, GL.GL_FLOAT, 0, color_at)
+            _draw_elements(GL.GL_QUADS, len(indices), GL.GL_UNSIGNED_INT, index_at)
+        rawgl.glDisableClientState(GL.GL_COLOR_ARRAY)
+        rawgl.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
+        rawgl.glDisableClientState(GL.GL_VERTEX_ARRAY)
         for blend in sorted(tints, key=lambda b: b != "alpha"):  # the eye inside a cloud
             draw_tint(tints[blend], blend)
-        GL.glPopMatrix()
-        GL.glPopAttrib()
+        rawgl.glPopMatrix()
+        rawgl.glPopAttrib()
         renderer.state.forget()
 
     @staticmethod
