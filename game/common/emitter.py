@@ -38,6 +38,7 @@ import numpy as np
 from pydantic import BaseModel, Field, model_validator
 from pyglm import glm
 
+from game.common.cone import basis, cone
 from game.common.ground import ground_height
 from game.common.particles import (
     COLUMNS,
@@ -200,21 +201,6 @@ def spec_of(params: BaseModel) -> EmitterSpec:
 
 # the UniformRange parameters drawn per particle, in the order of one block of uniform draws
 DRAWN = ("lifetime", "size_start", "size_end", "drag", "gravity", "speed", "spread_deg")
-
-
-def basis(axis: glm.vec3) -> tuple[glm.vec3, glm.vec3, glm.vec3]:
-    """(axis, u, v): the unit axis and two unit vectors square to it and each other."""
-    a = glm.normalize(axis)
-    helper = glm.vec3(1.0, 0.0, 0.0) if abs(a.x) < 0.9 else glm.vec3(0.0, 1.0, 0.0)
-    u = glm.normalize(glm.cross(a, helper))
-    return a, u, glm.cross(a, u)
-
-
-def cone(axis: glm.vec3, spread_rad: np.ndarray, phi: np.ndarray) -> np.ndarray:
-    """(n, 3) unit directions at angles ``spread_rad`` from ``axis``, turned ``phi`` round it."""
-    a, u, v = (np.array(tuple(w)) for w in basis(axis))
-    s, c = np.sin(spread_rad)[:, None], np.cos(spread_rad)[:, None]
-    return c * a + s * (np.cos(phi)[:, None] * u + np.sin(phi)[:, None] * v)
 
 
 class Emitter(GameObject):
