@@ -318,3 +318,23 @@ def test_particles_stepped_unseen_are_the_ones_stepped_in_view_bit_for_bit(look_
             assert unseen.rows.tobytes() == seen_rows.tobytes()
     assert unseen.rows.tobytes() == seen.rows.tobytes() and seen.count > 10
     assert state_hash(unseen_world) == state_hash(seen_world)
+
+
+def test_a_full_particle_buffer_holds_a_quarter_more_columns_than_its_limit_at_most():
+    """A level's particle budget pays for the buffer's slack (26 float64 rows a column):
+    an emitter kept at its max_particles grows its buffer to 1.25x that and no more."""
+    from game.common.particles import N_FIELDS, Particles
+
+    dt, limit = 1.0 / 60.0, 400
+    rng = np.random.default_rng(3)
+    parts, widest = Particles(limit, dt), 0
+    for _ in range(300):
+        k = limit - parts.live
+        new = np.zeros((N_FIELDS, k))
+        new[12] = rng.uniform(0.1, 2.0, k)  # life: some die every few steps
+        new[[7, 11]] = 1.0
+        parts.add(new)
+        parts.step(dt, False, False)
+        assert len(parts.columns()[0]) == parts.live  # looked at: the buffer is made
+        widest = max(widest, parts.buf.shape[1])
+    assert limit < widest <= limit + limit // 4

@@ -209,6 +209,26 @@ def test_particle_columns_queued_together_are_looked_at_in_one_call(r):
     assert np.array_equal(img, eager) and (lum(img) > 20).sum() > 50
 
 
+def test_a_batch_holds_a_bounded_number_of_particle_columns_and_looks_the_same():
+    """Full emitters' float64 columns are looked at once too many wait, not at the flush
+    (a level of 800 full emitters held every particle's columns at once: 80 MB more)."""
+    from game.common.emitter import Emitter
+    from game.render.billboards import JOINED_PARTICLES, BillboardBatch
+
+    rng = np.random.default_rng(5)
+    batch, parts = BillboardBatch(), []
+    for n in (3000, 1500, 2500, 100, 4000):
+        f = rng.uniform(0.1, 1.0, (26, n))
+        parts.append(f)
+        batch.add_columns("glow", f, Emitter.look_of, 0.01)
+        waiting = [i[0].shape[1] for i in batch._arrays[("glow", "add")] if len(i) == 4]
+        assert sum(waiting) <= JOINED_PARTICLES
+    got = batch.take()[("glow", "add")]
+    eager = [Emitter.look_of(f, 0.01) for f in parts]
+    for k in range(3):
+        assert np.array_equal(got[k], np.concatenate([e[k] for e in eager]))
+
+
 def test_a_frame_sets_its_state_through_the_raw_entry_points(r, monkeypatch):
     from OpenGL import GL
 

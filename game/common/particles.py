@@ -31,6 +31,7 @@ LOOK_START, LOOK_END = slice(13, 18), slice(18, 23)  # size0, col0 -> size1, col
 ROWS_OF = [0, 1, 2, 4, 5, 6, 3, 12, 13, 18, 14, 15, 16, 17, 19, 20, 21, 22, 23, 24]
 
 
+KEPT_SCRATCH = 256  # columns: buffers up to this size keep their step's scratch
 _AGES: dict[float, list[float]] = {}  # dt -> ages after 0, 1, 2, ... steps of it
 MAX_LIFE = 3600.0  # s; a lifetime longer than this is refused (RANGES allow 600)
 
@@ -70,7 +71,7 @@ class Particles:
     """
 
     def __init__(self, limit: int, dt: float, capacity: int = 16):
-        self.limit = limit  # the emitter's max_particles: the buffer grows to 1.5x it at most
+        self.limit = limit  # the emitter's max_particles: the buffer grows to 1.25x it at most
         self.dt: float | None = dt  # s; the step the deaths are counted in (None: by mask)
         self.live = 0  # particles alive
         self.used = 0  # columns in use, live or dead
@@ -90,7 +91,10 @@ class Particles:
             b[:, :keep.shape[1]] = keep
         self._pos_age, self._move, self._keep = b[0:4], b[4:8], b[8:12]
         self._vz, self._fall, self._age, self._life = b[6], b[25], b[3], b[12]
-        self._tmp = np.empty((4, capacity))
+        # a small buffer keeps its step's scratch (numpy's allocation would cost more
+        # than the arithmetic); a big one makes it per step, so a level of full
+        # emitters does not hold a second copy of their positions
+        self._tmp = np.empty((4, capacity)) if capacity <= KEPT_SCRATCH else None
         self._mask = np.empty(capacity, bool)
 
     def step(self, dt: float, dragged: bool, falls: bool) -> None:
@@ -124,8 +128,8 @@ class Particles:
             np.multiply(self._move, self._keep, out=self._move)
         if falls:  # vel.z -= gravity * dt
             np.subtract(self._vz, self._fall, out=self._vz)
-        np.multiply(self._move, dt, out=self._tmp)  # pos += vel * dt, age += 1 * dt
-        np.add(self._pos_age, self._tmp, out=self._pos_age)
+        moved = np.multiply(self._move, dt, out=self._tmp)  # pos += vel * dt, age += dt
+        np.add(self._pos_age, moved, out=self._pos_age)
 
     def add(self, new) -> None:
         """Append k particles: ``new`` is (N_FIELDS, k), or k lists of N_FIELDS values."""
@@ -180,9 +184,11 @@ class Particles:
         k = new.shape[1] if isinstance(new, np.ndarray) else len(new)
         if self.used + k > self.buf.shape[1]:
             live = self.buf[:, self._mask_now()]
-            # half full at most, up to 1.5 times the limit: an emitter that keeps its
-            # max_particles alive compacts every limit / 2 particles, not every step
-            wanted = min(2 * (live.shape[1] + k), self.limit + self.limit // 2)
+            # half full at most, up to 1.25 times the limit: an emitter that keeps its
+            # max_particles alive compacts every limit / 4 particles, not every step
+            # (more slack costs memory a level's particle budget has to hold: 26
+            # float64 rows a column)
+            wanted = min(2 * (live.shape[1] + k), self.limit + self.limit // 4)
             capacity = max(self.buf.shape[1], wanted, live.shape[1] + k)
             self._make(capacity, live)
             self.used = live.shape[1]

@@ -297,6 +297,7 @@ class BillboardBatch:
         self._single: dict[tuple, tuple] = {}  # (texture, blend) -> (positions, sizes, colours)
         self._arrays: dict[tuple, list] = {}  # (texture, blend) -> [(pos, sizes, colors)]
         self._uv: dict[int, tuple] = {}  # quad count -> its arrays and pointers
+        self._waiting: dict[tuple, int] = {}  # (texture, blend) -> columns not looked at yet
 
     def add(self, texture: str, position, size: float, color, blend: str = "add") -> None:
         """Queue one billboard at a world position; ``color`` is an (r, g, b, a) tuple."""
@@ -320,8 +321,21 @@ class BillboardBatch:
 
     def add_columns(self, texture: str, columns, look, arg, blend: str = "add") -> None:
         """Queue particles as columns that ``look(columns, arg)`` turns into (positions,
-        sizes, colours) when the batch is taken, with the next ones of the same look."""
-        self._arrays.setdefault((texture, blend), []).append((columns, look, arg, None))
+        sizes, colours) when the batch is taken, with the next ones of the same look.
+
+        Columns are float64 and several times the size of what they look like, so a
+        group holds JOINED_PARTICLES of them at most: past that, those waiting are
+        looked at now (the same values; a frame of full emitters would otherwise hold
+        every particle's columns at once).
+        """
+        key = (texture, blend)
+        items = self._arrays.setdefault(key, [])
+        items.append((columns, look, arg, None))
+        waiting = self._waiting.get(key, 0) + columns.shape[1]
+        if waiting > JOINED_PARTICLES:
+            items[:] = _looked(items)
+            waiting = 0
+        self._waiting[key] = waiting
 
     def take(self) -> dict[tuple, tuple]:
         """Empty the queue; return (texture, blend) -> (positions, sizes, colors) arrays."""
@@ -335,7 +349,7 @@ class BillboardBatch:
                 np.fromiter(chain(cs), np.float32, 4 * n).reshape(n, 4)))
         for key, items in self._arrays.items():
             groups.setdefault(key, []).extend(_looked(items))
-        self._single, self._arrays = {}, {}
+        self._single, self._arrays, self._waiting = {}, {}, {}
         out = {}
         for key, parts in groups.items():
             if len(parts) == 1:
