@@ -47,6 +47,7 @@ from game.common.particles import (
     LOOK_START,
     N_FIELDS,
     ROWS_OF,
+    LiveColumn,
     Particles,
 )
 from game.core.clock import DT
@@ -257,13 +258,6 @@ class Emitter(GameObject):
         self._dragged = spec.drag.mean != 0.0 or spec.drag.variance != 0.0
         self._falls = spec.gravity.mean != 0.0 or spec.gravity.variance != 0.0
         self.follow_host()
-
-    def __getattr__(self, name):
-        """``pos``, ``vel``, ``age``, ... : the live particles' values (one row each), a copy."""
-        particles = self.__dict__.get("particles")
-        if name in COLUMNS and particles is not None:
-            return particles.columns()[FIELDS[name]].T
-        raise AttributeError(name)
 
     @property
     def fields(self) -> np.ndarray:
@@ -492,3 +486,9 @@ class Emitter(GameObject):
         s.update(emitting=self.emitting, elapsed=self.elapsed, carry=self.carry,
                  burst=self.pending_burst, host=self.host, particles=self.rows)
         return s
+
+
+
+
+for _name in COLUMNS:  # em.pos, em.vel, ...: see LiveColumn
+    setattr(Emitter, _name, LiveColumn(FIELDS[_name]))

@@ -220,3 +220,20 @@ class Particles:
         b[25] = b[24] * dt
         if self.live == 0:
             self.dt, self._deaths = dt, []
+
+
+class LiveColumn:
+    """An emitter's ``pos``, ``vel``, ``age``, ... (COLUMNS): those values of its live
+    particles, one row each, a copy.
+
+    A descriptor on the class, not a ``__getattr__``: with one, every attribute read
+    of an emitter goes through it and the interpreter does not specialise them (3% of a
+    space step). Not a data descriptor, so an instance attribute of the name still wins
+    over it, as it did over ``__getattr__``.
+    """
+
+    def __init__(self, at):
+        self.at = at  # the FIELDS rows
+
+    def __get__(self, emitter, owner=None):
+        return self if emitter is None else emitter.particles.columns()[self.at].T
