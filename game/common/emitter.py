@@ -50,6 +50,14 @@ from game.common.particles import (
     LiveColumn,
     Particles,
 )
+from game.common.uniform import (  # noqa: F401 (moved there, still importable from here)
+    Rand,
+    RandColor,
+    UniformColor,
+    UniformRange,
+    rand,
+    rgba,
+)
 from game.core.clock import DT
 from game.core.draw import PARTICLE_BYTES
 from game.core.gameobject import GameObject
@@ -57,7 +65,6 @@ from game.core.schema import (
     AssetRef,
     Count,
     Direction,
-    Finite,
     Fraction,
     Model,
     Name,
@@ -71,46 +78,6 @@ Z = np.array([0.0, 0.0, 1.0])
 MAX_PARTICLES = 20_000  # live particles of one emitter at most
 SMALL_EMIT = 8  # particles at most that emit() makes in Python floats, not arrays
 MAX_PREWARM = 5.0  # s; 300 steps of its particles in the first step, at most
-
-
-class UniformRange(Model):
-    """A number drawn per particle, uniform in [mean - variance, mean + variance].
-
-    The seed's Rand(mean, variance); ``variance`` is the half-width of the range (the
-    level keys keep the seed's names). ``UniformRange(mean=2.0, variance=0.5)``.
-    """
-
-    mean: Finite = Field(description="The middle of the range.", examples=[1.0])
-    variance: NonNegative = Field(0.0, description="How far either side of the mean.")
-
-    def draw(self, rng: np.random.Generator, size) -> np.ndarray:
-        """``size`` values (an int or a shape) from ``rng``."""
-        return self.mean + self.variance * (2.0 * rng.random(size) - 1.0)
-
-
-class UniformColor(Model):
-    """A colour drawn per particle: each of r, g, b, a is a UniformRange, clipped to 0..1."""
-
-    mean: tuple[Fraction, Fraction, Fraction, Fraction] = Field(
-        description="r, g, b, alpha.", examples=[(1.0, 1.0, 1.0, 1.0)])
-    variance: tuple[Fraction, Fraction, Fraction, Fraction] = (0.0, 0.0, 0.0, 0.0)
-
-    def draw(self, rng: np.random.Generator, n: int) -> np.ndarray:
-        mean, var = np.array(self.mean), np.array(self.variance)
-        return np.clip(mean + var * (2.0 * rng.random((n, 4)) - 1.0), 0.0, 1.0)
-
-
-def rand(mean: float, variance: float = 0.0) -> UniformRange:
-    """Shorthand for ``UniformRange(mean=mean, variance=variance)``."""
-    return UniformRange(mean=mean, variance=variance)
-
-
-def rgba(mean, variance=(0.0, 0.0, 0.0, 0.0)) -> UniformColor:
-    """Shorthand for ``UniformColor(mean=mean, variance=variance)``."""
-    return UniformColor(mean=tuple(mean), variance=tuple(variance))
-
-
-Rand, RandColor = UniformRange, UniformColor  # the old names (game.api warns about Rand)
 
 
 # (key, lowest value the range may reach, highest): checked against mean -+ variance
@@ -239,6 +206,7 @@ class Emitter(GameObject):
         self.host_name: str | None = None  # the level's attach, found on the first step
         self.on_ground = False  # the level's on_ground, applied on the first step
         self._dt = DT  # s; the step keep and fall were made for
+        self._read: tuple = (None,)  # what _numbers read of the spec
         rands = [getattr(spec, k) for k in DRAWN]
         self._mean = np.array([r.mean for r in rands] + list(spec.color_start.mean)
                               + list(spec.color_end.mean))
@@ -307,12 +275,22 @@ class Emitter(GameObject):
         if self.on_ground:
             self.position.z += ground_height(self.world, self.position.x, self.position.y)
             self.on_ground = False
-        if self.spec.prewarm and self.elapsed == 0.0 and self.emitting:
+        if self.elapsed == 0.0 and self.emitting and self.spec.prewarm:  # read once
             # as if it had been emitting for prewarm seconds: the steps it would have run
             for _ in range(round(self.spec.prewarm / dt)):
                 self.animate(dt)
 
     # -- the step ----------------------------------------------------------------------
+    def _numbers(self) -> tuple:
+        """The spec, its duration, rate mean and variance, max_particles, radius and
+        inherit, read again only for another spec: a pydantic model's attribute read goes
+        through its __getattr__ hook (some 600 instructions, 30 a step of a space level)."""
+        s = self.spec
+        if self._read[0] is not s:
+            self._read = (s, s.duration, s.rate.mean, s.rate.variance, s.max_particles,
+                          s.radius, s.inherit)
+        return self._read
+
     def animate(self, dt):
         """Move every particle, drop the dead, emit this step's new ones."""
         if dt != self._dt:  # stepped with another dt than keep and fall were made for
@@ -324,19 +302,18 @@ class Emitter(GameObject):
             self.emitting = False
         self.follow_host()
         if self.emitting:
+            _, duration, mean, variance, most, _, _ = self._numbers()
             self.elapsed += dt
-            if self.spec.duration and self.elapsed > self.spec.duration:
+            if duration and self.elapsed > duration:
                 self.emitting = False
         if self.emitting:
             rng = self.world.np_rng
             throttle = float(getattr(self.host, "throttle", 1.0)) if self.host else 1.0
-            rate = self.spec.rate
-            self.carry += max(0.0, rate.mean + rate.variance * (2.0 * rng.random() - 1.0)) \
-                * dt * throttle
+            self.carry += max(0.0, mean + variance * (2.0 * rng.random() - 1.0)) * dt * throttle
             n = int(self.carry) + self.pending_burst
             self.carry -= int(self.carry)
             self.pending_burst = 0
-            n = min(n, self.spec.max_particles - self.count)
+            n = min(n, most - self.count)
             if n > 0:
                 self.emit(n, rng)
         elif self.count == 0:
@@ -348,20 +325,20 @@ class Emitter(GameObject):
         One block of uniform draws: a column per UniformRange value (the seed's
         mean + variance * (2 u - 1)) and one for the turn round the cone's axis.
         """
-        s = self.spec
+        *_, radius, inherit = self._numbers()
         u = rng.random((n, len(self._mean) + 1))
         if n <= SMALL_EMIT:
             ball = None
-            if s.radius > 0:  # the same draws as below, then the same sums per particle
+            if radius > 0:  # the same draws as below, then the same sums per particle
                 ball = []
                 for (x, y, z), c in zip(rng.normal(size=(n, 3)).tolist(),
                                         rng.random(n).tolist(), strict=True):
-                    f = s.radius * c ** (1 / 3) / math.sqrt(x * x + y * y + z * z)
+                    f = radius * c ** (1 / 3) / math.sqrt(x * x + y * y + z * z)
                     ball.append((x * f, y * f, z * f))
             draws = u.tolist()
             m, v = self._life_range  # each one's lifetime now (for the count), the rest later
             lives = [x if x > 1e-3 else 1e-3 for x in [m + v * (2.0 * d[0] - 1.0) for d in draws]]
-            velocity = tuple(self.velocity) if s.inherit else None
+            velocity = tuple(self.velocity) if inherit else None
             self.particles.add_later(lives, partial(self._new_rows, draws, ball, tuple(
                 self.position), velocity, glm.vec3(self.axis)))
             return
@@ -369,15 +346,15 @@ class Emitter(GameObject):
         life, size0, size1, drag, grav, speed, spread = (vals[:, k] for k in range(7))
         new = np.empty((n, N_FIELDS))  # a particle a row here; added as columns
         new[:, 0:3] = tuple(self.position)
-        if s.radius > 0:
+        if radius > 0:
             ball = rng.normal(size=(n, 3))
-            ball *= (s.radius * rng.random(n) ** (1 / 3) / np.linalg.norm(ball, axis=1))[:, None]
+            ball *= (radius * rng.random(n) ** (1 / 3) / np.linalg.norm(ball, axis=1))[:, None]
             new[:, 0:3] += ball
         new[:, 3] = 0.0
         dirs = cone(self.axis, np.radians(np.abs(spread)), u[:, -1] * (2.0 * math.pi))
         new[:, 4:7] = dirs * speed[:, None]
-        if s.inherit:
-            new[:, 4:7] += s.inherit * np.array(tuple(self.velocity))
+        if inherit:
+            new[:, 4:7] += inherit * np.array(tuple(self.velocity))
         new[:, 7] = new[:, 11] = 1.0
         new[:, 12] = np.maximum(life, 1e-3)
         new[:, 13] = np.maximum(size0, 0.0)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import operator
 import random
 import warnings
 from collections import Counter, deque
@@ -36,6 +37,7 @@ if TYPE_CHECKING:
 
 MAX_EVENTS = 10_000  # events kept in world.events (the HUD and tests read recent ones)
 NO_INPUT = InputState(axes=MappingProxyType({}))  # a step given none: nothing held, read-only
+_BY_ID = operator.attrgetter("id")  # sort key: C, not a lambda a call
 
 
 @dataclass(frozen=True)
@@ -244,8 +246,11 @@ class World:
     def _control_pruned(self, dt: float) -> None:
         """The control phase through the broad phase: the all-pairs loop's visits, in
         its order, minus the pairs the broad phase proves idle (game.core.broadphase)."""
-        bp = BroadPhase(self)
         objects, by_kind = self.objects, self._by_kind
+        if max(map(len, by_kind.values()), default=0) < MIN_OBJECTS:
+            self._control_all(dt)  # no kind to prune (BroadPhase would make no lists)
+            return
+        bp = BroadPhase(self)
         if not bp.base:  # no kind is large enough to prune: every pair, without the checks
             self._control_all(dt)
             return
@@ -322,7 +327,7 @@ class World:
             return self.objects
         lists = [self._by_kind.get(k, ()) for k in wanted]
         return lists[0] if len(lists) == 1 else sorted(
-            (o for objs_ in lists for o in objs_), key=lambda o: o.id)
+            (o for objs_ in lists for o in objs_), key=_BY_ID)
 
     def intersect(self, origin, direction, max_t: float = math.inf, ignore=(), kinds=None):
         """Nearest object hit by the ray origin + t*direction, t in [0, max_t].

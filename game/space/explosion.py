@@ -26,6 +26,11 @@ from pyglm import glm
 
 from game.api import PARTICLE_BYTES, Count, GameObject, ObjectParams, Vec3
 
+try:  # the clip ufunc itself: np.clip's Python wrapper costs more than the clipping
+    from numpy._core.umath import clip as _clip
+except ImportError:  # numpy 1.x
+    from numpy.core.umath import clip as _clip
+
 COUNT = 160  # particles in a default explosion
 SPEED_SCALE = 12.0  # the seed's velocities and accelerations are multiplied by this
 SIZE_SCALE = 8.0  # the seed's sizes are multiplied by this
@@ -127,7 +132,7 @@ class Explosion(GameObject):
         s[0:6] += s[3:9] * dt  # pos += vel dt and vel += acc dt (with the old vel)
         s[9:15] += s[15:21] * dt  # age += 1 dt, size += dsize dt, color += dcolor dt
         color = s[11:15]
-        np.clip(color, 0.0, 1.0, out=color)
+        _clip(color, 0.0, 1.0, out=color)  # np.clip(color, 0.0, 1.0, out=color)
         live = s[9] <= s[21]
         if np.count_nonzero(live) != len(live):  # C at once, unlike ndarray.all()
             self._s = s = s.take(np.flatnonzero(live), axis=1)
