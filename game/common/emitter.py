@@ -308,12 +308,14 @@ class Emitter(GameObject):
                 self.emitting = False
         if self.emitting:
             rng = self.world.np_rng
-            throttle = float(getattr(self.host, "throttle", 1.0)) if self.host else 1.0
+            host = self.host
+            throttle = float(getattr(host, "throttle", 1.0)) if host else 1.0
             self.carry += max(0.0, mean + variance * (2.0 * rng.random() - 1.0)) * dt * throttle
-            n = int(self.carry) + self.pending_burst
-            self.carry -= int(self.carry)
+            whole = int(self.carry)
+            n = whole + self.pending_burst
+            self.carry -= whole
             self.pending_burst = 0
-            n = min(n, most - self.count)
+            n = min(n, most - self.particles.live)
             if n > 0:
                 self.emit(n, rng)
         elif self.count == 0:

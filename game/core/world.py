@@ -29,6 +29,7 @@ from game.core.faults import (
 )
 from game.core.gameobject import HITTABLE, GameObject
 from game.core.inputs import InputState
+from game.core.physics import ray_sphere
 
 if TYPE_CHECKING:
     from pathlib import Path
@@ -343,10 +344,12 @@ class World:
         objs = self._of_kinds(wanted)
         if self.broad_phase and len(objs) >= MIN_OBJECTS:
             objs = ray_candidates(objs, origin, direction, max_t)
+        plain = GameObject.intersect  # the bounding sphere's: its ray_sphere called here
         for obj in objs:
             if not obj.alive or obj in ignore or (wanted is not None and obj.kind not in wanted):
                 continue
-            t = obj.intersect(origin, direction)
+            t = (ray_sphere(origin, direction, obj.position, obj.radius)
+                 if type(obj).intersect is plain else obj.intersect(origin, direction))
             if t is not None and t <= best_t:
                 best, best_t = obj, t
         return (best, best_t) if best is not None else (None, None)

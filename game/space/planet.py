@@ -195,9 +195,13 @@ class Planet(GameObject):
     def pushes(self, dist: float) -> bool:
         """Whether :meth:`repulsion` is other than zero for a body ``dist`` units from
         the centre (always True for a kind with its own repulsion: ask it)."""
-        if type(self).repulsion is not Planet.repulsion:
+        cls = type(self)
+        if cls.repulsion is not Planet.repulsion:
             return True
-        return not (dist >= self.zone_radius() or dist < 1e-6)
+        # zone_radius() written out unless a kind overrides it (twelve asks a space step)
+        zone = self.radius * ZONE_FACTOR + ZONE_PAD if cls.zone_radius is _ZONE_RADIUS \
+            else self.zone_radius()
+        return not (dist >= zone or dist < 1e-6)
 
     def repulsion(self, position: glm.vec3) -> glm.vec3:
         """Outward acceleration (units/s^2) a ship at ``position`` feels from this planet."""
@@ -240,6 +244,9 @@ class Planet(GameObject):
         s = super().state()
         s.update(rev_angle=self.rev_angle, rot_angle=self.rot_angle)
         return s
+
+
+_ZONE_RADIUS = Planet.zone_radius
 
 
 def _turns(t: float, period: float) -> float:
