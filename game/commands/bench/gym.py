@@ -28,20 +28,26 @@ MINIWORLD_ENV = "MiniWorld-Hallway-v0"
 
 
 def _time_steps(env, steps: int, vector: bool) -> float:
-    """Steps per second of random (seeded) actions, after a warm-up."""
+    """Steps per second of random (seeded) actions, after a warm-up.
+
+    The actions are drawn before the clock starts (the same seeded sequence): the
+    figure is the environment's, not Gymnasium's sampler's, which costs a MultiBinary
+    space several microseconds a draw (3% of a ``state`` step) and a Discrete one less.
+    """
     env.action_space.seed(0)
     env.reset(seed=0)
     for _ in range(WARMUP):
-        _step(env, vector)
+        _step(env, env.action_space.sample(), vector)
+    actions = [env.action_space.sample() for _ in range(steps)]
     start = time.perf_counter()
-    for _ in range(steps):
-        _step(env, vector)
+    for action in actions:
+        _step(env, action, vector)
     elapsed = time.perf_counter() - start
     return steps * (env.num_envs if vector else 1) / elapsed
 
 
-def _step(env, vector: bool) -> None:
-    _, _, terminated, truncated, _ = env.step(env.action_space.sample())
+def _step(env, action, vector: bool) -> None:
+    _, _, terminated, truncated, _ = env.step(action)
     if not vector and (terminated or truncated):
         env.reset()
 
