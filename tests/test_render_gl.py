@@ -251,6 +251,29 @@ def test_a_frame_sets_its_state_through_the_raw_entry_points(r, monkeypatch):
     assert lum(again).max() > 100
 
 
+def test_raw_entry_points_are_plain_ctypes_functions_and_a_frame_leaves_no_gl_error(r):
+    """rawgl's functions skip PyOpenGL's objects and its glGetError after each call
+    (OpenGL.raw's functions still do both), so a frame is checked as a whole here."""
+    import ctypes
+
+    from OpenGL import GL
+
+    from game.render import rawgl
+
+    for name in rawgl.__all__:
+        assert isinstance(getattr(rawgl, name), ctypes._CFuncPtr), name
+    register_white(r)
+
+    def draw(g):
+        g.material(specular=(0.5, 0.5, 0.5), shininess=40.0, emission=(0.1, 0, 0))
+        g.sphere(1.0, "white", (0.2, 0.8, 0.4, 1.0))
+        g.billboard((0, -2, 0), 0.3, "white")
+
+    GL.glGetError()
+    img = frame(r, scene(draw, lights=[sun_from((1, 0, 0)), sun_from((0, 1, 0))]))
+    assert GL.glGetError() == GL.GL_NO_ERROR and lum(img).max() > 100
+
+
 def test_the_saved_png_is_not_upside_down(r, tmp_path):
     # a bright sphere above the view axis only: the top half of the picture
     world = scene(lambda g: [g.translate((0, 0, 1.2)), g.sphere(0.8, emission=(1, 1, 1))])

@@ -30,13 +30,12 @@ import math
 
 import numpy as np
 from OpenGL import GL
-from OpenGL.raw.GL.VERSION.GL_1_1 import glColorPointer as _color_pointer
-from OpenGL.raw.GL.VERSION.GL_1_1 import glDrawElements as _draw_elements
-from OpenGL.raw.GL.VERSION.GL_1_1 import glTexCoordPointer as _texcoord_pointer
-from OpenGL.raw.GL.VERSION.GL_1_1 import glVertexPointer as _vertex_pointer
 
 from game.render import rawgl
 from game.render.glstate import BLEND_FUNCS, load_matrix
+
+_color_pointer, _texcoord_pointer = rawgl.glColorPointer, rawgl.glTexCoordPointer
+_vertex_pointer, _draw_elements = rawgl.glVertexPointer, rawgl.glDrawElements
 
 UP = np.array([0.0, 0.0, 1.0], np.float32)  # world up for billboards (+Z)
 ALT_UP = np.array([0.0, 1.0, 0.0], np.float32)  # used when looking straight up or down

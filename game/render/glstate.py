@@ -17,8 +17,6 @@ from __future__ import annotations
 
 import numpy as np
 from OpenGL import GL
-from OpenGL.raw.GL.VERSION.GL_1_0 import glLoadMatrixf as _load
-from OpenGL.raw.GL.VERSION.GL_1_0 import glMultMatrixf as _mult
 from pyglm import glm
 
 from game.render import rawgl
@@ -39,14 +37,14 @@ def as4(c, a=1.0) -> tuple:
 
 def load_matrix(m: glm.mat4) -> None:
     """glLoadMatrixf of a glm matrix: its memory is GL's column-major order already, so
-    it goes as a pointer (a numpy copy and PyOpenGL's array checks cost more than
-    the call)."""
-    _load(glm.value_ptr(m))
+    it goes as its bytes to the raw entry point (``glm.value_ptr``, a numpy copy and
+    PyOpenGL's array checks each cost more than the call)."""
+    rawgl.glLoadMatrixf(m.to_bytes())
 
 
 def mult_matrix(m: glm.mat4) -> None:
     """glMultMatrixf of a glm matrix (see :func:`load_matrix`)."""
-    _mult(glm.value_ptr(m))
+    rawgl.glMultMatrixf(m.to_bytes())
 
 
 def floats4(c, a=1.0) -> np.ndarray:
@@ -117,19 +115,15 @@ class GLState:
             return
         c = as4(color)
         last = self.surface
-        # raw glMaterialfv with pointers into PyGLM vectors (see game.render.rawgl); each
-        # vector is held in a name until the call: a pointer does not keep it alive
+        # raw glMaterialfv with the bytes of PyGLM vectors (see game.render.rawgl)
         face = GL.GL_FRONT_AND_BACK
         if last is None or last[0] != color:
-            v = glm.vec4(*c)
-            rawgl.glMaterialfv(face, GL.GL_AMBIENT_AND_DIFFUSE, glm.value_ptr(v))
+            rawgl.glMaterialfv(face, GL.GL_AMBIENT_AND_DIFFUSE, glm.vec4(*c).to_bytes())
         if last is None or last[2] != specular:
-            v = glm.vec4(*as4(specular))
-            rawgl.glMaterialfv(face, GL.GL_SPECULAR, glm.value_ptr(v))
+            rawgl.glMaterialfv(face, GL.GL_SPECULAR, glm.vec4(*as4(specular)).to_bytes())
         if last is None or last[3] != shininess:
             rawgl.glMaterialf(face, GL.GL_SHININESS, float(shininess))
         if last is None or last[1] != emission:
-            v = glm.vec4(*as4(emission))
-            rawgl.glMaterialfv(face, GL.GL_EMISSION, glm.value_ptr(v))
+            rawgl.glMaterialfv(face, GL.GL_EMISSION, glm.vec4(*as4(emission)).to_bytes())
         self.surface = key
         self.set_color(c)

@@ -31,10 +31,6 @@ from pathlib import Path
 
 import numpy as np
 from OpenGL import GL, GLU
-from OpenGL.raw.GL.VERSION.GL_1_0 import glLightfv as _light
-from OpenGL.raw.GL.VERSION.GL_1_0 import glLightModelfv as _light_model
-from OpenGL.raw.GL.VERSION.GL_1_0 import glPixelStorei as _pixel_store
-from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels as _read_pixels
 from pyglm import glm
 
 from game.core.assets import Assets
@@ -193,25 +189,24 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
     def set_lights(self, lights, ambient=(0.2, 0.2, 0.2)) -> None:
         """Place up to eight lights; call with the view matrix loaded.
 
-        The values go to GL as pointers into PyGLM vectors (raw glLightfv: PyOpenGL's
+        The values go to GL as the bytes of PyGLM vectors (raw glLightfv: PyOpenGL's
         array handling costs more than the call), and only the lights lit last frame
         beyond this frame's count are switched off, not all eight each frame.
         """
-        values = glm.vec4(*as4(ambient))
-        _light_model(GL.GL_LIGHT_MODEL_AMBIENT, glm.value_ptr(values))
+        light = rawgl.glLightfv
+        rawgl.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, glm.vec4(*as4(ambient)).to_bytes())
         count = min(len(lights), MAX_LIGHTS)
         for i in range(count, max(self._lights_on, 1)):  # light 0 may be another's
             rawgl.glDisable(GL.GL_LIGHT0 + i)
-        for i, light in enumerate(lights[:MAX_LIGHTS]):
+        for i, source in enumerate(lights[:MAX_LIGHTS]):
             n = GL.GL_LIGHT0 + i
-            p = light.position
-            values = glm.vec4(p[0], p[1], p[2], 0.0 if light.directional else 1.0)
-            _light(n, GL.GL_POSITION, glm.value_ptr(values))
-            values = glm.vec4(*as4(light.color))
-            _light(n, GL.GL_DIFFUSE, glm.value_ptr(values))
-            _light(n, GL.GL_SPECULAR, glm.value_ptr(values))
-            values = glm.vec4(*as4(light.ambient))
-            _light(n, GL.GL_AMBIENT, glm.value_ptr(values))
+            p = source.position
+            at = glm.vec4(p[0], p[1], p[2], 0.0 if source.directional else 1.0).to_bytes()
+            light(n, GL.GL_POSITION, at)
+            color = glm.vec4(*as4(source.color)).to_bytes()
+            light(n, GL.GL_DIFFUSE, color)
+            light(n, GL.GL_SPECULAR, color)
+            light(n, GL.GL_AMBIENT, glm.vec4(*as4(source.ambient)).to_bytes())
             rawgl.glEnable(n)
         self._lights_on = count
 
@@ -446,8 +441,8 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
             buf = np.empty((h, w, 3), np.uint8)
             kept = self._pixels = (buf, ctypes.c_void_p(buf.ctypes.data))
         buf, at = kept
-        _pixel_store(GL.GL_PACK_ALIGNMENT, 1)
-        _read_pixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, at)
+        rawgl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        rawgl.glReadPixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, at)
         return buf[::-1].copy()  # GL's row 0 is the bottom
 
     def screenshot(self, path) -> Path:
