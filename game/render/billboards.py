@@ -194,11 +194,18 @@ def limit_near(pos, sizes, colors, eye, forward, right, up, focal: float, w: int
     carry), each weighted by how much of its sprite (a glow falling off from its middle)
     the screen showed, spread over the whole screen; None when no particle comes near.
     """
+    if not len(pos):
+        return pos, sizes, colors, None
     rel = pos - eye
     depth = rel @ forward
     near = depth > max(NEAR_DEPTH, clip)
-    px = np.where(near, sizes * focal / np.maximum(depth, NEAR_DEPTH), 0.0)
     full = NEAR_FULL * h
+    if near.all():  # the usual frame: every particle in front, none capped, in few calls
+        px = sizes * focal / depth  # the values of the general case's (depth > NEAR_DEPTH)
+        most = float(px.max())
+        if most < full and most <= fill_cap(px, NEAR_CAP * h, FILL_BUDGET * w * h):
+            return pos, sizes, colors, None
+    px = np.where(near, sizes * focal / np.maximum(depth, NEAR_DEPTH), 0.0)
     cap = fill_cap(px[near & (px < full)], NEAR_CAP * h, FILL_BUDGET * w * h)
     big = np.flatnonzero(near & (px > cap))  # the few capped ones: the work is theirs
     if not big.size:
@@ -417,7 +424,9 @@ class BillboardBatch:
         view, proj = getattr(renderer, "view", None), getattr(renderer, "proj", None)
         if view is None or proj is None:
             return None
-        axes = [np.array([view[0][k], view[1][k], view[2][k]], np.float32) for k in range(3)]
+        # view[c][r] is np.array(view)[r, c]: axis k is row k's first three (one
+        # conversion, not nine PyGLM indexings and three arrays)
+        axes = np.array(view, np.float32, order="C")[:3, :3]  # contiguous rows
         w, h = renderer.size
         clip = float(proj[3][2]) / (float(proj[2][2]) - 1.0)  # the near plane, units
         return (-axes[2], axes[0], axes[1], float(proj[1][1]) * h / 2.0, int(w), int(h),
