@@ -233,6 +233,9 @@ def test_bench_gym_prints_steps_per_second_of_every_case_and_miniworlds_or_why_n
     cases = {(r["obs"], r["frame_skip"], r["envs"]) for r in ours}
     assert cases == {(o, f, n) for o in ("rgb", "state") for f in (1, 4) for n in (1, 2)}
     assert all(r["env"] == "space/level1" and r["steps_per_s"] > 0 for r in ours)
+    # the best of the rounds, the median round beside it
+    assert all(0 < r["median_steps_per_s"] <= r["steps_per_s"] for r in ours)
+    assert all(abs(r["ms_per_step"] * r["steps_per_s"] - 1000) < 1 for r in ours)  # the best's
     assert all(("vs" in r) == ("missing" not in mini and r["obs"] == "rgb"
                                and r["frame_skip"] == 1) for r in ours)
     assert all("its calling-thread figure" in r["vs"] for r in ours if "vs" in r)

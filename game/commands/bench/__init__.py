@@ -73,7 +73,7 @@ def add_parser(sub) -> None:
                    "level)")
     p.add_argument("--steps", type=integer, metavar="N",
                    help="steps to time (default: sim 200, particles 100, levels 600; step: "
-                   "3000 per level)")
+                   "3000 per level; gym: rgb 300, state 2000 a round, best of 3 rounds)")
     p.add_argument("--spheres", type=integer, default=20, metavar="N", help="scene: spheres")
     p.add_argument("--billboards", type=integer, default=200, metavar="N",
                    help="scene: billboards")

@@ -5,11 +5,12 @@ actions (seeded) through :class:`game.gym.RetroEnv`: ``obs="rgb"`` at 80x60 and
 ``obs="state"``, each with frame_skip 1 and 4, one environment in this process and
 a ``gymnasium.vector.AsyncVectorEnv`` of two (forkserver processes, one GL context
 each). The figure is environment steps per second (both environments' steps for the
-vector). When miniworld is installed, ``MiniWorld-Hallway-v0`` with 80x60 RGB
-observations runs in the same invocation, in a process of its own (pyglet makes its
-own GL context), single and as a vector of two, as it comes and again with its
-rasteriser in the calling thread (as retro3d's small frames are drawn, see
-:mod:`game.gym.frames`); when it is not installed, the bench says so.
+vector), the best of ROUNDS timed rounds, with the median round's beside it. When
+miniworld is installed, ``MiniWorld-Hallway-v0`` with 80x60 RGB observations runs in
+the same invocation, in a process of its own (pyglet makes its own GL context), single
+and as a vector of two, as it comes and again with its rasteriser in the calling
+thread (as retro3d's small frames are drawn, see :mod:`game.gym.frames`); when it is
+not installed, the bench says so.
 """
 
 from __future__ import annotations
@@ -23,27 +24,41 @@ import time
 WARMUP = 20  # steps before timing
 SIZE = (80, 60)  # pixels
 LEVELS = ("space/level1", "troll/level1")
-STEPS = {"rgb": 300, "state": 2000}  # timed steps per case by default
+STEPS = {"rgb": 300, "state": 2000}  # timed steps per round by default
+ROUNDS = 3  # timed rounds per case: the best is the figure, the median beside it
 MINIWORLD_ENV = "MiniWorld-Hallway-v0"
 
 
-def _time_steps(env, steps: int, vector: bool) -> float:
-    """Steps per second of random (seeded) actions, after a warm-up.
+def _time_steps(env, steps: int, vector: bool) -> list[float]:
+    """Steps per second of random (seeded) actions in each of ROUNDS rounds of
+    ``steps``, after a warm-up.
 
     The actions are drawn before the clock starts (the same seeded sequence): the
     figure is the environment's, not Gymnasium's sampler's, which costs a MultiBinary
     space several microseconds a draw (3% of a ``state`` step) and a Discrete one less.
+    Rounds, because a shared machine's other work slows one round by a third now and
+    then: the best round is what the code costs (as timeit takes its best).
     """
     env.action_space.seed(0)
     env.reset(seed=0)
     for _ in range(WARMUP):
         _step(env, env.action_space.sample(), vector)
-    actions = [env.action_space.sample() for _ in range(steps)]
-    start = time.perf_counter()
-    for action in actions:
-        _step(env, action, vector)
-    elapsed = time.perf_counter() - start
-    return steps * (env.num_envs if vector else 1) / elapsed
+    rates = []
+    for _ in range(ROUNDS):
+        actions = [env.action_space.sample() for _ in range(steps)]
+        start = time.perf_counter()
+        for action in actions:
+            _step(env, action, vector)
+        elapsed = time.perf_counter() - start
+        rates.append(steps * (env.num_envs if vector else 1) / elapsed)
+    return rates
+
+
+def _figures(rates: list[float]) -> dict:
+    """The best round's steps per second and ms a step, and the median round's rate."""
+    best = max(rates)
+    return {"steps_per_s": round(best, 1), "ms_per_step": round(1000.0 / best, 3),
+            "median_steps_per_s": round(sorted(rates)[len(rates) // 2], 1)}
 
 
 def _step(env, action, vector: bool) -> None:
@@ -61,16 +76,15 @@ def run_case(level: str, obs: str, frame_skip: int, envs: int, steps: int) -> di
     make = partial(RetroEnv, level, obs=obs, size=SIZE, frame_skip=frame_skip)
     if envs == 1:
         env = make()
-        rate = _time_steps(env, steps, vector=False)
+        rates = _time_steps(env, steps, vector=False)
     else:
         from gymnasium.vector import AsyncVectorEnv
 
         env = AsyncVectorEnv([make] * envs, context="forkserver")
-        rate = _time_steps(env, max(1, steps // envs), vector=True)
+        rates = _time_steps(env, max(1, steps // envs), vector=True)
     env.close()
     return {"case": "gym", "env": level, "obs": obs, "size": f"{SIZE[0]}x{SIZE[1]}",
-            "frame_skip": frame_skip, "envs": envs, "steps_per_s": round(rate, 1),
-            "ms_per_step": round(1000.0 / rate, 3)}
+            "frame_skip": frame_skip, "envs": envs, **_figures(rates)}
 
 
 def miniworld_cases(steps: int) -> list[dict]:
@@ -124,12 +138,11 @@ def _miniworld_main(steps: int) -> int:
     make = make_miniworld
     for envs in (1, 2):
         env = make() if envs == 1 else AsyncVectorEnv([make] * envs, context="forkserver")
-        rate = _time_steps(env, steps if envs == 1 else steps // envs, vector=envs > 1)
+        rates = _time_steps(env, steps if envs == 1 else steps // envs, vector=envs > 1)
         env.close()
         print(json.dumps({"case": "gym", "env": MINIWORLD_ENV, "obs": "rgb",
                           "size": f"{SIZE[0]}x{SIZE[1]}", "frame_skip": 1, "envs": envs,
-                          "steps_per_s": round(rate, 1), "ms_per_step": round(1000 / rate, 3)}),
-              flush=True)
+                          **_figures(rates)}), flush=True)
     return 0
 
 
@@ -164,7 +177,8 @@ def describe(r: dict) -> str:
         env += " (in-thread)"  # rasterised in the calling thread
     return (f"gym        {env:44s} frame_skip {r['frame_skip']}  {r['envs']} env"
             f"{'s' if r['envs'] > 1 else ' '}: {r['steps_per_s']:8.1f} steps/s "
-            f"({r['ms_per_step']:.3f} ms a step)" + (f"  {r['vs']}" if "vs" in r else ""))
+            f"({r['ms_per_step']:.3f} ms a step, median {r['median_steps_per_s']:.0f})"
+            + (f"  {r['vs']}" if "vs" in r else ""))
 
 
 def compare(results: list[dict]) -> None:
