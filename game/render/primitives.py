@@ -213,7 +213,7 @@ class Primitives:
                            pixels_per_radian(self.proj, self.size[1]))
         if drawn is None:
             return
-        verts, normals, uvs, surfaces, skirts = drawn
+        verts, normals, uvs, surfaces, skirts, (vp, nrm_p, tp, sp, kp) = drawn
         self.load_model()
         self.bind(getattr(field, "texture", None))
         self._surface(WHITE, specular=(0.0, 0.0, 0.0))  # a dull ground whatever the material
@@ -223,13 +223,15 @@ class Primitives:
         rawgl.glEnableClientState(GL.GL_VERTEX_ARRAY)
         rawgl.glEnableClientState(GL.GL_NORMAL_ARRAY)
         rawgl.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
-        GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
-        GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
-        GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, uvs)
-        GL.glDrawElements(GL.GL_TRIANGLES, len(surfaces), GL.GL_UNSIGNED_INT, surfaces)
+        # raw calls on the addresses the mesh took when it made the arrays (``drawn``
+        # holds the arrays through the draws, where GL reads them)
+        rawgl.glVertexPointer(3, GL.GL_FLOAT, 0, vp)
+        rawgl.glNormalPointer(GL.GL_FLOAT, 0, nrm_p)
+        rawgl.glTexCoordPointer(2, GL.GL_FLOAT, 0, tp)
+        rawgl.glDrawElements(GL.GL_TRIANGLES, len(surfaces), GL.GL_UNSIGNED_INT, sp)
         if len(skirts):  # seen from either side: a gap may open toward the eye or away
             rawgl.glDisable(GL.GL_CULL_FACE)
-            GL.glDrawElements(GL.GL_TRIANGLES, len(skirts), GL.GL_UNSIGNED_INT, skirts)
+            rawgl.glDrawElements(GL.GL_TRIANGLES, len(skirts), GL.GL_UNSIGNED_INT, kp)
             rawgl.glEnable(GL.GL_CULL_FACE)
         rawgl.glDisableClientState(GL.GL_TEXTURE_COORD_ARRAY)
         rawgl.glDisableClientState(GL.GL_NORMAL_ARRAY)

@@ -56,6 +56,7 @@ glDrawElements = _entry("glDrawElements", _enum, _int, _enum, _ptr)
 glEnable = _entry("glEnable", _enum)
 glEnableClientState = _entry("glEnableClientState", _enum)
 glFogf = _entry("glFogf", _enum, _float)
+glFogfv = _entry("glFogfv", _enum, _ptr)
 glFogi = _entry("glFogi", _enum, _int)
 glLightModelfv = _entry("glLightModelfv", _enum, _ptr)
 glLightModeli = _entry("glLightModeli", _enum, _int)
@@ -67,6 +68,7 @@ glMaterialf = _entry("glMaterialf", _enum, _enum, _float)
 glMaterialfv = _entry("glMaterialfv", _enum, _enum, _ptr)
 glMatrixMode = _entry("glMatrixMode", _enum)
 glMultMatrixf = _entry("glMultMatrixf", _ptr)
+glNormalPointer = _entry("glNormalPointer", _enum, _int, _ptr)
 glPixelStorei = _entry("glPixelStorei", _enum, _int)
 glPopAttrib = _entry("glPopAttrib")
 glPopMatrix = _entry("glPopMatrix")
@@ -80,8 +82,8 @@ glViewport = _entry("glViewport", _int, _int, _int, _int)
 __all__ = ["glBindTexture", "glBlendFunc", "glCallList", "glClear", "glClearColor",
            "glColor4f", "glColorPointer", "glDepthMask", "glDepthRange", "glDisable",
            "glDisableClientState", "glDrawElements", "glEnable", "glEnableClientState",
-           "glFogf", "glFogi", "glLightModelfv", "glLightModeli", "glLightfv",
+           "glFogf", "glFogfv", "glFogi", "glLightModelfv", "glLightModeli", "glLightfv",
            "glLineWidth", "glLoadIdentity", "glLoadMatrixf", "glMaterialf", "glMaterialfv",
-           "glMatrixMode", "glMultMatrixf", "glPixelStorei", "glPopAttrib", "glPopMatrix",
-           "glPushAttrib", "glPushMatrix", "glReadPixels", "glTexCoordPointer",
-           "glVertexPointer", "glViewport"]
+           "glMatrixMode", "glMultMatrixf", "glNormalPointer", "glPixelStorei",
+           "glPopAttrib", "glPopMatrix", "glPushAttrib", "glPushMatrix", "glReadPixels",
+           "glTexCoordPointer", "glVertexPointer", "glViewport"]

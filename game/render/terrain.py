@@ -29,6 +29,7 @@ frame than the triangles saved; see docs/architecture.md, round 3.)
 
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass
 
 import numpy as np
@@ -274,13 +275,18 @@ class TerrainMesh:
         # less than numpy's calls would
         self.errors = [[float(e) for e in c.errors] for c in chunks]
         self._drawn: dict[tuple, tuple] = {}  # (chunk, level) pairs -> their arrays
-        self._last = None  # (key, indices) of the last frame
+        self._last = None  # (key, indices, their addresses) of the last frame
 
     def frame(self, planes, eye, pixels_per_radian: float):
-        """What to draw: (vertices, normals, uvs, surface indices, skirt indices) of
-        the chunks that may touch the frustum of ``planes`` (:func:`planes_in`, model
-        space), at their levels seen from ``eye`` (model space), nearest first; None
-        if none is seen. (``lod_index`` is looked up at each call: tests replace it.)"""
+        """What to draw: (vertices, normals, uvs, surface indices, skirt indices,
+        pointers) of the chunks that may touch the frustum of ``planes``
+        (:func:`planes_in`, model space), at their levels seen from ``eye`` (model
+        space), nearest first; None if none is seen. ``pointers`` are the five arrays'
+        addresses (``c_void_p``), taken when the arrays were made: ``arr.ctypes.data``
+        costs about 11,000 instructions, a PyOpenGL pointer call about 20,000 against
+        3,000 raw. They hold while the arrays do, which this mesh keeps (its caches)
+        and the caller holds through the call. (``lod_index`` is looked up at each
+        call: tests replace it.)"""
         weights = corner_weights(planes)
         seen = np.flatnonzero(boxes_touch(self.boxes, weights)).tolist()
         if not seen:
@@ -295,7 +301,7 @@ class TerrainMesh:
                 if lod < TILE_LEVELS]
         key = (drawn, *(tiles.tobytes() for _, tiles in fine))
         if self._last is not None and self._last[0] == key:
-            return (*arrays[:3], *self._last[1])
+            return (*arrays[:3], *self._last[1], arrays[5] + self._last[2])
         surfaces, skirts = list(arrays[3]), list(arrays[4])
         for i, tiles in fine:  # their triangles in tiles off screen left out, in order
             if not tiles.all():
@@ -307,12 +313,14 @@ class TerrainMesh:
         indices = (np.concatenate(surfaces),
                    np.concatenate([s for s in skirts if s is not None] or
                                   [np.zeros(0, np.uint32)]))
-        self._last = (key, indices)
-        return (*arrays[:3], *indices)
+        pointers = tuple(ctypes.c_void_p(a.ctypes.data) for a in indices)
+        self._last = (key, indices, pointers)
+        return (*arrays[:3], *indices, arrays[5] + pointers)
 
     def _arrays(self, drawn: tuple) -> tuple:
         """The vertices, normals and uvs of the ``drawn`` (chunk, level) pairs in one
-        array each, and per pair its surface's and its skirt's indices into them."""
+        array each, per pair its surface's and its skirt's indices into them, and the
+        three arrays' addresses."""
         found = self._drawn.get(drawn)
         if found is not None:
             return found
@@ -330,9 +338,9 @@ class TerrainMesh:
                 ts.append(t)
                 out.append((faces.ravel() + base).astype(np.uint32))
                 base += len(v)
-        found = (np.ascontiguousarray(np.concatenate(vs), np.float32),
-                 np.ascontiguousarray(np.concatenate(ns), np.float32),
-                 np.ascontiguousarray(np.concatenate(ts), np.float32), surfaces, skirts)
+        joined = tuple(np.ascontiguousarray(np.concatenate(p), np.float32) for p in (vs, ns, ts))
+        found = (*joined, surfaces, skirts,
+                 tuple(ctypes.c_void_p(a.ctypes.data) for a in joined))
         if len(self._drawn) >= self.CACHE:
             self._drawn.pop(next(iter(self._drawn)))
         self._drawn[drawn] = found
