@@ -8,6 +8,8 @@ compiled into a display list the first time and replayed from then on.
 
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 from OpenGL import GL
 
@@ -92,6 +94,15 @@ class KeyframeMesh:
         self.normals = np.ascontiguousarray(normals[:, first])
         self.texcoords = np.ascontiguousarray(tex[first])
         self.indices = np.ascontiguousarray(inverse.ravel(), np.uint32)
+        # For the MD2 batch's raw calls (:meth:`morph_pointers`): addresses taken once,
+        # as ``arr.ctypes.data`` costs about 11,000 instructions, of arrays this mesh
+        # holds for its life, and two arrays a blend is written into.
+        self._blend = (np.empty_like(self.vertices[0]), np.empty_like(self.normals[0]))
+        self._blend_p = tuple(ctypes.c_void_p(x.ctypes.data) for x in self._blend)
+        self._frames_at = (self.vertices.ctypes.data, self.normals.ctypes.data)
+        self._frame_bytes = (self.vertices.strides[0], self.normals.strides[0])
+        self.texcoords_p = ctypes.c_void_p(self.texcoords.ctypes.data)
+        self.indices_p = ctypes.c_void_p(self.indices.ctypes.data)
 
     def morph(self, a: int, b: int, t: float):
         """Distinct corners and normals between frames a and b (Md2Model.morph's maths).
@@ -114,6 +125,24 @@ class KeyframeMesh:
         n *= tt
         n += na
         return verts, n
+
+    def morph_pointers(self, a: int, b: int, t: float) -> tuple:
+        """:meth:`morph`'s corners and normals (the same values, by the same maths) as
+        two addresses for a draw made before the next call: a frame's rows of this
+        mesh's arrays, or the blend written into its blend arrays."""
+        frames = range(len(self.vertices))
+        a, b = frames[a], frames[b]  # morph's indexing: from the end, or IndexError
+        if t <= 0.0 or a == b or t >= 1.0:
+            k = a if t <= 0.0 or a == b else b
+            (v0, n0), (dv, dn) = self._frames_at, self._frame_bytes
+            return v0 + k * dv, n0 + k * dn
+        verts, n = self._blend
+        tt = np.float32(t)
+        for frames_of, out in ((self.vertices, verts), (self.normals, n)):
+            np.subtract(frames_of[b], frames_of[a], out=out)
+            out *= tt
+            out += frames_of[a]
+        return self._blend_p
 
     def draw(self, a: int, b: int, t: float) -> None:
         verts, normals = self.morph(a, b, t)

@@ -155,14 +155,18 @@ class Md2Batch:
             st.set_surface(*material)
             # KeyframeMesh.draw's draw, with the arrays switched on once for them all
             # and the texture coordinates, the same for every instance, pointed at once
-            GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, mesh.texcoords)
+            # (raw calls on addresses the mesh keeps: a PyOpenGL pointer or draw call
+            # costs about 20,000 instructions, a raw one 3,000; GL reads the client
+            # arrays at the draw, before the next instance's blend overwrites them)
+            rawgl.glTexCoordPointer(2, GL.GL_FLOAT, 0, mesh.texcoords_p)
+            count = len(mesh.indices)
             for a, b, t, model in zip(fa, fb, ts, models, strict=True):
                 load_matrix(renderer.view * model)
-                verts, normals = mesh.morph(a, b, t)
-                GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
-                GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
-                GL.glDrawElements(GL.GL_TRIANGLES, len(mesh.indices), GL.GL_UNSIGNED_INT,
-                                  mesh.indices)
+                verts, normals = mesh.morph_pointers(a, b, t)
+                rawgl.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
+                rawgl.glNormalPointer(GL.GL_FLOAT, 0, normals)
+                rawgl.glDrawElements(GL.GL_TRIANGLES, count, GL.GL_UNSIGNED_INT,
+                                     mesh.indices_p)
         load_matrix(renderer.view)
         for (_, texture, lit), group in groups.items():
             if len(group[1]) < MIN_BATCH:
