@@ -27,6 +27,7 @@ matrix up to a factor that GL_NORMALIZE takes out, the same material values.
 
 from __future__ import annotations
 
+import ctypes
 import functools
 import math
 
@@ -114,8 +115,14 @@ class Layout:
         self.runs = runs
         self.triangles = np.ascontiguousarray(np.concatenate(tris), np.uint32)
         self.sizes = np.array(sizes)  # vertices of each part, in queue order
+        self.part_of = np.repeat(np.arange(len(sizes)), sizes)  # each vertex's part
         self.vertices = np.empty((base, 3), np.float32)
         self.normals = np.empty((base, 3), np.float32)
+        self.colors = np.empty((base, 4), np.float32)
+        # the four arrays' addresses for raw GL calls, taken once: ``arr.ctypes.data``
+        # costs about 11,000 instructions, and the layout holds the arrays
+        self.pointers = tuple(ctypes.c_void_p(a.ctypes.data) for a in (
+            self.vertices, self.normals, self.colors, self.triangles))
 
 
 class ShapeBatch:
@@ -146,7 +153,8 @@ class ShapeBatch:
         return found
 
     def arrays(self, group: dict, eye: glm.vec3, ppr: float, error_px: float | None):
-        """World-space vertices, normals, colours and triangles of one style's parts."""
+        """World-space vertices, normals, colours and triangles of one style's parts,
+        and their addresses; the arrays are the layout's, filled until the next call."""
         models, colors = [], []
         for ms, cs in group.values():
             models += ms
@@ -176,8 +184,8 @@ class ShapeBatch:
             moved += shift[start:stop]
             np.matmul(n, cof[start:stop], out=normals[at:end].reshape(count, len(v), 3))
             at, start = end, stop
-        cols = np.repeat(np.array(colors, np.float32), lay.sizes, axis=0)
-        return verts, normals, cols, lay.triangles
+        np.take(np.array(colors, np.float32), lay.part_of, axis=0, out=lay.colors)
+        return verts, normals, lay.colors, lay.triangles, lay.pointers
 
     def flush(self, renderer) -> None:
         """Draw every queued part, one array draw per style, and empty the queue."""
@@ -195,16 +203,20 @@ class ShapeBatch:
         rawgl.glEnableClientState(GL.GL_NORMAL_ARRAY)
         rawgl.glEnableClientState(GL.GL_COLOR_ARRAY)
         for (emission, specular, shininess, lit), group in groups.items():
-            verts, norms, cols, tris = self.arrays(group, eye, ppr, renderer.sphere_error_px)
+            *_, tris, (vp, nrm_p, cp, tp) = self.arrays(group, eye, ppr,
+                                                         renderer.sphere_error_px)
             st.set_lighting(lit)
             # the material's other terms first: while GL_COLOR_MATERIAL is on, the
             # colours own the ambient and diffuse ones
             st.set_surface(WHITE, emission, specular, shininess)
             rawgl.glEnable(GL.GL_COLOR_MATERIAL)
-            GL.glVertexPointer(3, GL.GL_FLOAT, 0, verts)
-            GL.glNormalPointer(GL.GL_FLOAT, 0, norms)
-            GL.glColorPointer(4, GL.GL_FLOAT, 0, cols)
-            GL.glDrawElements(GL.GL_TRIANGLES, len(tris), GL.GL_UNSIGNED_INT, tris)
+            # raw calls on the layout's addresses (a PyOpenGL pointer or draw call costs
+            # about 20,000 instructions, a raw one 3,000): the layout, kept in
+            # ``self._layouts``, holds the arrays through the draw, where GL reads them
+            rawgl.glVertexPointer(3, GL.GL_FLOAT, 0, vp)
+            rawgl.glNormalPointer(GL.GL_FLOAT, 0, nrm_p)
+            rawgl.glColorPointer(4, GL.GL_FLOAT, 0, cp)
+            rawgl.glDrawElements(GL.GL_TRIANGLES, len(tris), GL.GL_UNSIGNED_INT, tp)
             rawgl.glDisable(GL.GL_COLOR_MATERIAL)
             # the colour array set the current colour and the ambient and diffuse terms;
             # the emission, specular and shininess are as set (a material change costs
