@@ -39,7 +39,7 @@ from game.core.errors import UserError
 from game.render import rawgl
 from game.render.billboards import BillboardBatch
 from game.render.cull import frustum_planes
-from game.render.glstate import GLState, as4, floats4, load_matrix
+from game.render.glstate import GLState, as4, load_matrix
 from game.render.hud import Hud
 from game.render.md2batch import Md2Batch
 from game.render.meshes import ListCache
@@ -410,7 +410,9 @@ class GLRenderer(MatrixStack, Primitives, ShapeMixin):
             return
         rawgl.glEnable(GL.GL_FOG)
         rawgl.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
-        GL.glFogfv(GL.GL_FOG_COLOR, floats4(fog.color))
+        # the colour as a PyGLM vec4's bytes (float32, as floats4's array) to the raw
+        # entry point: PyOpenGL's checked call costs several times the raw one
+        rawgl.glFogfv(GL.GL_FOG_COLOR, glm.vec4(*as4(fog.color)).to_bytes())
         rawgl.glFogf(GL.GL_FOG_START, float(fog.start))
         rawgl.glFogf(GL.GL_FOG_END, float(fog.end))
 
