@@ -235,8 +235,10 @@ def test_bench_gym_prints_steps_per_second_of_every_case_and_miniworlds_or_why_n
     assert all(r["env"] == "space/level1" and r["steps_per_s"] > 0 for r in ours)
     # the best of the rounds, the median round beside it
     assert all(0 < r["median_steps_per_s"] <= r["steps_per_s"] for r in ours)
-    # ms a step is the best round's, rounded to 3 decimals (the rate to 1)
-    assert all(abs(r["ms_per_step"] - 1000 / r["steps_per_s"]) <= 6e-4 for r in ours)
+    # ms a step is the best round's, rounded to 3 decimals, the rate to 1 (whose
+    # rounding moves 1000 / rate by up to 50 / rate^2)
+    assert all(abs(r["ms_per_step"] - 1000 / r["steps_per_s"])
+               <= 5e-4 + 50 / (r["steps_per_s"] - 0.05) ** 2 + 1e-9 for r in ours)
     assert all(("vs" in r) == ("missing" not in mini and r["obs"] == "rgb"
                                and r["frame_skip"] == 1) for r in ours)
     assert all("its calling-thread figure" in r["vs"] for r in ours if "vs" in r)
